@@ -1,0 +1,147 @@
+//! The output model: vertices, edges, faces and per-ball regions, with their topology.
+//!
+//! Indices of balls are input positions. Vertex, edge and face indices refer to the arrays of
+//! one [`Diagram`]. [`NONE`] marks a missing index (an edge end at infinity, a ball not hidden).
+
+use crate::ball::Ball;
+use crate::error::Error;
+use crate::options::Options;
+
+/// Marks an absent index.
+pub const NONE: u32 = u32::MAX;
+
+/// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex {
+    /// The four balls, ascending input indices.
+    pub balls: [u32; 4],
+    /// Which tangent sphere of these four balls this is: 0 or 1. Four balls can have two empty
+    /// tangent spheres; then both are vertices and this tells them apart (0 = the root with the
+    /// smaller parameter along the solver's canonical null direction, see [`crate::tangent_spheres`]).
+    pub sphere: u8,
+    /// Centre of the tangent sphere.
+    pub center: [f64; 3],
+    /// Signed radius of the tangent sphere: the distance from `center` to each of the four balls.
+    /// Negative where the four balls overlap deeply.
+    pub radius: f64,
+}
+
+/// The shape of an edge's point set between its ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum EdgeKind {
+    /// From `start` to `end`, both vertices.
+    Segment = 0,
+    /// From `start` to infinity (`end` is [`NONE`]).
+    Ray = 1,
+    /// No vertex; unbounded at both ends.
+    Line = 2,
+    /// No vertex; a closed conic (circle or ellipse).
+    Closed = 3,
+}
+
+/// A Voronoi edge: points equidistant from three gate balls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    /// The three gate balls, ascending input indices.
+    pub gates: [u32; 3],
+    /// Start vertex, or [`NONE`] for edges without vertices.
+    pub start: u32,
+    /// End vertex, or [`NONE`] when the edge runs to infinity or has no vertex.
+    pub end: u32,
+    pub kind: EdgeKind,
+}
+
+/// A Voronoi face: the part of the bisector sheet of two balls that is closer to them than to
+/// any other ball.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Face {
+    /// The two balls, ascending input indices.
+    pub balls: [u32; 2],
+    /// Range into [`Diagram::face_edge_list`]: the edges bounding this face.
+    pub edges_offset: u32,
+    pub edges_count: u32,
+}
+
+/// What the diagram says about one input ball.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BallInfo {
+    /// The ball lies inside another (internal tangency and duplicates included): its region is
+    /// empty and it takes part in no vertex, edge or face.
+    pub hidden: bool,
+    /// A ball that contains this one, or [`NONE`].
+    pub hidden_by: u32,
+    /// The region of this ball is bounded.
+    pub bounded: bool,
+    /// Range into [`Diagram::ball_face_list`]: the faces of this ball's region.
+    pub faces_offset: u32,
+    pub faces_count: u32,
+}
+
+/// A complete Euclidean Voronoi diagram of a set of balls.
+#[derive(Clone, Debug)]
+pub struct Diagram {
+    pub(crate) balls: Vec<Ball>,
+    pub(crate) vertices: Vec<Vertex>,
+    pub(crate) edges: Vec<Edge>,
+    pub(crate) faces: Vec<Face>,
+    pub(crate) face_edge_list: Vec<u32>,
+    pub(crate) ball_info: Vec<BallInfo>,
+    pub(crate) ball_face_list: Vec<u32>,
+    pub(crate) components: u32,
+}
+
+impl Diagram {
+    /// Builds the diagram of `balls`. An empty slice gives an empty diagram.
+    pub fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
+        crate::ball::validate(balls)?;
+        crate::tracer::build(balls, options)
+    }
+
+    /// The input balls, in input order.
+    pub fn balls(&self) -> &[Ball] {
+        &self.balls
+    }
+    pub fn vertices(&self) -> &[Vertex] {
+        &self.vertices
+    }
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
+    }
+    pub fn faces(&self) -> &[Face] {
+        &self.faces
+    }
+    /// One entry per input ball.
+    pub fn ball_info(&self) -> &[BallInfo] {
+        &self.ball_info
+    }
+    /// Flat list of edge indices; each face owns a range of it.
+    pub fn face_edge_list(&self) -> &[u32] {
+        &self.face_edge_list
+    }
+    /// Flat list of face indices; each ball owns a range of it.
+    pub fn ball_face_list(&self) -> &[u32] {
+        &self.ball_face_list
+    }
+    /// The edges bounding face `f`.
+    pub fn face_edges(&self, f: usize) -> &[u32] {
+        let face = &self.faces[f];
+        let start = face.edges_offset as usize;
+        &self.face_edge_list[start..start + face.edges_count as usize]
+    }
+    /// The faces of ball `b`'s region.
+    pub fn ball_faces(&self, b: usize) -> &[u32] {
+        let info = &self.ball_info[b];
+        let start = info.faces_offset as usize;
+        &self.ball_face_list[start..start + info.faces_count as usize]
+    }
+    /// Number of hidden balls.
+    pub fn hidden_count(&self) -> usize {
+        self.ball_info.iter().filter(|b| b.hidden).count()
+    }
+    /// Connected components of the edge graph (vertices joined by edges; a vertex-less edge is a
+    /// component of its own). Faces without any edge are not counted.
+    pub fn components(&self) -> u32 {
+        self.components
+    }
+}

@@ -1,0 +1,33 @@
+//! Why a build can fail.
+
+use std::fmt;
+
+/// The ways [`crate::Diagram::build`] can fail. Each maps to one C status code.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A coordinate or radius is NaN or infinite.
+    NonFinite { index: usize },
+    /// A radius is negative.
+    NegativeRadius { index: usize },
+    /// More balls than the 32-bit indices of the output model can address, or than memory allows.
+    TooLarge { n: usize },
+    /// The input is degenerate in a way the floating-point predicates cannot decide consistently
+    /// (for example five balls tangent to one empty sphere); the diagram would be corrupt.
+    Degenerate { detail: String },
+    /// A bug: an internal invariant failed. The message says which.
+    Internal { detail: String },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite { index } => write!(f, "ball {index}: coordinate or radius is not finite"),
+            Error::NegativeRadius { index } => write!(f, "ball {index}: radius is negative"),
+            Error::TooLarge { n } => write!(f, "{n} balls are more than evd can index"),
+            Error::Degenerate { detail } => write!(f, "degenerate input: {detail}"),
+            Error::Internal { detail } => write!(f, "internal error: {detail}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
