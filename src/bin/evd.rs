@@ -1,1 +1,112 @@
-fn main() {}
+//! `evd`, the command-line front end of the evd crate.
+//!
+//! ```text
+//! evd vertices [--grid-cell F] [FILE]   Voronoi vertices, one per line
+//! evd stats    [--grid-cell F] [FILE]   counts and build time, one JSON line
+//! evd bench    [--max N] [--seed S]     timing and memory on random inputs
+//! ```
+//!
+//! FILE holds one ball `x y z r` per line or is `-` for standard input; without FILE the
+//! bundled sample (crambin, 327 balls) is used. Exit status: 0 on success, 1 when the build or
+//! an output write fails, 2 for usage errors and bad input.
+
+// A crate root resolves `mod x;` next to itself, so the submodules in evd/ need #[path].
+#[path = "evd/args.rs"]
+mod args;
+#[path = "evd/bench.rs"]
+mod bench;
+#[path = "evd/input.rs"]
+mod input;
+#[path = "evd/json.rs"]
+mod json;
+#[path = "evd/output.rs"]
+mod output;
+
+use std::io::{self, BufWriter, Write};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use args::{Command, RunArgs};
+use evd::Diagram;
+
+/// The bundled sample: crambin (PDB 1CRN), 327 balls. The path is relative to this file.
+pub const SAMPLE: &str = include_str!("../../data/1crn.xyzr");
+
+/// How the CLI can fail; each variant has its exit status.
+#[derive(Debug)]
+pub enum Failure {
+    /// Bad command line (exit 2).
+    Usage(String),
+    /// Unreadable or malformed input (exit 2).
+    Input(String),
+    /// `Diagram::build` failed (exit 1).
+    Build(String),
+    /// Writing the output or running a child process failed (exit 1).
+    Io(String),
+}
+
+impl Failure {
+    fn code(&self) -> u8 {
+        match self {
+            Failure::Usage(_) | Failure::Input(_) => 2,
+            Failure::Build(_) | Failure::Io(_) => 1,
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let argv: Vec<_> = std::env::args_os().skip(1).collect();
+    match run(argv) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            match &failure {
+                Failure::Usage(msg) => eprintln!("evd: {msg}\nTry `evd --help`."),
+                Failure::Input(msg) | Failure::Build(msg) | Failure::Io(msg) => {
+                    eprintln!("evd: {msg}")
+                }
+            }
+            ExitCode::from(failure.code())
+        }
+    }
+}
+
+fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
+    match args::parse(argv)? {
+        Command::Help => emit(|out| out.write_all(args::HELP.as_bytes())),
+        Command::Version => emit(|out| writeln!(out, "evd {}", evd::VERSION)),
+        Command::Vertices(run) => {
+            let (d, _) = build(&run)?;
+            emit(|out| output::write_vertices(&d, out))
+        }
+        Command::Stats(run) => {
+            let (d, seconds) = build(&run)?;
+            emit(|out| writeln!(out, "{}", output::stats_json(&d, seconds)))
+        }
+        Command::Bench { max, seed } => bench::run(max, seed),
+        Command::BenchOne(what) => bench::run_one(&what),
+    }
+}
+
+/// Reads the input and builds its diagram; returns the diagram and the seconds spent in
+/// `Diagram::build` alone.
+fn build(run: &RunArgs) -> Result<(Diagram, f64), Failure> {
+    let (name, balls) = input::read(&run.source)?;
+    let start = Instant::now();
+    let result = Diagram::build(&balls, &run.options);
+    let seconds = start.elapsed().as_secs_f64();
+    match result {
+        Ok(d) => Ok((d, seconds)),
+        Err(e) => Err(Failure::Build(format!("{name}: build failed: {e}"))),
+    }
+}
+
+/// Writes to a buffered stdout. A closed pipe (`evd vertices | head`) ends the output quietly.
+fn emit(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Result<(), Failure> {
+    let stdout = io::stdout();
+    let mut out = BufWriter::new(stdout.lock());
+    match write(&mut out).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Io(format!("cannot write output: {e}"))),
+    }
+}

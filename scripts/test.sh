@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Runs every test of evd. Made for a fresh Debian 12 machine (root, CI=true, no stdin), and
+# safe to re-run: it installs only what is missing.
+#
+#   1. system packages (cmake, g++, make, pkg-config, valgrind, CGAL/GMP/MPFR headers)
+#   2. Rust (rustup, only if cargo is absent) and the pinned cbindgen
+#   3. scripts/check-header.sh      include/evd.h is what cbindgen generates
+#   4. cargo test --release --all-targets   (debug assertions and overflow checks on)
+#   5. cargo test --release --doc
+#   6. scripts/cgal-tests.sh         the CMake/CTest harness against CGAL, if present
+set -Eeuo pipefail
+
+CBINDGEN_VERSION=0.29.4
+MIN_RUST=1.80
+
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+export DEBIAN_FRONTEND=noninteractive
+
+STAGE=setup
+START=$SECONDS
+trap 'echo "=== test.sh: FAILED in stage \"$STAGE\" after $((SECONDS - START)) s" >&2' ERR
+
+stage() {
+    STAGE=$1
+    echo
+    echo "=================================================================="
+    echo "=== $1   ($((SECONDS - START)) s elapsed)"
+    echo "=================================================================="
+}
+
+as_root() {
+    if [ "$(id -u)" -eq 0 ]; then
+        "$@"
+    elif command -v sudo >/dev/null 2>&1; then
+        sudo -n "$@"
+    else
+        echo "test.sh: need root (or sudo) to run: $*" >&2
+        return 1
+    fi
+}
+
+# --- 1. system packages ----------------------------------------------------------------------
+stage "system packages"
+missing=()
+for tool in cmake g++ make pkg-config valgrind; do
+    command -v "$tool" >/dev/null 2>&1 || missing+=("$tool")
+done
+for pkg in libcgal-dev libgmp-dev libmpfr-dev; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+done
+if ! command -v cargo >/dev/null 2>&1; then
+    command -v curl >/dev/null 2>&1 || missing+=(curl)
+    dpkg -s ca-certificates >/dev/null 2>&1 || missing+=(ca-certificates)
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "installing: ${missing[*]}"
+    as_root apt-get update </dev/null
+    as_root apt-get install -y --no-install-recommends "${missing[@]}" </dev/null
+else
+    echo "all present"
+fi
+
+# --- 2. Rust and cbindgen --------------------------------------------------------------------
+stage "Rust toolchain and cbindgen $CBINDGEN_VERSION"
+if ! command -v cargo >/dev/null 2>&1; then
+    echo "cargo not found: installing the stable toolchain with rustup"
+    curl --proto '=https' --tlsv1.2 -sSf https://sh.rustup.rs \
+        | sh -s -- -y --profile minimal --default-toolchain stable </dev/null
+fi
+rust_version=$(rustc --version | awk '{print $2}')
+if [ "$(printf '%s\n%s\n' "$MIN_RUST" "$rust_version" | sort -V | head -n1)" != "$MIN_RUST" ]; then
+    echo "rustc $rust_version is older than $MIN_RUST (rust-version in Cargo.toml); run: rustup update stable" >&2
+    false
+fi
+echo "rustc $rust_version, $(cargo --version)"
+if [ "$(cbindgen --version 2>/dev/null || true)" != "cbindgen $CBINDGEN_VERSION" ]; then
+    cargo install --locked cbindgen --version "$CBINDGEN_VERSION"
+fi
+cbindgen --version
+
+# --- 3. generated header ---------------------------------------------------------------------
+stage "header check (scripts/check-header.sh)"
+if [ ! -f scripts/check-header.sh ]; then
+    echo "scripts/check-header.sh is missing" >&2
+    false
+fi
+bash scripts/check-header.sh
+
+# --- 4, 5. Rust tests --------------------------------------------------------------------------
+# Release for speed (the oracle tests are heavy), with the checks of a debug build kept on.
+export CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS=true
+export CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS=true
+
+stage "cargo test --release --all-targets"
+cargo test --release --all-targets
+
+stage "cargo test --release --doc"
+cargo test --release --doc
+
+unset CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS
+
+# --- 6. CGAL harness ---------------------------------------------------------------------------
+stage "CGAL harness (scripts/cgal-tests.sh)"
+if [ -x scripts/cgal-tests.sh ]; then
+    scripts/cgal-tests.sh
+else
+    echo "scripts/cgal-tests.sh absent or not executable: skipped"
+fi
+
+STAGE=done
+echo
+echo "=== test.sh: all stages passed in $((SECONDS - START)) s"

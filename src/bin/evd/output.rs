@@ -1,0 +1,74 @@
+//! The `vertices` and `stats` outputs.
+
+use std::cmp::Ordering;
+use std::io::{self, Write};
+
+use evd::{Diagram, EdgeKind, Vertex};
+
+use crate::json;
+
+/// Total order of printed vertices: ball indices, then which tangent sphere, then centre and
+/// radius (so the output is deterministic even if the library's order is not).
+fn vertex_order(a: &Vertex, b: &Vertex) -> Ordering {
+    a.balls
+        .cmp(&b.balls)
+        .then(a.sphere.cmp(&b.sphere))
+        .then_with(|| {
+            let ka = [a.center[0], a.center[1], a.center[2], a.radius];
+            let kb = [b.center[0], b.center[1], b.center[2], b.radius];
+            ka.iter()
+                .zip(&kb)
+                .map(|(x, y)| x.total_cmp(y))
+                .find(|o| o.is_ne())
+                .unwrap_or(Ordering::Equal)
+        })
+}
+
+/// One line per vertex: `i j k l x y z r`, with 13 significant digits per number.
+pub fn write_vertices(d: &Diagram, out: &mut dyn Write) -> io::Result<()> {
+    let mut vertices: Vec<&Vertex> = d.vertices().iter().collect();
+    vertices.sort_by(|a, b| vertex_order(a, b));
+    for v in vertices {
+        let [i, j, k, l] = v.balls;
+        let [x, y, z] = v.center;
+        writeln!(
+            out,
+            "{i} {j} {k} {l} {x:.12e} {y:.12e} {z:.12e} {:.12e}",
+            v.radius
+        )?;
+    }
+    Ok(())
+}
+
+/// The `stats` object. `seconds` is the time of `Diagram::build` alone.
+pub fn stats_json(d: &Diagram, seconds: f64) -> String {
+    let mut by_kind = [0u64; 4];
+    for e in d.edges() {
+        let k = match e.kind {
+            EdgeKind::Segment => 0,
+            EdgeKind::Ray => 1,
+            EdgeKind::Line => 2,
+            EdgeKind::Closed => 3,
+        };
+        by_kind[k] += 1;
+    }
+    let bounded = d
+        .ball_info()
+        .iter()
+        .filter(|b| b.bounded && !b.hidden)
+        .count();
+    json::Object::new()
+        .int("balls", d.balls().len() as u64)
+        .int("hidden", d.hidden_count() as u64)
+        .int("vertices", d.vertices().len() as u64)
+        .int("edges", d.edges().len() as u64)
+        .int("edges_segment", by_kind[0])
+        .int("edges_ray", by_kind[1])
+        .int("edges_line", by_kind[2])
+        .int("edges_closed", by_kind[3])
+        .int("faces", d.faces().len() as u64)
+        .int("bounded_regions", bounded as u64)
+        .int("components", u64::from(d.components()))
+        .float("seconds", seconds)
+        .finish()
+}
