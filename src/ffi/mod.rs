@@ -1,1 +1,45 @@
-//! C ABI (in progress).
+//! The C ABI of evd: a thin layer over [`crate::Diagram::build`].
+//!
+//! Everything here is `#[repr(C)]` data, `extern "C"` functions and constants whose names are
+//! exactly what C sees (`evd_*`, `EVD_*`); `include/evd.h` is generated from this module by
+//! cbindgen 0.29.4 (see `cbindgen.toml` and `scripts/check-header.sh`). The contract is
+//! `notes/c_api_spec.md`.
+//!
+//! Conventions (as in rustls-ffi):
+//! - every function that can fail returns [`evd_status`]; outputs are written only on success
+//!   (except `evd_build`, which sets `*out = NULL` whenever `out` itself is not NULL and the
+//!   build fails);
+//! - every pointer argument is checked for NULL;
+//! - every entry point runs inside [`std::panic::catch_unwind`]: a panic becomes
+//!   `EVD_ERR_INTERNAL` and its message becomes this thread's [`evd_last_error`];
+//! - the message of the last failed call is thread-local, so independent calls from several
+//!   threads do not interfere.
+//!
+//! The core never imports this module; this module only uses the core's public API.
+
+#![allow(non_camel_case_types)]
+
+mod access;
+mod build;
+mod guard;
+mod last_error;
+mod status;
+mod types;
+mod version;
+
+#[cfg(test)]
+mod tests;
+
+pub use access::{
+    evd_diagram_ball_faces, evd_diagram_balls, evd_diagram_counts, evd_diagram_edges,
+    evd_diagram_face_edges, evd_diagram_faces, evd_diagram_vertices,
+};
+pub use build::{evd_build, evd_diagram, evd_diagram_free, evd_options_default};
+pub use last_error::evd_last_error;
+pub use status::{evd_status, evd_status_code, evd_status_message};
+pub use types::{
+    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_vertex,
+    EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_EDGE_CLOSED, EVD_EDGE_LINE, EVD_EDGE_RAY,
+    EVD_EDGE_SEGMENT, EVD_NONE,
+};
+pub use version::evd_version;

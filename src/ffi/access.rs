@@ -1,0 +1,154 @@
+//! Read access to a built diagram: the borrowed arrays and the counts.
+//!
+//! Every accessor takes `const evd_diagram *d` and two out-pointers. On success `*data` points
+//! to the first element of an array owned by `d` and `*len` is its length; the array is valid
+//! until `evd_diagram_free(d)` and must not be written or freed. An empty array gives
+//! `*data == NULL` and `*len == 0`. On failure (`EVD_ERR_NULL_POINTER` when any argument is NULL)
+//! nothing is written.
+
+use super::build::evd_diagram;
+use super::guard::{guard, Failure};
+use super::status::evd_status;
+use super::types::{evd_ball_info, evd_counts, evd_edge, evd_face, evd_vertex};
+
+/// Shared body of the array accessors.
+///
+/// # Safety
+/// Each pointer must be NULL or valid (`d` a live diagram from `evd_build`, `data` and `len`
+/// writable).
+unsafe fn borrow_array<T>(
+    function: &str,
+    d: *const evd_diagram,
+    data: *mut *const T,
+    len: *mut usize,
+    pick: impl FnOnce(&evd_diagram) -> &[T],
+) -> evd_status {
+    guard(|| {
+        if d.is_null() {
+            return Err(Failure::null(function, "d"));
+        }
+        if data.is_null() {
+            return Err(Failure::null(function, "data"));
+        }
+        if len.is_null() {
+            return Err(Failure::null(function, "len"));
+        }
+        // SAFETY: non-NULL and, by the contract, a live diagram that nobody mutates.
+        let array = pick(unsafe { &*d });
+        let ptr = if array.is_empty() {
+            std::ptr::null()
+        } else {
+            array.as_ptr()
+        };
+        // SAFETY: non-NULL and, by the contract, writable.
+        unsafe {
+            data.write(ptr);
+            len.write(array.len());
+        }
+        Ok(())
+    })
+}
+
+/// The vertices of `d` (`evd_counts.vertices` of them), borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_vertices(
+    d: *const evd_diagram,
+    data: *mut *const evd_vertex,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_vertices", d, data, len, |d| &d.vertices) }
+}
+
+/// The edges of `d` (`evd_counts.edges` of them), borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_edges(
+    d: *const evd_diagram,
+    data: *mut *const evd_edge,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_edges", d, data, len, |d| &d.edges) }
+}
+
+/// The faces of `d` (`evd_counts.faces` of them), borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_faces(
+    d: *const evd_diagram,
+    data: *mut *const evd_face,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_faces", d, data, len, |d| &d.faces) }
+}
+
+/// The flat face-edge list of `d`: edge indices; face `f` owns entries
+/// `[f.edges_offset, f.edges_offset + f.edges_count)`. Borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_face_edges(
+    d: *const evd_diagram,
+    data: *mut *const u32,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_face_edges", d, data, len, |d| &d.face_edges) }
+}
+
+/// Per-ball information of `d`, one entry per input ball in input order (`evd_counts.balls`).
+/// Borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_balls(
+    d: *const evd_diagram,
+    data: *mut *const evd_ball_info,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_balls", d, data, len, |d| &d.balls) }
+}
+
+/// The flat ball-face list of `d`: face indices; ball `b` owns entries
+/// `[info.faces_offset, info.faces_offset + info.faces_count)`. Borrowed from `d` until it is
+/// freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_ball_faces(
+    d: *const evd_diagram,
+    data: *mut *const u32,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_ball_faces", d, data, len, |d| &d.ball_faces) }
+}
+
+/// Writes the sizes of `d` into `*out` (caller-owned; written only on success, no pointer kept).
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `out` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_counts(
+    d: *const evd_diagram,
+    out: *mut evd_counts,
+) -> evd_status {
+    guard(|| {
+        if d.is_null() {
+            return Err(Failure::null("evd_diagram_counts", "d"));
+        }
+        if out.is_null() {
+            return Err(Failure::null("evd_diagram_counts", "out"));
+        }
+        // SAFETY: both non-NULL and, by the contract, valid.
+        unsafe { out.write((*d).counts) };
+        Ok(())
+    })
+}

@@ -1,0 +1,207 @@
+//! Building and freeing a diagram: `evd_options_default`, `evd_build`, `evd_diagram_free`.
+
+use std::mem::size_of;
+
+use super::guard::{guard, guard_value, Failure};
+use super::status::evd_status;
+use super::types::{
+    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_vertex,
+};
+use crate::{Ball, Diagram};
+
+/// A built diagram, opaque to C. Created by `evd_build`, owned by the caller from then on, and
+/// released with `evd_diagram_free` (exactly once). The arrays handed out by the
+/// `evd_diagram_*` accessors live inside it and are valid until it is freed. It is never
+/// modified after `evd_build`, so several threads may read one diagram at the same time.
+pub struct evd_diagram {
+    pub(crate) vertices: Vec<evd_vertex>,
+    pub(crate) edges: Vec<evd_edge>,
+    pub(crate) faces: Vec<evd_face>,
+    pub(crate) face_edges: Vec<u32>,
+    pub(crate) balls: Vec<evd_ball_info>,
+    pub(crate) ball_faces: Vec<u32>,
+    pub(crate) counts: evd_counts,
+}
+
+/// Copies `src` into a new vector through `f`, failing with `EVD_ERR_TOO_LARGE` (instead of
+/// aborting) when the memory cannot be reserved.
+pub(crate) fn try_map<T, U>(src: &[T], what: &str, f: impl Fn(&T) -> U) -> Result<Vec<U>, Failure> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(src.len()).map_err(|e| {
+        Failure::new(
+            evd_status::EVD_ERR_TOO_LARGE,
+            format!("cannot allocate {} {what}: {e}", src.len()),
+        )
+    })?;
+    out.extend(src.iter().map(f));
+    Ok(out)
+}
+
+impl evd_diagram {
+    /// Copies the core diagram into C arrays.
+    pub(crate) fn from_core(d: &Diagram) -> Result<evd_diagram, Failure> {
+        let counts = evd_counts {
+            balls: d.balls().len(),
+            hidden: d.hidden_count(),
+            vertices: d.vertices().len(),
+            edges: d.edges().len(),
+            faces: d.faces().len(),
+            components: d.components() as usize,
+        };
+        Ok(evd_diagram {
+            vertices: try_map(d.vertices(), "vertices", |v| evd_vertex::from(v))?,
+            edges: try_map(d.edges(), "edges", |e| evd_edge::from(e))?,
+            faces: try_map(d.faces(), "faces", |f| evd_face::from(f))?,
+            face_edges: try_map(d.face_edge_list(), "face-edge entries", |&e| e)?,
+            balls: try_map(d.ball_info(), "ball infos", |b| evd_ball_info::from(b))?,
+            ball_faces: try_map(d.ball_face_list(), "ball-face entries", |&f| f)?,
+            counts,
+        })
+    }
+}
+
+/// Writes the default options into `*out` (today: `grid_cell = 0`, automatic).
+///
+/// Ownership: `out` points to caller-owned memory; evd writes it only on success and keeps no
+/// pointer. Returns `EVD_ERR_NULL_POINTER` if `out` is NULL.
+///
+/// # Safety
+/// `out` must be NULL or valid for writing one `evd_options`.
+#[no_mangle]
+pub unsafe extern "C" fn evd_options_default(out: *mut evd_options) -> evd_status {
+    guard(|| {
+        if out.is_null() {
+            return Err(Failure::null("evd_options_default", "out"));
+        }
+        // SAFETY: non-NULL and, by the contract, valid for writes.
+        unsafe { out.write(evd_options::defaults()) };
+        Ok(())
+    })
+}
+
+/// The largest `n` that `evd_build` accepts before reading any ball: indices are `uint32_t` and
+/// `EVD_NONE` is reserved, and the input array must fit in the address space.
+fn check_n(n: usize) -> Result<(), Failure> {
+    let too_large = |why: &str| {
+        Failure::new(
+            evd_status::EVD_ERR_TOO_LARGE,
+            format!("evd_build: n = {n} {why}"),
+        )
+    };
+    if n >= crate::NONE as usize {
+        return Err(too_large("exceeds the 32-bit index space"));
+    }
+    match n.checked_mul(size_of::<evd_ball>()) {
+        Some(bytes) if bytes <= isize::MAX as usize => Ok(()),
+        _ => Err(too_large("balls do not fit in memory")),
+    }
+}
+
+/// Builds the Euclidean Voronoi diagram of the `n` balls at `balls`.
+///
+/// Ownership: `balls` (n elements) and `opts` are borrowed for the duration of the call only;
+/// evd copies them and keeps no pointer. On success `*out` receives a new diagram that the
+/// caller owns and must release with `evd_diagram_free`. On failure `*out` is set to NULL
+/// (whenever `out` itself is not NULL) and `evd_last_error()` describes the failure.
+///
+/// Arguments: `balls` may be NULL only when `n == 0` (an empty diagram); `opts` NULL means the
+/// defaults. Failures: `EVD_ERR_NULL_POINTER` (`out` NULL, or `balls` NULL with `n > 0`),
+/// `EVD_ERR_INVALID_OPTIONS`, `EVD_ERR_TOO_LARGE` (checked before `balls` is read),
+/// `EVD_ERR_NON_FINITE`, `EVD_ERR_NEGATIVE_RADIUS`, `EVD_ERR_DEGENERATE`, `EVD_ERR_INTERNAL`.
+/// Thread-safe: independent calls may run on several threads at once.
+///
+/// # Safety
+/// `balls` must be NULL or point to `n` readable, properly aligned `evd_ball`s; `opts` must be
+/// NULL or point to a readable `evd_options`; `out` must be NULL or valid for writing a pointer.
+#[no_mangle]
+pub unsafe extern "C" fn evd_build(
+    balls: *const evd_ball,
+    n: usize,
+    opts: *const evd_options,
+    out: *mut *mut evd_diagram,
+) -> evd_status {
+    guard(|| {
+        if out.is_null() {
+            return Err(Failure::null("evd_build", "out"));
+        }
+        // SAFETY: non-NULL and, by the contract, valid for writes.
+        unsafe { out.write(std::ptr::null_mut()) };
+        if balls.is_null() && n > 0 {
+            return Err(Failure::null("evd_build", &format!("balls (with n = {n})")));
+        }
+        check_n(n)?;
+        let options = if opts.is_null() {
+            evd_options::defaults()
+        } else {
+            // SAFETY: non-NULL and, by the contract, readable.
+            unsafe { opts.read() }
+        };
+        let options = options.to_core().map_err(|m| {
+            Failure::new(
+                evd_status::EVD_ERR_INVALID_OPTIONS,
+                format!("evd_build: {m}"),
+            )
+        })?;
+        let input: &[evd_ball] = if n == 0 {
+            &[]
+        } else {
+            // SAFETY: non-NULL, n * size_of::<evd_ball>() <= isize::MAX (check_n), and by the
+            // contract `balls` points to n readable, aligned balls.
+            unsafe { std::slice::from_raw_parts(balls, n) }
+        };
+        let core_balls: Vec<Ball> = try_map(input, "balls", |b| Ball::from(b))?;
+        let diagram = Diagram::build(&core_balls, &options).map_err(|e| Failure::from(&e))?;
+        drop(core_balls);
+        let boxed = Box::new(evd_diagram::from_core(&diagram)?);
+        // SAFETY: as above.
+        unsafe { out.write(Box::into_raw(boxed)) };
+        Ok(())
+    })
+}
+
+/// Releases a diagram made by `evd_build`, with every array borrowed from it.
+///
+/// Ownership: takes back ownership of `d`; afterwards `d` and all arrays read from it are
+/// dangling. `d == NULL` is a no-op. Freeing the same diagram twice is undefined behaviour.
+///
+/// # Safety
+/// `d` must be NULL or a pointer returned by `evd_build` that has not been freed yet, and no
+/// other thread may be using it.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_free(d: *mut evd_diagram) {
+    guard_value((), || {
+        if !d.is_null() {
+            // SAFETY: by the contract, `d` came from Box::into_raw in evd_build and is freed once.
+            drop(unsafe { Box::from_raw(d) });
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn n_limits() {
+        assert!(check_n(0).is_ok());
+        assert!(check_n(1000).is_ok());
+        for n in [
+            crate::NONE as usize,
+            usize::MAX,
+            usize::MAX / 32 + 1,
+            1 << 40,
+        ] {
+            let f = check_n(n).unwrap_err();
+            assert_eq!(f.status, evd_status::EVD_ERR_TOO_LARGE, "{n}");
+        }
+    }
+
+    #[test]
+    fn try_map_copies() {
+        let v = try_map(&[1u32, 2, 3], "numbers", |x| x * 2).unwrap();
+        assert_eq!(v, vec![2, 4, 6]);
+        assert!(try_map(&[] as &[u32], "numbers", |x| *x)
+            .unwrap()
+            .is_empty());
+    }
+}

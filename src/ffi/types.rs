@@ -1,0 +1,336 @@
+//! The `#[repr(C)]` data exchanged with C, its constants, and the conversions from the core model.
+//!
+//! All indices are `uint32_t`; `EVD_NONE` marks an absent one. Ball indices are input positions;
+//! vertex, edge and face indices refer to the arrays of the same `evd_diagram`.
+
+use crate::{Ball, BallInfo, Edge, EdgeKind, Face, Options, Vertex};
+
+/// An absent index (an edge end at infinity, a ball that is not hidden).
+pub const EVD_NONE: u32 = 0xFFFF_FFFFu32;
+/// `evd_edge.kind`: from `start` to `end`, both vertices.
+pub const EVD_EDGE_SEGMENT: u32 = 0;
+/// `evd_edge.kind`: from `start` to infinity; `end == EVD_NONE`.
+pub const EVD_EDGE_RAY: u32 = 1;
+/// `evd_edge.kind`: no vertex, unbounded at both ends; `start == end == EVD_NONE`.
+pub const EVD_EDGE_LINE: u32 = 2;
+/// `evd_edge.kind`: no vertex, a closed conic (circle or ellipse); `start == end == EVD_NONE`.
+pub const EVD_EDGE_CLOSED: u32 = 3;
+/// `evd_ball_info.flags` bit: the ball lies inside another ball; its region is empty.
+pub const EVD_BALL_HIDDEN: u32 = 1u32;
+/// `evd_ball_info.flags` bit: the ball's region is bounded.
+pub const EVD_BALL_BOUNDED: u32 = 2u32;
+
+/// One input ball: centre `(x, y, z)` and radius `r >= 0`, all finite.
+/// Owned by the caller; evd copies what it needs during `evd_build` and keeps no pointer.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_ball {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub r: f64,
+}
+
+/// Build options. Owned by the caller; read only during `evd_build`. Fill it with
+/// `evd_options_default` so that fields added later get their defaults.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_options {
+    /// Edge length of a spatial-grid cell in the input's length unit; 0 = automatic.
+    /// Must be finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
+    pub grid_cell: f64,
+}
+
+/// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
+/// Owned by the `evd_diagram` it was read from.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_vertex {
+    /// The four balls, ascending input indices.
+    pub balls: [u32; 4],
+    /// 0 or 1: which of the two tangent spheres of these four balls this is.
+    pub sphere: u32,
+    /// Centre of the tangent sphere.
+    pub center: [f64; 3],
+    /// Signed radius of the tangent sphere (distance from `center` to each of the four balls);
+    /// negative where the balls overlap deeply.
+    pub radius: f64,
+}
+
+/// A Voronoi edge: points equidistant from three gate balls.
+/// Owned by the `evd_diagram` it was read from.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_edge {
+    /// The three gate balls, ascending input indices.
+    pub gates: [u32; 3],
+    /// Start vertex index, or `EVD_NONE` (kinds `EVD_EDGE_LINE`, `EVD_EDGE_CLOSED`).
+    pub start: u32,
+    /// End vertex index, or `EVD_NONE` (kinds `EVD_EDGE_RAY`, `EVD_EDGE_LINE`, `EVD_EDGE_CLOSED`).
+    pub end: u32,
+    /// One of `EVD_EDGE_*`.
+    pub kind: u32,
+}
+
+/// A Voronoi face: the part of the bisector sheet of two balls closer to them than to any other.
+/// Owned by the `evd_diagram` it was read from.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_face {
+    /// The two balls, ascending input indices.
+    pub balls: [u32; 2],
+    /// Start of this face's range in the flat face-edge list (`evd_diagram_face_edges`).
+    pub edges_offset: u32,
+    /// Length of that range: the number of edges bounding this face.
+    pub edges_count: u32,
+}
+
+/// What the diagram says about one input ball (one entry per input ball, in input order).
+/// Owned by the `evd_diagram` it was read from.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_ball_info {
+    /// `EVD_BALL_*` bits.
+    pub flags: u32,
+    /// A ball containing this one, or `EVD_NONE`.
+    pub hidden_by: u32,
+    /// Start of this ball's range in the flat ball-face list (`evd_diagram_ball_faces`).
+    pub faces_offset: u32,
+    /// Length of that range: the number of faces of this ball's region.
+    pub faces_count: u32,
+}
+
+/// Sizes of a diagram. Written by `evd_diagram_counts` into caller-owned memory.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct evd_counts {
+    /// Number of input balls (= length of the `evd_diagram_balls` array).
+    pub balls: usize,
+    /// Number of hidden balls (those with `EVD_BALL_HIDDEN`).
+    pub hidden: usize,
+    /// Length of the `evd_diagram_vertices` array.
+    pub vertices: usize,
+    /// Length of the `evd_diagram_edges` array.
+    pub edges: usize,
+    /// Length of the `evd_diagram_faces` array.
+    pub faces: usize,
+    /// Connected components of the edge graph (vertices joined by edges; a vertex-less edge is a
+    /// component of its own); faces without any edge are not counted.
+    pub components: usize,
+}
+
+impl From<&evd_ball> for Ball {
+    fn from(b: &evd_ball) -> Ball {
+        Ball::new([b.x, b.y, b.z], b.r)
+    }
+}
+
+impl evd_options {
+    /// The defaults of the core [`Options`].
+    pub fn defaults() -> evd_options {
+        let o = Options::default();
+        evd_options {
+            grid_cell: o.grid_cell,
+        }
+    }
+
+    /// The core options, or a message saying which field is invalid.
+    pub(crate) fn to_core(self) -> Result<Options, String> {
+        if !self.grid_cell.is_finite() || self.grid_cell < 0.0 {
+            return Err(format!(
+                "evd_options.grid_cell = {} (must be finite and >= 0; 0 = automatic)",
+                self.grid_cell
+            ));
+        }
+        Ok(Options {
+            grid_cell: self.grid_cell,
+        })
+    }
+}
+
+impl From<&Vertex> for evd_vertex {
+    fn from(v: &Vertex) -> evd_vertex {
+        evd_vertex {
+            balls: v.balls,
+            sphere: u32::from(v.sphere),
+            center: v.center,
+            radius: v.radius,
+        }
+    }
+}
+
+/// The C code of an edge kind.
+pub(crate) fn edge_kind_code(kind: EdgeKind) -> u32 {
+    match kind {
+        EdgeKind::Segment => EVD_EDGE_SEGMENT,
+        EdgeKind::Ray => EVD_EDGE_RAY,
+        EdgeKind::Line => EVD_EDGE_LINE,
+        EdgeKind::Closed => EVD_EDGE_CLOSED,
+    }
+}
+
+impl From<&Edge> for evd_edge {
+    fn from(e: &Edge) -> evd_edge {
+        evd_edge {
+            gates: e.gates,
+            start: e.start,
+            end: e.end,
+            kind: edge_kind_code(e.kind),
+        }
+    }
+}
+
+impl From<&Face> for evd_face {
+    fn from(f: &Face) -> evd_face {
+        evd_face {
+            balls: f.balls,
+            edges_offset: f.edges_offset,
+            edges_count: f.edges_count,
+        }
+    }
+}
+
+impl From<&BallInfo> for evd_ball_info {
+    fn from(b: &BallInfo) -> evd_ball_info {
+        let mut flags = 0;
+        if b.hidden {
+            flags |= EVD_BALL_HIDDEN;
+        }
+        if b.bounded {
+            flags |= EVD_BALL_BOUNDED;
+        }
+        evd_ball_info {
+            flags,
+            hidden_by: b.hidden_by,
+            faces_offset: b.faces_offset,
+            faces_count: b.faces_count,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::mem::{align_of, offset_of, size_of};
+
+    #[test]
+    fn layouts_match_the_header() {
+        assert_eq!(size_of::<evd_ball>(), 32);
+        assert_eq!(size_of::<evd_options>(), 8);
+        assert_eq!(offset_of!(evd_vertex, sphere), 16);
+        assert_eq!(offset_of!(evd_vertex, center), 24);
+        assert_eq!(size_of::<evd_vertex>(), 56);
+        assert_eq!(size_of::<evd_edge>(), 24);
+        assert_eq!(align_of::<evd_edge>(), 4);
+        assert_eq!(size_of::<evd_face>(), 16);
+        assert_eq!(size_of::<evd_ball_info>(), 16);
+        assert_eq!(size_of::<evd_counts>(), 6 * size_of::<usize>());
+    }
+
+    #[test]
+    fn constants_match_the_core() {
+        assert_eq!(EVD_NONE, crate::NONE);
+        for (k, c) in [
+            (EdgeKind::Segment, 0),
+            (EdgeKind::Ray, 1),
+            (EdgeKind::Line, 2),
+            (EdgeKind::Closed, 3),
+        ] {
+            assert_eq!(edge_kind_code(k), c);
+            assert_eq!(k as u32, c);
+        }
+    }
+
+    #[test]
+    fn conversions_copy_every_field() {
+        let v = Vertex {
+            balls: [0, 1, 2, 3],
+            sphere: 1,
+            center: [1.0, 2.0, 3.0],
+            radius: -0.5,
+        };
+        let cv = evd_vertex::from(&v);
+        assert_eq!(
+            (cv.balls, cv.sphere, cv.center, cv.radius),
+            (v.balls, 1, v.center, v.radius)
+        );
+        let e = Edge {
+            gates: [1, 2, 5],
+            start: 3,
+            end: crate::NONE,
+            kind: EdgeKind::Ray,
+        };
+        assert_eq!(
+            evd_edge::from(&e),
+            evd_edge {
+                gates: [1, 2, 5],
+                start: 3,
+                end: EVD_NONE,
+                kind: EVD_EDGE_RAY
+            }
+        );
+        let f = Face {
+            balls: [2, 7],
+            edges_offset: 10,
+            edges_count: 4,
+        };
+        assert_eq!(
+            evd_face::from(&f),
+            evd_face {
+                balls: [2, 7],
+                edges_offset: 10,
+                edges_count: 4
+            }
+        );
+        let b = BallInfo {
+            hidden: true,
+            hidden_by: 4,
+            bounded: true,
+            faces_offset: 0,
+            faces_count: 0,
+        };
+        assert_eq!(
+            evd_ball_info::from(&b).flags,
+            EVD_BALL_HIDDEN | EVD_BALL_BOUNDED
+        );
+        let b = BallInfo {
+            hidden: false,
+            hidden_by: crate::NONE,
+            bounded: false,
+            faces_offset: 3,
+            faces_count: 9,
+        };
+        assert_eq!(
+            evd_ball_info::from(&b),
+            evd_ball_info {
+                flags: 0,
+                hidden_by: EVD_NONE,
+                faces_offset: 3,
+                faces_count: 9
+            }
+        );
+        let ball = Ball::from(&evd_ball {
+            x: 1.0,
+            y: 2.0,
+            z: 3.0,
+            r: 4.0,
+        });
+        assert_eq!(ball, Ball::new([1.0, 2.0, 3.0], 4.0));
+    }
+
+    #[test]
+    fn options_are_validated() {
+        assert_eq!(evd_options::defaults().to_core(), Ok(Options::default()));
+        assert!(evd_options { grid_cell: 2.5 }.to_core().is_ok());
+        assert!(evd_options { grid_cell: -0.0 }.to_core().is_ok());
+        for bad in [
+            -1.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -f64::MIN_POSITIVE,
+        ] {
+            assert!(evd_options { grid_cell: bad }.to_core().is_err(), "{bad}");
+        }
+    }
+}
