@@ -1,1 +1,118 @@
-//! (in progress)
+//! Finding a first point of the diagram near a ball, without enumerating quadruples.
+//!
+//! The paper starts from one known vertex. Here a walk plays that role, for the first component
+//! and for every later one: from a ball's centre along a ray to the first ball that becomes as
+//! close (a point on a face), then along a curve on that face to the first third ball (a point on
+//! an edge), then along the edge to the first fourth ball (a vertex). Each step keeps the moving
+//! sphere empty, so every point found belongs to the diagram. A walk can also end on a vertex-less
+//! edge (closed, or unbounded at both ends) or on a face without edges.
+
+use crate::edge_frame::EdgeFrame;
+use crate::error::Error;
+use crate::predicates;
+use crate::search::{first_touch, Scene};
+use glam::{DVec3, DVec4};
+use std::cmp::Ordering;
+
+/// What a walk from one ball found.
+pub(crate) enum Found {
+    /// A vertex: its four balls (in walk order) and its event.
+    Vertex([u32; 4], DVec4),
+    /// An edge without vertices: its gates and whether its conic is closed.
+    VertexlessEdge([u32; 3], bool),
+    /// A face on which no third ball ever appeared.
+    EdgelessFace([u32; 2]),
+    /// The ball has no neighbour at all (it is the only visible ball).
+    Alone,
+}
+
+/// Walks from ball `b` to the first vertex of the diagram (or vertex-less edge, or edge-less face).
+pub(crate) fn walk(scene: &Scene, b: u32) -> Result<Found, Error> {
+    let Some((b1, y1)) = first_on_ray(scene, b) else { return Ok(Found::Alone) };
+    let Some((b2, y2)) = first_on_face(scene, b, b1, y1)? else {
+        return Ok(Found::EdgelessFace([b, b1]));
+    };
+    let gates = [b, b1, b2];
+    let ev = gates.map(|g| scene.events[g as usize]);
+    let mut frame = EdgeFrame::new(ev, y2).ok_or_else(|| degenerate("edge frame at a walk point", &gates))?;
+    for _ in 0..2 {
+        if let Some(hit) = first_touch(scene, &frame, y2.truncate(), &gates, None) {
+            return Ok(Found::Vertex([b, b1, b2, hit.ball], hit.touch.point));
+        }
+        if frame.is_closed() {
+            return Ok(Found::VertexlessEdge(gates, true));
+        }
+        frame.reverse();
+    }
+    Ok(Found::VertexlessEdge(gates, false))
+}
+
+/// The first ball to become as close as `b` along the ray from b's centre towards its nearest
+/// visible neighbour's centre (the ray reaches that neighbour's region at the latest at its
+/// centre, so it always hits). Returns the ball and the event of the face point.
+fn first_on_ray(scene: &Scene, b: u32) -> Option<(u32, DVec4)> {
+    let eb = scene.events[b as usize];
+    let cb = eb.truncate();
+    let nearest = scene
+        .visible
+        .iter()
+        .filter(|&&j| j != b)
+        .min_by(|&&i, &&j| {
+            let di = (scene.events[i as usize].truncate() - cb).length_squared();
+            let dj = (scene.events[j as usize].truncate() - cb).length_squared();
+            di.partial_cmp(&dj).unwrap_or(Ordering::Equal).then(i.cmp(&j))
+        })?;
+    let dir = (scene.events[*nearest as usize].truncate() - cb).normalize();
+    let rb = -eb.w;
+    let mut best: Option<(u32, f64)> = None;
+    for &j in &scene.visible {
+        if j == b {
+            continue;
+        }
+        let ej = scene.events[j as usize];
+        let (delta, rj) = (cb - ej.truncate(), -ej.w);
+        // |c_b + s d - c_j| - r_j = s - r_b, linear in s once squared.
+        let denom = 2.0 * (delta.dot(dir) - (rj - rb));
+        let s = ((rj - rb).powi(2) - delta.length_squared()) / denom;
+        if !(s.is_finite() && s >= 0.0 && predicates::is_future(s - rb + rj)) {
+            continue;
+        }
+        if best.map_or(true, |(bj, bs)| predicates::first_along_ray(s, j, bs, bj) == Ordering::Less) {
+            best = Some((j, s));
+        }
+    }
+    let (b1, s) = best?;
+    Some((b1, DVec4::new(cb.x + s * dir.x, cb.y + s * dir.y, cb.z + s * dir.z, s - rb)))
+}
+
+/// From a point `y` of face (a, b), walks along curves on the face until a third ball touches.
+/// A curve is fixed by a virtual third event on y's cone (any event E with y - E future-null
+/// keeps y on the curve); several directions are tried, both ways along each.
+fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32, DVec4)>, Error> {
+    let (ea, eb) = (scene.events[a as usize], scene.events[b as usize]);
+    let axis = (eb.truncate() - ea.truncate()).normalize_or_zero();
+    let helper = if axis.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
+    let q1 = axis.cross(helper).normalize();
+    let q2 = axis.cross(q1);
+    let lever = (y.w.abs() + (-ea.w).abs() + 1.0) * 2.0;
+    let mut any_frame = false;
+    for q in [q1, q2, -q1, -q2, (q1 + axis).normalize(), (q2 - axis).normalize()] {
+        let virtual_event = y - lever * DVec4::new(q.x, q.y, q.z, 1.0);
+        let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };
+        any_frame = true;
+        for _ in 0..2 {
+            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None) {
+                return Ok(Some((hit.ball, hit.touch.point)));
+            }
+            frame.reverse();
+        }
+    }
+    if !any_frame {
+        return Err(degenerate("every walk curve on a face", &[a, b]));
+    }
+    Ok(None)
+}
+
+fn degenerate(what: &str, balls: &[u32]) -> Error {
+    Error::Degenerate { detail: format!("{what} is degenerate (balls {balls:?})") }
+}

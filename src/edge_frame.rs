@@ -1,1 +1,235 @@
-//! (in progress)
+//! The frame of one edge: the curve of spheres tangent to three gate balls, seen from a point on it.
+//!
+//! Points on the three gates' light cones form a 2-plane P of events cut by one cone: a conic.
+//! From a point V of the conic (a start vertex, or a point found by a walk), with w_i = G_i - V,
+//! the directions u of P satisfy eta(u, w_i - w_1) = 0, and V + u is on the conic exactly when
+//! eta(u, u) = 2 eta(u, w_1). Choosing T tangent at V (eta(T, w_i) = 0) and N eta-orthogonal to
+//! T, scaled so that u = αT + βN, the conic becomes the normal form
+//!
+//! ```text
+//!     α² + κ β² = 2β          (κ > 0 ellipse, κ = 0 parabola, κ < 0 hyperbola)
+//! ```
+//!
+//! through the origin, tangent to the α axis, with its points (but V) given rationally by
+//! m = α/β:  α = 2m/(m² + κ), β = 2/(m² + κ). Walking from V in the +α direction, m decreases
+//! from +∞; the larger m, the earlier the point. A candidate ball b with event E_b meets the
+//! conic where a *linear* function of u vanishes, eta(u, G_1 - E_b) = -eta(w_b, w_b)/2, so its
+//! touching points are the roots of one quadratic in m. This is the paper's END-VERTEX search
+//! ("the tangent sphere that comes first along the edge") with the angular distance replaced by
+//! the rational parameter m.
+
+use crate::minkowski::{cross4, eta, lower};
+use crate::predicates;
+use glam::{DVec3, DVec4};
+
+pub(crate) struct EdgeFrame {
+    origin: DVec4,
+    tangent: DVec4,
+    normal: DVec4,
+    gate0: DVec4,
+    kappa: f64,
+}
+
+/// Where a ball touches the traced part of an edge: its parameter and the touching event.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Touch {
+    pub m: f64,
+    pub point: DVec4,
+}
+
+impl EdgeFrame {
+    /// The frame of the edge of three gate events at `origin`, a point on their cones, facing
+    /// the +T direction (call [`EdgeFrame::face_away_from`] or [`EdgeFrame::reverse`] to choose).
+    /// `None` when the conic degenerates at `origin` (dependent events, a null tangent).
+    pub fn new(gates: [DVec4; 3], origin: DVec4) -> Option<EdgeFrame> {
+        let w = gates.map(|g| g - origin);
+        let tangent = cross4(lower(w[0]), lower(w[1]), lower(w[2]));
+        let wscale = w[0].length() * w[1].length() * w[2].length();
+        if !(tangent.length() > 1e-12 * wscale) {
+            return None;
+        }
+        let a = eta(tangent, tangent);
+        if !(a.abs() > 1e-12 * tangent.length_squared()) {
+            return None;
+        }
+        let n0 = cross4(lower(w[1] - w[0]), lower(w[2] - w[0]), tangent);
+        let n1 = n0 - (eta(tangent, n0) / a) * tangent;
+        let ell = eta(n1, w[0]);
+        if !(ell.abs() > 1e-12 * n1.length() * w[0].length()) {
+            return None;
+        }
+        let s = a.signum();
+        let tangent = tangent / a.abs().sqrt();
+        let normal = n1 * (s / ell);
+        let kappa = s * eta(normal, normal);
+        kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gate0: gates[0], kappa })
+    }
+
+    /// Turns the frame so that walking forward leaves the cone of `start`, the fourth ball of the
+    /// start vertex: ahead, the gates are closer than it. `None` when the start ball's cone is
+    /// tangent to the edge here (its two tangent spheres coincide: undecidable direction).
+    pub fn face_away_from(&mut self, start: DVec4) -> Option<()> {
+        let rate = eta(self.tangent, self.gate0 - start);
+        if rate == 0.0 || !rate.is_finite() {
+            return None;
+        }
+        if !predicates::tangent_leaves_start(rate) {
+            self.reverse();
+        }
+        Some(())
+    }
+
+    /// Faces the other way along the edge.
+    pub fn reverse(&mut self) {
+        self.tangent = -self.tangent;
+    }
+
+    pub fn is_closed(&self) -> bool {
+        predicates::is_closed_conic(self.kappa)
+    }
+
+    /// The signed radius of the sphere at the origin.
+    pub fn origin_radius(&self) -> f64 {
+        self.origin.w
+    }
+
+    /// The event at parameter m.
+    pub fn point(&self, m: f64) -> DVec4 {
+        let d = m * m + self.kappa;
+        self.origin + (2.0 * m / d) * self.tangent + (2.0 / d) * self.normal
+    }
+
+    /// The points ahead where ball event `e` touches the edge externally. For the start ball
+    /// (`is_start`), whose cone passes through the origin, only the other root is sought.
+    pub fn touches(&self, e: DVec4, is_start: bool, out: &mut Vec<Touch>) {
+        let g = self.gate0 - e;
+        let a = eta(self.tangent, g);
+        let b = eta(self.normal, g);
+        if is_start {
+            if a != 0.0 {
+                self.push_if_valid(-b / a, e, out);
+            }
+            return;
+        }
+        let w = e - self.origin;
+        let c = -eta(w, w) / 2.0;
+        // C m² - 2A m + (Cκ - 2B) = 0
+        let (roots, count) = crate::tangent::quadratic_roots(c, -2.0 * a, c * self.kappa - 2.0 * b, false);
+        for &m in &roots[..count] {
+            self.push_if_valid(m, e, out);
+        }
+    }
+
+    fn push_if_valid(&self, m: f64, e: DVec4, out: &mut Vec<Touch>) {
+        if !predicates::is_ahead(m, self.kappa) {
+            return;
+        }
+        let point = self.point(m);
+        if point.is_finite() && predicates::is_future(point.w - e.w) {
+            out.push(Touch { m, point });
+        }
+    }
+
+    /// An upper bound on |p - centre| + t over the tangent spheres (p, t) of the edge from the
+    /// origin up to the point with parameter `until` (the whole traced part when `None`): a ball
+    /// whose centre is farther than this plus its radius from `centre` reaches none of them, so
+    /// it cannot end the edge before `until`. Infinite for an unbounded part.
+    ///
+    /// Over the arc, (α, β) stays in a box whose corners bound both terms: |p - centre| is convex
+    /// and t linear in (α, β), so each is largest at a corner.
+    pub fn reach(&self, until: Option<f64>, centre: DVec3) -> f64 {
+        let Some((alpha, beta)) = self.parameter_box(until) else { return f64::INFINITY };
+        let offset = self.origin.truncate() - centre;
+        let (t_p, n_p) = (self.tangent.truncate(), self.normal.truncate());
+        let mut spatial = 0.0f64;
+        let mut time = f64::NEG_INFINITY;
+        for a in alpha {
+            for b in beta {
+                spatial = spatial.max((offset + a * t_p + b * n_p).length());
+                time = time.max(self.origin.w + a * self.tangent.w + b * self.normal.w);
+            }
+        }
+        let r = spatial + time;
+        if r.is_finite() {
+            r * (1.0 + 1e-9) + 1e-12 * (1.0 + self.origin.truncate().length())
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The ranges of α and β over the arc from the origin to `until` (m in [until, ∞)): their
+    /// values at `until` and at the origin (zero), and on an ellipse the interior extremes
+    /// α = ±1/√κ at m = ±√κ and β = 2/κ at m = 0. `None` for an unbounded arc.
+    fn parameter_box(&self, until: Option<f64>) -> Option<([f64; 2], [f64; 2])> {
+        let k = self.kappa;
+        let closed = self.is_closed();
+        let lo = match until {
+            Some(m) => m,
+            None if closed => f64::NEG_INFINITY,
+            None => return None,
+        };
+        let (mut alpha, mut beta) = ([0.0f64; 2], [0.0f64; 2]);
+        let mut include = |a: f64, b: f64| {
+            alpha = [alpha[0].min(a), alpha[1].max(a)];
+            beta = [beta[0].min(b), beta[1].max(b)];
+        };
+        if lo.is_finite() {
+            let d = lo * lo + k;
+            include(2.0 * lo / d, 2.0 / d);
+        }
+        if closed {
+            let r = k.sqrt();
+            if r >= lo {
+                include(1.0 / r, 0.0);
+            }
+            if -r >= lo {
+                include(-1.0 / r, 0.0);
+            }
+            if 0.0 >= lo {
+                include(0.0, 2.0 / k);
+            }
+        }
+        Some((alpha, beta))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::minkowski::event;
+    use crate::Ball;
+
+    fn on_cones(y: DVec4, gates: &[DVec4]) -> f64 {
+        gates.iter().map(|g| {
+            let d = y - *g;
+            (d.truncate().length() - d.w).abs()
+        }).fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn frame_points_stay_on_the_gate_cones() {
+        let balls = [
+            Ball::new([0.0, 0.0, 0.0], 1.0),
+            Ball::new([3.0, 0.0, 0.0], 1.4),
+            Ball::new([0.5, 2.5, 0.0], 0.7),
+        ];
+        let gates = balls.map(|b| event(&b));
+        // A point on the edge: the tangent sphere through the mirror plane, found by the solver
+        // with a fourth ball below the plane.
+        let fourth = Ball::new([1.0, 1.0, -3.0], 1.0);
+        let sol = crate::tangent::solve([gates[0], gates[1], gates[2], event(&fourth)], false).unwrap();
+        let v = sol.roots[0];
+        let frame = EdgeFrame::new(gates, v).unwrap();
+        for m in [-7.0, -1.0, -0.2, 0.3, 1.0, 2.5, 40.0] {
+            let y = frame.point(m);
+            if y.is_finite() && predicates::is_ahead(m, frame.kappa) {
+                assert!(on_cones(y, &gates) < 1e-9, "m = {m}: {}", on_cones(y, &gates));
+            }
+        }
+        let mut out = Vec::new();
+        frame.touches(event(&fourth), true, &mut out);
+        for t in out {
+            assert!(on_cones(t.point, &[gates[0], gates[1], gates[2], event(&fourth)]) < 1e-9);
+        }
+    }
+}

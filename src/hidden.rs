@@ -1,1 +1,61 @@
-//! (in progress)
+//! Hidden balls: a ball inside another (internal tangency and exact duplicates included) has an
+//! empty Voronoi region and takes part in nothing.
+
+use crate::ball::Ball;
+use crate::grid::{Grid, Visitor};
+use crate::predicates;
+use glam::DVec3;
+
+struct Container<'a> {
+    balls: &'a [Ball],
+    inner: usize,
+    limit: f64,
+    found: Option<u32>,
+}
+
+impl Visitor for Container<'_> {
+    fn limit(&self) -> f64 {
+        self.limit
+    }
+    fn visit(&mut self, j: u32) {
+        let (j, i) = (j as usize, self.inner);
+        if j != i && predicates::hides(j, &self.balls[j], i, &self.balls[i]) {
+            self.found = Some(self.found.map_or(j as u32, |f| f.min(j as u32)));
+        }
+    }
+}
+
+/// For every ball, the smallest index of a ball that hides it, if any. A ball `j` can contain
+/// ball `i` only if |c_i - c_j| <= r_j - r_i <= r_max - r_i, which bounds the grid search.
+pub(crate) fn find_hidden(balls: &[Ball], cell: f64) -> Vec<Option<u32>> {
+    let points: Vec<(u32, DVec3)> =
+        balls.iter().enumerate().map(|(i, b)| (i as u32, DVec3::from_array(b.center))).collect();
+    let grid = Grid::new(&points, cell);
+    let r_max = balls.iter().map(|b| b.radius).fold(0.0, f64::max);
+    (0..balls.len())
+        .map(|i| {
+            let mut c = Container { balls, inner: i, limit: r_max - balls[i].radius, found: None };
+            grid.search(points[i].1, &mut c);
+            c.found
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_contained_tangent_and_duplicate_balls() {
+        let balls = [
+            Ball::new([0.0, 0.0, 0.0], 3.0),
+            Ball::new([1.0, 0.0, 0.0], 1.0),  // inside 0
+            Ball::new([2.0, 0.0, 0.0], 1.0),  // internally tangent to 0
+            Ball::new([10.0, 0.0, 0.0], 1.0),
+            Ball::new([10.0, 0.0, 0.0], 1.0), // duplicate of 3
+            Ball::new([2.5, 0.0, 0.0], 1.0),  // pokes out of 0
+        ];
+        let h = find_hidden(&balls, 0.0);
+        assert_eq!(h, vec![None, Some(0), Some(0), None, Some(3), None]);
+    }
+}

@@ -20,6 +20,7 @@
 //! assert!(d.vertices().len() >= 2);
 //! ```
 
+mod assemble;
 mod ball;
 pub mod check;
 mod diagram;

@@ -1,1 +1,124 @@
-//! (in progress) every topology-deciding predicate.
+//! Every decision that shapes the topology of the diagram is made here, and only here.
+//!
+//! The numbers these functions judge are computed in floating point by the solver
+//! (`tangent.rs`), the edge frame (`edge_frame.rs`) and the ray walk (`discovery.rs`); each
+//! function below turns such numbers into a discrete answer. Keeping the answers in one module
+//! means a certified version (error bounds with an exact fallback) can replace this one without
+//! touching the tracer. Until then the decisions are plain floating-point signs, with ties broken
+//! deterministically where noted; an undecidable tie that would corrupt the graph is caught by the
+//! tracer's consistency checks and reported as `Error::Degenerate`.
+
+use crate::ball::Ball;
+use std::cmp::Ordering;
+
+/// Whether ball `outer` contains ball `inner`, internal tangency included:
+/// |c_inner - c_outer| + r_inner <= r_outer.
+pub fn contains(outer: &Ball, inner: &Ball) -> bool {
+    let dr = outer.radius - inner.radius;
+    if dr < 0.0 {
+        return false;
+    }
+    let d2: f64 = (0..3).map(|k| (inner.center[k] - outer.center[k]).powi(2)).sum();
+    d2 <= dr * dr
+}
+
+/// Whether ball `j` hides ball `i`: `j` contains `i`, and for identical balls only the one with
+/// the smaller index is kept, so that exactly one of a group of duplicates stays visible.
+pub fn hides(j: usize, outer: &Ball, i: usize, inner: &Ball) -> bool {
+    if !contains(outer, inner) {
+        return false;
+    }
+    if outer == inner {
+        return j < i;
+    }
+    true
+}
+
+/// Whether a tangency is external, i.e. the sphere's event lies on the future (not the past)
+/// sheet of the ball's light cone. `time_gap` is t + r for sphere radius t and ball radius r.
+#[inline]
+pub fn is_future(time_gap: f64) -> bool {
+    time_gap >= 0.0
+}
+
+/// Whether a point with conic parameter `m` lies ahead of the start point on the traced part of
+/// an edge. The edge, in its frame, is α² + κβ² = 2β, met from the start point (the origin) in
+/// the +α direction; `m = α/β`. On an ellipse (κ > 0) every other point is ahead; on a hyperbola
+/// or parabola only the points with m > 0 on the start point's branch (m² + κ > 0).
+#[inline]
+pub fn is_ahead(m: f64, kappa: f64) -> bool {
+    if !m.is_finite() {
+        return false;
+    }
+    if kappa > 0.0 {
+        return true;
+    }
+    m > 0.0 && m * m + kappa > 0.0
+}
+
+/// Order of two points ahead on an edge by their parameters: the larger `m` comes first.
+/// Equal parameters (five balls tangent to one sphere) are ordered by ball index, so the choice
+/// is deterministic; the tracer's consistency checks catch a choice that breaks the graph.
+#[inline]
+pub fn first_along_edge(m_a: f64, ball_a: u32, m_b: f64, ball_b: u32) -> Ordering {
+    match m_b.partial_cmp(&m_a).unwrap_or(Ordering::Equal) {
+        Ordering::Equal => ball_a.cmp(&ball_b),
+        o => o,
+    }
+}
+
+/// Whether the frame's tangent direction leaves the start ball's cone, i.e. moving along it makes
+/// the start ball farther than the gates. `rate` is eta(T, w_gate - w_start).
+#[inline]
+pub fn tangent_leaves_start(rate: f64) -> bool {
+    rate > 0.0
+}
+
+/// Whether a conic in the edge frame is closed (an ellipse or circle): κ > 0.
+#[inline]
+pub fn is_closed_conic(kappa: f64) -> bool {
+    kappa > 0.0
+}
+
+/// Which of the two tangent spheres of four balls a point is, from its parameter `s` along the
+/// solver's null direction and the midpoint of the two roots: 0 below the midpoint, 1 above.
+#[inline]
+pub fn sphere_label(s: f64, midpoint: f64) -> u8 {
+    u8::from(s > midpoint)
+}
+
+/// Order of two hits along a ray from a ball's centre: the smaller distance first, ties by index.
+#[inline]
+pub fn first_along_ray(s_a: f64, ball_a: u32, s_b: f64, ball_b: u32) -> Ordering {
+    match s_a.partial_cmp(&s_b).unwrap_or(Ordering::Equal) {
+        Ordering::Equal => ball_a.cmp(&ball_b),
+        o => o,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn containment_includes_internal_tangency_and_duplicates() {
+        let big = Ball::new([0.0, 0.0, 0.0], 2.0);
+        let touching = Ball::new([1.0, 0.0, 0.0], 1.0);
+        let poking = Ball::new([1.5, 0.0, 0.0], 1.0);
+        assert!(contains(&big, &touching));
+        assert!(!contains(&big, &poking));
+        assert!(!contains(&touching, &big));
+        assert!(hides(0, &big, 1, &big) && !hides(1, &big, 0, &big));
+    }
+
+    #[test]
+    fn ahead_on_each_conic_type() {
+        assert!(is_ahead(-5.0, 1.0));
+        assert!(!is_ahead(-5.0, -1.0));
+        assert!(is_ahead(2.0, -1.0));
+        assert!(!is_ahead(0.5, -1.0));
+        assert!(is_ahead(0.1, 0.0));
+        assert_eq!(first_along_edge(3.0, 7, 1.0, 2), Ordering::Less);
+        assert_eq!(first_along_edge(1.0, 7, 1.0, 2), Ordering::Greater);
+    }
+}

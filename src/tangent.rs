@@ -1,8 +1,273 @@
-//! (in progress) tangent spheres of four balls.
+//! The spheres tangent to four balls: the candidate Voronoi vertices.
+//!
+//! With y = (p, t) and the balls' events E_0..E_3 (see `minkowski.rs`), tangency to all four is
+//! eta(y - E_i, y - E_i) = 0 with y - E_i future-pointing. Subtracting the first equation from the
+//! others leaves three linear equations eta(z, D_i) = eta(D_i, D_i)/2 in z = y - E_0,
+//! D_i = E_i - E_0, whose solutions form a line z = z_0 + s n (n: the generalised cross product of
+//! the lowered D_i). Substituting into eta(z, z) = 0 gives a quadratic in s: zero, one or two
+//! tangent spheres. This is the paper's reduction (centre linear in the radius, then a quadratic),
+//! written so that coplanar centres and equal radii need no special case; only n = 0 (four events
+//! on a 2-plane: infinitely many or no spheres) is degenerate.
+
 use crate::ball::Ball;
-/// A sphere tangent to four balls: centre and signed radius.
+use crate::minkowski::{cross4, eta, event, lower};
+use crate::predicates;
+use glam::{DVec3, DVec4};
+
+/// A sphere tangent to four balls: centre and signed radius (negative where the balls overlap).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TangentSphere { pub center: [f64; 3], pub radius: f64 }
-/// The spheres externally tangent to four balls (0, 1 or 2), ordered by the solver's canonical
-/// parameter; empty for degenerate set-ups with infinitely many.
-pub fn tangent_spheres(_balls: [&Ball; 4]) -> Vec<TangentSphere> { Vec::new() }
+pub struct TangentSphere {
+    pub center: [f64; 3],
+    pub radius: f64,
+}
+
+/// The spheres externally tangent to four balls — zero, one or two — in the order of their
+/// `sphere` label (see [`crate::Vertex::sphere`]). Empty when the four balls' events are
+/// dependent (for instance four equal balls with cocircular centres: infinitely many spheres).
+pub fn tangent_spheres(balls: [&Ball; 4]) -> Vec<TangentSphere> {
+    let events = balls.map(event);
+    match solve(events, false) {
+        Some(sol) => sol
+            .roots
+            .iter()
+            .map(|y| TangentSphere { center: [y.x, y.y, y.z], radius: y.w })
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+/// The valid (external) tangent spheres of four events, ordered by label, with what is needed to
+/// label another point on the same solution line.
+pub(crate) struct Solution {
+    pub roots: Vec<DVec4>,
+    origin: DVec4,
+    direction: DVec4,
+    midpoint: f64,
+}
+
+impl Solution {
+    /// The label of the valid root nearest to `y`: 0 or 1.
+    pub fn label_of(&self, y: DVec4) -> u8 {
+        if self.roots.len() < 2 {
+            return 0;
+        }
+        let s = (y - self.origin).dot(self.direction) / self.direction.length_squared();
+        predicates::sphere_label(s, self.midpoint)
+    }
+}
+
+/// Solves for the tangent spheres of four events. With `touching`, a slightly negative
+/// discriminant is read as a double root: the caller already knows a sphere exists.
+pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
+    let e0 = events[0];
+    let d = [events[1] - e0, events[2] - e0, events[3] - e0];
+    let rows = d.map(lower);
+    let rhs = d.map(|v| eta(v, v) / 2.0);
+    let n = cross4(rows[0], rows[1], rows[2]);
+    let scale = rows.iter().map(|r| r.length()).fold(0.0, f64::max);
+    if !(n.length() > 1e-14 * scale * scale * scale) {
+        return None;
+    }
+    let n = n / n.length();
+    let z0 = particular_solution(rows, rhs, n)?;
+    let a = eta(n, n);
+    let b = 2.0 * eta(z0, n);
+    let c = eta(z0, z0);
+    let (params, count) = quadratic_roots(a, b, c, touching);
+    let mut params = params[..count].to_vec();
+    params.sort_by(|x, y| x.partial_cmp(y).unwrap());
+    let mut roots = Vec::with_capacity(2);
+    let external = |y: DVec4| events.iter().all(|e| predicates::is_future(y.w - e.w));
+    for s in params {
+        // Judge the root before polishing: Newton's steps on |p - c_i| - r_i = t would carry a
+        // root of the past sheet onto the future one.
+        let y = e0 + z0 + s * n;
+        if external(y) {
+            roots.push(polish(y, &events));
+        }
+    }
+    let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
+    Some(Solution { roots, origin: e0 + z0, direction: n, midpoint })
+}
+
+/// A solution of rows·z = rhs: drop the coordinate where the null vector is largest (the best
+/// conditioned 3×3 subsystem) and solve by Cramer's rule.
+fn particular_solution(rows: [DVec4; 3], rhs: [f64; 3], n: DVec4) -> Option<DVec4> {
+    let na = n.abs().to_array();
+    let drop = (0..4).max_by(|&i, &j| na[i].partial_cmp(&na[j]).unwrap()).unwrap();
+    let keep: Vec<usize> = (0..4).filter(|&k| k != drop).collect();
+    let m: [DVec3; 3] = rows.map(|r| {
+        let a = r.to_array();
+        DVec3::new(a[keep[0]], a[keep[1]], a[keep[2]])
+    });
+    let det = m[0].dot(m[1].cross(m[2]));
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let cols = [
+        DVec3::new(m[0].x, m[1].x, m[2].x),
+        DVec3::new(m[0].y, m[1].y, m[2].y),
+        DVec3::new(m[0].z, m[1].z, m[2].z),
+    ];
+    let b = DVec3::from_array(rhs);
+    let solve_col = |k: usize| {
+        let mut c = cols;
+        c[k] = b;
+        c[0].dot(c[1].cross(c[2])) / det
+    };
+    let mut z = [0.0; 4];
+    for (slot, &k) in keep.iter().enumerate() {
+        z[k] = solve_col(slot);
+    }
+    Some(DVec4::from_array(z))
+}
+
+/// Real roots of a s² + b s + c = 0 (one root when the equation is linear). Returns the roots
+/// and how many there are; no allocation, as this runs for every candidate of every edge.
+pub(crate) fn quadratic_roots(a: f64, b: f64, c: f64, touching: bool) -> ([f64; 2], usize) {
+    let size = a.abs().max(b.abs()).max(c.abs());
+    if size == 0.0 {
+        return ([0.0; 2], 0);
+    }
+    if a.abs() <= 1e-13 * size {
+        return if b != 0.0 { ([-c / b, 0.0], 1) } else { ([0.0; 2], 0) };
+    }
+    let mut disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        if touching && disc > -1e-9 * (b * b + (4.0 * a * c).abs()) {
+            disc = 0.0;
+        } else {
+            return ([0.0; 2], 0);
+        }
+    }
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    if q == 0.0 {
+        return ([0.0; 2], 1);
+    }
+    ([q / a, c / q], 2)
+}
+
+/// Two Newton steps on |p - c_i| - r_i - t = 0, kept only where they reduce the residual: the
+/// null-line construction loses digits when the events are nearly dependent.
+fn polish(y: DVec4, events: &[DVec4; 4]) -> DVec4 {
+    let residual = |y: DVec4| -> f64 {
+        events
+            .iter()
+            .map(|e| ((y.truncate() - e.truncate()).length() + e.w - y.w).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut best = y;
+    let mut best_res = residual(y);
+    let mut cur = y;
+    for _ in 0..2 {
+        let Some(next) = newton_step(cur, events) else { break };
+        let res = residual(next);
+        if !(res < best_res) {
+            break;
+        }
+        best = next;
+        best_res = res;
+        cur = next;
+    }
+    best
+}
+
+fn newton_step(y: DVec4, events: &[DVec4; 4]) -> Option<DVec4> {
+    let mut m = [[0.0f64; 5]; 4];
+    for (row, e) in m.iter_mut().zip(events) {
+        let d = y.truncate() - e.truncate();
+        let len = d.length();
+        if len == 0.0 {
+            return None;
+        }
+        let u = d / len;
+        *row = [u.x, u.y, u.z, -1.0, -(len + e.w - y.w)];
+    }
+    let delta = gauss4(m)?;
+    Some(y + DVec4::from_array(delta))
+}
+
+/// Gaussian elimination with partial pivoting on a 4×4 system given as an augmented matrix.
+fn gauss4(mut m: [[f64; 5]; 4]) -> Option<[f64; 4]> {
+    for col in 0..4 {
+        let piv = (col..4).max_by(|&i, &j| m[i][col].abs().partial_cmp(&m[j][col].abs()).unwrap())?;
+        if m[piv][col] == 0.0 {
+            return None;
+        }
+        m.swap(col, piv);
+        for r in col + 1..4 {
+            let f = m[r][col] / m[col][col];
+            for k in col..5 {
+                m[r][k] -= f * m[col][k];
+            }
+        }
+    }
+    let mut x = [0.0; 4];
+    for r in (0..4).rev() {
+        let s: f64 = (r + 1..4).map(|k| m[r][k] * x[k]).sum();
+        x[r] = (m[r][4] - s) / m[r][r];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn residual(s: &TangentSphere, balls: &[Ball]) -> f64 {
+        balls
+            .iter()
+            .map(|b| {
+                let d: f64 = (0..3).map(|k| (s.center[k] - b.center[k]).powi(2)).sum::<f64>();
+                (d.sqrt() - b.radius - s.radius).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn equal_balls_give_the_circumsphere() {
+        let balls = [
+            Ball::new([0.0, 0.0, 0.0], 1.0),
+            Ball::new([2.0, 0.0, 0.0], 1.0),
+            Ball::new([0.0, 2.0, 0.0], 1.0),
+            Ball::new([0.0, 0.0, 2.0], 1.0),
+        ];
+        let s = tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]]);
+        assert_eq!(s.len(), 1);
+        assert!((s[0].radius - (3.0f64.sqrt() - 1.0)).abs() < 1e-12);
+        assert!(residual(&s[0], &balls) < 1e-12);
+    }
+
+    #[test]
+    fn coplanar_centres_give_mirror_pair() {
+        let balls = [
+            Ball::new([0.0, 0.0, 0.0], 1.0),
+            Ball::new([4.0, 0.0, 0.0], 1.0),
+            Ball::new([0.0, 4.0, 0.0], 1.0),
+            Ball::new([5.0, 5.0, 0.0], 2.0),
+        ];
+        // Centres (2, 2, ±h) with sqrt(8 + h²) - 1 = sqrt(18 + h²) - 2: h = 3.5, radius 3.5.
+        let s = tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]]);
+        assert_eq!(s.len(), 2);
+        assert!((s[0].center[2].abs() - 3.5).abs() < 1e-9 && (s[0].radius - 3.5).abs() < 1e-9);
+        assert!((s[0].center[2] + s[1].center[2]).abs() < 1e-9);
+        assert!((s[0].radius - s[1].radius).abs() < 1e-9);
+        for t in &s {
+            assert!(residual(t, &balls) < 1e-10);
+        }
+    }
+
+    #[test]
+    fn deep_overlap_gives_negative_radius() {
+        let balls = [
+            Ball::new([0.0, 0.0, 0.0], 2.0),
+            Ball::new([1.0, 0.0, 0.0], 2.0),
+            Ball::new([0.0, 1.0, 0.0], 2.0),
+            Ball::new([0.0, 0.0, 1.0], 2.0),
+        ];
+        let s = tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]]);
+        assert_eq!(s.len(), 1);
+        assert!(s[0].radius < 0.0);
+        assert!(residual(&s[0], &balls) < 1e-12);
+    }
+}
