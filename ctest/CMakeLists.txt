@@ -97,13 +97,17 @@ foreach(n 100 1000 10000)
 endforeach()
 
 # (b) molecular radii: Jaccard index of neighbour pairs (evd faces vs RT edges) >= floor.
-# The floors are MEASURED (see the RESULT lines of each run) and set a little below the minimum
-# observed; the power diagram is a different diagram, so 1.0 is not expected. Measured values:
-#   (filled in from the measurements; see the comment block below)
-set(EVD_JACCARD_FLOOR_N50 0.80)
-set(EVD_JACCARD_FLOOR_N1000 0.85)
-set(EVD_JACCARD_FLOOR_N10000 0.85)
-set(EVD_JACCARD_FLOOR_PROTEIN 0.85)
+# The power diagram is a different diagram, so 1.0 is not expected; the floor guards against
+# regressions. Floors are set a little below the minimum MEASURED (rt_compare prints the value on
+# every run, in its RESULT line); measured with the first tracer version, CGAL 5.5.1:
+#   n = 50     40 seeds (1..40): min 0.8477, median 0.900, max 0.972   -> floor 0.84
+#   n = 1000   17 seeds (1..20; 3 failed to build): min 0.8764, max 0.8989 -> floor 0.87
+#   n = 10000  4 seeds (2, 5, 7, 8; 1, 3, 4, 6 failed to build): 0.8890 .. 0.8942 -> floor 0.885
+#   1crn 0.9584, 4hhb 0.9546 (deterministic inputs)                        -> floor 0.95
+set(EVD_JACCARD_FLOOR_N50 0.84)
+set(EVD_JACCARD_FLOOR_N1000 0.87)
+set(EVD_JACCARD_FLOOR_N10000 0.885)
+set(EVD_JACCARD_FLOOR_PROTEIN 0.95)
 foreach(n 50 1000 10000)
   foreach(seed 1 2 3 4 5)
     if(n EQUAL 10000 AND seed GREATER 3)
@@ -121,7 +125,7 @@ foreach(protein 1crn 4hhb)
 endforeach()
 
 # Minimal inputs cut out of failing runs; with four balls both diagrams have all 6 pairs.
-foreach(case far_second_tangent_sphere)
+foreach(case far_second_tangent_sphere hull_sliver_edge_frame hull_sliver_traced_edge)
   add_test(NAME rt_case_${case} COMMAND rt_compare rt_case_${case} file
            "${CMAKE_CURRENT_SOURCE_DIR}/cases/rt_${case}.xyzr" 1.0)
 endforeach()

@@ -41,8 +41,11 @@ done
 [ -n "$cgal_config" ] || [ -n "${CGAL_DIR:-}" ] ||
     die "CGAL is not installed (no CGALConfig.cmake): apt-get install -y libcgal-dev libgmp-dev libmpfr-dev"
 for h in gmp.h mpfr.h; do
-    ls /usr/include/"$h" /usr/include/*/"$h" >/dev/null 2>&1 ||
-        die "$h not found: apt-get install -y libgmp-dev libmpfr-dev"
+    found=""
+    for f in /usr/include/"$h" /usr/include/*-linux-gnu/"$h" /usr/local/include/"$h"; do
+        [ -f "$f" ] && found=$f
+    done
+    [ -n "$found" ] || die "$h not found: apt-get install -y libgmp-dev libmpfr-dev"
 done
 for tool in c++ cc cargo valgrind pkg-config readelf; do
     command -v "$tool" >/dev/null 2>&1 || die "$tool not found"

@@ -24,6 +24,7 @@
 //        rt_compare TEST file PATH FLOOR
 #include "common.hpp"
 
+#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
@@ -161,6 +162,16 @@ int main(int argc, char** argv) {
               rt.number_of_vertices(), n - rt.number_of_vertices(), rt.number_of_finite_cells(),
               rt.number_of_finite_edges());
   print_times("Regular_triangulation_3", ev.seconds, rt_seconds);
+  double dt_seconds = 0;
+  {  // for the record: the Delaunay triangulation of the centres of the same input
+    std::vector<K::Point_3> pts;
+    pts.reserve(n);
+    for (const evd_ball& b : scene.balls) pts.emplace_back(b.x, b.y, b.z);
+    Timer tdt;
+    CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+    dt_seconds = tdt.seconds();
+    print_times("Delaunay_triangulation_3 (centres)", ev.seconds, dt_seconds);
+  }
   std::printf("hidden: evd %zu (inside another ball), CGAL %zu (empty power cell)\n", ev.counts.hidden,
               n - rt.number_of_vertices());
 
@@ -273,8 +284,9 @@ int main(int argc, char** argv) {
 
   if (ck.failures()) std::printf("input saved to %s\n", save_scene(scene, test).c_str());
   return ck.finish(fmt("pairs evd %zu / RT %zu, Jaccard %.4f%s, max tangency %.2e x scale, "
-                       "violations %zu (max depth %.2e x scale), evd %.3fs vs CGAL RT %.3fs (x%.1f)",
+                       "violations %zu (max depth %.2e x scale), evd %.3fs vs CGAL RT %.3fs (x%.1f), DT %.3fs (x%.1f)",
                        A.size(), B.size(), jaccard, floor >= 0 ? fmt(" (floor %.3f)", floor).c_str() : "",
                        max_tangency / scene.scale, violations, max_depth / scene.scale, ev.seconds,
-                       rt_seconds, rt_seconds > 0 ? ev.seconds / rt_seconds : 0.0));
+                       rt_seconds, rt_seconds > 0 ? ev.seconds / rt_seconds : 0.0, dt_seconds,
+                       dt_seconds > 0 ? ev.seconds / dt_seconds : 0.0));
 }
