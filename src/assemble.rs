@@ -14,6 +14,8 @@ pub(crate) struct TracedVertex {
     pub sphere: u8,
     pub event: DVec4,
     pub edges: [u32; 4],
+    /// The other external tangent sphere of the same four balls, if there is one.
+    pub twin: Option<DVec4>,
 }
 
 /// Everything the tracer found.

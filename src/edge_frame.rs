@@ -44,18 +44,20 @@ impl EdgeFrame {
     pub fn new(gates: [DVec4; 3], origin: DVec4) -> Option<EdgeFrame> {
         let w = gates.map(|g| g - origin);
         let tangent = cross4(lower(w[0]), lower(w[1]), lower(w[2]));
-        let wscale = w[0].length() * w[1].length() * w[2].length();
-        if !(tangent.length() > 1e-12 * wscale) {
+        // Only exact (or non-finite) degeneracy is refused here. Far vertices of nearly flat
+        // hull quadruples make these quantities small relative to their inputs without being
+        // degenerate; the decisions made from them are signs, and the tracer checks the graph.
+        if !(tangent.length() > 0.0) || !tangent.is_finite() {
             return None;
         }
         let a = eta(tangent, tangent);
-        if !(a.abs() > 1e-12 * tangent.length_squared()) {
+        if a == 0.0 || !a.is_finite() {
             return None;
         }
         let n0 = cross4(lower(w[1] - w[0]), lower(w[2] - w[0]), tangent);
         let n1 = n0 - (eta(tangent, n0) / a) * tangent;
         let ell = eta(n1, w[0]);
-        if !(ell.abs() > 1e-12 * n1.length() * w[0].length()) {
+        if ell == 0.0 || !ell.is_finite() {
             return None;
         }
         let s = a.signum();
@@ -120,6 +122,19 @@ impl EdgeFrame {
         }
     }
 
+    /// The touch of ball event `e` at a point `y` known to be on the edge (the twin sphere of
+    /// the start vertex), if it lies ahead: its parameter from the point's frame coordinates.
+    pub fn touch_at(&self, y: DVec4, e: DVec4, out: &mut Vec<Touch>) {
+        let u = y - self.origin;
+        let alpha = eta(u, self.tangent) * eta(self.tangent, self.tangent);
+        let nn = eta(self.normal, self.normal);
+        let beta = if nn != 0.0 { eta(u, self.normal) / nn } else { alpha * alpha / 2.0 };
+        let m = alpha / beta;
+        if predicates::is_ahead(m, self.kappa) && predicates::is_future(y.w - e.w) {
+            out.push(Touch { m, point: y });
+        }
+    }
+
     fn push_if_valid(&self, m: f64, e: DVec4, out: &mut Vec<Touch>) {
         if !predicates::is_ahead(m, self.kappa) {
             return;
@@ -130,16 +145,42 @@ impl EdgeFrame {
         }
     }
 
-    /// An upper bound on |p - centre| + t over the tangent spheres (p, t) of the edge from the
-    /// origin up to the point with parameter `until` (the whole traced part when `None`): a ball
-    /// whose centre is farther than this plus its radius from `centre` reaches none of them, so
-    /// it cannot end the edge before `until`. Infinite for an unbounded part.
+    /// Balls (centre, radius) that together hold every tangent sphere of the edge from the origin
+    /// up to the point with parameter `until` (the whole traced part when `None`; `None` back for
+    /// an unbounded part). A ball that reaches none of them cannot end the edge before `until`.
     ///
-    /// Over the arc, (α, β) stays in a box whose corners bound both terms: |p - centre| is convex
-    /// and t linear in (α, β), so each is largest at a corner.
-    pub fn reach(&self, until: Option<f64>, centre: DVec3) -> f64 {
-        let Some((alpha, beta)) = self.parameter_box(until) else { return f64::INFINITY };
-        let offset = self.origin.truncate() - centre;
+    /// The arc is cut into `pieces` by the angle ψ = arccot m, and over each piece (α, β) stays
+    /// in a box whose corners bound both |p - q| (convex in α, β) and t (linear), each largest at
+    /// a corner; q is the piece's middle point. Pieces keep the cover tight where the spheres
+    /// grow along the arc.
+    pub fn cover(&self, until: Option<f64>, pieces: usize, out: &mut Vec<(DVec3, f64)>) -> bool {
+        out.clear();
+        let lo = match until {
+            Some(m) => m,
+            None if self.is_closed() => f64::NEG_INFINITY,
+            None => return false,
+        };
+        let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
+        let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
+        for i in 0..pieces {
+            let a = psi_end * i as f64 / pieces as f64;
+            let b = psi_end * (i + 1) as f64 / pieces as f64;
+            let (hi, lo_m) = (m_at(a), if i + 1 == pieces { lo } else { m_at(b) });
+            let (alpha, beta) = self.parameter_box(lo_m, hi);
+            let mid = self.point(m_at((a + b) / 2.0));
+            let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
+            let r = self.box_reach(alpha, beta, q);
+            if !r.is_finite() {
+                return false;
+            }
+            out.push((q, r));
+        }
+        true
+    }
+
+    /// max |p - q| + max t over the corners of the parameter box, with a small safety margin.
+    fn box_reach(&self, alpha: [f64; 2], beta: [f64; 2], q: DVec3) -> f64 {
+        let offset = self.origin.truncate() - q;
         let (t_p, n_p) = (self.tangent.truncate(), self.normal.truncate());
         let mut spatial = 0.0f64;
         let mut time = f64::NEG_INFINITY;
@@ -150,46 +191,36 @@ impl EdgeFrame {
             }
         }
         let r = spatial + time;
-        if r.is_finite() {
-            r * (1.0 + 1e-9) + 1e-12 * (1.0 + self.origin.truncate().length())
-        } else {
-            f64::INFINITY
-        }
+        r * (1.0 + 1e-9) + 1e-12 * (1.0 + q.length() + spatial.abs())
     }
 
-    /// The ranges of α and β over the arc from the origin to `until` (m in [until, ∞)): their
-    /// values at `until` and at the origin (zero), and on an ellipse the interior extremes
-    /// α = ±1/√κ at m = ±√κ and β = 2/κ at m = 0. `None` for an unbounded arc.
-    fn parameter_box(&self, until: Option<f64>) -> Option<([f64; 2], [f64; 2])> {
+    /// The ranges of α = 2m/(m² + κ) and β = 2/(m² + κ) for m in [lo, hi] on the traced part
+    /// (hi may be +∞, where both vanish): their values at the ends and, on an ellipse, the
+    /// interior extremes α = ±1/√κ at m = ±√κ and β = 2/κ at m = 0.
+    fn parameter_box(&self, lo: f64, hi: f64) -> ([f64; 2], [f64; 2]) {
         let k = self.kappa;
-        let closed = self.is_closed();
-        let lo = match until {
-            Some(m) => m,
-            None if closed => f64::NEG_INFINITY,
-            None => return None,
-        };
-        let (mut alpha, mut beta) = ([0.0f64; 2], [0.0f64; 2]);
+        let (mut alpha, mut beta) = ([f64::INFINITY, f64::NEG_INFINITY], [f64::INFINITY, f64::NEG_INFINITY]);
         let mut include = |a: f64, b: f64| {
             alpha = [alpha[0].min(a), alpha[1].max(a)];
             beta = [beta[0].min(b), beta[1].max(b)];
         };
-        if lo.is_finite() {
-            let d = lo * lo + k;
-            include(2.0 * lo / d, 2.0 / d);
+        for m in [lo, hi] {
+            if m.is_finite() {
+                let d = m * m + k;
+                include(2.0 * m / d, 2.0 / d);
+            } else {
+                include(0.0, 0.0);
+            }
         }
-        if closed {
+        if self.is_closed() {
             let r = k.sqrt();
-            if r >= lo {
-                include(1.0 / r, 0.0);
-            }
-            if -r >= lo {
-                include(-1.0 / r, 0.0);
-            }
-            if 0.0 >= lo {
-                include(0.0, 2.0 / k);
+            for (m, a, b) in [(r, 1.0 / r, 2.0 / (2.0 * k)), (-r, -1.0 / r, 2.0 / (2.0 * k)), (0.0, 0.0, 2.0 / k)] {
+                if lo <= m && m <= hi {
+                    include(a, b);
+                }
             }
         }
-        Some((alpha, beta))
+        (alpha, beta)
     }
 }
 

@@ -10,6 +10,20 @@ pub(crate) struct Grid {
     dims: [i64; 3],
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// Summed-volume table of items per cell: counts of any box of cells in O(1), so a box
+    /// search skips empty space at every scale.
+    prefix: Vec<u32>,
+}
+
+/// What a pruned box search asks of its caller.
+pub(crate) trait BoxVisitor {
+    /// Whether the axis-aligned box [lo, hi] may still hold a relevant point. Must be
+    /// conservative: answering false for a box that holds one loses it.
+    fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
+    /// Visiting order: boxes with a smaller value are searched first.
+    fn priority(&self, lo: DVec3, hi: DVec3) -> f64;
+    /// Called once for every item in a cell whose box passed `may_hold`.
+    fn visit(&mut self, item: u32);
 }
 
 /// What a grid search asks of its caller.
@@ -34,7 +48,8 @@ impl Grid {
         let cell = if cell > 0.0 { cell } else { auto_cell(extent, points.len()) };
         let dims = [0, 1, 2].map(|k| ((extent[k] / cell).floor() as i64 + 1).max(1));
         let ncells = (dims[0] * dims[1] * dims[2]) as usize;
-        let mut grid = Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new() };
+        let mut grid =
+            Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new(), prefix: Vec::new() };
         let index: Vec<usize> = points.iter().map(|(_, p)| grid.flat(grid.cell_of(*p))).collect();
         for &c in &index {
             grid.starts[c + 1] += 1;
@@ -48,7 +63,118 @@ impl Grid {
             grid.items[fill[c] as usize] = *id;
             fill[c] += 1;
         }
+        grid.prefix = grid.summed_counts();
         grid
+    }
+
+    fn summed_counts(&self) -> Vec<u32> {
+        let [dx, dy, dz] = self.dims.map(|d| d as usize);
+        let at = |x: usize, y: usize, z: usize| (z * (dy + 1) + y) * (dx + 1) + x;
+        let mut p = vec![0u32; (dx + 1) * (dy + 1) * (dz + 1)];
+        for z in 1..=dz {
+            for y in 1..=dy {
+                for x in 1..=dx {
+                    let f = ((z - 1) * dy + (y - 1)) * dx + (x - 1);
+                    let own = self.starts[f + 1] - self.starts[f];
+                    p[at(x, y, z)] = own
+                        .wrapping_add(p[at(x - 1, y, z)])
+                        .wrapping_add(p[at(x, y - 1, z)])
+                        .wrapping_add(p[at(x, y, z - 1)])
+                        .wrapping_sub(p[at(x - 1, y - 1, z)])
+                        .wrapping_sub(p[at(x - 1, y, z - 1)])
+                        .wrapping_sub(p[at(x, y - 1, z - 1)])
+                        .wrapping_add(p[at(x - 1, y - 1, z - 1)]);
+                }
+            }
+        }
+        p
+    }
+
+    /// Items in the box of cells [lo, hi) (indices).
+    fn count(&self, lo: [i64; 3], hi: [i64; 3]) -> u32 {
+        let [dx, dy, _] = self.dims.map(|d| d as usize);
+        let at = |x: i64, y: i64, z: i64| self.prefix[((z as usize) * (dy + 1) + y as usize) * (dx + 1) + x as usize];
+        let (a, b) = (lo, hi);
+        at(b[0], b[1], b[2])
+            .wrapping_sub(at(a[0], b[1], b[2]))
+            .wrapping_sub(at(b[0], a[1], b[2]))
+            .wrapping_sub(at(b[0], b[1], a[2]))
+            .wrapping_add(at(a[0], a[1], b[2]))
+            .wrapping_add(at(a[0], b[1], a[2]))
+            .wrapping_add(at(b[0], a[1], a[2]))
+            .wrapping_sub(at(a[0], a[1], a[2]))
+    }
+
+    fn box_bounds(&self, lo: [i64; 3], hi: [i64; 3]) -> (DVec3, DVec3) {
+        let v = |c: [i64; 3]| self.min + DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64) * self.cell;
+        (v(lo), v(hi))
+    }
+
+    /// Visits every cell within the spatial box `within` (the whole grid when `None`) that the
+    /// visitor's `may_hold` does not rule out, splitting boxes of cells in eight from there down,
+    /// skipping empty boxes, best `priority` first. `may_hold` is asked again when a box is taken
+    /// from the stack, so a visitor whose region shrinks during the search prunes what it queued.
+    pub fn search_boxes(&self, within: Option<(DVec3, DVec3)>, visitor: &mut dyn BoxVisitor) {
+        let (lo, hi) = match within {
+            None => ([0, 0, 0], self.dims),
+            Some((a, b)) => {
+                let (ca, cb) = (self.cell_of(a), self.cell_of(b));
+                let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
+                let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
+                if (0..3).any(|k| lo[k] >= hi[k]) {
+                    return;
+                }
+                (lo, hi)
+            }
+        };
+        let mut stack: Vec<([i64; 3], [i64; 3])> = Vec::with_capacity(64);
+        stack.push((lo, hi));
+        while let Some((lo, hi)) = stack.pop() {
+            let (blo, bhi) = self.box_bounds(lo, hi);
+            if !visitor.may_hold(blo, bhi) {
+                continue;
+            }
+            if (0..3).all(|k| hi[k] - lo[k] == 1) {
+                for &i in self.cell_items(lo) {
+                    visitor.visit(i);
+                }
+                continue;
+            }
+            self.push_children(lo, hi, visitor, &mut stack);
+        }
+    }
+
+    /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the
+    /// best priority last so that it is taken first.
+    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], visitor: &dyn BoxVisitor, stack: &mut Vec<([i64; 3], [i64; 3])>) {
+        let halves = |k: usize| -> ([(i64, i64); 2], usize) {
+            if hi[k] - lo[k] > 1 {
+                let mid = lo[k] + (hi[k] - lo[k]) / 2;
+                ([(lo[k], mid), (mid, hi[k])], 2)
+            } else {
+                ([(lo[k], hi[k]), (0, 0)], 1)
+            }
+        };
+        let (hx, nx) = halves(0);
+        let (hy, ny) = halves(1);
+        let (hz, nz) = halves(2);
+        let mut children = [(0.0f64, [0i64; 3], [0i64; 3]); 8];
+        let mut count = 0;
+        for &(x0, x1) in &hx[..nx] {
+            for &(y0, y1) in &hy[..ny] {
+                for &(z0, z1) in &hz[..nz] {
+                    let (clo, chi) = ([x0, y0, z0], [x1, y1, z1]);
+                    if self.count(clo, chi) > 0 {
+                        let (a, b) = self.box_bounds(clo, chi);
+                        children[count] = (visitor.priority(a, b), clo, chi);
+                        count += 1;
+                    }
+                }
+            }
+        }
+        let children = &mut children[..count];
+        children.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
+        stack.extend(children.iter().map(|&(_, a, b)| (a, b)));
     }
 
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).

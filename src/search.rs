@@ -3,20 +3,23 @@
 //! This is the paper's END-VERTEX-L (one scan with a running best) over the grid instead of over
 //! all balls. The stopping rule is provable: a ball can end the edge before the current best
 //! point only if it reaches one of the tangent spheres on the arc up to that point, and
-//! [`EdgeFrame::reach`] bounds |p - q| + t over that arc for a centre q; so balls whose centres
-//! are farther from q than that bound plus the largest radius are never needed. (Reaching the
-//! best sphere alone is not enough on a curved edge: a ball can enter and leave the moving
-//! tangent sphere before the best point.)
+//! [`EdgeFrame::cover`] gives a few balls that hold all those spheres; so a ball farther than its
+//! radius from every covering ball is never needed, and a box of grid cells farther than the
+//! largest radius from all of them is never opened. (Reaching the best sphere alone is not enough
+//! on a curved edge: a ball can enter and leave the moving tangent sphere before the best point.)
 //!
-//! The search runs in two phases so the bound is tight: a probe around the start sphere finds a
-//! first best point; then the search is centred between the start and that point, where the arc's
-//! spheres are, skipping the balls the probe already judged.
+//! The search runs in two phases: a probe around the start sphere usually finds the end; then the
+//! cover of the arc up to the best point decides what else must be looked at, skipping the balls
+//! the probe already judged. The cover shrinks whenever the best point improves.
 
 use crate::edge_frame::{EdgeFrame, Touch};
-use crate::grid::{Grid, Visitor};
+use crate::grid::{BoxVisitor, Grid};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 use std::cmp::Ordering;
+
+/// Pieces of the arc's cover: more pieces fit growing spheres better but cost more per box.
+const COVER_PIECES: usize = 6;
 
 /// The balls of a build as the tracer sees them: every ball's event (hidden ones too, by input
 /// index) and a grid over the visible ones.
@@ -37,38 +40,51 @@ pub(crate) struct Hit {
 struct FirstTouch<'a> {
     scene: &'a Scene,
     frame: &'a EdgeFrame,
+    origin: DVec3,
     exclude: &'a [u32],
-    start: Option<u32>,
+    start: Option<(u32, DVec4)>,
     best: Option<Hit>,
-    /// Centre of the current search.
-    centre: DVec3,
-    limit: f64,
-    /// When set, the centre of the finished probe and its radius: balls inside were judged.
+    /// Balls (centre, radius) holding every sphere that still matters; empty = everything.
+    region: Vec<(DVec3, f64)>,
+    unbounded: bool,
+    /// The probe ball, once probed: balls inside it were judged already.
     probed: Option<(DVec3, f64)>,
-    /// Whether the limit follows the best point (phase 2) or stays the probe radius (phase 1).
+    /// Whether the region follows the best point (phase 2) or stays the probe (phase 1).
     track_best: bool,
     buf: Vec<Touch>,
 }
 
-impl Visitor for FirstTouch<'_> {
-    fn limit(&self) -> f64 {
-        self.limit
+fn box_distance(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
+    (lo - p).max(p - hi).max(DVec3::ZERO).length()
+}
+
+impl BoxVisitor for FirstTouch<'_> {
+    fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
+        let reach = self.scene.max_radius;
+        self.unbounded || self.region.iter().any(|&(q, r)| box_distance(lo, hi, q) <= r + reach)
+    }
+
+    fn priority(&self, lo: DVec3, hi: DVec3) -> f64 {
+        box_distance(lo, hi, self.origin)
     }
 
     fn visit(&mut self, ball: u32) {
         let e = self.scene.events[ball as usize];
-        let c = e.truncate();
-        if (c - self.centre).length_squared() > self.limit * self.limit || self.exclude.contains(&ball) {
+        let (c, radius) = (e.truncate(), -e.w);
+        let inside = |&(q, r): &(DVec3, f64)| (c - q).length_squared() <= (r + radius) * (r + radius);
+        if !(self.unbounded || self.region.iter().any(inside)) || self.exclude.contains(&ball) {
             return;
         }
         if let Some((p, r)) = self.probed {
-            if (c - p).length_squared() <= r * r {
+            if (c - p).length_squared() <= (r + radius) * (r + radius) {
                 return;
             }
         }
         self.buf.clear();
-        let is_start = self.start == Some(ball);
-        self.frame.touches(e, is_start, &mut self.buf);
+        match self.start {
+            Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
+            _ => self.frame.touches(e, false, &mut self.buf),
+        }
         let mut improved = false;
         for t in &self.buf {
             let better = match &self.best {
@@ -81,53 +97,68 @@ impl Visitor for FirstTouch<'_> {
             }
         }
         if improved && self.track_best {
-            self.tighten();
+            self.cover_arc();
         }
     }
 }
 
 impl FirstTouch<'_> {
-    fn tighten(&mut self) {
-        let m = self.best.map(|b| b.touch.m);
-        self.limit = self.limit.min(self.frame.reach(m, self.centre) + self.scene.max_radius);
+    /// The spatial box that holds every relevant ball centre: the region's balls grown by the
+    /// largest radius.
+    fn bounds(&self) -> Option<(DVec3, DVec3)> {
+        if self.unbounded {
+            return None;
+        }
+        let grow = self.scene.max_radius;
+        let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+        let b = self.region.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + grow)), hi.max(q + (r + grow))));
+        (b.0.is_finite() && b.1.is_finite()).then_some(b)
+    }
+
+    /// Replaces the region by the cover of the arc up to the best point (the whole traced part
+    /// when there is none).
+    fn cover_arc(&mut self) {
+        let until = self.best.map(|b| b.touch.m);
+        let mut region = std::mem::take(&mut self.region);
+        self.unbounded = !self.frame.cover(until, COVER_PIECES, &mut region);
+        self.region = region;
     }
 }
 
 /// Searches the grid for the ball that touches the edge first ahead of the frame's origin, whose
 /// sphere centre is `origin`. `exclude` holds the gate balls; `start`, when given, is the fourth
-/// ball of the start vertex (its other touching point is a candidate too). `None`: no ball touches
+/// ball of the start vertex with its other touching point (the start vertex's twin sphere),
+/// a candidate too. `None`: no ball touches
 /// the traced part, so it runs to infinity (or, on a closed conic, around without a vertex).
 pub(crate) fn first_touch(
     scene: &Scene,
     frame: &EdgeFrame,
     origin: DVec3,
     exclude: &[u32],
-    start: Option<u32>,
+    start: Option<(u32, DVec4)>,
 ) -> Option<Hit> {
-    let probe = frame.origin_radius().abs() + 2.0 * scene.max_radius;
+    let probe = (origin, frame.origin_radius().abs() + scene.max_radius);
     let mut v = FirstTouch {
         scene,
         frame,
+        origin,
         exclude,
         start,
         best: None,
-        centre: origin,
-        limit: probe,
+        region: vec![probe],
+        unbounded: false,
         probed: None,
         track_best: false,
         buf: Vec::with_capacity(2),
     };
-    scene.grid.search(origin, &mut v);
-    v.probed = Some((origin, probe));
+    scene.grid.search_boxes(v.bounds(), &mut v);
+    v.probed = Some(probe);
     v.track_best = true;
-    if let Some(best) = v.best {
-        v.centre = (origin + best.touch.point.truncate()) / 2.0;
-    }
-    v.limit = f64::INFINITY;
-    v.tighten();
-    // The second phase is needed unless its ball lies inside the probed one.
-    if (v.centre - origin).length() + v.limit > probe {
-        scene.grid.search(v.centre, &mut v);
+    v.cover_arc();
+    let (p, r) = probe;
+    let covered = !v.unbounded && v.region.iter().all(|&(q, rq)| (q - p).length() + rq <= r);
+    if !covered {
+        scene.grid.search_boxes(v.bounds(), &mut v);
     }
     v.best
 }

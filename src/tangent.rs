@@ -125,11 +125,9 @@ fn particular_solution(rows: [DVec4; 3], rhs: [f64; 3], n: DVec4) -> Option<DVec
 /// Real roots of a s² + b s + c = 0 (one root when the equation is linear). Returns the roots
 /// and how many there are; no allocation, as this runs for every candidate of every edge.
 pub(crate) fn quadratic_roots(a: f64, b: f64, c: f64, touching: bool) -> ([f64; 2], usize) {
-    let size = a.abs().max(b.abs()).max(c.abs());
-    if size == 0.0 {
-        return ([0.0; 2], 0);
-    }
-    if a.abs() <= 1e-13 * size {
+    // Only an exact zero makes the equation linear: a tiny `a` just means one huge root, which
+    // the stable formula below gets right (q / a) while keeping the other (c / q) accurate.
+    if a == 0.0 {
         return if b != 0.0 { ([-c / b, 0.0], 1) } else { ([0.0; 2], 0) };
     }
     let mut disc = b * b - 4.0 * a * c;
@@ -158,11 +156,17 @@ fn polish(y: DVec4, events: &[DVec4; 4]) -> DVec4 {
     };
     let mut best = y;
     let mut best_res = residual(y);
+    // Below this the residual is rounding noise, and a step chosen to reduce it can move an
+    // ill-conditioned (far, nearly flat) sphere along its weak direction.
+    let noise = 1e-13 * (y.truncate().length() + y.w.abs() + events.iter().map(|e| e.length()).fold(0.0, f64::max));
     let mut cur = y;
     for _ in 0..2 {
+        if best_res <= noise {
+            break;
+        }
         let Some(next) = newton_step(cur, events) else { break };
         let res = residual(next);
-        if !(res < best_res) {
+        if !(res < 0.5 * best_res) {
             break;
         }
         best = next;

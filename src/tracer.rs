@@ -99,7 +99,15 @@ impl<'a> Tracer<'a> {
         let mut frame =
             EdgeFrame::new(gates.map(ev), rec.event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
-        let hit = first_touch(self.scene, &frame, rec.event.truncate(), &gates, Some(start));
+        // The start ball can end this edge only at the other tangent sphere of the same four
+        // balls (its twin), taken from the solver: the frame's own second root of the start
+        // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
+        let exclude = [gates[0], gates[1], gates[2], start];
+        let (exclude, start_ball) = match rec.twin {
+            Some(twin) => (&exclude[..3], Some((start, twin))),
+            None => (&exclude[..], None),
+        };
+        let hit = first_touch(self.scene, &frame, rec.event.truncate(), exclude, start_ball);
         let edge_id = self.traced.edges.len() as u32;
         let Some(hit) = hit else {
             self.traced.vertices[v as usize].edges[slot as usize] = edge_id;
@@ -138,7 +146,8 @@ impl<'a> Tracer<'a> {
             Entry::Vacant(e) => {
                 e.insert(id);
                 let event = solution.roots[(label as usize).min(solution.roots.len() - 1)];
-                self.traced.vertices.push(TracedVertex { balls, sphere: label, event, edges: [NONE; 4] });
+                let twin = (solution.roots.len() == 2).then(|| solution.roots[1 - label as usize]);
+                self.traced.vertices.push(TracedVertex { balls, sphere: label, event, edges: [NONE; 4], twin });
                 balls.iter().for_each(|&b| self.has_face[b as usize] = true);
                 Ok((id, true))
             }
