@@ -3,7 +3,7 @@
 # safe to re-run: it installs only what is missing.
 #
 #   1. system packages (cmake, g++, make, pkg-config, valgrind, CGAL/GMP/MPFR headers)
-#   2. Rust (rustup, only if cargo is absent) and the pinned cbindgen
+#   2. the pinned cbindgen (Rust itself must be installed)
 #   3. scripts/check-header.sh      include/evd.h is what cbindgen generates
 #   4. cargo test --release --all-targets   (debug assertions and overflow checks on)
 #   5. cargo test --release --doc
@@ -49,10 +49,6 @@ done
 for pkg in libcgal-dev libgmp-dev libmpfr-dev; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
 done
-if ! command -v cargo >/dev/null 2>&1; then
-    command -v curl >/dev/null 2>&1 || missing+=(curl)
-    dpkg -s ca-certificates >/dev/null 2>&1 || missing+=(ca-certificates)
-fi
 if [ ${#missing[@]} -gt 0 ]; then
     echo "installing: ${missing[*]}"
     as_root apt-get update </dev/null
@@ -64,9 +60,8 @@ fi
 # --- 2. Rust and cbindgen --------------------------------------------------------------------
 stage "Rust toolchain and cbindgen $CBINDGEN_VERSION"
 if ! command -v cargo >/dev/null 2>&1; then
-    echo "cargo not found: installing the stable toolchain with rustup"
-    curl --proto '=https' --tlsv1.2 -sSf https://sh.rustup.rs \
-        | sh -s -- -y --profile minimal --default-toolchain stable </dev/null
+    echo "cargo not found: install a Rust toolchain ($MIN_RUST or newer) first" >&2
+    false
 fi
 rust_version=$(rustc --version | awk '{print $2}')
 if [ "$(printf '%s\n%s\n' "$MIN_RUST" "$rust_version" | sort -V | head -n1)" != "$MIN_RUST" ]; then
