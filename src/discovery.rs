@@ -10,7 +10,7 @@
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::predicates;
-use crate::search::{first_touch, Scene};
+use crate::search::{confirmed_touch, first_touch, Scene};
 use glam::{DVec3, DVec4};
 use std::cmp::Ordering;
 
@@ -34,10 +34,13 @@ pub(crate) fn walk(scene: &Scene, b: u32) -> Result<Found, Error> {
     };
     let gates = [b, b1, b2];
     let ev = gates.map(|g| scene.events[g as usize]);
-    let mut frame = EdgeFrame::new(ev, y2).ok_or_else(|| degenerate("edge frame at a walk point", &gates))?;
+    // A walk point where the edge's frame degenerates was reached by rounding far out on a
+    // straight, vertex-less edge (collinear equal balls): the face is taken as edge-less.
+    let Some(mut frame) = EdgeFrame::new(ev, y2) else { return Ok(Found::EdgelessFace([b, b1])) };
     for _ in 0..2 {
-        if let Some(hit) = first_touch(scene, &frame, y2.truncate(), &gates, None) {
-            return Ok(Found::Vertex([b, b1, b2, hit.ball], hit.touch.point));
+        let mut exclude = gates.to_vec();
+        if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y2, gates, &mut exclude, None)? {
+            return Ok(Found::Vertex(quad, hit.touch.point));
         }
         if frame.is_closed() {
             return Ok(Found::VertexlessEdge(gates, true));

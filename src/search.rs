@@ -162,3 +162,30 @@ pub(crate) fn first_touch(
     }
     v.best
 }
+
+/// The first ball ahead whose four balls with the gates really have an external tangent sphere,
+/// with the quadruple (sorted) and the solver's answer. A touch the solver does not confirm (four
+/// dependent events, e.g. coplanar equal balls met by rounding far along a straight edge) is
+/// excluded and the search repeated, a bounded number of times.
+pub(crate) fn confirmed_touch(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec4,
+    gates: [u32; 3],
+    exclude: &mut Vec<u32>,
+    start: Option<(u32, DVec4)>,
+) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
+    for _ in 0..8 {
+        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start) else { return Ok(None) };
+        let mut quad = [gates[0], gates[1], gates[2], hit.ball];
+        quad.sort_unstable();
+        let events = quad.map(|b| scene.events[b as usize]);
+        match crate::tangent::solve(events, true) {
+            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, solution))),
+            _ => exclude.push(hit.ball),
+        }
+    }
+    Err(crate::error::Error::Degenerate {
+        detail: format!("the solver refutes every ball touching the edge of balls {gates:?}"),
+    })
+}

@@ -16,7 +16,7 @@ use crate::grid::Grid;
 use crate::hidden::find_hidden;
 use crate::minkowski::event;
 use crate::options::Options;
-use crate::search::{first_touch, Scene};
+use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use std::collections::hash_map::Entry;
@@ -102,20 +102,21 @@ impl<'a> Tracer<'a> {
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
-        let exclude = [gates[0], gates[1], gates[2], start];
-        let (exclude, start_ball) = match rec.twin {
-            Some(twin) => (&exclude[..3], Some((start, twin))),
-            None => (&exclude[..], None),
+        let mut exclude = vec![gates[0], gates[1], gates[2]];
+        let start_ball = match rec.twin {
+            Some(twin) => Some((start, twin)),
+            None => {
+                exclude.push(start);
+                None
+            }
         };
-        let hit = first_touch(self.scene, &frame, rec.event.truncate(), exclude, start_ball);
         let edge_id = self.traced.edges.len() as u32;
-        let Some(hit) = hit else {
+        let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, rec.event, gates, &mut exclude, start_ball)? else {
             self.traced.vertices[v as usize].edges[slot as usize] = edge_id;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
-        let quad = sorted4([gates[0], gates[1], gates[2], hit.ball]);
-        let (w, created) = self.vertex_at(quad, hit.touch.point)?;
+        let (w, created) = self.vertex_from(quad, hit.touch.point, solution);
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
         let arrival = self.traced.vertices[w as usize].edges[w_slot as usize];
         if (w == v && w_slot == slot) || arrival != NONE {
@@ -139,17 +140,21 @@ impl<'a> Tracer<'a> {
         if solution.roots.is_empty() {
             return Err(degenerate("a vertex the solver does not find", &balls));
         }
+        Ok(self.vertex_from(balls, y, solution))
+    }
+
+    fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
         match self.index.entry((balls, label)) {
-            Entry::Occupied(e) => Ok((*e.get(), false)),
+            Entry::Occupied(e) => (*e.get(), false),
             Entry::Vacant(e) => {
                 e.insert(id);
                 let event = solution.roots[(label as usize).min(solution.roots.len() - 1)];
                 let twin = (solution.roots.len() == 2).then(|| solution.roots[1 - label as usize]);
                 self.traced.vertices.push(TracedVertex { balls, sphere: label, event, edges: [NONE; 4], twin });
                 balls.iter().for_each(|&b| self.has_face[b as usize] = true);
-                Ok((id, true))
+                (id, true)
             }
         }
     }
