@@ -20,7 +20,12 @@
 //! * vertex-less pieces: an edge-less face has no boundary, so it must be the whole bisector
 //!   sheet of its balls, and a Line or Closed edge the whole trisector of its gates; the sheet
 //!   is sampled at radii up to `1e4·L` from its axis and the trisector at heights up to `1e4·L`
-//!   above the centres' plane, each sample with the emptiness tolerance.
+//!   above the centres' plane, each sample with the emptiness tolerance;
+//! * segments and rays on hyperbola-branch trisectors (which are graphs over the height above
+//!   the gates' centre plane): a segment's inside is sampled at 1/4, 1/2, 3/4 of its height
+//!   range, and one of a ray's two height directions must be free out to `1e3·L`; a ray or
+//!   a Line on an ellipse, or a Closed edge on a hyperbola, is an error (conic type from the
+//!   sign of `|w|² − 1`, judged outside ±[`CONIC_TOL`]).
 //!
 //! Everything else (indices, degrees, face cycles, ball face lists, components) is exact.
 //!
@@ -29,7 +34,8 @@
 //!
 //! Emptiness is checked by brute force over all balls for up to [`BRUTE_FORCE_LIMIT`] balls and
 //! through a uniform grid above that: a ball `j` can be closer than `t` to `v` only if
-//! `|v − c_j| < t + r_j ≤ t + r_max`, so only the cells meeting that sphere are visited.
+//! `|v − c_j| < t + r_j ≤ t + r_max`, so only the cells meeting that sphere are visited. The
+//! sampled points of edges and edge-less faces use the grid above [`SAMPLE_BRUTE_LIMIT`] balls.
 
 use crate::ball::Ball;
 use crate::diagram::{Diagram, EdgeKind, NONE};
@@ -42,8 +48,14 @@ pub const VERTEX_TOL: f64 = 1e-7;
 pub const CONTAIN_TOL: f64 = 1e-9;
 /// At most this many messages are returned, followed by one line counting the rest.
 pub const MAX_MESSAGES: usize = 50;
-/// Up to this many balls, emptiness and containment are checked by brute force.
+/// Margin on the conic-type form `|w|² − 1` (dimensionless) below which the type of a
+/// trisector (ellipse or hyperbola) is not judged.
+pub const CONIC_TOL: f64 = 1e-6;
+/// Up to this many balls, vertex emptiness and containment are checked by brute force.
 pub const BRUTE_FORCE_LIMIT: usize = 5000;
+/// Up to this many balls, the sampled points of edges and edge-less faces are checked by
+/// brute force; above, through the grid (there are several samples per edge).
+pub const SAMPLE_BRUTE_LIMIT: usize = 64;
 
 /// Counts of a diagram that passed [`check`], with the worst numeric residuals seen.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -233,57 +245,91 @@ fn sheet_samples(a: &Ball, b: &Ball, scale: f64) -> Vec<([f64; 3], f64)> {
     out
 }
 
-/// Sample points `(p, t)` of the trisector of three balls (equidistant from all three), at
-/// heights `h` above the plane of the centres. With `x = p − c_0` and `s = t + r_0`:
-/// `d_i · x = (|d_i|² − e_i²)/2 − s e_i` (i = 1, 2) and `n · x = h` give `x = u + s w`, and
-/// `|x|² = s²` a quadratic in s. `None` for (nearly) collinear centres.
-fn trisector_samples(b: [&Ball; 3], scale: f64) -> Option<Vec<([f64; 3], f64, f64)>> {
-    let c0 = b[0].center;
-    let r0 = b[0].radius;
-    let d1 = sub(b[1].center, c0);
-    let d2 = sub(b[2].center, c0);
-    let (e1, e2) = (b[1].radius - r0, b[2].radius - r0);
-    let n = cross(d1, d2);
-    let nn = norm(n);
-    if !(nn > 1e-9 * norm(d1) * norm(d2)) {
-        return None;
+/// The trisector of three balls (the points equidistant from them), sliced by height `h`
+/// above the plane of their centres. With `x = p − c_0` and `s = t + r_0`:
+/// `d_i · x = (|d_i|² − e_i²)/2 − s e_i` (i = 1, 2) and `n · x = h` give `x = u(h) + s w`, and
+/// `|x|² = s²` a quadratic in s whose leading coefficient `|w|² − 1` does not depend on h: when
+/// it is positive no slice far from the plane has a solution (an ellipse, bounded), when it is
+/// negative every slice has exactly one root `s > 0` (a hyperbola branch, a graph over h).
+struct TriFrame {
+    c0: [f64; 3],
+    r0: f64,
+    d1: [f64; 3],
+    d2: [f64; 3],
+    e1: f64,
+    e2: f64,
+    n: [f64; 3],
+    det: f64,
+    w: [f64; 3],
+}
+
+impl TriFrame {
+    /// `None` for (nearly) collinear centres.
+    fn new(b: [&Ball; 3]) -> Option<TriFrame> {
+        let c0 = b[0].center;
+        let r0 = b[0].radius;
+        let d1 = sub(b[1].center, c0);
+        let d2 = sub(b[2].center, c0);
+        let (e1, e2) = (b[1].radius - r0, b[2].radius - r0);
+        let n = cross(d1, d2);
+        let nn = norm(n);
+        if !(nn > 1e-9 * norm(d1) * norm(d2)) {
+            return None;
+        }
+        let n = [n[0] / nn, n[1] / nn, n[2] / nn];
+        let det = det3(d1, d2, n);
+        let mut f = TriFrame {
+            c0,
+            r0,
+            d1,
+            d2,
+            e1,
+            e2,
+            n,
+            det,
+            w: [0.0; 3],
+        };
+        f.w = f.solve([-e1, -e2, 0.0]);
+        Some(f)
     }
-    let n = [n[0] / nn, n[1] / nn, n[2] / nn];
-    let det = det3(d1, d2, n);
-    let solve = |y: [f64; 3]| -> [f64; 3] {
-        // Cramer with rows d1, d2, n.
-        let col = |j: usize| -> [[f64; 3]; 3] {
-            let mut m = [d1, d2, n];
+
+    /// Cramer with rows d1, d2, n.
+    fn solve(&self, y: [f64; 3]) -> [f64; 3] {
+        let mut x = [0.0; 3];
+        for j in 0..3 {
+            let mut m = [self.d1, self.d2, self.n];
             for i in 0..3 {
                 m[i][j] = y[i];
             }
-            m
-        };
-        let mut x = [0.0; 3];
-        for j in 0..3 {
-            let m = col(j);
-            x[j] = det3(m[0], m[1], m[2]) / det;
+            x[j] = det3(m[0], m[1], m[2]) / self.det;
         }
         x
-    };
-    let mut out = Vec::new();
-    for &hf in &[
-        0.0, 0.02, -0.02, 0.1, -0.1, 0.3, -0.3, 1.0, -1.0, 3.0, -3.0, 10.0, -10.0, 100.0, -100.0,
-        1e3, -1e3, 1e4, -1e4,
-    ] {
-        let h = hf * scale;
-        let u = solve([
+    }
+
+    /// Leading coefficient `|w|² − 1`: > 0 ellipse, < 0 hyperbola branch (0: parabola).
+    fn form(&self) -> f64 {
+        dot(self.w, self.w) - 1.0
+    }
+
+    fn height(&self, p: [f64; 3]) -> f64 {
+        dot(sub(p, self.c0), self.n)
+    }
+
+    /// The trisector's points `(p, t)` at height `h`.
+    fn at(&self, h: f64) -> Vec<([f64; 3], f64)> {
+        let (d1, d2, e1, e2, w) = (self.d1, self.d2, self.e1, self.e2, self.w);
+        let u = self.solve([
             0.5 * (dot(d1, d1) - e1 * e1),
             0.5 * (dot(d2, d2) - e2 * e2),
             h,
         ]);
-        let w = solve([-e1, -e2, 0.0]);
         let qa = dot(w, w) - 1.0;
         let qb = 2.0 * dot(u, w);
         let qc = dot(u, u);
         let disc = qb * qb - 4.0 * qa * qc;
+        let mut out = Vec::new();
         if disc < 0.0 {
-            continue;
+            return out;
         }
         let sq = disc.sqrt();
         let qq = -0.5 * (qb + if qb >= 0.0 { sq } else { -sq });
@@ -298,12 +344,32 @@ fn trisector_samples(b: [&Ball; 3], scale: f64) -> Option<Vec<([f64; 3], f64, f6
             if !sr.is_finite() || sr < 0.0 || sr + e1 < 0.0 || sr + e2 < 0.0 {
                 continue;
             }
+            let c0 = self.c0;
             let p = [
                 c0[0] + u[0] + sr * w[0],
                 c0[1] + u[1] + sr * w[1],
                 c0[2] + u[2] + sr * w[2],
             ];
-            out.push((p, sr - r0, hf));
+            out.push((p, sr - self.r0));
+        }
+        out
+    }
+}
+
+/// Heights (in units of the scene scale) at which trisectors are sampled.
+const HEIGHTS: [f64; 19] = [
+    0.0, 0.02, -0.02, 0.1, -0.1, 0.3, -0.3, 1.0, -1.0, 3.0, -3.0, 10.0, -10.0, 100.0, -100.0, 1e3,
+    -1e3, 1e4, -1e4,
+];
+
+/// Sample points `(p, t, h / L)` of the trisector of three balls at [`HEIGHTS`] above the plane
+/// of the centres; `None` for (nearly) collinear centres.
+fn trisector_samples(b: [&Ball; 3], scale: f64) -> Option<Vec<([f64; 3], f64, f64)>> {
+    let f = TriFrame::new(b)?;
+    let mut out = Vec::new();
+    for &hf in &HEIGHTS {
+        for (p, t) in f.at(hf * scale) {
+            out.push((p, t, hf));
         }
     }
     Some(out)
@@ -1082,7 +1148,7 @@ pub(crate) fn check_with_limit(
     // a Line or Closed edge has no vertex, so it is the whole trisector of its gates. Sample
     // points of both must have no other ball closer (same tolerance as vertices).
     {
-        let grid = if n > brute_limit {
+        let grid = if n > brute_limit.min(SAMPLE_BRUTE_LIMIT) {
             Some(Grid::new(balls, &visible))
         } else {
             None
@@ -1135,6 +1201,22 @@ pub(crate) fn check_with_limit(
             let Some(samples) = trisector_samples(g, scale) else {
                 continue;
             };
+            let form = TriFrame::new(g).map(|f| f.form()).unwrap_or(0.0);
+            if (e.kind == EdgeKind::Closed && form < -CONIC_TOL)
+                || (e.kind == EdgeKind::Line && form > CONIC_TOL)
+            {
+                fail!(
+                    r,
+                    "edge {k} {:?} {:?}: the trisector of its gates is {} (form {form:.3e})",
+                    e.gates,
+                    e.kind,
+                    if form > 0.0 {
+                        "an ellipse"
+                    } else {
+                        "a hyperbola branch"
+                    }
+                );
+            }
             if !samples.iter().any(|s| s.2 == 0.0) {
                 fail!(r, "edge {k} {:?} {:?}: the trisector of its gates does not cross their centre plane (no such edge)", e.gates, e.kind);
                 continue;
@@ -1150,6 +1232,110 @@ pub(crate) fn check_with_limit(
                         -slack
                     );
                     break;
+                }
+            }
+        }
+    }
+
+    // ---------- Stage 9: segments and rays on hyperbola branches ----------
+    // A hyperbola-branch trisector is a graph over the height above the gates' centre plane, so
+    // the inside of a segment is exactly the heights between its vertices' heights: sample
+    // them. A ray leaves its vertex towards one of the two height directions, which must be free
+    // all the way (sampled). Rays cannot lie on ellipses. (Arcs of ellipses are not sampled: two
+    // arcs join the same two points.)
+    {
+        let grid = if n > brute_limit.min(SAMPLE_BRUTE_LIMIT) {
+            Some(Grid::new(balls, &visible))
+        } else {
+            None
+        };
+        let free = |p: [f64; 3], t: f64, exclude: &[u32]| -> Option<(usize, f64)> {
+            let tol = VERTEX_TOL * (scale + t.abs());
+            let reach = t + rmax + tol;
+            if !(reach > 0.0) {
+                return None;
+            }
+            let mut w: Option<(usize, f64)> = None;
+            let mut examine = |j: usize| {
+                if hidden[j] || exclude.contains(&(j as u32)) {
+                    return;
+                }
+                let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
+                if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
+                    w = Some((j, slack));
+                }
+            };
+            match &grid {
+                Some(g) => g.for_each_near(p, reach, &mut examine),
+                None => (0..n).for_each(&mut examine),
+            }
+            w
+        };
+        for (k, e) in d.edges.iter().enumerate() {
+            if !matches!(e.kind, EdgeKind::Segment | EdgeKind::Ray) || e.start == NONE {
+                continue;
+            }
+            let g = e.gates.map(|i| &balls[i as usize]);
+            let Some(f) = TriFrame::new(g) else { continue };
+            let form = f.form();
+            if e.kind == EdgeKind::Ray && form > CONIC_TOL {
+                fail!(
+                    r,
+                    "edge {k} {:?} Ray: the trisector of its gates is an ellipse (form {form:.3e})",
+                    e.gates
+                );
+                continue;
+            }
+            if form > -CONIC_TOL {
+                continue;
+            }
+            let ha = f.height(d.vertices[e.start as usize].center);
+            if e.kind == EdgeKind::Segment {
+                if e.end == NONE {
+                    continue;
+                }
+                let hb = f.height(d.vertices[e.end as usize].center);
+                'samples: for frac in [0.25, 0.5, 0.75] {
+                    for (p, t) in f.at(ha + frac * (hb - ha)) {
+                        if let Some((j, slack)) = free(p, t, &e.gates) {
+                            fail!(
+                                r,
+                                "edge {k} {:?} Segment {}-{}: ball {j} is closer inside it, at {:?} (distance {t:.6e}, by {:.2e})",
+                                e.gates,
+                                e.start,
+                                e.end,
+                                p,
+                                -slack
+                            );
+                            break 'samples;
+                        }
+                    }
+                }
+            } else {
+                let mut blocked = Vec::new();
+                for sign in [1.0, -1.0] {
+                    let mut hit = None;
+                    'dir: for hf in [0.05, 0.3, 1.0, 3.0, 10.0, 100.0, 1e3] {
+                        for (p, t) in f.at(ha + sign * hf * scale) {
+                            if let Some((j, _)) = free(p, t, &e.gates) {
+                                hit = Some((j, p));
+                                break 'dir;
+                            }
+                        }
+                    }
+                    blocked.push(hit);
+                }
+                if blocked.iter().all(|b| b.is_some()) {
+                    fail!(
+                        r,
+                        "edge {k} {:?} Ray from {}: neither way from the vertex is free to infinity (ball {} at {:?}, ball {} at {:?})",
+                        e.gates,
+                        e.start,
+                        blocked[0].unwrap().0,
+                        blocked[0].unwrap().1,
+                        blocked[1].unwrap().0,
+                        blocked[1].unwrap().1
+                    );
                 }
             }
         }
@@ -1776,6 +1962,108 @@ mod tests {
             &two(vec![Ball::new([1.25, 50.0, 0.0], 2.0)]),
             "edge-less, so the whole bisector sheet",
         );
+    }
+
+    /// Adds a visible ball that takes part in nothing (the diagram is then wrong near it).
+    fn with_intruder(d: &Diagram, b: Ball) -> Diagram {
+        let mut bad = d.clone();
+        bad.balls.push(b);
+        bad.ball_info.push(BallInfo {
+            hidden: false,
+            hidden_by: NONE,
+            bounded: false,
+            faces_offset: bad.ball_face_list.len() as u32,
+            faces_count: 0,
+        });
+        bad
+    }
+
+    #[test]
+    fn segments_and_rays_are_sampled() {
+        // A diagram from the tracer for a sparse set, then a ball dropped onto one of its edges.
+        let mut z = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            z ^= z << 13;
+            z ^= z >> 7;
+            z ^= z << 17;
+            (z >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let balls: Vec<Ball> = (0..14)
+            .map(|_| {
+                Ball::new(
+                    [next() * 10.0, next() * 10.0, next() * 10.0],
+                    0.1 + 0.4 * next(),
+                )
+            })
+            .collect();
+        let d = Diagram::build(&balls, &crate::Options::default()).expect("build");
+        expect_ok(&d);
+        let scale = scene_scale(&d.balls);
+        let frame = |e: &Edge| TriFrame::new(e.gates.map(|i| &d.balls[i as usize]));
+        // A segment on a hyperbola branch with a positive distance inside.
+        let mid = d
+            .edges
+            .iter()
+            .filter(|e| e.kind == EdgeKind::Segment)
+            .filter_map(|e| {
+                let f = frame(e)?;
+                if f.form() > -1e-3 {
+                    return None;
+                }
+                let ha = f.height(d.vertices[e.start as usize].center);
+                let hb = f.height(d.vertices[e.end as usize].center);
+                let mid = *f.at(0.5 * (ha + hb)).first()?;
+                (mid.1 > 0.05).then_some(mid)
+            })
+            .next()
+            .expect("a hyperbolic segment");
+        expect_violation(
+            &with_intruder(&d, Ball::new(mid.0, 0.0)),
+            "is closer inside it",
+        );
+        // A ray on a hyperbola branch: block its free way far out.
+        let (e, f) = d
+            .edges
+            .iter()
+            .filter(|e| e.kind == EdgeKind::Ray)
+            .find_map(|e| frame(e).filter(|f| f.form() < -1e-3).map(|f| (*e, f)))
+            .expect("a hyperbolic ray");
+        let ha = f.height(d.vertices[e.start as usize].center);
+        let mut placed = false;
+        for sign in [1.0, -1.0] {
+            let pts: Vec<_> = [0.05, 0.3, 1.0, 3.0, 10.0]
+                .iter()
+                .flat_map(|hf| f.at(ha + sign * hf * scale))
+                .collect();
+            let all_free = pts.iter().all(|(p, t)| {
+                d.balls.iter().enumerate().all(|(j, b)| {
+                    e.gates.contains(&(j as u32)) || norm(sub(*p, b.center)) - b.radius >= *t - 1e-9
+                })
+            });
+            if all_free && !placed {
+                let far = f.at(ha + sign * 10.0 * scale)[0];
+                expect_violation(
+                    &with_intruder(&d, Ball::new(far.0, 0.0)),
+                    "neither way from the vertex is free",
+                );
+                placed = true;
+            }
+        }
+        assert!(placed, "found the free way of the ray");
+        // Kinds against conic types: a Line edge on an ellipse, a Closed edge on a hyperbola.
+        let mut bb = big_brothers();
+        bb.balls[2].center = [0.0, 0.3, 0.0]; // off the axis: an ellipse, not collinear
+        assert!(
+            TriFrame::new([&bb.balls[0], &bb.balls[1], &bb.balls[2]])
+                .unwrap()
+                .form()
+                > 0.0
+        );
+        bb.edges[0].kind = EdgeKind::Line;
+        expect_violation(&bb, "is an ellipse");
+        let mut tri = triangle(vec![]);
+        tri.edges[0].kind = EdgeKind::Closed;
+        expect_violation(&tri, "is a hyperbola branch");
     }
 
     #[test]
