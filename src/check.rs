@@ -27,10 +27,15 @@
 //!   a Line on an ellipse, or a Closed edge on a hyperbola, is an error (conic type from the
 //!   sign of `|w|² − 1`, judged outside ±[`CONIC_TOL`]).
 //!
+//! * faces that must exist: when the point between two balls at equal distance from both has
+//!   every other ball farther by more than the tolerance, the two must share a face (all pairs
+//!   up to [`PAIR_ALL_LIMIT`] visible balls, else pairs closer than `4 r_max` (two grid cells for points)).
+//!
 //! Everything else (indices, degrees, face cycles, ball face lists, components) is exact.
 //!
-//! What it cannot see: a piece that is missing altogether (e.g. a vertex-less edge and its
-//! faces); the tests' brute force covers that for small inputs.
+//! What it cannot see: most pieces missing altogether (e.g. a vertex-less edge together with
+//! its faces, when no face that must exist is among them); the tests' brute force covers that
+//! for small inputs.
 //!
 //! Emptiness is checked by brute force over all balls for up to [`BRUTE_FORCE_LIMIT`] balls and
 //! through a uniform grid above that: a ball `j` can be closer than `t` to `v` only if
@@ -48,6 +53,9 @@ pub const VERTEX_TOL: f64 = 1e-7;
 pub const CONTAIN_TOL: f64 = 1e-9;
 /// At most this many messages are returned, followed by one line counting the rest.
 pub const MAX_MESSAGES: usize = 50;
+/// Up to this many visible balls, every pair is tested for a face that must exist; above,
+/// only pairs closer than `4 r_max` (two grid cells for points).
+pub const PAIR_ALL_LIMIT: usize = 400;
 /// Margin on the conic-type form `|w|² − 1` (dimensionless) below which the type of a
 /// trisector (ellipse or hyperbola) is not judged.
 pub const CONIC_TOL: f64 = 1e-6;
@@ -1341,6 +1349,82 @@ pub(crate) fn check_with_limit(
         }
     }
 
+    // ---------- Stage 10: faces that must exist ----------
+    // The point between two visible balls at equal distance from both, `c_i + u (r_i + t)` with
+    // `t = (D − r_i − r_j)/2`, lies on their sheet; when every other ball is farther (by more than
+    // the tolerance) it belongs to their face, so the pair must have one. All pairs up to
+    // [`PAIR_ALL_LIMIT`] visible balls, else the pairs closer than `4 r_max` (two grid cells for points).
+    {
+        let have: std::collections::HashSet<[u32; 2]> = d.faces.iter().map(|f| f.balls).collect();
+        let vis: Vec<usize> = (0..n).filter(|&i| visible[i]).collect();
+        let use_grid = n > brute_limit.min(SAMPLE_BRUTE_LIMIT);
+        let grid = if use_grid {
+            Some(Grid::new(balls, &visible))
+        } else {
+            None
+        };
+        let test_pair = |i: usize, j: usize, r: &mut Report| {
+            let (bi, bj) = (&balls[i], &balls[j]);
+            let axis = sub(bj.center, bi.center);
+            let dd = norm(axis);
+            if !(dd > 0.0) || !(dd > (bi.radius - bj.radius).abs()) {
+                return;
+            }
+            let t = 0.5 * (dd - bi.radius - bj.radius);
+            let a = (t + bi.radius) / dd;
+            let p = [
+                bi.center[0] + axis[0] * a,
+                bi.center[1] + axis[1] * a,
+                bi.center[2] + axis[2] * a,
+            ];
+            let tol = VERTEX_TOL * (scale + t.abs());
+            let reach = t + rmax + tol;
+            let mut free = true;
+            let mut examine = |k: usize| {
+                if !free || hidden[k] || k == i || k == j {
+                    return;
+                }
+                if norm(sub(p, balls[k].center)) - balls[k].radius - t <= tol {
+                    free = false;
+                }
+            };
+            if reach > 0.0 {
+                match &grid {
+                    Some(g) => g.for_each_near(p, reach, &mut examine),
+                    None => (0..n).for_each(&mut examine),
+                }
+            }
+            let key = [i.min(j) as u32, i.max(j) as u32];
+            if free && !have.contains(&key) {
+                fail!(
+                    r,
+                    "pair {key:?}: the point {p:?} between them is nearer to them (distance {t:.6e}) than to any other ball, but they share no face"
+                );
+            }
+        };
+        if vis.len() <= PAIR_ALL_LIMIT {
+            for a in 0..vis.len() {
+                for b in a + 1..vis.len() {
+                    test_pair(vis[a], vis[b], &mut r);
+                }
+            }
+        } else {
+            let g = grid.as_ref().unwrap();
+            for &i in &vis {
+                let mut near = Vec::new();
+                let range = if rmax > 0.0 { 4.0 * rmax } else { 2.0 * g.h };
+                g.for_each_near(balls[i].center, range, |j| {
+                    if j > i && norm(sub(balls[j].center, balls[i].center)) <= range {
+                        near.push(j)
+                    }
+                });
+                for j in near {
+                    test_pair(i, j, &mut r);
+                }
+            }
+        }
+    }
+
     // ---------- Stage 7: components ----------
     let mut uf = UnionFind::new(nv);
     let mut vertexless = 0usize;
@@ -2064,6 +2148,31 @@ mod tests {
         let mut tri = triangle(vec![]);
         tri.edges[0].kind = EdgeKind::Closed;
         expect_violation(&tri, "is a hyperbola branch");
+    }
+
+    #[test]
+    fn missing_faces_fire() {
+        // Drop face (0,1) of the tetrahedron (and its list entries): its midpoint is free.
+        let mut d = tetra();
+        let f = d.faces.iter().position(|f| f.balls == [0, 1]).unwrap();
+        d.faces[f].edges_count = 0;
+        d.faces[f].balls = [2, 3];
+        expect_violation(&d, "pair [0, 1]: the point");
+        // Collinear equal balls without the face between the middle two.
+        let balls: Vec<Ball> = [0.0, 3.0, 7.0]
+            .iter()
+            .map(|&x| Ball::new([x, 0.0, 0.0], 1.0))
+            .collect();
+        let d = assemble(
+            balls,
+            vec![],
+            vec![],
+            vec![([0, 1], vec![])],
+            vec![NONE; 3],
+            vec![false; 3],
+            0,
+        );
+        expect_violation(&d, "pair [1, 2]: the point");
     }
 
     #[test]
