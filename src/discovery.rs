@@ -66,6 +66,18 @@ fn first_on_ray(scene: &Scene, b: u32) -> Option<(u32, DVec4)> {
             di.partial_cmp(&dj).unwrap_or(Ordering::Equal).then(i.cmp(&j))
         })?;
     let dir = (scene.events[*nearest as usize].truncate() - cb).normalize();
+    // Tilted first, so that the face point lies off the axis of the two balls and the face walk
+    // can use a plane parallel to that axis; the straight ray always hits.
+    let helper = if dir.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
+    let tilted = (dir + 0.25 * dir.cross(helper).normalize()).normalize();
+    first_along(scene, b, tilted).or_else(|| first_along(scene, b, dir))
+}
+
+/// The first ball to become as close as `b` along the ray from b's centre in direction `dir`
+/// (unit), and the event of that face point; `None` if the ray stays in b's region.
+pub(crate) fn first_along(scene: &Scene, b: u32, dir: DVec3) -> Option<(u32, DVec4)> {
+    let eb = scene.events[b as usize];
+    let cb = eb.truncate();
     let rb = -eb.w;
     let mut best: Option<(u32, f64)> = None;
     for &j in &scene.visible {
@@ -97,8 +109,27 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
     let helper = if axis.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
     let q1 = axis.cross(helper).normalize();
     let q2 = axis.cross(q1);
-    let lever = (y.w.abs() + (-ea.w).abs() + 1.0) * 2.0;
     let mut any_frame = false;
+    // A plane through y parallel to the axis cuts the bisector sheet in an unbounded curve, so
+    // walking it both ways must leave a bounded face: the event (c_a + λ n, -r_a) adds exactly
+    // the condition n·p = n·c_a + λ/2 to the two tangencies.
+    let off = y.truncate() - ea.truncate();
+    let off_perp = off - axis * axis.dot(off);
+    if off_perp.length() > 1e-9 * (off.length() + 1.0) {
+        let n = off_perp.normalize();
+        let c = ea.truncate() + 2.0 * off_perp.length() * n;
+        let mirror = DVec4::new(c.x, c.y, c.z, ea.w);
+        if let Some(mut frame) = EdgeFrame::new([ea, eb, mirror], y) {
+            any_frame = true;
+            for _ in 0..2 {
+                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None) {
+                    return Ok(Some((hit.ball, hit.touch.point)));
+                }
+                frame.reverse();
+            }
+        }
+    }
+    let lever = (y.w.abs() + (-ea.w).abs() + 1.0) * 2.0;
     for q in [q1, q2, -q1, -q2, (q1 + axis).normalize(), (q2 - axis).normalize()] {
         let virtual_event = y - lever * DVec4::new(q.x, q.y, q.z, 1.0);
         let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };

@@ -90,6 +90,11 @@ impl EdgeFrame {
         predicates::is_closed_conic(self.kappa)
     }
 
+    /// How fast the tangent radius grows when walking forward from the origin (its sign).
+    pub fn radius_rate(&self) -> f64 {
+        self.tangent.w
+    }
+
     /// The signed radius of the sphere at the origin.
     pub fn origin_radius(&self) -> f64 {
         self.origin.w

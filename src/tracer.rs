@@ -9,18 +9,20 @@
 use crate::assemble::{assemble, Traced, TracedVertex};
 use crate::ball::Ball;
 use crate::diagram::{Diagram, Edge, EdgeKind, NONE};
-use crate::discovery::{walk, Found};
+use crate::discovery::{first_along, walk, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::grid::Grid;
+use crate::far::{far_point, in_plane_tangent_spheres, is_empty};
 use crate::hidden::find_hidden;
+use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
 use crate::options::Options;
 use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use std::collections::hash_map::Entry;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
     let hidden_by = find_hidden(balls, options.grid_cell);
@@ -34,11 +36,15 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
         visible,
     };
     let mut tracer = Tracer::new(&scene, balls.len());
-    for &b in &scene.visible {
-        if !tracer.has_face[b as usize] {
-            tracer.discover_from(b)?;
-        }
+    tracer.discover_from_lonely_balls()?;
+    // Unbounded edges with no vertex, and components no walk reached, are found from their
+    // ends at infinity; walks then catch what those new components left.
+    let extent = points.iter().fold(0.0f64, |m, (_, p)| m.max((*p - points[0].1).length()));
+    for tri in hull_triangles(balls, &scene.visible) {
+        tracer.discover_from_infinity(tri, extent)?;
     }
+    tracer.probe_untraced_triangles()?;
+    tracer.discover_from_lonely_balls()?;
     Ok(assemble(balls, &hidden_by, tracer.traced))
 }
 
@@ -53,6 +59,155 @@ struct Tracer<'a> {
 impl<'a> Tracer<'a> {
     fn new(scene: &'a Scene, n: usize) -> Self {
         Tracer { scene, traced: Traced::default(), index: HashMap::new(), stack: Vec::new(), has_face: vec![false; n] }
+    }
+
+    /// Walks from every visible ball that has no face yet.
+    fn discover_from_lonely_balls(&mut self) -> Result<(), Error> {
+        for &b in &self.scene.visible {
+            if !self.has_face[b as usize] {
+                self.discover_from(b)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Traces the edge of a hull triangle inward from a far empty sphere on it: to a vertex
+    /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
+    /// nothing touches, a vertex-less unbounded edge.
+    fn discover_from_infinity(&mut self, tri: HullTriangle, extent: f64) -> Result<(), Error> {
+        let gates = tri.balls;
+        if self.traced.vertexless.contains_key(&gates) {
+            return Ok(());
+        }
+        let Some(y) = far_point(self.scene, gates, tri.normal, extent) else {
+            return Err(degenerate("no empty far sphere on a hull triangle", &gates));
+        };
+        let ev = gates.map(|g| self.scene.events[g as usize]);
+        let mut frame = EdgeFrame::new(ev, y).ok_or_else(|| degenerate("an edge frame far out", &gates))?;
+        if frame.radius_rate() > 0.0 {
+            frame.reverse();
+        }
+        let mut exclude = gates.to_vec();
+        match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
+            Some((hit, quad, solution)) => {
+                let (id, created) = self.vertex_from(quad, hit.touch.point, solution);
+                if created {
+                    self.stack.extend((0..4).map(|s| (id, s)));
+                    self.run()?;
+                }
+            }
+            None => {
+                // Nothing touches the whole branch: a vertex-less edge, and then every point of
+                // it is empty, the points where it crosses the centres' plane included. A far
+                // sphere that passed only because the intrusion of a ball fades like 1/t at
+                // large radii (exactly flat, equal balls) fails there, and is no edge.
+                let crossings = in_plane_tangent_spheres(ev);
+                if crossings.iter().all(|&p| is_empty(self.scene, &gates, p)) {
+                    self.traced.vertexless.insert(gates, false);
+                    gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Three balls that are pairwise neighbours but share no traced edge may still carry a
+    /// vertex-less edge (a closed conic around a small ball, or a line), or an untraced component:
+    /// their trisector is probed where it crosses the plane of their centres.
+    fn probe_untraced_triangles(&mut self) -> Result<(), Error> {
+        let n = self.has_face.len();
+        let mut neighbours: Vec<Vec<u32>> = vec![Vec::new(); n];
+        let mut triples: HashSet<[u32; 3]> = self.traced.vertexless.keys().copied().collect();
+        for e in &self.traced.edges {
+            let [a, b, c] = e.gates;
+            triples.insert(e.gates);
+            for (x, y) in [(a, b), (a, c), (b, c)] {
+                neighbours[x as usize].push(y);
+                neighbours[y as usize].push(x);
+            }
+        }
+        for [a, b] in &self.traced.edgeless_faces {
+            neighbours[*a as usize].push(*b);
+            neighbours[*b as usize].push(*a);
+        }
+        for list in &mut neighbours {
+            list.sort_unstable();
+            list.dedup();
+        }
+        let mut candidates = Vec::new();
+        for a in 0..n as u32 {
+            let na = &neighbours[a as usize];
+            for &b in na.iter().filter(|&&b| b > a) {
+                let nb = &neighbours[b as usize];
+                for &c in na.iter().filter(|&&c| c > b) {
+                    if nb.binary_search(&c).is_ok() && !triples.contains(&[a, b, c]) {
+                        candidates.push([a, b, c]);
+                    }
+                }
+            }
+        }
+        for gates in candidates {
+            self.probe_trisector(gates)?;
+        }
+        Ok(())
+    }
+
+    /// Probes the trisectors of `b` with every pair of candidate neighbours: those met by rays
+    /// from its centre along the 26 grid directions, `known`, and the balls within reach of it
+    /// (centres closer than both radii plus twice the largest). True when one carried an edge.
+    fn probe_around(&mut self, b: u32, known: u32) -> Result<bool, Error> {
+        let mut met = vec![known];
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let d = DVec3::new(dx as f64, dy as f64, dz as f64);
+                    if d == DVec3::ZERO {
+                        continue;
+                    }
+                    if let Some((k, _)) = first_along(self.scene, b, d.normalize()) {
+                        met.push(k);
+                    }
+                }
+            }
+        }
+        met.extend(near_balls(self.scene, b));
+        met.sort_unstable();
+        met.dedup();
+        let before = (self.traced.edges.len(), self.traced.vertexless.len());
+        for (i, &x) in met.iter().enumerate() {
+            for &y in &met[i + 1..] {
+                self.probe_trisector(sorted3([b, x, y]))?;
+            }
+        }
+        Ok((self.traced.edges.len(), self.traced.vertexless.len()) != before)
+    }
+
+    fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+        let ev = gates.map(|g| self.scene.events[g as usize]);
+        for y in in_plane_tangent_spheres(ev) {
+            if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
+                continue;
+            }
+            let Some(mut frame) = EdgeFrame::new(ev, y) else { continue };
+            for _ in 0..2 {
+                let mut exclude = gates.to_vec();
+                if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
+                    let (id, created) = self.vertex_from(quad, hit.touch.point, solution);
+                    if created {
+                        self.stack.extend((0..4).map(|s| (id, s)));
+                        self.run()?;
+                    }
+                    return Ok(());
+                }
+                if frame.is_closed() {
+                    break;
+                }
+                frame.reverse();
+            }
+            self.traced.vertexless.insert(gates, frame.is_closed());
+            gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+        }
+        Ok(())
     }
 
     fn discover_from(&mut self, b: u32) -> Result<(), Error> {
@@ -70,6 +225,12 @@ impl<'a> Tracer<'a> {
                 Ok(())
             }
             Found::EdgelessFace(pair) => {
+                // The face curves tried may have looped inside a bounded face. Before calling the
+                // face edge-less, probe the trisectors of b with pairs of its neighbours found by
+                // rays in many directions (a small ball between two others has a closed edge).
+                if self.probe_around(b, pair[1])? {
+                    return Ok(());
+                }
                 let pair = if pair[0] < pair[1] { pair } else { [pair[1], pair[0]] };
                 self.traced.edgeless_faces.insert(pair);
                 pair.iter().for_each(|&g| self.has_face[g as usize] = true);
@@ -158,6 +319,32 @@ impl<'a> Tracer<'a> {
             }
         }
     }
+}
+
+/// The visible balls whose centres are within r_b + r_k + 2 r_max of ball b's centre.
+fn near_balls(scene: &Scene, b: u32) -> Vec<u32> {
+    struct Near<'a> {
+        scene: &'a Scene,
+        b: u32,
+        limit: f64,
+        found: Vec<u32>,
+    }
+    impl crate::grid::Visitor for Near<'_> {
+        fn limit(&self) -> f64 {
+            self.limit
+        }
+        fn visit(&mut self, k: u32) {
+            let (eb, ek) = (self.scene.events[self.b as usize], self.scene.events[k as usize]);
+            let reach = -eb.w - ek.w + 2.0 * self.scene.max_radius;
+            if k != self.b && (eb.truncate() - ek.truncate()).length() <= reach {
+                self.found.push(k);
+            }
+        }
+    }
+    let eb = scene.events[b as usize];
+    let mut near = Near { scene, b, limit: -eb.w + 3.0 * scene.max_radius, found: Vec::new() };
+    scene.grid.search(eb.truncate(), &mut near);
+    near.found
 }
 
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {

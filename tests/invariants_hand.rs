@@ -155,7 +155,6 @@ fn four_balls_regular_tetrahedron() {
 }
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
 fn four_balls_brute_force() {
     // Random quadruples; every tangent sphere of four balls is empty, so the diagram has 0, 1 or
     // 2 vertices. Includes cases with two vertices (then each gate triple is 1 segment or 2 rays).
@@ -211,7 +210,6 @@ fn four_balls_brute_force() {
 }
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
 fn five_balls() {
     // A tetrahedron around a small perturbed central ball: the central region is bounded.
     let balls = [
@@ -422,7 +420,7 @@ fn all_but_one_hidden() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
+#[ignore = "degenerate input left to the robustness issue: equal balls with coplanar or collinear centres have infinitely many tangent spheres per quadruple, and the tracer misses some of their vertex-less edges and faces"]
 fn collinear_equal_radii_parallel_planes() {
     let xs = [0.0, 3.0, 7.0, 12.0, 12.5];
     let balls: Vec<Ball> = xs.iter().map(|&x| Ball::new([x, 0.0, 0.0], 1.0)).collect();
@@ -531,7 +529,6 @@ fn collinear_unequal_radii() {
 }
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
 fn coplanar_unequal_radii_mirror_pairs() {
     let mut rng = Rng::new(8);
     let mut pairs_seen = 0;
@@ -578,7 +575,7 @@ fn coplanar_unequal_radii_mirror_pairs() {
 }
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
+#[ignore = "degenerate input left to the robustness issue: equal balls with coplanar or collinear centres have infinitely many tangent spheres per quadruple, and the tracer misses some of their vertex-less edges and faces"]
 fn coplanar_equal_radii_extruded_2d_diagram() {
     // Equal radii in a plane: the 2D Voronoi diagram extruded; edges are lines perpendicular to
     // the plane, one per Delaunay triangle, and there are no vertices.
@@ -635,7 +632,6 @@ fn points_zero_radii() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
 fn regression_far_line_edge_three_balls() {
     // Balls 0 and 2 nearly internally tangent: their sheet is a narrow cone around ball 0's
     // side, and it meets ball 1's bisectors only far away (t ≈ 2566 with L ≈ 22). The trisector
@@ -660,7 +656,6 @@ fn regression_far_line_edge_three_balls() {
 }
 
 #[test]
-#[ignore = "known gap (issue 2 note): vertex-less Line edges and edge-less faces between balls that already border the traced component are not discovered"]
 fn regression_vertexless_edges_four_balls() {
     // Four balls without any vertex; the brute force expects the listed vertex-less edges.
     let cases: Vec<(Vec<Ball>, Vec<([u32; 3], EdgeKind)>)> = vec![

@@ -1,0 +1,126 @@
+//! Starting points at infinity. Far along an unbounded edge of gates (a, b, c), the empty
+//! tangent spheres tend to the half-space beyond a plane tangent to the three balls with every
+//! other ball behind it: a hull triangle (`infinity.rs`). A large empty sphere on that side,
+//! tangent to the three, is a point of the edge from which it can be traced inward — the way to
+//! reach unbounded edges with no vertex and components that no walk from a ball found.
+
+use crate::grid::Visitor;
+use crate::search::Scene;
+use glam::{DVec3, DVec4};
+
+/// How many times the far sphere's radius may double while some ball still reaches into it.
+const MAX_DOUBLINGS: u32 = 40;
+
+/// The event of an empty sphere tangent to the three gates on the side of `normal`, or `None`
+/// when the gates' centres are collinear (no such sphere family) or no empty one is found.
+pub(crate) fn far_point(scene: &Scene, gates: [u32; 3], normal: DVec3, extent: f64) -> Option<DVec4> {
+    let ev = gates.map(|g| scene.events[g as usize]);
+    let mut radius = 4.0 * extent + 1.0;
+    for _ in 0..MAX_DOUBLINGS {
+        // Too small a radius has no tangent sphere at all (the gates' circumcircle is wider).
+        if let Some(y) = tangent_sphere_of_radius(ev, radius, normal) {
+            if is_empty(scene, &gates, y) {
+                return Some(y);
+            }
+        }
+        radius *= 2.0;
+    }
+    None
+}
+
+/// The sphere of radius `t` tangent to three balls whose centre lies farthest along `normal`:
+/// |p - c_i| = t + r_i is, after subtracting the first equation, a line of centres meeting a
+/// sphere.
+fn tangent_sphere_of_radius(ev: [DVec4; 3], t: f64, normal: DVec3) -> Option<DVec4> {
+    let (c0, r0) = (ev[0].truncate(), -ev[0].w);
+    let d = [ev[1].truncate() - c0, ev[2].truncate() - c0];
+    let r = [-ev[1].w, -ev[2].w];
+    // x·d_i = (|d_i|² - (r_i - r_0)(2t + r_i + r_0)) / 2 for x = p - c0.
+    let h = [0, 1].map(|i| (d[i].length_squared() - (r[i] - r0) * (2.0 * t + r[i] + r0)) / 2.0);
+    let w = d[0].cross(d[1]);
+    let (g00, g01, g11) = (d[0].dot(d[0]), d[0].dot(d[1]), d[1].dot(d[1]));
+    let det = g00 * g11 - g01 * g01;
+    if !(w.length_squared() > 0.0) || det == 0.0 {
+        return None;
+    }
+    let lambda = (h[0] * g11 - h[1] * g01) / det;
+    let mu = (h[1] * g00 - h[0] * g01) / det;
+    let x0 = lambda * d[0] + mu * d[1];
+    // |x0 + s w|² = (t + r0)², with x0 ⟂ w.
+    let s2 = ((t + r0).powi(2) - x0.length_squared()) / w.length_squared();
+    if !(s2 >= 0.0) {
+        return None;
+    }
+    let s = s2.sqrt() * if w.dot(normal) >= 0.0 { 1.0 } else { -1.0 };
+    let p = c0 + x0 + s * w;
+    p.is_finite().then(|| DVec4::new(p.x, p.y, p.z, t))
+}
+
+/// The spheres tangent to three balls with centres in the plane of the three centres (the
+/// planar Apollonius problem): every branch of their trisector crosses that plane, by mirror
+/// symmetry, so these are probe points for whether the trisector carries an edge.
+pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
+    let (c0, r0) = (ev[0].truncate(), -ev[0].w);
+    let d = [ev[1].truncate() - c0, ev[2].truncate() - c0];
+    let r = [-ev[1].w, -ev[2].w];
+    let (g00, g01, g11) = (d[0].dot(d[0]), d[0].dot(d[1]), d[1].dot(d[1]));
+    let det = g00 * g11 - g01 * g01;
+    if !(det > 0.0) {
+        return Vec::new();
+    }
+    // x = λ d0 + μ d1 with x·d_i = h_i(t), h_i affine in t: x = x_c + t x_t.
+    let solve = |h: [f64; 2]| {
+        let lambda = (h[0] * g11 - h[1] * g01) / det;
+        let mu = (h[1] * g00 - h[0] * g01) / det;
+        lambda * d[0] + mu * d[1]
+    };
+    let x_c = solve([0, 1].map(|i| (d[i].length_squared() - (r[i] - r0) * (r[i] + r0)) / 2.0));
+    let x_t = solve([0, 1].map(|i| -(r[i] - r0)));
+    // |x_c + t x_t|² = (t + r0)²
+    let a = x_t.length_squared() - 1.0;
+    let b = 2.0 * (x_c.dot(x_t) - r0);
+    let c = x_c.length_squared() - r0 * r0;
+    let (roots, count) = crate::tangent::quadratic_roots(a, b, c, false);
+    roots[..count]
+        .iter()
+        .filter(|&&t| ev.iter().all(|e| crate::predicates::is_future(t - e.w)))
+        .map(|&t| {
+            let p = c0 + x_c + t * x_t;
+            DVec4::new(p.x, p.y, p.z, t)
+        })
+        .filter(|y| y.is_finite())
+        .collect()
+}
+
+/// Whether no visible ball but the gates reaches into the sphere (beyond rounding). A ball can
+/// reach it only if its centre is within t + r_max of the sphere's centre, which bounds the grid
+/// search.
+pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
+    let mut probe = Intruder { scene, gates, y, limit: y.w + scene.max_radius, found: false };
+    scene.grid.search(y.truncate(), &mut probe);
+    !probe.found
+}
+
+struct Intruder<'a> {
+    scene: &'a Scene,
+    gates: &'a [u32; 3],
+    y: DVec4,
+    limit: f64,
+    found: bool,
+}
+
+impl Visitor for Intruder<'_> {
+    fn limit(&self) -> f64 {
+        if self.found { -1.0 } else { self.limit }
+    }
+    fn visit(&mut self, k: u32) {
+        if self.found || self.gates.contains(&k) {
+            return;
+        }
+        let e = self.scene.events[k as usize];
+        let (p, t) = (self.y.truncate(), self.y.w);
+        if (p - e.truncate()).length() + e.w - t < -1e-12 * (t.abs() + 1.0) {
+            self.found = true;
+        }
+    }
+}
