@@ -35,11 +35,11 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
         max_radius: visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max),
         visible,
     };
-    let mut tracer = Tracer::new(&scene, balls.len());
+    let extent = 2.0 * points.iter().fold(0.0f64, |m, (_, p)| m.max((*p - points[0].1).length()));
+    let mut tracer = Tracer::new(&scene, balls.len(), extent);
     tracer.discover_from_lonely_balls()?;
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
-    let extent = points.iter().fold(0.0f64, |m, (_, p)| m.max((*p - points[0].1).length()));
     for tri in hull_triangles(balls, &scene.visible) {
         tracer.discover_from_infinity(tri, extent)?;
     }
@@ -50,6 +50,8 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
 
 struct Tracer<'a> {
     scene: &'a Scene,
+    /// The largest distance between visible centres (an upper bound): the scale of tolerances.
+    extent: f64,
     traced: Traced,
     index: HashMap<([u32; 4], u8), u32>,
     stack: Vec<(u32, u8)>,
@@ -57,8 +59,8 @@ struct Tracer<'a> {
 }
 
 impl<'a> Tracer<'a> {
-    fn new(scene: &'a Scene, n: usize) -> Self {
-        Tracer { scene, traced: Traced::default(), index: HashMap::new(), stack: Vec::new(), has_face: vec![false; n] }
+    fn new(scene: &'a Scene, n: usize, extent: f64) -> Self {
+        Tracer { scene, extent, traced: Traced::default(), index: HashMap::new(), stack: Vec::new(), has_face: vec![false; n] }
     }
 
     /// Walks from every visible ball that has no face yet.
@@ -90,7 +92,7 @@ impl<'a> Tracer<'a> {
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) => {
-                let (id, created) = self.vertex_from(quad, hit.touch.point, solution);
+                let (id, created) = self.vertex_from(quad, hit.touch.point, solution)?;
                 if created {
                     self.stack.extend((0..4).map(|s| (id, s)));
                     self.run()?;
@@ -192,7 +194,7 @@ impl<'a> Tracer<'a> {
             for _ in 0..2 {
                 let mut exclude = gates.to_vec();
                 if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-                    let (id, created) = self.vertex_from(quad, hit.touch.point, solution);
+                    let (id, created) = self.vertex_from(quad, hit.touch.point, solution)?;
                     if created {
                         self.stack.extend((0..4).map(|s| (id, s)));
                         self.run()?;
@@ -277,7 +279,7 @@ impl<'a> Tracer<'a> {
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
-        let (w, created) = self.vertex_from(quad, hit.touch.point, solution);
+        let (w, created) = self.vertex_from(quad, hit.touch.point, solution)?;
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
         let arrival = self.traced.vertices[w as usize].edges[w_slot as usize];
         if (w == v && w_slot == slot) || arrival != NONE {
@@ -301,10 +303,25 @@ impl<'a> Tracer<'a> {
         if solution.roots.is_empty() {
             return Err(degenerate("a vertex the solver does not find", &balls));
         }
-        Ok(self.vertex_from(balls, y, solution))
+        self.vertex_from(balls, y, solution)
     }
 
-    fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
+    /// The vertex for a confirmed touch: found in the index, or created — after checking that no
+    /// ball reaches into its sphere. The end-vertex search guarantees that in exact arithmetic; at
+    /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
+    /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
+    fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
+        let (id, created) = self.vertex_entry(balls, y, solution);
+        if created {
+            let event = self.traced.vertices[id as usize].event;
+            if !vertex_is_empty(self.scene, &balls, event, self.extent) {
+                return Err(degenerate("a traced vertex that is not empty (lost precision far out)", &balls));
+            }
+        }
+        Ok((id, created))
+    }
+
+    fn vertex_entry(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
         match self.index.entry((balls, label)) {
@@ -319,6 +336,37 @@ impl<'a> Tracer<'a> {
             }
         }
     }
+}
+
+/// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
+/// (1e-8 of the scene extent plus the radius). Only balls within t + r_max can, which bounds the
+/// grid search.
+fn vertex_is_empty(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> bool {
+    struct Intruder<'a> {
+        scene: &'a Scene,
+        own: &'a [u32; 4],
+        y: DVec4,
+        tolerance: f64,
+        limit: f64,
+        found: bool,
+    }
+    impl crate::grid::Visitor for Intruder<'_> {
+        fn limit(&self) -> f64 {
+            if self.found { -1.0 } else { self.limit }
+        }
+        fn visit(&mut self, k: u32) {
+            if self.found || self.own.contains(&k) {
+                return;
+            }
+            let e = self.scene.events[k as usize];
+            let gap = (self.y.truncate() - e.truncate()).length() + e.w - self.y.w;
+            self.found = gap < -self.tolerance;
+        }
+    }
+    let tolerance = 1e-8 * (extent + y.w.abs());
+    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    scene.grid.search(y.truncate(), &mut probe);
+    !probe.found
 }
 
 /// The visible balls whose centres are within r_b + r_k + 2 r_max of ball b's centre.
