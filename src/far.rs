@@ -92,19 +92,24 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
         .collect()
 }
 
-/// Whether no visible ball but the gates reaches into the sphere (beyond rounding). A ball can
-/// reach it only if its centre is within t + r_max of the sphere's centre, which bounds the grid
-/// search.
+/// Whether no visible ball but the gates reaches into the sphere (beyond rounding).
 pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
-    let mut probe = Intruder { scene, gates, y, limit: y.w + scene.max_radius, found: false };
+    no_ball_reaches_into(scene, gates, y, 1e-12 * (y.w.abs() + 1.0))
+}
+
+/// Whether no visible ball outside `own` reaches into the sphere `y` by more than `tolerance`.
+/// Only balls within t + r_max of its centre can, which bounds the grid search.
+pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
+    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
     scene.grid.search(y.truncate(), &mut probe);
     !probe.found
 }
 
 struct Intruder<'a> {
     scene: &'a Scene,
-    gates: &'a [u32; 3],
+    own: &'a [u32],
     y: DVec4,
+    tolerance: f64,
     limit: f64,
     found: bool,
 }
@@ -114,13 +119,11 @@ impl Visitor for Intruder<'_> {
         if self.found { -1.0 } else { self.limit }
     }
     fn visit(&mut self, k: u32) {
-        if self.found || self.gates.contains(&k) {
+        if self.found || self.own.contains(&k) {
             return;
         }
         let e = self.scene.events[k as usize];
-        let (p, t) = (self.y.truncate(), self.y.w);
-        if (p - e.truncate()).length() + e.w - t < -1e-12 * (t.abs() + 1.0) {
-            self.found = true;
-        }
+        let gap = (self.y.truncate() - e.truncate()).length() + e.w - self.y.w;
+        self.found = gap < -self.tolerance;
     }
 }

@@ -244,11 +244,10 @@ fn first_catch(
     })
 }
 
-/// A found triangle in local indices; `plus` tells the two solutions of one triple apart.
+/// A found triangle in local indices (the `seen` set tells the two solutions of one triple apart).
 #[derive(Clone, Copy)]
 struct Tri {
     balls: [usize; 3],
-    plus: bool,
     normal: DVec3,
 }
 
@@ -330,7 +329,7 @@ impl<'a> Wrap<'a> {
             return false;
         }
         if self.seen.insert((balls, plus)) {
-            self.tris.push(Tri { balls, plus, normal });
+            self.tris.push(Tri { balls, normal });
             self.todo.push_back(self.tris.len() - 1);
             let [a, b, c] = balls;
             self.link(a, b);

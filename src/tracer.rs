@@ -13,7 +13,7 @@ use crate::discovery::{first_along, walk, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::grid::Grid;
-use crate::far::{far_point, in_plane_tangent_spheres, is_empty};
+use crate::far::{far_point, in_plane_tangent_spheres, is_empty, no_ball_reaches_into};
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
@@ -339,34 +339,9 @@ impl<'a> Tracer<'a> {
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
-/// (1e-8 of the scene extent plus the radius). Only balls within t + r_max can, which bounds the
-/// grid search.
+/// (1e-8 of the scene extent plus the radius).
 fn vertex_is_empty(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> bool {
-    struct Intruder<'a> {
-        scene: &'a Scene,
-        own: &'a [u32; 4],
-        y: DVec4,
-        tolerance: f64,
-        limit: f64,
-        found: bool,
-    }
-    impl crate::grid::Visitor for Intruder<'_> {
-        fn limit(&self) -> f64 {
-            if self.found { -1.0 } else { self.limit }
-        }
-        fn visit(&mut self, k: u32) {
-            if self.found || self.own.contains(&k) {
-                return;
-            }
-            let e = self.scene.events[k as usize];
-            let gap = (self.y.truncate() - e.truncate()).length() + e.w - self.y.w;
-            self.found = gap < -self.tolerance;
-        }
-    }
-    let tolerance = 1e-8 * (extent + y.w.abs());
-    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
-    scene.grid.search(y.truncate(), &mut probe);
-    !probe.found
+    no_ball_reaches_into(scene, own, y, 1e-8 * (extent + y.w.abs()))
 }
 
 /// The visible balls whose centres are within r_b + r_k + 2 r_max of ball b's centre.
