@@ -3,8 +3,13 @@
 //! A stack holds (vertex, slot) pairs: slot k of a vertex is its edge whose gates are the
 //! vertex's balls without the k-th. Popping one, the tracer searches for the first ball ahead
 //! (`search.rs`); the end vertex is looked up by its four balls and sphere label in a hash map
-//! (the paper's VIDIC), created if new — and then its three other edges are pushed. Every other
-//! component is reached by a walk (`discovery.rs`) from a ball that has no face yet.
+//! (the paper's VIDIC), created if new — and then its three other edges are pushed.
+//!
+//! The paper starts from one vertex and assumes one connected edge graph. Here every part is
+//! sought: walks (`discovery.rs`) from balls that have no face yet; the ends at infinity of
+//! unbounded edges (hull triangles, `infinity.rs`), traced inward from far spheres (`far.rs`);
+//! and the trisectors of neighbour triples without a traced edge, probed where they cross the
+//! plane of their centres (closed conics, lines).
 
 use crate::assemble::{assemble, Traced, TracedVertex};
 use crate::ball::Ball;
@@ -41,7 +46,7 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
     for tri in hull_triangles(balls, &scene.visible) {
-        tracer.discover_from_infinity(tri, extent)?;
+        tracer.discover_from_infinity(tri)?;
     }
     tracer.probe_untraced_triangles()?;
     tracer.discover_from_lonely_balls()?;
@@ -76,12 +81,12 @@ impl<'a> Tracer<'a> {
     /// Traces the edge of a hull triangle inward from a far empty sphere on it: to a vertex
     /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
     /// nothing touches, a vertex-less unbounded edge.
-    fn discover_from_infinity(&mut self, tri: HullTriangle, extent: f64) -> Result<(), Error> {
+    fn discover_from_infinity(&mut self, tri: HullTriangle) -> Result<(), Error> {
         let gates = tri.balls;
         if self.traced.vertexless.contains_key(&gates) {
             return Ok(());
         }
-        let Some(y) = far_point(self.scene, gates, tri.normal, extent) else {
+        let Some(y) = far_point(self.scene, gates, tri.normal, self.extent) else {
             return Err(degenerate("no empty far sphere on a hull triangle", &gates));
         };
         let ev = gates.map(|g| self.scene.events[g as usize]);
@@ -91,13 +96,7 @@ impl<'a> Tracer<'a> {
         }
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-            Some((hit, quad, solution)) => {
-                let (id, created) = self.vertex_from(quad, hit.touch.point, solution)?;
-                if created {
-                    self.stack.extend((0..4).map(|s| (id, s)));
-                    self.run()?;
-                }
-            }
+            Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
             None => {
                 // Nothing touches the whole branch: a vertex-less edge, and then every point of
                 // it is empty, the points where it crosses the centres' plane included. A far
@@ -105,8 +104,7 @@ impl<'a> Tracer<'a> {
                 // large radii (exactly flat, equal balls) fails there, and is no edge.
                 let crossings = in_plane_tangent_spheres(ev);
                 if crossings.iter().all(|&p| is_empty(self.scene, &gates, p)) {
-                    self.traced.vertexless.insert(gates, false);
-                    gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+                    self.record_vertexless(gates, false);
                 }
             }
         }
@@ -194,22 +192,34 @@ impl<'a> Tracer<'a> {
             for _ in 0..2 {
                 let mut exclude = gates.to_vec();
                 if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-                    let (id, created) = self.vertex_from(quad, hit.touch.point, solution)?;
-                    if created {
-                        self.stack.extend((0..4).map(|s| (id, s)));
-                        self.run()?;
-                    }
-                    return Ok(());
+                    return self.trace_component_at(quad, hit.touch.point, solution);
                 }
                 if frame.is_closed() {
                     break;
                 }
                 frame.reverse();
             }
-            self.traced.vertexless.insert(gates, frame.is_closed());
-            gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+            self.record_vertexless(gates, frame.is_closed());
         }
         Ok(())
+    }
+
+    /// Traces the component of a vertex found by a probe or from infinity, if it is new (a known
+    /// vertex means its component, this edge included, is traced already).
+    fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
+        let (id, created) = self.vertex_from(quad, y, solution)?;
+        if created {
+            self.stack.extend((0..4).map(|s| (id, s)));
+            self.run()?;
+        }
+        Ok(())
+    }
+
+    /// Records a vertex-less edge (once per gate triple) and marks its gates as having faces.
+    fn record_vertexless(&mut self, gates: [u32; 3], closed: bool) {
+        if self.traced.vertexless.insert(gates, closed).is_none() {
+            gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+        }
     }
 
     fn discover_from(&mut self, b: u32) -> Result<(), Error> {
@@ -220,10 +230,7 @@ impl<'a> Tracer<'a> {
                 self.run()
             }
             Found::VertexlessEdge(gates, closed) => {
-                let gates = sorted3(gates);
-                if self.traced.vertexless.insert(gates, closed).is_none() {
-                    gates.iter().for_each(|&g| self.has_face[g as usize] = true);
-                }
+                self.record_vertexless(sorted3(gates), closed);
                 Ok(())
             }
             Found::EdgelessFace(pair) => {
