@@ -109,28 +109,8 @@ pub fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     norm(sub(a, b))
 }
 
-/// Scene scale: bounding-box diagonal of the centres plus the largest radius (1 if 0).
-pub fn scene_scale(balls: &[Ball]) -> f64 {
-    if balls.is_empty() {
-        return 1.0;
-    }
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    let mut rmax: f64 = 0.0;
-    for b in balls {
-        for k in 0..3 {
-            lo[k] = lo[k].min(b.center[k]);
-            hi[k] = hi[k].max(b.center[k]);
-        }
-        rmax = rmax.max(b.radius);
-    }
-    let l = dist(hi, lo) + rmax;
-    if l > 0.0 && l.is_finite() {
-        l
-    } else {
-        1.0
-    }
-}
+/// Scene scale: the checker's (bounding-box diagonal of the centres plus the largest radius).
+pub use evd::check::scene_scale;
 
 // ---------------------------------------------------------------------------------------------
 // Tangent spheres of four balls (independent solver)
