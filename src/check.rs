@@ -1152,37 +1152,40 @@ pub(crate) fn check_with_limit(
     }
 
     // ---------- Stage 8: vertex-less pieces are whole sheets / whole trisectors ----------
+    // Sampled points of edge-less faces and vertex-less edges, and of segments and rays (both
+    // below), are judged alike: the deepest ball closer than t beyond the tolerance.
+    let grid = if n > brute_limit.min(SAMPLE_BRUTE_LIMIT) {
+        Some(Grid::new(balls, &visible))
+    } else {
+        None
+    };
+    let worst_intruder = |p: [f64; 3], t: f64, exclude: &[u32]| -> Option<(usize, f64)> {
+        let tol = VERTEX_TOL * (scale + t.abs());
+        let reach = t + rmax + tol;
+        if !(reach > 0.0) {
+            return None;
+        }
+        let mut w: Option<(usize, f64)> = None;
+        let mut examine = |j: usize| {
+            if hidden[j] || exclude.contains(&(j as u32)) {
+                return;
+            }
+            let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
+            if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
+                w = Some((j, slack));
+            }
+        };
+        match &grid {
+            Some(g) => g.for_each_near(p, reach, &mut examine),
+            None => (0..n).for_each(&mut examine),
+        }
+        w
+    };
     // An edge-less face has no boundary, so it is the whole bisector sheet of its two balls;
     // a Line or Closed edge has no vertex, so it is the whole trisector of its gates. Sample
     // points of both must have no other ball closer (same tolerance as vertices).
     {
-        let grid = if n > brute_limit.min(SAMPLE_BRUTE_LIMIT) {
-            Some(Grid::new(balls, &visible))
-        } else {
-            None
-        };
-        let worst = |p: [f64; 3], t: f64, exclude: &[u32]| -> Option<(usize, f64)> {
-            let tol = VERTEX_TOL * (scale + t.abs());
-            let reach = t + rmax + tol;
-            if !(reach > 0.0) {
-                return None;
-            }
-            let mut w: Option<(usize, f64)> = None;
-            let mut examine = |j: usize| {
-                if hidden[j] || exclude.contains(&(j as u32)) {
-                    return;
-                }
-                let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
-                if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
-                    w = Some((j, slack));
-                }
-            };
-            match &grid {
-                Some(g) => g.for_each_near(p, reach, &mut examine),
-                None => (0..n).for_each(&mut examine),
-            }
-            w
-        };
+        let worst = &worst_intruder;
         for (f, face) in d.faces.iter().enumerate() {
             if face.edges_count != 0 {
                 continue;
@@ -1252,33 +1255,7 @@ pub(crate) fn check_with_limit(
     // all the way (sampled). Rays cannot lie on ellipses. (Arcs of ellipses are not sampled: two
     // arcs join the same two points.)
     {
-        let grid = if n > brute_limit.min(SAMPLE_BRUTE_LIMIT) {
-            Some(Grid::new(balls, &visible))
-        } else {
-            None
-        };
-        let free = |p: [f64; 3], t: f64, exclude: &[u32]| -> Option<(usize, f64)> {
-            let tol = VERTEX_TOL * (scale + t.abs());
-            let reach = t + rmax + tol;
-            if !(reach > 0.0) {
-                return None;
-            }
-            let mut w: Option<(usize, f64)> = None;
-            let mut examine = |j: usize| {
-                if hidden[j] || exclude.contains(&(j as u32)) {
-                    return;
-                }
-                let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
-                if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
-                    w = Some((j, slack));
-                }
-            };
-            match &grid {
-                Some(g) => g.for_each_near(p, reach, &mut examine),
-                None => (0..n).for_each(&mut examine),
-            }
-            w
-        };
+        let free = &worst_intruder;
         for (k, e) in d.edges.iter().enumerate() {
             if !matches!(e.kind, EdgeKind::Segment | EdgeKind::Ray) || e.start == NONE {
                 continue;
