@@ -209,19 +209,7 @@ fn refine(b: &[&Ball; 4], mut x: [f64; 3], mut t: f64) -> ([f64; 3], f64) {
 /// the cone `|x|² = s²`: `(x, s, near_double_root)`. `None` when the rows have rank < 3 (or
 /// the whole line lies on the cone).
 fn line_cone(rows: &[[f64; 4]; 3], beta: &[f64; 3]) -> Option<Vec<([f64; 3], f64, bool)>> {
-    let drop = |k: usize, row: &[f64; 4]| -> [f64; 3] {
-        let mut o = [0.0; 3];
-        let mut j = 0;
-        for (c, &v) in row.iter().enumerate() {
-            if c != k {
-                o[j] = v;
-                j += 1;
-            }
-        }
-        o
-    };
-    let minor = |k: usize| det3(drop(k, &rows[0]), drop(k, &rows[1]), drop(k, &rows[2]));
-    let q = [minor(0), -minor(1), minor(2), -minor(3)];
+    let q = cross4(rows);
     let qn = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     if !(qn > 1e-11) {
         return None;
@@ -369,19 +357,21 @@ pub fn tangent_spheres(b: [&Ball; 4]) -> Tangency {
     }
 }
 
+/// A row without its k-th column.
+fn drop(k: usize, row: &[f64; 4]) -> [f64; 3] {
+    let mut o = [0.0; 3];
+    let mut j = 0;
+    for (c, &v) in row.iter().enumerate() {
+        if c != k {
+            o[j] = v;
+            j += 1;
+        }
+    }
+    o
+}
+
 /// The 4D cross product: a vector orthogonal to the three rows (`(−1)^k ·` minor k).
 fn cross4(rows: &[[f64; 4]; 3]) -> [f64; 4] {
-    let drop = |k: usize, row: &[f64; 4]| -> [f64; 3] {
-        let mut o = [0.0; 3];
-        let mut j = 0;
-        for (c, &v) in row.iter().enumerate() {
-            if c != k {
-                o[j] = v;
-                j += 1;
-            }
-        }
-        o
-    };
     let minor = |k: usize| det3(drop(k, &rows[0]), drop(k, &rows[1]), drop(k, &rows[2]));
     [minor(0), -minor(1), minor(2), -minor(3)]
 }
