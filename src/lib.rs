@@ -27,6 +27,7 @@ mod diagram;
 mod discovery;
 mod error;
 mod far;
+pub mod geometry;
 mod grid;
 mod hidden;
 mod infinity;
@@ -43,6 +44,7 @@ pub mod ffi;
 pub use ball::Ball;
 pub use diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
 pub use error::Error;
+pub use geometry::{Bound, Resolution};
 pub use options::Options;
 pub use tangent::{tangent_spheres, TangentSphere};
 
