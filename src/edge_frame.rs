@@ -18,6 +18,7 @@
 //! ("the tangent sphere that comes first along the edge") with the angular distance replaced by
 //! the rational parameter m.
 
+use crate::height_order::HeightOrder;
 use crate::minkowski::{cross4, eta, lower};
 use crate::predicates;
 use glam::{DVec3, DVec4};
@@ -26,11 +27,20 @@ pub(crate) struct EdgeFrame {
     origin: DVec4,
     tangent: DVec4,
     normal: DVec4,
-    gate0: DVec4,
+    gates: [DVec4; 3],
     kappa: f64,
+    /// Set for a far origin (see [`EdgeFrame::order_by_height_if_far`]).
+    far: Option<HeightOrder>,
 }
 
-/// Where a ball touches the traced part of an edge: its parameter and the touching event.
+/// An origin sphere larger than this many scene extents is far: seen from it, every point near
+/// the balls crowds into a tiny interval of m next to an asymptote, and the frame's vectors
+/// and κ keep too few digits to tell those points apart or even to say which side of the
+/// asymptote they are on.
+const FAR_ORIGIN_EXTENTS: f64 = 4.0;
+
+/// Where a ball touches the traced part of an edge: its parameter m (for a far frame, its height
+/// key; either way the larger comes first) and the touching event.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Touch {
     pub m: f64,
@@ -64,14 +74,14 @@ impl EdgeFrame {
         let tangent = tangent / a.abs().sqrt();
         let normal = n1 * (s / ell);
         let kappa = s * eta(normal, normal);
-        kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gate0: gates[0], kappa })
+        kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None })
     }
 
     /// Turns the frame so that walking forward leaves the cone of `start`, the fourth ball of the
     /// start vertex: ahead, the gates are closer than it. `None` when the start ball's cone is
     /// tangent to the edge here (its two tangent spheres coincide: undecidable direction).
     pub fn face_away_from(&mut self, start: DVec4) -> Option<()> {
-        let rate = eta(self.tangent, self.gate0 - start);
+        let rate = eta(self.tangent, self.gates[0] - start);
         if rate == 0.0 || !rate.is_finite() {
             return None;
         }
@@ -84,6 +94,18 @@ impl EdgeFrame {
     /// Faces the other way along the edge.
     pub fn reverse(&mut self) {
         self.tangent = -self.tangent;
+        if self.far.is_some() {
+            self.far = HeightOrder::new(self.gates, self.origin, self.tangent);
+        }
+    }
+
+    /// On an unbounded edge whose origin sphere is far compared with `extent` (the size of the
+    /// scene), finds touches with the four-ball solver, which works in the balls' coordinates,
+    /// and orders them by height over the gates' plane (`height_order.rs`) instead of by m.
+    /// Call after choosing the direction. Such searches cover no arc: every ball is a candidate.
+    pub fn order_by_height_if_far(&mut self, extent: f64) {
+        let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
+        self.far = if far { HeightOrder::new(self.gates, self.origin, self.tangent) } else { None };
     }
 
     pub fn is_closed(&self) -> bool {
@@ -109,7 +131,16 @@ impl EdgeFrame {
     /// The points ahead where ball event `e` touches the edge externally. For the start ball
     /// (`is_start`), whose cone passes through the origin, only the other root is sought.
     pub fn touches(&self, e: DVec4, is_start: bool, out: &mut Vec<Touch>) {
-        let g = self.gate0 - e;
+        if let Some(order) = &self.far {
+            let [g0, g1, g2] = self.gates;
+            if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
+                for y in solution.roots {
+                    push_by_height(order, y, e, out);
+                }
+            }
+            return;
+        }
+        let g = self.gates[0] - e;
         let a = eta(self.tangent, g);
         let b = eta(self.normal, g);
         if is_start {
@@ -130,6 +161,10 @@ impl EdgeFrame {
     /// The touch of ball event `e` at a point `y` known to be on the edge (the twin sphere of
     /// the start vertex), if it lies ahead: its parameter from the point's frame coordinates.
     pub fn touch_at(&self, y: DVec4, e: DVec4, out: &mut Vec<Touch>) {
+        if let Some(order) = &self.far {
+            push_by_height(order, y, e, out);
+            return;
+        }
         let u = y - self.origin;
         let alpha = eta(u, self.tangent) * eta(self.tangent, self.tangent);
         let nn = eta(self.normal, self.normal);
@@ -160,6 +195,9 @@ impl EdgeFrame {
     /// grow along the arc.
     pub fn cover(&self, until: Option<f64>, pieces: usize, out: &mut Vec<(DVec3, f64)>) -> bool {
         out.clear();
+        if self.far.is_some() {
+            return false;
+        }
         let lo = match until {
             Some(m) => m,
             None if self.is_closed() => f64::NEG_INFINITY,
@@ -226,6 +264,15 @@ impl EdgeFrame {
             }
         }
         (alpha, beta)
+    }
+}
+
+/// A touch at `y`, with its height key in place of m, if it lies ahead and is external.
+fn push_by_height(order: &HeightOrder, y: DVec4, e: DVec4, out: &mut Vec<Touch>) {
+    if let Some(key) = order.key(y) {
+        if y.is_finite() && predicates::is_future(y.w - e.w) {
+            out.push(Touch { m: key, point: y });
+        }
     }
 }
 

@@ -29,6 +29,7 @@ mod error;
 mod far;
 pub mod geometry;
 mod grid;
+mod height_order;
 mod hidden;
 mod infinity;
 mod minkowski;

@@ -56,6 +56,13 @@ pub fn is_ahead(m: f64, kappa: f64) -> bool {
     m > 0.0 && m * m + kappa > 0.0
 }
 
+/// Whether a point of an unbounded edge lies ahead of the start point, from how far it is
+/// beyond it in height over the gates' plane, in the walking direction (see `height_order.rs`).
+#[inline]
+pub fn is_ahead_by_height(ahead: f64) -> bool {
+    ahead > 0.0
+}
+
 /// Order of two points ahead on an edge by their parameters: the larger `m` comes first.
 /// Equal parameters (five balls tangent to one sphere) are ordered by ball index, so the choice
 /// is deterministic; the tracer's consistency checks catch a choice that breaks the graph.

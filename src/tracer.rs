@@ -94,6 +94,7 @@ impl<'a> Tracer<'a> {
         if frame.radius_rate() > 0.0 {
             frame.reverse();
         }
+        frame.order_by_height_if_far(self.extent);
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
@@ -269,6 +270,7 @@ impl<'a> Tracer<'a> {
         let mut frame =
             EdgeFrame::new(gates.map(ev), rec.event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
+        frame.order_by_height_if_far(self.extent);
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
