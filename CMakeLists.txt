@@ -1,8 +1,9 @@
 # evd as a CMake package.
 #
-# Builds the Rust crate with `cargo build --release --lib` (cargo decides what is stale, so the
-# cargo step runs on every build and is a no-op when nothing changed) and wraps the results in
-# imported targets:
+# Builds the Rust library with `cargo build --release --lib --package evd` (the package names
+# the library alone: the workspace's default members include the CLI in cli/, which the C
+# library does not need). Cargo decides what is stale, so the cargo step runs on every build
+# and is a no-op when nothing changed. The results are wrapped in imported targets:
 #
 #   evd::evd         shared library  libevd.so (SONAME libevd.so.<major>, set by build.rs)
 #   evd::evd_static  static library  libevd.a  (+ pthread, dl, m for the Rust std)
@@ -58,7 +59,7 @@ set(_evd_staged_a "${EVD_LIBRARY_DIR}/libevd.a")
 
 add_custom_target(evd_cargo ALL
   COMMAND ${CMAKE_COMMAND} -E env "CARGO_TARGET_DIR=${EVD_CARGO_TARGET_DIR}"
-          "${CARGO_EXECUTABLE}" build --release --lib
+          "${CARGO_EXECUTABLE}" build --release --lib --package evd
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${EVD_LIBRARY_DIR}"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_evd_cargo_out}/libevd.so" "${_evd_staged_so}"
@@ -69,7 +70,7 @@ add_custom_target(evd_cargo ALL
              "${_evd_staged_so}" "${_evd_staged_a}"
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   USES_TERMINAL
-  COMMENT "cargo build --release --lib (evd ${PROJECT_VERSION})"
+  COMMENT "cargo build --release --lib --package evd (evd ${PROJECT_VERSION})"
   VERBATIM)
 
 # Libraries the Rust standard library needs when evd is linked statically (glibc 2.34+ has

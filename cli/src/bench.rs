@@ -133,12 +133,13 @@ fn parse_measurement(line: &str) -> Option<Measurement> {
     (seen == 6).then_some(m)
 }
 
-/// The bundled-with-the-workspace large protein (GroEL–GroES, 58 870 balls), if present.
+/// The large protein of the shared data set beside the repository (GroEL–GroES, 58 870
+/// balls), if present. This crate lives in `<repo>/cli`, so the data is at `../../shared`.
 fn large_protein() -> PathBuf {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    manifest
-        .parent()
-        .unwrap_or(manifest)
+    let cli = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let repo = cli.parent().unwrap_or(cli);
+    repo.parent()
+        .unwrap_or(repo)
         .join("shared/data/balls/1aon.xyzr")
 }
 

@@ -42,7 +42,7 @@ fn stderr(o: &Output) -> String {
 }
 
 fn sample_text() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/1crn.xyzr")).unwrap()
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../data/1crn.xyzr")).unwrap()
 }
 
 /// A small input with a few vertices (the library's doc example), with comments and blanks.
@@ -354,7 +354,7 @@ fn stdin_dash_matches_file_and_default() {
         "stderr: {}",
         stderr(&from_stdin)
     );
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/1crn.xyzr");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/1crn.xyzr");
     let from_file = evd(&["vertices", path], None);
     assert_eq!(from_stdin.stdout, from_default.stdout);
     assert_eq!(from_file.stdout, from_default.stdout);

@@ -10,16 +10,10 @@
 //! bundled sample (crambin, 327 balls) is used. Exit status: 0 on success, 1 when the build or
 //! an output write fails, 2 for usage errors and bad input.
 
-// A crate root resolves `mod x;` next to itself, so the submodules in evd/ need #[path].
-#[path = "evd/args.rs"]
 mod args;
-#[path = "evd/bench.rs"]
 mod bench;
-#[path = "evd/input.rs"]
 mod input;
-#[path = "evd/json.rs"]
 mod json;
-#[path = "evd/output.rs"]
 mod output;
 
 use std::io::{self, BufWriter, Write};
@@ -29,7 +23,8 @@ use std::time::Instant;
 use args::{Command, RunArgs};
 use evd::Diagram;
 
-/// The bundled sample: crambin (PDB 1CRN), 327 balls. The path is relative to this file.
+/// The bundled sample: crambin (PDB 1CRN), 327 balls, from the repository's data/ (the path
+/// is relative to this file).
 pub const SAMPLE: &str = include_str!("../../data/1crn.xyzr");
 
 /// How the CLI can fail; each variant has its exit status.
