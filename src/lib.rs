@@ -32,6 +32,8 @@ mod grid;
 mod hidden;
 mod infinity;
 mod minkowski;
+#[cfg(feature = "molecule")]
+pub mod molecule;
 mod options;
 pub mod predicates;
 mod search;
