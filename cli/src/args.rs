@@ -3,6 +3,7 @@
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+use evd::molecule::{ReadOptions, Table};
 use evd::Options;
 
 use crate::Failure;
@@ -11,23 +12,39 @@ pub const HELP: &str = "\
 evd - Euclidean (additively weighted) Voronoi diagram of 3D balls
 
 Usage:
-  evd vertices [--grid-cell F] [FILE]   print the Voronoi vertices, one per line:
+  evd vertices [OPTIONS] [--labels] [FILE]  print the Voronoi vertices, one per line:
                                         `i j k l x y z r` (four ball indices, ascending,
-                                        0-based in input order; centre; signed radius)
-  evd stats [--grid-cell F] [FILE]      print counts and the build time as one JSON line
+                                        0-based in input order; centre; signed radius);
+                                        --labels: atom labels `A:ALA12:CA` for i j k l
+  evd stats [OPTIONS] [FILE]            print counts and the build time as one JSON line
+  evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
   evd bench [--max N] [--seed S]        time Diagram::build on random balls at protein
                                         density (n = 1e3, 1e4, 1e5, 1e6 up to N, default
                                         1e6; seed S, default 1) and on 1aon if present
   evd --help | -h                       print this help
   evd --version | -V                    print the version
 
-FILE is a text file with one ball `x y z r` per line, whitespace-separated; `#` starts a
-comment and blank lines are ignored. FILE `-` reads standard input. Without FILE the
-bundled sample (crambin, PDB 1CRN, 327 balls) is used.
+FILE, by extension:
+  .pdb .cif .mmcif (each also .gz)      a structure: one ball per atom, radius from --radii
+  anything else                         one ball `x y z r` per line, whitespace-separated;
+                                        `#` starts a comment, blank lines are ignored
+FILE `-` reads balls from standard input. Without FILE the bundled sample (crambin,
+PDB 1CRN, 327 balls) is used.
 
 Options:
   --grid-cell F   edge length of a spatial-grid cell; 0 (the default) picks one from the
                   ball density
+Structure options (.pdb/.cif input only):
+  --radii R       bondi (Bondi 1964, by element), mantina (Mantina et al. 2009, by
+                  element), protor (default: Tsai et al. 1999, by atom type), or a FILE
+                  of overrides: `ELEMENT R`, `RESIDUE ATOM R` (RESIDUE may be *) and
+                  `base bondi|mantina|protor|none` lines. Atoms no table covers get
+                  1.80 A; their count is reported on stderr
+  --model N       read model N (default: the first)
+  --hydrogens     keep hydrogen atoms (default: dropped)
+  --waters        keep waters (HOH, DOD, WAT, H2O, SOL, TIP3; default: dropped)
+  --no-hetatm     drop other HETATM records (ligands, ions; default: kept)
+  Alternate locations: the one with the highest occupancy is kept (the first on ties).
 
 Exit status: 0 on success, 1 if the build or writing the output fails, 2 for usage
 errors and bad input (reported as `evd: FILE:LINE: reason`).
@@ -43,10 +60,39 @@ pub enum Source {
     File(PathBuf),
 }
 
+/// Where atomic radii come from (`--radii`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum RadiiChoice {
+    Table(Table),
+    File(PathBuf),
+}
+
+/// The options that only apply to structure (PDB/mmCIF) input.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StructureArgs {
+    pub radii: RadiiChoice,
+    pub read: ReadOptions,
+    /// The structure options given on the command line, to reject them for `.xyzr` input.
+    pub given: Vec<&'static str>,
+}
+
+impl Default for StructureArgs {
+    fn default() -> Self {
+        StructureArgs {
+            radii: RadiiChoice::Table(Table::ProtOr),
+            read: ReadOptions::default(),
+            given: Vec::new(),
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunArgs {
     pub source: Source,
     pub options: Options,
+    pub structure: StructureArgs,
+    /// `vertices --labels`: atom labels instead of ball indices.
+    pub labels: bool,
 }
 
 /// What a `bench-one` child process measures.
@@ -62,6 +108,7 @@ pub enum Command {
     Version,
     Vertices(RunArgs),
     Stats(RunArgs),
+    Atoms(RunArgs),
     Bench {
         max: usize,
         seed: u64,
@@ -83,7 +130,7 @@ fn utf8(arg: &OsString) -> Result<&str, Failure> {
 pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
     let mut it = argv.into_iter();
     let Some(first) = it.next() else {
-        return Err(usage("missing command (vertices, stats or bench)"));
+        return Err(usage("missing command (vertices, stats, atoms or bench)"));
     };
     let rest: Vec<OsString> = it.collect();
     if rest.iter().any(|a| a == "--help" || a == "-h") && !rest.iter().any(|a| a == "--") {
@@ -92,53 +139,121 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
     match utf8(&first)? {
         "--help" | "-h" | "help" => Ok(Command::Help),
         "--version" | "-V" | "version" => Ok(Command::Version),
-        "vertices" => Ok(Command::Vertices(parse_run(rest)?)),
-        "stats" => Ok(Command::Stats(parse_run(rest)?)),
+        "vertices" => Ok(Command::Vertices(parse_run(rest, true)?)),
+        "stats" => Ok(Command::Stats(parse_run(rest, false)?)),
+        "atoms" => Ok(Command::Atoms(parse_run(rest, false)?)),
         "bench" => parse_bench(rest),
         "bench-one" => parse_bench_one(rest),
         other => Err(usage(format!("unknown command `{other}`"))),
     }
 }
 
-/// `[--grid-cell F] [--] [FILE]`
-fn parse_run(args: Vec<OsString>) -> Result<RunArgs, Failure> {
-    let mut options = Options::default();
+/// Options that take a value.
+const VALUE_OPTIONS: [&str; 3] = ["--grid-cell", "--radii", "--model"];
+
+/// `[--grid-cell F] [structure options] [--labels] [--] [FILE]`; `--labels` only where
+/// `labels_allowed` (the `vertices` command).
+fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failure> {
+    let mut run = RunArgs {
+        source: Source::Sample,
+        options: Options::default(),
+        structure: StructureArgs::default(),
+        labels: false,
+    };
     let mut file: Option<OsString> = None;
     let mut it = args.into_iter();
     let mut options_done = false;
     while let Some(arg) = it.next() {
-        let text = arg.to_str();
-        if !options_done && text == Some("--") {
-            options_done = true;
-        } else if !options_done && text == Some("--grid-cell") {
-            let value = it
-                .next()
-                .ok_or_else(|| usage("--grid-cell needs a value"))?;
-            options.grid_cell = parse_grid_cell(utf8(&value)?)?;
-        } else if let Some(value) = text
-            .filter(|_| !options_done)
-            .and_then(|t| t.strip_prefix("--grid-cell="))
-        {
-            options.grid_cell = parse_grid_cell(value)?;
-        } else if !options_done && text.is_some_and(|t| t.starts_with('-') && t != "-") {
-            return Err(usage(format!(
-                "unknown option `{}`",
-                text.unwrap_or_default()
-            )));
-        } else if file.is_some() {
-            return Err(usage(format!(
-                "unexpected argument {arg:?}: only one FILE is allowed"
-            )));
-        } else {
-            file = Some(arg);
+        let text = arg.to_str().filter(|_| !options_done);
+        match text {
+            Some("--") => options_done = true,
+            Some(t) if t.starts_with("--") => {
+                let (key, inline) = match t.split_once('=') {
+                    Some((k, v)) => (k, Some(v.to_owned())),
+                    None => (t, None),
+                };
+                let value = if VALUE_OPTIONS.contains(&key) {
+                    match inline {
+                        Some(v) => Some(v),
+                        None => Some(
+                            it.next()
+                                .ok_or_else(|| usage(format!("{key} needs a value")))
+                                .and_then(|v| utf8(&v).map(str::to_owned))?,
+                        ),
+                    }
+                } else if inline.is_some() {
+                    return Err(usage(format!("{key} takes no value")));
+                } else {
+                    None
+                };
+                apply_option(&mut run, key, value, labels_allowed)?;
+            }
+            Some(t) if t.starts_with('-') && t != "-" => {
+                return Err(usage(format!("unknown option `{t}`")))
+            }
+            _ if file.is_some() => {
+                return Err(usage(format!(
+                    "unexpected argument {arg:?}: only one FILE is allowed"
+                )))
+            }
+            _ => file = Some(arg),
         }
     }
-    let source = match file {
+    run.source = match file {
         None => Source::Sample,
         Some(f) if f == "-" => Source::Stdin,
         Some(f) => Source::File(PathBuf::from(f)),
     };
-    Ok(RunArgs { source, options })
+    Ok(run)
+}
+
+/// Sets one option; `value` is present exactly for the options in `VALUE_OPTIONS`.
+fn apply_option(
+    run: &mut RunArgs,
+    key: &str,
+    value: Option<String>,
+    labels_allowed: bool,
+) -> Result<(), Failure> {
+    let value = value.unwrap_or_default();
+    let s = &mut run.structure;
+    let name: &'static str = match key {
+        "--grid-cell" => {
+            run.options.grid_cell = parse_grid_cell(&value)?;
+            return Ok(());
+        }
+        "--labels" if labels_allowed => {
+            run.labels = true;
+            return Ok(());
+        }
+        "--labels" => return Err(usage("--labels applies to `vertices` only")),
+        "--radii" => {
+            s.radii = match Table::from_name(&value) {
+                Some(t) => RadiiChoice::Table(t),
+                None if value.is_empty() => return Err(usage("--radii needs a value")),
+                None => RadiiChoice::File(PathBuf::from(&value)),
+            };
+            "--radii"
+        }
+        "--model" => {
+            s.read.model = Some(parse_count(&value, "--model")?);
+            "--model"
+        }
+        "--hydrogens" => {
+            s.read.hydrogens = true;
+            "--hydrogens"
+        }
+        "--waters" => {
+            s.read.waters = true;
+            "--waters"
+        }
+        "--no-hetatm" => {
+            s.read.hetatm = false;
+            "--no-hetatm"
+        }
+        other => return Err(usage(format!("unknown option `{other}`"))),
+    };
+    s.given.push(name);
+    Ok(())
 }
 
 fn parse_grid_cell(text: &str) -> Result<f64, Failure> {
@@ -255,6 +370,35 @@ mod tests {
                 seed: 7
             }
         );
+        let Command::Atoms(r) = p(&[
+            "atoms",
+            "--radii=bondi",
+            "--model",
+            "3",
+            "--hydrogens",
+            "--waters",
+            "--no-hetatm",
+            "x.pdb",
+        ])
+        .unwrap() else {
+            panic!()
+        };
+        assert_eq!(r.structure.radii, RadiiChoice::Table(Table::Bondi1964));
+        let want = ReadOptions {
+            model: Some(3),
+            hydrogens: true,
+            waters: true,
+            hetatm: false,
+        };
+        assert_eq!(r.structure.read, want);
+        assert_eq!(r.structure.given.len(), 5);
+        let Command::Vertices(r) =
+            p(&["vertices", "--labels", "--radii", "my.txt", "a.cif"]).unwrap()
+        else {
+            panic!()
+        };
+        assert!(r.labels);
+        assert_eq!(r.structure.radii, RadiiChoice::File("my.txt".into()));
         assert_eq!(
             p(&["bench-one", "random", "1000", "3"]).unwrap(),
             Command::BenchOne(BenchInput::Random { n: 1000, seed: 3 })
@@ -271,6 +415,11 @@ mod tests {
             &["stats", "--grid-cell"],
             &["stats", "--grid-cell", "-1"],
             &["stats", "--grid-cell", "nan"],
+            &["stats", "--labels"],
+            &["atoms", "--model", "0"],
+            &["atoms", "--model"],
+            &["atoms", "--radii="],
+            &["atoms", "--waters=yes"],
             &["bench", "--max", "0"],
             &["bench", "--max", "1.5"],
             &["bench", "--seed", "-3"],

@@ -80,7 +80,10 @@ fn current_rss_kib() -> Option<u64> {
 pub fn run_one(what: &BenchInput) -> Result<(), Failure> {
     let balls = match what {
         BenchInput::Random { n, seed } => random_balls(*n, *seed),
-        BenchInput::File(path) => crate::input::read(&Source::File(path.clone()))?.1,
+        BenchInput::File(path) => {
+            let source = Source::File(path.clone());
+            crate::input::read(&source, &Default::default())?.balls
+        }
     };
     let before_kib = current_rss_kib().unwrap_or_else(peak_rss_kib);
     let start = Instant::now();

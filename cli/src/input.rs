@@ -1,14 +1,49 @@
-//! Reading balls: one `x y z r` per line, `#` comments, blank lines.
+//! Reading the input: a structure file (by extension, see `structure.rs`) or balls, one
+//! `x y z r` per line, `#` comments, blank lines.
 
 use std::io::Read;
 
+use evd::molecule::{self, Molecule};
 use evd::Ball;
 
-use crate::args::Source;
+use crate::args::{Source, StructureArgs};
 use crate::Failure;
 
-/// Reads and parses `source`; returns its display name (for messages) and the balls.
-pub fn read(source: &Source) -> Result<(String, Vec<Ball>), Failure> {
+/// What was read: a display name for messages, the balls, and for structure files the atoms.
+pub struct Input {
+    pub name: String,
+    pub balls: Vec<Ball>,
+    pub molecule: Option<Molecule>,
+}
+
+/// Reads `source`: a structure when its file name says so, balls otherwise. Structure
+/// options given for a ball file are a usage error rather than silently ignored.
+pub fn read(source: &Source, structure: &StructureArgs) -> Result<Input, Failure> {
+    if let Source::File(path) = source {
+        if molecule::is_molecule(path) {
+            let m = crate::structure::read(path, structure)?;
+            return Ok(Input {
+                name: path.display().to_string(),
+                balls: m.balls(),
+                molecule: Some(m),
+            });
+        }
+    }
+    if let Some(option) = structure.given.first() {
+        return Err(Failure::Usage(format!(
+            "{option} applies to structure input (.pdb, .cif, .mmcif, optionally .gz) only"
+        )));
+    }
+    let (name, balls) = read_balls(source)?;
+    Ok(Input {
+        name,
+        balls,
+        molecule: None,
+    })
+}
+
+/// Reads and parses `source` as balls; returns its display name (for messages) and the balls.
+pub fn read_balls(source: &Source) -> Result<(String, Vec<Ball>), Failure> {
     let (name, bytes) = match source {
         Source::Sample => (
             "<sample 1crn>".to_owned(),

@@ -1,4 +1,4 @@
-//! A minimal JSON object writer (numbers only: all the CLI needs).
+//! A minimal JSON object writer: numbers and strings, all the CLI needs.
 
 use std::fmt::Write;
 
@@ -40,6 +40,24 @@ impl Object {
         self
     }
 
+    /// A string value, escaped as JSON requires (quote, backslash, control characters).
+    pub fn string(mut self, key: &str, value: &str) -> Self {
+        self.key(key);
+        self.text.push('"');
+        for c in value.chars() {
+            match c {
+                '"' => self.text.push_str("\\\""),
+                '\\' => self.text.push_str("\\\\"),
+                c if (c as u32) < 0x20 => {
+                    let _ = write!(self.text, "\\u{:04x}", c as u32);
+                }
+                c => self.text.push(c),
+            }
+        }
+        self.text.push('"');
+        self
+    }
+
     pub fn finish(mut self) -> String {
         self.text.push('}');
         self.text
@@ -54,8 +72,9 @@ mod tests {
             .int("a", 3)
             .float("b", 0.25)
             .float("c", f64::NAN)
+            .string("d", "x \"y\" \\ \n")
             .finish();
-        assert_eq!(s, r#"{"a":3,"b":0.25,"c":null}"#);
+        assert_eq!(s, r#"{"a":3,"b":0.25,"c":null,"d":"x \"y\" \\ \u000a"}"#);
         assert_eq!(super::Object::new().finish(), "{}");
     }
 }

@@ -1,20 +1,24 @@
 //! `evd`, the command-line front end of the evd crate.
 //!
 //! ```text
-//! evd vertices [--grid-cell F] [FILE]   Voronoi vertices, one per line
-//! evd stats    [--grid-cell F] [FILE]   counts and build time, one JSON line
+//! evd vertices [OPTIONS] [--labels] [FILE]  Voronoi vertices, one per line
+//! evd stats    [OPTIONS] [FILE]   counts and build time, one JSON line
+//! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
 //! ```
 //!
-//! FILE holds one ball `x y z r` per line or is `-` for standard input; without FILE the
-//! bundled sample (crambin, 327 balls) is used. Exit status: 0 on success, 1 when the build or
-//! an output write fails, 2 for usage errors and bad input.
+//! FILE is a structure (`.pdb`, `.cif`, `.mmcif`, each optionally `.gz`), or holds one ball
+//! `x y z r` per line, or is `-` for standard input; without FILE the bundled sample (crambin,
+//! 327 balls) is used. Exit status: 0 on success, 1 when the build or an output write fails,
+//! 2 for usage errors and bad input.
 
 mod args;
+mod atoms;
 mod bench;
 mod input;
 mod json;
 mod output;
+mod structure;
 
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
@@ -70,28 +74,44 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
         Command::Help => emit(|out| out.write_all(args::HELP.as_bytes())),
         Command::Version => emit(|out| writeln!(out, "evd {}", evd::VERSION)),
         Command::Vertices(run) => {
-            let (d, _) = build(&run)?;
-            emit(|out| output::write_vertices(&d, out))
+            if run.labels
+                && !matches!(&run.source, args::Source::File(p) if evd::molecule::is_molecule(p))
+            {
+                return Err(Failure::Usage(
+                    "--labels needs atom identities: a .pdb or .cif FILE".into(),
+                ));
+            }
+            let (input, d, _) = build(&run)?;
+            let labels: Option<Vec<String>> = match (&input.molecule, run.labels) {
+                (Some(m), true) => Some(m.atoms.iter().map(|a| a.label()).collect()),
+                _ => None,
+            };
+            emit(|out| output::write_vertices(&d, labels.as_deref(), out))
         }
         Command::Stats(run) => {
-            let (d, seconds) = build(&run)?;
-            emit(|out| writeln!(out, "{}", output::stats_json(&d, seconds)))
+            let (input, d, seconds) = build(&run)?;
+            let json = output::stats_json(&d, seconds, input.molecule.as_ref());
+            emit(|out| writeln!(out, "{json}"))
+        }
+        Command::Atoms(run) => {
+            let input = input::read(&run.source, &run.structure)?;
+            emit(|out| atoms::write(&input, out))
         }
         Command::Bench { max, seed } => bench::run(max, seed),
         Command::BenchOne(what) => bench::run_one(&what),
     }
 }
 
-/// Reads the input and builds its diagram; returns the diagram and the seconds spent in
-/// `Diagram::build` alone.
-fn build(run: &RunArgs) -> Result<(Diagram, f64), Failure> {
-    let (name, balls) = input::read(&run.source)?;
+/// Reads the input and builds its diagram; returns the input, the diagram and the seconds
+/// spent in `Diagram::build` alone.
+fn build(run: &RunArgs) -> Result<(input::Input, Diagram, f64), Failure> {
+    let input = input::read(&run.source, &run.structure)?;
     let start = Instant::now();
-    let result = Diagram::build(&balls, &run.options);
+    let result = Diagram::build(&input.balls, &run.options);
     let seconds = start.elapsed().as_secs_f64();
     match result {
-        Ok(d) => Ok((d, seconds)),
-        Err(e) => Err(Failure::Build(format!("{name}: build failed: {e}"))),
+        Ok(d) => Ok((input, d, seconds)),
+        Err(e) => Err(Failure::Build(format!("{}: build failed: {e}", input.name))),
     }
 }
 

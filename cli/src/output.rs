@@ -3,6 +3,7 @@
 use std::cmp::Ordering;
 use std::io::{self, Write};
 
+use evd::molecule::Molecule;
 use evd::{Diagram, EdgeKind, Vertex};
 
 use crate::json;
@@ -24,24 +25,37 @@ fn vertex_order(a: &Vertex, b: &Vertex) -> Ordering {
         })
 }
 
-/// One line per vertex: `i j k l x y z r`, with 13 significant digits per number.
-pub fn write_vertices(d: &Diagram, out: &mut dyn Write) -> io::Result<()> {
+/// One line per vertex: `i j k l x y z r`, with 13 significant digits per number. With
+/// `labels` (one per ball), the four balls are written as their labels instead of indices;
+/// the order of the lines stays that of the indices.
+pub fn write_vertices(
+    d: &Diagram,
+    labels: Option<&[String]>,
+    out: &mut dyn Write,
+) -> io::Result<()> {
     let mut vertices: Vec<&Vertex> = d.vertices().iter().collect();
     vertices.sort_by(|a, b| vertex_order(a, b));
     for v in vertices {
-        let [i, j, k, l] = v.balls;
+        match labels {
+            Some(names) => {
+                let [i, j, k, l] = v.balls.map(|b| names[b as usize].as_str());
+                write!(out, "{i} {j} {k} {l}")?;
+            }
+            None => {
+                let [i, j, k, l] = v.balls;
+                write!(out, "{i} {j} {k} {l}")?;
+            }
+        }
         let [x, y, z] = v.center;
-        writeln!(
-            out,
-            "{i} {j} {k} {l} {x:.12e} {y:.12e} {z:.12e} {:.12e}",
-            v.radius
-        )?;
+        writeln!(out, " {x:.12e} {y:.12e} {z:.12e} {:.12e}", v.radius)?;
     }
     Ok(())
 }
 
-/// The `stats` object. `seconds` is the time of `Diagram::build` alone.
-pub fn stats_json(d: &Diagram, seconds: f64) -> String {
+/// The `stats` object. `seconds` is the time of `Diagram::build` alone. For a structure,
+/// `model`, `atoms_in_model`, `fallback_radii` (atoms that got the fallback radius) and
+/// `radii` (the sources) follow.
+pub fn stats_json(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> String {
     let mut by_kind = [0u64; 4];
     for e in d.edges() {
         let k = match e.kind {
@@ -57,7 +71,7 @@ pub fn stats_json(d: &Diagram, seconds: f64) -> String {
         .iter()
         .filter(|b| b.bounded && !b.hidden)
         .count();
-    json::Object::new()
+    let object = json::Object::new()
         .int("balls", d.balls().len() as u64)
         .int("hidden", d.hidden_count() as u64)
         .int("vertices", d.vertices().len() as u64)
@@ -69,6 +83,14 @@ pub fn stats_json(d: &Diagram, seconds: f64) -> String {
         .int("faces", d.faces().len() as u64)
         .int("bounded_regions", bounded as u64)
         .int("components", u64::from(d.components()))
-        .float("seconds", seconds)
-        .finish()
+        .float("seconds", seconds);
+    match molecule {
+        None => object.finish(),
+        Some(m) => object
+            .int("model", m.model as u64)
+            .int("atoms_in_model", m.report.atoms_in_model as u64)
+            .int("fallback_radii", m.report.fallbacks.total() as u64)
+            .string("radii", &m.report.radii)
+            .finish(),
+    }
 }
