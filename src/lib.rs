@@ -33,6 +33,8 @@ mod height_order;
 mod hidden;
 mod infinity;
 mod minkowski;
+#[cfg(feature = "molecule")]
+pub mod molecule;
 mod options;
 pub mod predicates;
 mod search;

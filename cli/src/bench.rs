@@ -80,7 +80,10 @@ fn current_rss_kib() -> Option<u64> {
 pub fn run_one(what: &BenchInput) -> Result<(), Failure> {
     let balls = match what {
         BenchInput::Random { n, seed } => random_balls(*n, *seed),
-        BenchInput::File(path) => crate::input::read(&Source::File(path.clone()))?.1,
+        BenchInput::File(path) => {
+            let source = Source::File(path.clone());
+            crate::input::read(&source, &Default::default())?.balls
+        }
     };
     let before_kib = current_rss_kib().unwrap_or_else(peak_rss_kib);
     let start = Instant::now();
@@ -133,12 +136,13 @@ fn parse_measurement(line: &str) -> Option<Measurement> {
     (seen == 6).then_some(m)
 }
 
-/// The bundled-with-the-workspace large protein (GroEL–GroES, 58 870 balls), if present.
+/// The large protein of the shared data set beside the repository (GroEL–GroES, 58 870
+/// balls), if present. This crate lives in `<repo>/cli`, so the data is at `../../shared`.
 fn large_protein() -> PathBuf {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    manifest
-        .parent()
-        .unwrap_or(manifest)
+    let cli = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let repo = cli.parent().unwrap_or(cli);
+    repo.parent()
+        .unwrap_or(repo)
         .join("shared/data/balls/1aon.xyzr")
 }
 
