@@ -20,3 +20,12 @@ pub struct Resolution {
     /// Unbounded edges, faces and regions are cut at this sphere.
     pub bound: Bound,
 }
+
+mod conic;
+mod edge_clip;
+mod edge_curve;
+mod trisector;
+
+pub use conic::{Conic, ConicKind};
+pub use edge_curve::{edge_point_radius, edge_polyline, EdgeCurve};
+pub use trisector::{equal_angle_tangent, planar_apollonius, trisector};

@@ -1,0 +1,207 @@
+//! A planar conic in space, in a normal form that stays well conditioned for every type.
+//!
+//! A conic other than a straight line is written from one of its vertices V (a point on its
+//! symmetry axis) as
+//!
+//! ```text
+//!     p = V + λ (a·A + b·U),      a² + κ b² = 2b,
+//! ```
+//!
+//! where A is the unit tangent at V, U the unit normal pointing into the curve, λ > 0 the radius
+//! of curvature at V and κ the shape (κ = 1 circle, κ > 0 ellipse, κ = 0 parabola, κ < 0 the
+//! branch of a hyperbola through V). The curve is parametrised by an angle θ:
+//!
+//! ```text
+//!     a = sin θ / D,   b = (1 − cos θ) / D,   D = cos²(θ/2) + κ sin²(θ/2),
+//! ```
+//!
+//! i.e. tan(θ/2) = b/a. On a circle θ is the central angle; on a parabola tan(θ/2) is the slope
+//! parameter. Closed conics use θ ∈ (−π, π] (2π-periodic); open ones θ ∈ (−θ_max, θ_max) with
+//! tan²(θ_max/2) = −1/κ (θ_max = π for the parabola), the ends at infinity. Nothing here divides
+//! by κ, so near-parabolas (huge ellipses or hyperbolas) are evaluated near their vertex without
+//! cancellation, unlike a centre-based form. The distance from V is 2λ|sin(θ/2)|/D, increasing in
+//! |θ| on open conics, which gives the exact parameter at which an open conic leaves a sphere
+//! around V. A straight line is `V + θ·A` with θ the signed distance from V.
+
+use glam::{DVec2, DVec3};
+
+/// The type of an edge's point set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum ConicKind {
+    /// A straight line (three equal radii).
+    Line = 0,
+    /// A circle (collinear gate centres).
+    Circle = 1,
+    Ellipse = 2,
+    Parabola = 3,
+    /// One branch of a hyperbola.
+    Hyperbola = 4,
+}
+
+/// A conic in the normal form above (a straight line when `lambda` is infinite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Conic {
+    pub(crate) kind: ConicKind,
+    /// The vertex V (for a line: its point in the gate-centre plane).
+    pub(crate) vertex: DVec3,
+    /// Unit tangent A at V: the direction of increasing θ there.
+    pub(crate) along: DVec3,
+    /// Unit normal U at V, towards the curve's concave side.
+    pub(crate) inward: DVec3,
+    /// Radius of curvature at V (infinite for a line).
+    pub(crate) lambda: f64,
+    /// Shape parameter κ (0 for a line, unused).
+    pub(crate) kappa: f64,
+}
+
+impl Conic {
+    pub fn kind(&self) -> ConicKind {
+        self.kind
+    }
+
+    pub fn is_straight(&self) -> bool {
+        self.kind == ConicKind::Line
+    }
+
+    /// Whether the conic is closed (circle or ellipse); θ is then 2π-periodic.
+    pub fn is_closed(&self) -> bool {
+        !self.is_straight() && self.kappa > 0.0
+    }
+
+    /// The supremum of |θ| over the conic: π for closed conics and parabolas, infinite for lines.
+    pub fn theta_max(&self) -> f64 {
+        if self.is_straight() {
+            f64::INFINITY
+        } else if self.kappa >= 0.0 {
+            std::f64::consts::PI
+        } else {
+            2.0 * (1.0 / (-self.kappa).sqrt()).atan()
+        }
+    }
+
+    /// The point at θ in the plane coordinates (along A, along U) relative to V.
+    pub fn plane_point(&self, theta: f64) -> DVec2 {
+        if self.is_straight() {
+            return DVec2::new(theta, 0.0);
+        }
+        let (s, c) = (theta / 2.0).sin_cos();
+        let d = c * c + self.kappa * s * s;
+        DVec2::new(2.0 * s * c, 2.0 * s * s) * (self.lambda / d)
+    }
+
+    /// A tangent vector at θ, pointing towards increasing θ, in plane coordinates. Its length is
+    /// not meaningful.
+    pub fn plane_tangent(&self, theta: f64) -> DVec2 {
+        if self.is_straight() {
+            return DVec2::X;
+        }
+        // The gradient of a² + κb² − 2b is 2(a, κb − 1); the tangent is its left-turned copy.
+        let q = self.plane_point(theta) / self.lambda;
+        DVec2::new(1.0 - self.kappa * q.y, q.x)
+    }
+
+    /// Maps plane coordinates relative to V into space.
+    pub fn to_space(&self, q: DVec2) -> DVec3 {
+        self.vertex + q.x * self.along + q.y * self.inward
+    }
+
+    /// Plane coordinates of (the projection of) a point of space.
+    pub fn to_plane(&self, p: DVec3) -> DVec2 {
+        let d = p - self.vertex;
+        DVec2::new(d.dot(self.along), d.dot(self.inward))
+    }
+
+    pub fn point(&self, theta: f64) -> DVec3 {
+        self.to_space(self.plane_point(theta))
+    }
+
+    /// A tangent vector in space at θ (towards increasing θ; length not meaningful).
+    pub fn tangent(&self, theta: f64) -> DVec3 {
+        let t = self.plane_tangent(theta);
+        t.x * self.along + t.y * self.inward
+    }
+
+    /// The parameter of a point on (or projected onto) the conic: tan(θ/2) = b/a. On a closed
+    /// conic the result is in (−π, π].
+    pub fn param_of(&self, p: DVec3) -> f64 {
+        let q = self.to_plane(p);
+        if self.is_straight() {
+            return q.x;
+        }
+        if q.x == 0.0 {
+            return if q.y > 0.0 { std::f64::consts::PI } else { 0.0 };
+        }
+        2.0 * (q.y / q.x).atan()
+    }
+
+    /// The parameter at signed distance `nu` from V on an open conic (sign = side of θ).
+    pub fn param_at_distance(&self, nu: f64) -> f64 {
+        if self.is_straight() {
+            return nu;
+        }
+        // 2λ s / (1 − (1 − κ) s²) = |ν| with s = |sin(θ/2)|, solved in the cancellation-free form.
+        let r = nu.abs();
+        let s = r / (self.lambda + (self.lambda * self.lambda + (1.0 - self.kappa) * r * r).sqrt());
+        (2.0 * s.min(1.0).asin()).copysign(nu)
+    }
+
+    /// Signed distance from V of the point at θ (the inverse of [`Conic::param_at_distance`]).
+    pub fn distance_at(&self, theta: f64) -> f64 {
+        if self.is_straight() {
+            return theta;
+        }
+        let (s, c) = (theta / 2.0).sin_cos();
+        2.0 * self.lambda * s / (c * c + self.kappa * s * s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn conic(kappa: f64) -> Conic {
+        Conic {
+            kind: ConicKind::Hyperbola,
+            vertex: DVec3::new(1.0, 2.0, 3.0),
+            along: DVec3::Z,
+            inward: DVec3::X,
+            lambda: 0.7,
+            kappa,
+        }
+    }
+
+    #[test]
+    fn points_satisfy_the_normal_form_and_invert() {
+        for kappa in [2.0, 1.0, 0.3, 0.0, -0.5, -4.0] {
+            let c = conic(kappa);
+            let tm = c.theta_max();
+            for i in 1..20 {
+                let theta = -tm + 2.0 * tm * i as f64 / 20.0;
+                let q = c.plane_point(theta) / c.lambda;
+                assert!((q.x * q.x + kappa * q.y * q.y - 2.0 * q.y).abs() < 1e-9 * (1.0 + q.length_squared()));
+                let back = c.param_of(c.point(theta));
+                assert!((back - theta).abs() < 1e-9, "κ {kappa}: {theta} -> {back}");
+                if !c.is_closed() {
+                    let nu = c.distance_at(theta);
+                    assert!((c.point(theta) - c.vertex).length() - nu.abs() < 1e-9 * (1.0 + nu.abs()));
+                    assert!((c.param_at_distance(nu) - theta).abs() < 1e-9);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn tangent_matches_finite_differences() {
+        for kappa in [1.5, 0.0, -2.0] {
+            let c = conic(kappa);
+            for theta in [-1.0, -0.2, 0.0, 0.4, 1.1] {
+                let h = 1e-6;
+                let fd = (c.point(theta + h) - c.point(theta - h)) / (2.0 * h);
+                let t = c.tangent(theta);
+                assert!(fd.cross(t).length() < 1e-6 * fd.length() * t.length(), "κ {kappa} θ {theta}");
+                assert!(fd.dot(t) > 0.0);
+            }
+        }
+    }
+}

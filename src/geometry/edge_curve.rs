@@ -1,0 +1,265 @@
+//! The point set of one Voronoi edge: its trisector conic and the part of it the edge covers.
+//!
+//! The part is a parameter interval of the conic's θ (see [`Conic`]) traversed from `from` to
+//! `to` (either way round):
+//! - Segment: from the start vertex to the end vertex. On a closed conic the start vertex's fourth
+//!   ball (the one not among the gates) decides the way round: the edge leaves the start in the
+//!   direction in which that ball gets farther than the gates (the tracer's rule). On an open
+//!   conic the arc between the two vertices is unique.
+//! - Ray: from the start vertex to infinity, leaving by the same rule.
+//! - Line: the whole open conic, in the direction of increasing θ: it crosses the gate-centre
+//!   plane at the conic's vertex in the direction of N = (c1 − c0) × (c2 − c0), gates in
+//!   ascending index order (for three equal radii the line runs along N).
+//! - Closed: the whole closed conic once round, from its vertex (a point in the gate-centre
+//!   plane), in the direction of increasing θ.
+//!
+//! Unbounded parts are cut at the bound sphere as described in `edge_clip.rs`.
+
+use super::conic::{Conic, ConicKind};
+use super::edge_clip::clip;
+use super::trisector::{radius_at, trisector};
+use super::Resolution;
+use crate::{Ball, Diagram, EdgeKind, Vertex, NONE};
+use glam::DVec3;
+use std::f64::consts::TAU;
+
+/// Uniform pieces a sampled full turn starts from, before chords are refined.
+const PIECES_PER_TURN: f64 = 32.0;
+/// Deepest bisection of one piece while refining chords.
+const MAX_DEPTH: u32 = 40;
+
+/// An edge's exact point set: a part of the conic of points equidistant from its gates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EdgeCurve {
+    conic: Conic,
+    gates: [Ball; 3],
+    gate_ids: [u32; 3],
+    edge_kind: EdgeKind,
+    from: f64,
+    to: f64,
+    /// The ends that lie at infinity (`from`/`to` then only give the direction).
+    open_from: bool,
+    open_to: bool,
+    /// The exact end points, when they are vertices.
+    start_point: Option<DVec3>,
+    end_point: Option<DVec3>,
+}
+
+impl Diagram {
+    /// The exact curve of edge `e`: `None` when `e` is out of range or its gates are degenerate
+    /// (no well-defined conic).
+    pub fn edge_curve(&self, e: usize) -> Option<EdgeCurve> {
+        EdgeCurve::of(self, e)
+    }
+}
+
+/// The points of edge `edge` from its start to its end (see the module doc for the direction of
+/// vertex-less edges), consecutive points at most `res.max_edge_length` apart (not refined when
+/// that is not a positive finite number), unbounded parts cut at `res.bound` with the points on
+/// the sphere included. Segments begin and end exactly at their vertex centres; a Closed edge
+/// repeats its first point at the end. Empty when the edge does not exist, is degenerate, or its
+/// unbounded part misses the bound ball.
+pub fn edge_polyline(d: &Diagram, edge: usize, res: &Resolution) -> Vec<[f64; 3]> {
+    d.edge_curve(edge).map(|c| c.polyline(res)).unwrap_or_default()
+}
+
+/// The signed radius of the sphere centred at `p` touching the three gates of edge `edge` (the
+/// mean of |p − c_i| − r_i over the gates): the distance from a sample of the edge to its
+/// gates. `None` when the edge does not exist.
+pub fn edge_point_radius(d: &Diagram, edge: usize, p: [f64; 3]) -> Option<f64> {
+    let gates = gates_of(d, edge)?;
+    Some(radius_at(&gates, DVec3::from_array(p)))
+}
+
+fn gates_of(d: &Diagram, e: usize) -> Option<[Ball; 3]> {
+    let edge = d.edges().get(e)?;
+    Some(edge.gates.map(|g| d.balls()[g as usize]))
+}
+
+impl EdgeCurve {
+    fn of(d: &Diagram, e: usize) -> Option<EdgeCurve> {
+        let edge = *d.edges().get(e)?;
+        let gates = gates_of(d, e)?;
+        let conic = trisector(&gates)?;
+        let vertex = |i: u32| (i != NONE).then(|| d.vertices()[i as usize]);
+        let (start, end) = (vertex(edge.start), vertex(edge.end));
+        let mut curve = EdgeCurve {
+            conic,
+            gates,
+            gate_ids: edge.gates,
+            edge_kind: edge.kind,
+            from: 0.0,
+            to: 0.0,
+            open_from: false,
+            open_to: false,
+            start_point: start.map(|v| DVec3::from_array(v.center)),
+            end_point: end.map(|v| DVec3::from_array(v.center)),
+        };
+        match edge.kind {
+            EdgeKind::Segment => curve.set_segment(d, &start?, &end?)?,
+            EdgeKind::Ray => curve.set_ray(d, &start?)?,
+            EdgeKind::Line => curve.set_whole_open()?,
+            EdgeKind::Closed => curve.set_whole_closed()?,
+        }
+        Some(curve)
+    }
+
+    fn set_segment(&mut self, d: &Diagram, start: &Vertex, end: &Vertex) -> Option<()> {
+        self.from = self.conic.param_of(self.start_point?);
+        let end_param = self.conic.param_of(self.end_point?);
+        if !self.conic.is_closed() {
+            self.to = end_param;
+            return Some(());
+        }
+        let way = self.leaving_way(d, start)?;
+        let mut sweep = (way * (end_param - self.from)).rem_euclid(TAU);
+        if sweep == 0.0 && start.center != end.center {
+            sweep = TAU;
+        }
+        self.to = self.from + way * sweep;
+        Some(())
+    }
+
+    fn set_ray(&mut self, d: &Diagram, start: &Vertex) -> Option<()> {
+        if self.conic.is_closed() {
+            return None;
+        }
+        self.from = self.conic.param_of(self.start_point?);
+        self.to = self.leaving_way(d, start)? * self.conic.theta_max();
+        self.open_to = true;
+        Some(())
+    }
+
+    fn set_whole_open(&mut self) -> Option<()> {
+        if self.conic.is_closed() {
+            return None;
+        }
+        let tm = self.conic.theta_max();
+        (self.from, self.to, self.open_from, self.open_to) = (-tm, tm, true, true);
+        Some(())
+    }
+
+    fn set_whole_closed(&mut self) -> Option<()> {
+        if !self.conic.is_closed() {
+            return None;
+        }
+        (self.from, self.to) = (0.0, TAU);
+        Some(())
+    }
+
+    /// +1 or −1: the way of θ in which the edge leaves vertex `v`, where the vertex's fourth ball
+    /// gets farther than the gates. Moving along τ changes |p − c| − r at the rate τ·n with n the
+    /// unit vector from c to p; that rate is the same for the three gates.
+    fn leaving_way(&self, d: &Diagram, v: &Vertex) -> Option<f64> {
+        let fourth = self.fourth_ball(d, v)?;
+        let p = DVec3::from_array(v.center);
+        let unit_from = |b: &Ball| (p - DVec3::from_array(b.center)).normalize_or_zero();
+        let gate_mean = self.gates.iter().map(unit_from).sum::<DVec3>() / 3.0;
+        let tau = self.conic.tangent(self.conic.param_of(p));
+        let rate = tau.dot(unit_from(&fourth) - gate_mean);
+        (rate != 0.0 && rate.is_finite()).then(|| rate.signum())
+    }
+
+    fn fourth_ball(&self, d: &Diagram, v: &Vertex) -> Option<Ball> {
+        let id = v.balls.iter().copied().find(|b| !self.gate_ids.contains(b))?;
+        Some(d.balls()[id as usize])
+    }
+
+    pub fn conic(&self) -> &Conic {
+        &self.conic
+    }
+
+    /// The conic type of the edge's point set.
+    pub fn kind(&self) -> ConicKind {
+        self.conic.kind()
+    }
+
+    pub fn edge_kind(&self) -> EdgeKind {
+        self.edge_kind
+    }
+
+    pub fn gates(&self) -> &[Ball; 3] {
+        &self.gates
+    }
+
+    /// The edge's parameter interval (from, to) on its conic; ends at infinity are given as the
+    /// limit ±θ_max (or ±∞ for a straight line).
+    pub fn range(&self) -> (f64, f64) {
+        (self.from, self.to)
+    }
+
+    /// The part of the edge kept inside `bound` (all of it for Segments and Closed edges).
+    pub fn clipped(&self, bound: &super::Bound) -> Option<(f64, f64)> {
+        if !self.open_from && !self.open_to {
+            return Some((self.from, self.to));
+        }
+        clip(&self.conic, self.from, self.to, self.open_from, self.open_to, bound)
+    }
+
+    /// Whether parameter θ lies on the edge (ignoring any bound), within `slack` in θ.
+    pub fn contains_param(&self, theta: f64, slack: f64) -> bool {
+        let (lo, hi) = if self.from <= self.to { (self.from, self.to) } else { (self.to, self.from) };
+        if self.conic.is_closed() {
+            let shift = (theta - lo + slack).rem_euclid(TAU) - slack;
+            return shift <= hi - lo + slack;
+        }
+        theta >= lo - slack && theta <= hi + slack
+    }
+
+    /// The point of the edge's conic at parameter θ.
+    pub fn point(&self, theta: f64) -> [f64; 3] {
+        self.conic.point(theta).to_array()
+    }
+
+    /// The signed radius of the sphere touching the gates centred at `p`.
+    pub fn radius_at(&self, p: [f64; 3]) -> f64 {
+        radius_at(&self.gates, DVec3::from_array(p))
+    }
+
+    /// See [`edge_polyline`].
+    pub fn polyline(&self, res: &Resolution) -> Vec<[f64; 3]> {
+        let Some((a, b)) = self.clipped(&res.bound) else { return Vec::new() };
+        let max_len = res.max_edge_length;
+        let pieces = ((b - a).abs() / TAU * PIECES_PER_TURN).ceil().max(1.0) as usize;
+        let mut out = vec![self.conic.point(a)];
+        for i in 0..pieces {
+            let t0 = a + (b - a) * i as f64 / pieces as f64;
+            let t1 = if i + 1 == pieces { b } else { a + (b - a) * (i + 1) as f64 / pieces as f64 };
+            self.refine(t0, t1, self.conic.point(t1), max_len, MAX_DEPTH, &mut out);
+        }
+        self.pin_ends(a, b, &mut out);
+        out.into_iter().map(|p| p.to_array()).collect()
+    }
+
+    /// Appends points after the one at `t0` up to `p1` (the point at `t1`), bisecting in θ until
+    /// every chord is at most `max_len`.
+    fn refine(&self, t0: f64, t1: f64, p1: DVec3, max_len: f64, depth: u32, out: &mut Vec<DVec3>) {
+        let p0 = *out.last().unwrap();
+        if depth == 0 || !(max_len > 0.0) || (p1 - p0).length() <= max_len {
+            out.push(p1);
+            return;
+        }
+        let mid = 0.5 * (t0 + t1);
+        self.refine(t0, mid, self.conic.point(mid), max_len, depth - 1, out);
+        self.refine(mid, t1, p1, max_len, depth - 1, out);
+    }
+
+    /// Replaces the ends by the exact vertex centres (when they are kept) and closes loops.
+    fn pin_ends(&self, a: f64, b: f64, out: &mut [DVec3]) {
+        let n = out.len();
+        if let Some(p) = self.start_point.filter(|_| a == self.from) {
+            out[0] = p;
+        }
+        if let Some(p) = self.end_point.filter(|_| b == self.to) {
+            out[n - 1] = p;
+        }
+        if self.edge_kind == EdgeKind::Closed {
+            out[n - 1] = out[0];
+        }
+    }
+
+    /// Whether the edge's part on its conic is a whole closed conic.
+    pub fn is_loop(&self) -> bool {
+        self.edge_kind == EdgeKind::Closed
+    }
+}
