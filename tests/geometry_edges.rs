@@ -8,7 +8,7 @@
 mod common;
 
 use common::*;
-use evd::geometry::{edge_point_radius, edge_polyline, ConicKind};
+use evd::geometry::{edge_point_radius, edge_polyline, equal_angle_tangent, ConicKind, RationalBezier, EDGE_ARC_MAX_TURN};
 use evd::{Ball, Bound, Diagram, EdgeKind, Options, Resolution};
 
 const REL: f64 = 1e-9;
@@ -41,6 +41,8 @@ fn random_scenes() -> Vec<(String, Scene)> {
         out.push((format!("equal {seed}"), scene(random_balls(&mut rng, 40, 10.0, 1.0, 1.0))));
         out.push((format!("unequal {seed}"), scene(random_balls(&mut rng, 40, 10.0, 0.2, 2.0))));
         out.push((format!("molecular {seed}"), scene(molecular_balls(&mut rng, 120))));
+        // Radii over two orders of magnitude: many elliptic segments and closed edges.
+        out.push((format!("wide {seed}"), scene(random_balls(&mut rng, 60, 10.0, 0.05, 3.0))));
     }
     out
 }
@@ -161,6 +163,153 @@ fn equal_radii_give_straight_edges() {
             let along = dot(off, axis) / dot(axis, axis);
             let gap = norm(sub(off, [axis[0] * along, axis[1] * along, axis[2] * along]));
             assert!(gap <= REL * s.scale, "edge {e}: {gap:e} off the straight line");
+        }
+    }
+}
+
+/// Samples of a Bézier curve, u = 0, 1/16, ..., 1.
+fn bezier_samples(b: &RationalBezier) -> Vec<[f64; 3]> {
+    (0..=16).map(|i| b.point(i as f64 / 16.0)).collect()
+}
+
+/// Every sample is on the edge, and on the part of the conic the edge covers.
+fn check_bezier_points(name: &str, s: &Scene, e: usize, curves: &[RationalBezier], what: &str) -> f64 {
+    let curve = s.d.edge_curve(e).unwrap();
+    let line = edge_polyline(&s.d, e, &s.res);
+    let mut worst: f64 = 0.0;
+    for b in curves {
+        for p in bezier_samples(b) {
+            worst = worst.max(check_sample(s, e, p, &format!("{name} {what}")));
+            let theta = curve.conic().param_of_point(p);
+            assert!(curve.contains_param(theta, 1e-9), "{name} {what} edge {e}: θ {theta} outside {:?}", curve.range());
+            let near = line.iter().map(|&q| dist(p, q)).fold(f64::INFINITY, f64::min);
+            assert!(near <= s.res.max_edge_length, "{name} {what} edge {e}: {near} from the polyline");
+        }
+    }
+    worst
+}
+
+fn turning(b: &RationalBezier) -> f64 {
+    let (t0, t2) = (sub(b.p[1], b.p[0]), sub(b.p[2], b.p[1]));
+    (dot(t0, t2) / (norm(t0) * norm(t2))).clamp(-1.0, 1.0).acos()
+}
+
+/// Arcs of every edge: positive weights, bounded turning, joined end to end from the polyline's
+/// first point to its last, on the edge.
+fn check_arcs(name: &str, s: &Scene) -> f64 {
+    let mut worst: f64 = 0.0;
+    for e in 0..s.d.edges().len() {
+        let arcs = s.d.edge_curve(e).unwrap().arcs(&s.res);
+        let line = edge_polyline(&s.d, e, &s.res);
+        assert_eq!(arcs.is_empty(), line.is_empty(), "{name} edge {e}");
+        let (Some(first), Some(last)) = (arcs.first(), arcs.last()) else { continue };
+        assert_eq!(first.p[0], line[0], "{name} edge {e}: arcs start");
+        assert_eq!(last.p[2], *line.last().unwrap(), "{name} edge {e}: arcs end");
+        for pair in arcs.windows(2) {
+            assert_eq!(pair[0].p[2], pair[1].p[0], "{name} edge {e}: arcs not joined");
+        }
+        for a in &arcs {
+            assert!(a.w1 > 0.0, "{name} edge {e}: weight {}", a.w1);
+            assert!(turning(a) <= EDGE_ARC_MAX_TURN + 1e-9, "{name} edge {e}: turns {}", turning(a));
+        }
+        worst = worst.max(check_bezier_points(name, s, e, &arcs, "arc"));
+    }
+    worst
+}
+
+/// The paper's curve of every Segment: from vertex to vertex, on the segment.
+fn check_paper_beziers(name: &str, s: &Scene) -> (f64, usize, usize) {
+    let (mut worst, mut negative, mut split) = (0.0f64, 0, 0);
+    for (e, edge) in s.d.edges().iter().enumerate() {
+        let Some(curves) = s.d.edge_bezier(e) else {
+            assert_ne!(edge.kind, EdgeKind::Segment, "{name} edge {e}: no Bézier for a segment");
+            continue;
+        };
+        let vertex = |i: u32| s.d.vertices()[i as usize].center;
+        assert_eq!(curves[0].p[0], vertex(edge.start), "{name} edge {e}");
+        assert_eq!(curves.last().unwrap().p[2], vertex(edge.end), "{name} edge {e}");
+        negative += curves.iter().filter(|c| c.w1 < 0.0).count();
+        split += usize::from(curves.len() > 1);
+        worst = worst.max(check_bezier_points(name, s, e, &curves, "paper"));
+    }
+    (worst, negative, split)
+}
+
+#[test]
+fn bezier_arcs_and_paper_curves_lie_on_their_edges() {
+    for (name, s) in random_scenes() {
+        let arcs = check_arcs(&name, &s);
+        let (paper, negative, split) = check_paper_beziers(&name, &s);
+        println!("{name}: worst relative error arcs {arcs:e}, paper {paper:e}; {negative} negative weights, {split} split");
+    }
+}
+
+#[test]
+fn protein_bezier_arcs_and_paper_curves_lie_on_their_edges() {
+    let s = protein();
+    let arcs = check_arcs("1crn", &s);
+    let (paper, negative, split) = check_paper_beziers("1crn", &s);
+    println!("1crn: worst relative error arcs {arcs:e}, paper {paper:e}; {negative} negative weights, {split} split");
+}
+
+/// The paper's Theorem 1: the tangent at a vertex makes equal angles with the unit vectors from
+/// the vertex to the three gate centres; and it is the tangent of the computed conic.
+#[test]
+fn tangents_make_equal_angles_with_the_gate_centres() {
+    let mut checked = 0;
+    for (name, s) in random_scenes() {
+        for (e, edge) in s.d.edges().iter().enumerate() {
+            let curve = s.d.edge_curve(e).unwrap();
+            for v in [edge.start, edge.end].into_iter().filter(|&v| v != evd::NONE) {
+                let p = s.d.vertices()[v as usize].center;
+                let t = curve.tangent_at(p);
+                let t = [t[0] / norm(t), t[1] / norm(t), t[2] / norm(t)];
+                let cosines = edge.gates.map(|g| {
+                    let u = sub(s.balls[g as usize].center, p);
+                    dot(t, u) / norm(u)
+                });
+                for c in &cosines[1..] {
+                    assert!((c - cosines[0]).abs() <= 1e-9, "{name} edge {e}: cosines {cosines:?}");
+                }
+                let gates = edge.gates.map(|g| s.balls[g as usize]);
+                let tri = equal_angle_tangent(&gates, p).unwrap();
+                assert!(norm(cross(tri, t)) <= 1e-7, "{name} edge {e}: {tri:?} vs {t:?}");
+                checked += 1;
+            }
+        }
+    }
+    println!("{checked} vertex tangents");
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+/// Three balls on a line and three not on a line, each alone: one Closed edge, a circle around
+/// the axis and an ellipse, sampled as a loop on the trisector.
+#[test]
+fn closed_edges_form_loops() {
+    let big_brothers = |y: f64| vec![
+        Ball::new([-3.0, 0.0, 0.0], 2.5),
+        Ball::new([3.0, y, 0.0], 2.5),
+        Ball::new([0.0, 0.0, 0.0], 0.3),
+    ];
+    for (y, kind) in [(0.0, ConicKind::Circle), (0.5, ConicKind::Ellipse)] {
+        let s = scene(big_brothers(y));
+        assert_eq!(s.d.edges().len(), 1);
+        assert_eq!(s.d.edges()[0].kind, EdgeKind::Closed);
+        assert_eq!(s.d.edge_curve(0).unwrap().kind(), kind);
+        check_polylines(&format!("{kind:?}"), &s);
+        check_arcs(&format!("{kind:?}"), &s);
+        let line = edge_polyline(&s.d, 0, &s.res);
+        let length: f64 = line.windows(2).map(|w| dist(w[0], w[1])).sum();
+        if kind == ConicKind::Circle {
+            let axis_dist = |p: [f64; 3]| (p[1] * p[1] + p[2] * p[2]).sqrt();
+            let rho = axis_dist(line[0]);
+            for &p in &line {
+                assert!((axis_dist(p) - rho).abs() <= REL * s.scale && (p[0] - line[0][0]).abs() <= REL * s.scale);
+            }
+            assert!(length <= 2.0 * std::f64::consts::PI * rho && length >= 0.99 * 2.0 * std::f64::consts::PI * rho);
         }
     }
 }

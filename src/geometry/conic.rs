@@ -60,6 +60,52 @@ impl Conic {
         self.kind
     }
 
+    /// The vertex V the normal form is written from.
+    pub fn vertex(&self) -> [f64; 3] {
+        self.vertex.to_array()
+    }
+
+    /// The unit tangent A and the unit inward normal U at the vertex.
+    pub fn axes(&self) -> ([f64; 3], [f64; 3]) {
+        (self.along.to_array(), self.inward.to_array())
+    }
+
+    /// λ: the radius of curvature at the vertex (infinite for a line).
+    pub fn lambda(&self) -> f64 {
+        self.lambda
+    }
+
+    /// κ: the shape (1 circle, > 0 ellipse, 0 parabola, < 0 hyperbola; 0 for a line).
+    pub fn kappa(&self) -> f64 {
+        self.kappa
+    }
+
+    /// The point at parameter θ.
+    pub fn point_at(&self, theta: f64) -> [f64; 3] {
+        self.point(theta).to_array()
+    }
+
+    /// A tangent vector at θ pointing towards increasing θ (not normalised).
+    pub fn tangent_at(&self, theta: f64) -> [f64; 3] {
+        self.tangent(theta).to_array()
+    }
+
+    /// The parameter of a point on the conic (of its projection onto the conic's plane).
+    pub fn param_of_point(&self, p: [f64; 3]) -> f64 {
+        self.param_of(DVec3::from_array(p))
+    }
+
+    /// Whether θ lies between θ0 and θ1 within `slack` (modulo 2π on a closed conic, where the
+    /// way runs from the smaller to the larger of the two).
+    pub(crate) fn param_between(&self, theta: f64, t0: f64, t1: f64, slack: f64) -> bool {
+        let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        if self.is_closed() {
+            let shift = (theta - lo + slack).rem_euclid(std::f64::consts::TAU) - slack;
+            return shift <= hi - lo + slack;
+        }
+        theta >= lo - slack && theta <= hi + slack
+    }
+
     pub fn is_straight(&self) -> bool {
         self.kind == ConicKind::Line
     }
@@ -81,7 +127,7 @@ impl Conic {
     }
 
     /// The point at θ in the plane coordinates (along A, along U) relative to V.
-    pub fn plane_point(&self, theta: f64) -> DVec2 {
+    pub(crate) fn plane_point(&self, theta: f64) -> DVec2 {
         if self.is_straight() {
             return DVec2::new(theta, 0.0);
         }
@@ -92,7 +138,7 @@ impl Conic {
 
     /// A tangent vector at θ, pointing towards increasing θ, in plane coordinates. Its length is
     /// not meaningful.
-    pub fn plane_tangent(&self, theta: f64) -> DVec2 {
+    pub(crate) fn plane_tangent(&self, theta: f64) -> DVec2 {
         if self.is_straight() {
             return DVec2::X;
         }
@@ -102,29 +148,29 @@ impl Conic {
     }
 
     /// Maps plane coordinates relative to V into space.
-    pub fn to_space(&self, q: DVec2) -> DVec3 {
+    pub(crate) fn to_space(&self, q: DVec2) -> DVec3 {
         self.vertex + q.x * self.along + q.y * self.inward
     }
 
     /// Plane coordinates of (the projection of) a point of space.
-    pub fn to_plane(&self, p: DVec3) -> DVec2 {
+    pub(crate) fn to_plane(&self, p: DVec3) -> DVec2 {
         let d = p - self.vertex;
         DVec2::new(d.dot(self.along), d.dot(self.inward))
     }
 
-    pub fn point(&self, theta: f64) -> DVec3 {
+    pub(crate) fn point(&self, theta: f64) -> DVec3 {
         self.to_space(self.plane_point(theta))
     }
 
     /// A tangent vector in space at θ (towards increasing θ; length not meaningful).
-    pub fn tangent(&self, theta: f64) -> DVec3 {
+    pub(crate) fn tangent(&self, theta: f64) -> DVec3 {
         let t = self.plane_tangent(theta);
         t.x * self.along + t.y * self.inward
     }
 
     /// The parameter of a point on (or projected onto) the conic: tan(θ/2) = b/a. On a closed
     /// conic the result is in (−π, π].
-    pub fn param_of(&self, p: DVec3) -> f64 {
+    pub(crate) fn param_of(&self, p: DVec3) -> f64 {
         let q = self.to_plane(p);
         if self.is_straight() {
             return q.x;
@@ -136,7 +182,7 @@ impl Conic {
     }
 
     /// The parameter at signed distance `nu` from V on an open conic (sign = side of θ).
-    pub fn param_at_distance(&self, nu: f64) -> f64 {
+    pub(crate) fn param_at_distance(&self, nu: f64) -> f64 {
         if self.is_straight() {
             return nu;
         }
@@ -147,7 +193,7 @@ impl Conic {
     }
 
     /// Signed distance from V of the point at θ (the inverse of [`Conic::param_at_distance`]).
-    pub fn distance_at(&self, theta: f64) -> f64 {
+    pub(crate) fn distance_at(&self, theta: f64) -> f64 {
         if self.is_straight() {
             return theta;
         }

@@ -198,12 +198,14 @@ impl EdgeCurve {
 
     /// Whether parameter θ lies on the edge (ignoring any bound), within `slack` in θ.
     pub fn contains_param(&self, theta: f64, slack: f64) -> bool {
-        let (lo, hi) = if self.from <= self.to { (self.from, self.to) } else { (self.to, self.from) };
-        if self.conic.is_closed() {
-            let shift = (theta - lo + slack).rem_euclid(TAU) - slack;
-            return shift <= hi - lo + slack;
-        }
-        theta >= lo - slack && theta <= hi + slack
+        self.conic.param_between(theta, self.from, self.to, slack)
+    }
+
+    /// The unit tangent of the conic at (the projection of) `p`, pointing along the edge.
+    pub fn tangent_at(&self, p: [f64; 3]) -> [f64; 3] {
+        let t = self.conic.tangent(self.conic.param_of(DVec3::from_array(p)));
+        let way = if self.to >= self.from { 1.0 } else { -1.0 };
+        (way * t.normalize()).to_array()
     }
 
     /// The point of the edge's conic at parameter θ.
@@ -256,6 +258,29 @@ impl EdgeCurve {
         if self.edge_kind == EdgeKind::Closed {
             out[n - 1] = out[0];
         }
+    }
+
+    /// A Segment of `gates`' trisector from θ `from` to `to`, for tests of the Bézier forms.
+    #[cfg(test)]
+    pub(crate) fn test_segment(gates: [Ball; 3], from: f64, to: f64) -> EdgeCurve {
+        let conic = trisector(&gates).unwrap();
+        EdgeCurve {
+            conic,
+            gates,
+            gate_ids: [0, 1, 2],
+            edge_kind: EdgeKind::Segment,
+            from,
+            to,
+            open_from: false,
+            open_to: false,
+            start_point: Some(conic.point(from)),
+            end_point: Some(conic.point(to)),
+        }
+    }
+
+    /// The exact end points that are vertices: (start, end).
+    pub(crate) fn vertex_ends(&self) -> (Option<DVec3>, Option<DVec3>) {
+        (self.start_point, self.end_point)
     }
 
     /// Whether the edge's part on its conic is a whole closed conic.

@@ -21,11 +21,15 @@ pub struct Resolution {
     pub bound: Bound,
 }
 
+mod bezier;
 mod conic;
+mod edge_bezier;
 mod edge_clip;
 mod edge_curve;
 mod trisector;
 
+pub use bezier::RationalBezier;
 pub use conic::{Conic, ConicKind};
+pub use edge_bezier::EDGE_ARC_MAX_TURN;
 pub use edge_curve::{edge_point_radius, edge_polyline, EdgeCurve};
 pub use trisector::{equal_angle_tangent, planar_apollonius, trisector};

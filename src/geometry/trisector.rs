@@ -173,7 +173,7 @@ fn vertex_root(r: &Reduced) -> Option<(f64, f64)> {
 /// The centres of the circles tangent to the three great circles of the gates in their common
 /// plane (the planar Apollonius problem, solved by the same reduction with z = 0), valid ones
 /// (t + r_i ≥ 0) only. Empty for collinear centres, where the plane is not defined.
-pub fn planar_apollonius(gates: &[Ball; 3]) -> Vec<DVec3> {
+pub(crate) fn planar_apollonius_points(gates: &[Ball; 3]) -> Vec<DVec3> {
     let Some(f) = frame(gates).filter(|f| !f.collinear) else { return Vec::new() };
     let Some(r) = reduce(gates, &f) else { return Vec::new() };
     let rmin = gates.iter().map(|g| g.radius).fold(f64::INFINITY, f64::min);
@@ -189,15 +189,27 @@ pub fn planar_apollonius(gates: &[Ball; 3]) -> Vec<DVec3> {
 /// angles with the unit vectors u_i from p to the three centres (the paper's Theorem 1), i.e.
 /// orthogonal to u_1 − u_0 and u_2 − u_0. `None` where it is undefined (p at a centre, or the
 /// u_i dependent).
-pub fn equal_angle_tangent(gates: &[Ball; 3], p: DVec3) -> Option<DVec3> {
+pub(crate) fn equal_angle_tangent_at(gates: &[Ball; 3], p: DVec3) -> Option<DVec3> {
     let u = gates.map(|g| (center(&g) - p).normalize_or_zero());
     let t = (u[1] - u[0]).cross(u[2] - u[0]);
     (t.length() > 0.0 && t.is_finite()).then(|| t.normalize())
 }
 
 /// The signed radius of the sphere centred at p touching the gates: the mean of |p − c_i| − r_i.
-pub fn radius_at(gates: &[Ball; 3], p: DVec3) -> f64 {
+pub(crate) fn radius_at(gates: &[Ball; 3], p: DVec3) -> f64 {
     gates.iter().map(|g| (p - center(g)).length() - g.radius).sum::<f64>() / 3.0
+}
+
+/// The planar Apollonius solutions of three balls (see [`planar_apollonius_points`]): the points
+/// of their trisector in the plane of their centres.
+pub fn planar_apollonius(gates: &[Ball; 3]) -> Vec<[f64; 3]> {
+    planar_apollonius_points(gates).into_iter().map(|p| p.to_array()).collect()
+}
+
+/// The unit tangent, up to sign, of the trisector of `gates` at its point `p`: the direction
+/// making equal angles with the unit vectors from `p` to the three centres (paper, Theorem 1).
+pub fn equal_angle_tangent(gates: &[Ball; 3], p: [f64; 3]) -> Option<[f64; 3]> {
+    equal_angle_tangent_at(gates, DVec3::from_array(p)).map(|t| t.to_array())
 }
 
 #[cfg(test)]
@@ -235,7 +247,7 @@ mod tests {
     #[test]
     fn planar_solutions_are_equidistant_and_on_the_conic() {
         let gates = [Ball::new([0.0, 0.0, 0.0], 0.1), Ball::new([1.0, 0.0, 0.0], 0.9), Ball::new([0.0, 1.0, 0.0], 0.9)];
-        let points = planar_apollonius(&gates);
+        let points = planar_apollonius_points(&gates);
         assert_eq!(points.len(), 2);
         let c = trisector(&gates).unwrap();
         for p in points {
