@@ -17,6 +17,31 @@
 #include <stdint.h>
 
 /**
+ * `evd_diagram_edge_conic`: a straight line (three equal radii).
+ */
+#define EVD_CONIC_LINE 0
+
+/**
+ * `evd_diagram_edge_conic`: a circle (collinear gate centres).
+ */
+#define EVD_CONIC_CIRCLE 1
+
+/**
+ * `evd_diagram_edge_conic`: an ellipse.
+ */
+#define EVD_CONIC_ELLIPSE 2
+
+/**
+ * `evd_diagram_edge_conic`: a parabola.
+ */
+#define EVD_CONIC_PARABOLA 3
+
+/**
+ * `evd_diagram_edge_conic`: one branch of a hyperbola.
+ */
+#define EVD_CONIC_HYPERBOLA 4
+
+/**
  * An absent index (an edge end at infinity, a ball that is not hidden).
  */
 #define EVD_NONE 4294967295u
@@ -88,6 +113,11 @@ typedef enum evd_status {
    * An option is invalid (for example `grid_cell` negative, NaN or infinite).
    */
   EVD_ERR_INVALID_OPTIONS = 7,
+  /**
+   * An argument is out of range or does not fit the call (an index past the end, an edge of
+   * the wrong kind, a negative or non-finite bound).
+   */
+  EVD_ERR_INVALID_ARGUMENT = 8,
 } evd_status;
 
 /**
@@ -241,6 +271,16 @@ typedef struct evd_ball {
   double r;
 } evd_ball;
 
+/**
+ * A rational quadratic Bézier curve in standard form: control points `p[0]`, `p[1]`, `p[2]`
+ * with weights 1, `w1`, 1; b(u) = ((1−u)² p0 + 2 w1 u(1−u) p1 + u² p2) / ((1−u)² + 2 w1 u(1−u)
+ * + u²), u in [0, 1]. Plain data; whoever allocated it owns it.
+ */
+typedef struct evd_bezier {
+  double p[3][3];
+  double w1;
+} evd_bezier;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -362,6 +402,98 @@ enum evd_status evd_build(const struct evd_ball *balls,
  * other thread may be using it.
  */
 void evd_diagram_free(struct evd_diagram *d);
+
+/**
+ * Writes the conic type of edge `edge` (one of `EVD_CONIC_*`) into `*out_kind`.
+ *
+ * Ownership: `d` is borrowed; `out_kind` is caller-owned, written only on success.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `out_kind` NULL or writable.
+ */
+enum evd_status evd_diagram_edge_conic(const struct evd_diagram *d,
+                                       uint32_t edge,
+                                       uint32_t *out_kind);
+
+/**
+ * The paper's Bézier form of Segment edge `edge`: one curve from its start vertex to its end
+ * vertex, or two (joined end to start) when its end tangents are opposite. The middle weight
+ * may be negative (an elliptic segment turning more than half way round). Other edge kinds
+ * give `EVD_ERR_INVALID_ARGUMENT`.
+ *
+ * Ownership: `d` is borrowed; `out` is a caller-owned array of at least 2 `evd_bezier`s and
+ * `count` caller-owned; on success `out[0 .. *count]` are written (`*count` is 1 or 2).
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `out` NULL or valid for writing two
+ * `evd_bezier`s; `count` NULL or writable.
+ */
+enum evd_status evd_diagram_edge_bezier(const struct evd_diagram *d,
+                                        uint32_t edge,
+                                        struct evd_bezier *out,
+                                        size_t *count);
+
+/**
+ * Positive-weight Bézier arcs covering edge `edge` from its start to its end, each turning
+ * less than 81°; unbounded edges (Ray, Line) are cut where they last leave the bound sphere
+ * (`bound_center`, `bound_radius`), and give no arcs when they miss it.
+ *
+ * Ownership: `d` and `bound_center` (3 doubles) are borrowed. On success `*out` receives a new
+ * array of `*len` arcs owned by the caller, to be released with `evd_beziers_free(*out, *len)`
+ * (NULL with `*len == 0` when there are none).
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+ * doubles; `out` and `len` NULL or writable.
+ */
+enum evd_status evd_diagram_edge_arcs(const struct evd_diagram *d,
+                                      uint32_t edge,
+                                      const double *bound_center,
+                                      double bound_radius,
+                                      struct evd_bezier **out,
+                                      size_t *len);
+
+/**
+ * Releases an array of `len` arcs from `evd_diagram_edge_arcs`. `arcs == NULL` is a no-op.
+ *
+ * # Safety
+ * `arcs` must be NULL or an array returned by `evd_diagram_edge_arcs` with its `len`, not
+ * freed yet.
+ */
+void evd_beziers_free(struct evd_bezier *arcs, size_t len);
+
+/**
+ * Points along edge `edge` from its start to its end, consecutive points at most
+ * `max_edge_length` apart: Segments begin and end exactly at their vertex centres, a Closed
+ * edge repeats its first point at the end, unbounded edges are cut at the bound sphere (the
+ * points on the sphere included; no points when they miss it). Line edges run towards
+ * increasing conic parameter (across the gate-centre plane along (c1 − c0) × (c2 − c0)).
+ *
+ * Ownership: `d` and `bound_center` (3 doubles) are borrowed. On success `*xyz` receives a new
+ * array of `3 * *points` doubles (x, y, z per point) owned by the caller, to be released with
+ * `evd_points_free(*xyz, *points)` (NULL with `*points == 0` when there are none).
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+ * doubles; `xyz` and `points` NULL or writable.
+ */
+enum evd_status evd_diagram_edge_polyline(const struct evd_diagram *d,
+                                          uint32_t edge,
+                                          double max_edge_length,
+                                          const double *bound_center,
+                                          double bound_radius,
+                                          double **xyz,
+                                          size_t *points);
+
+/**
+ * Releases an array of `points` points (`3 * points` doubles) from `evd_diagram_edge_polyline`.
+ * `xyz == NULL` is a no-op.
+ *
+ * # Safety
+ * `xyz` must be NULL or an array returned by `evd_diagram_edge_polyline` with its `points`, not
+ * freed yet.
+ */
+void evd_points_free(double *xyz, size_t points);
 
 /**
  * The message of the last failed evd call on the calling thread, or "" if no call has failed on

@@ -21,6 +21,8 @@ pub struct evd_diagram {
     pub(crate) balls: Vec<evd_ball_info>,
     pub(crate) ball_faces: Vec<u32>,
     pub(crate) counts: evd_counts,
+    /// The core diagram, for the geometry computed on demand (`evd_diagram_edge_*`).
+    pub(crate) core: Diagram,
 }
 
 /// Copies `src` into a new vector through `f`, failing with `EVD_ERR_TOO_LARGE` (instead of
@@ -38,8 +40,8 @@ pub(crate) fn try_map<T, U>(src: &[T], what: &str, f: impl Fn(&T) -> U) -> Resul
 }
 
 impl evd_diagram {
-    /// Copies the core diagram into C arrays.
-    pub(crate) fn from_core(d: &Diagram) -> Result<evd_diagram, Failure> {
+    /// Copies the core diagram into C arrays, and keeps it.
+    pub(crate) fn from_core(d: Diagram) -> Result<evd_diagram, Failure> {
         let counts = evd_counts {
             balls: d.balls().len(),
             hidden: d.hidden_count(),
@@ -56,6 +58,7 @@ impl evd_diagram {
             balls: try_map(d.ball_info(), "ball infos", |b| evd_ball_info::from(b))?,
             ball_faces: try_map(d.ball_face_list(), "ball-face entries", |&f| f)?,
             counts,
+            core: d,
         })
     }
 }
@@ -152,7 +155,7 @@ pub unsafe extern "C" fn evd_build(
         let core_balls: Vec<Ball> = try_map(input, "balls", |b| Ball::from(b))?;
         let diagram = Diagram::build(&core_balls, &options).map_err(|e| Failure::from(&e))?;
         drop(core_balls);
-        let boxed = Box::new(evd_diagram::from_core(&diagram)?);
+        let boxed = Box::new(evd_diagram::from_core(diagram)?);
         // SAFETY: as above.
         unsafe { out.write(Box::into_raw(boxed)) };
         Ok(())

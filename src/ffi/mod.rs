@@ -21,12 +21,15 @@
 
 mod access;
 mod build;
+mod edge_geometry;
 mod guard;
 mod last_error;
 mod status;
 mod types;
 mod version;
 
+#[cfg(test)]
+mod edge_geometry_tests;
 #[cfg(test)]
 mod tests;
 
@@ -35,6 +38,11 @@ pub use access::{
     evd_diagram_face_edges, evd_diagram_faces, evd_diagram_vertices,
 };
 pub use build::{evd_build, evd_diagram, evd_diagram_free, evd_options_default};
+pub use edge_geometry::{
+    evd_bezier, evd_beziers_free, evd_diagram_edge_arcs, evd_diagram_edge_bezier,
+    evd_diagram_edge_conic, evd_diagram_edge_polyline, evd_points_free, EVD_CONIC_CIRCLE,
+    EVD_CONIC_ELLIPSE, EVD_CONIC_HYPERBOLA, EVD_CONIC_LINE, EVD_CONIC_PARABOLA,
+};
 pub use last_error::evd_last_error;
 pub use status::{evd_status, evd_status_code, evd_status_message};
 pub use types::{

@@ -25,6 +25,9 @@ pub enum evd_status {
     EVD_ERR_INTERNAL = 6,
     /// An option is invalid (for example `grid_cell` negative, NaN or infinite).
     EVD_ERR_INVALID_OPTIONS = 7,
+    /// An argument is out of range or does not fit the call (an index past the end, an edge of
+    /// the wrong kind, a negative or non-finite bound).
+    EVD_ERR_INVALID_ARGUMENT = 8,
 }
 
 use evd_status::*;
@@ -35,7 +38,7 @@ use evd_status::*;
 pub type evd_status_code = c_uint;
 
 /// All statuses, in code order (not exported: an associated const would leak into the header).
-const ALL: [evd_status; 8] = [
+const ALL: [evd_status; 9] = [
     EVD_OK,
     EVD_ERR_NULL_POINTER,
     EVD_ERR_NON_FINITE,
@@ -44,11 +47,12 @@ const ALL: [evd_status; 8] = [
     EVD_ERR_DEGENERATE,
     EVD_ERR_INTERNAL,
     EVD_ERR_INVALID_OPTIONS,
+    EVD_ERR_INVALID_ARGUMENT,
 ];
 
 impl evd_status {
     /// All statuses, in code order.
-    pub fn all() -> [evd_status; 8] {
+    pub fn all() -> [evd_status; 9] {
         ALL
     }
 
@@ -68,6 +72,7 @@ impl evd_status {
             EVD_ERR_DEGENERATE => b"input degenerate beyond what the predicates decide\0",
             EVD_ERR_INTERNAL => b"internal error (a bug in evd, or a caught panic)\0",
             EVD_ERR_INVALID_OPTIONS => b"invalid options\0",
+            EVD_ERR_INVALID_ARGUMENT => b"an argument is out of range or does not fit the call\0",
         }
     }
 }
@@ -109,7 +114,7 @@ mod tests {
             assert_eq!(*s as u32, i as u32);
             assert_eq!(evd_status::from_code(i as u32), Some(*s));
         }
-        assert_eq!(evd_status::from_code(8), None);
+        assert_eq!(evd_status::from_code(9), None);
         assert_eq!(evd_status::from_code(u32::MAX), None);
     }
 
@@ -146,7 +151,7 @@ mod tests {
             assert!(!m.is_empty());
             assert!(seen.insert(m.to_owned()), "duplicate message {m}");
         }
-        for code in [8, 1000, u32::MAX] {
+        for code in [9, 1000, u32::MAX] {
             let m = unsafe { CStr::from_ptr(evd_status_message(code)) };
             assert_eq!(m.to_str().unwrap(), "unknown evd_status");
         }

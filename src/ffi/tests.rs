@@ -219,6 +219,8 @@ fn fixture() -> *mut evd_diagram {
             faces: 2,
             components: 1,
         },
+        // An empty core: this fixture is not geometric, so its edges have no geometry.
+        core: crate::Diagram::build(&[], &crate::Options::default()).unwrap(),
     };
     Box::into_raw(Box::new(d))
 }
