@@ -24,12 +24,8 @@ struct Scene {
 fn scene(balls: Vec<Ball>) -> Scene {
     let d = Diagram::build(&balls, &Options::default()).expect("build");
     let scale = scene_scale(&balls);
-    let mut centre = [0.0; 3];
-    for b in &balls {
-        for k in 0..3 {
-            centre[k] += b.center[k] / balls.len() as f64;
-        }
-    }
+    let n = balls.len() as f64;
+    let centre: [f64; 3] = std::array::from_fn(|k| balls.iter().map(|b| b.center[k]).sum::<f64>() / n);
     let res = Resolution { max_edge_length: scale / 25.0, bound: Bound { center: centre, radius: scale } };
     Scene { balls, d, scale, res }
 }

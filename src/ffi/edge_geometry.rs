@@ -55,7 +55,10 @@ fn conic_code(kind: ConicKind) -> u32 {
 }
 
 fn invalid(function: &str, what: String) -> Failure {
-    Failure::new(evd_status::EVD_ERR_INVALID_ARGUMENT, format!("{function}: {what}"))
+    Failure::new(
+        evd_status::EVD_ERR_INVALID_ARGUMENT,
+        format!("{function}: {what}"),
+    )
 }
 
 /// Checks that no pointer is NULL; the names are the C parameter names.
@@ -70,10 +73,16 @@ fn require(function: &str, pointers: &[(bool, &str)]) -> Result<(), Failure> {
 fn curve_of(function: &str, d: &evd_diagram, edge: u32) -> Result<EdgeCurve, Failure> {
     let count = d.core.edges().len();
     if edge as usize >= count {
-        return Err(invalid(function, format!("edge {edge} is out of range ({count} edges)")));
+        return Err(invalid(
+            function,
+            format!("edge {edge} is out of range ({count} edges)"),
+        ));
     }
     d.core.edge_curve(edge as usize).ok_or_else(|| {
-        Failure::new(evd_status::EVD_ERR_DEGENERATE, format!("{function}: edge {edge} has no well-defined conic"))
+        Failure::new(
+            evd_status::EVD_ERR_DEGENERATE,
+            format!("{function}: edge {edge} has no well-defined conic"),
+        )
     })
 }
 
@@ -85,10 +94,16 @@ unsafe fn bound_of(function: &str, center: *const f64, radius: f64) -> Result<Bo
     // SAFETY: non-NULL (checked by the caller) and, by the contract, three readable doubles.
     let c = unsafe { [center.read(), center.add(1).read(), center.add(2).read()] };
     if !c.iter().all(|x| x.is_finite()) {
-        return Err(Failure::new(evd_status::EVD_ERR_NON_FINITE, format!("{function}: bound_center is not finite")));
+        return Err(Failure::new(
+            evd_status::EVD_ERR_NON_FINITE,
+            format!("{function}: bound_center is not finite"),
+        ));
     }
     if !(radius >= 0.0 && radius.is_finite()) {
-        return Err(invalid(function, format!("bound_radius = {radius} (must be finite and >= 0)")));
+        return Err(invalid(
+            function,
+            format!("bound_radius = {radius} (must be finite and >= 0)"),
+        ));
     }
     Ok(Bound { center: c, radius })
 }
@@ -119,7 +134,11 @@ unsafe fn free_owned<T>(p: *mut T, len: usize) {
 /// # Safety
 /// `d` must be NULL or a live diagram from `evd_build`; `out_kind` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn evd_diagram_edge_conic(d: *const evd_diagram, edge: u32, out_kind: *mut u32) -> evd_status {
+pub unsafe extern "C" fn evd_diagram_edge_conic(
+    d: *const evd_diagram,
+    edge: u32,
+    out_kind: *mut u32,
+) -> evd_status {
     const F: &str = "evd_diagram_edge_conic";
     guard(|| {
         require(F, &[(d.is_null(), "d"), (out_kind.is_null(), "out_kind")])?;
@@ -151,12 +170,22 @@ pub unsafe extern "C" fn evd_diagram_edge_bezier(
 ) -> evd_status {
     const F: &str = "evd_diagram_edge_bezier";
     guard(|| {
-        require(F, &[(d.is_null(), "d"), (out.is_null(), "out"), (count.is_null(), "count")])?;
+        require(
+            F,
+            &[
+                (d.is_null(), "d"),
+                (out.is_null(), "out"),
+                (count.is_null(), "count"),
+            ],
+        )?;
         // SAFETY: non-NULL and, by the contract, a live diagram.
         let curve = curve_of(F, unsafe { &*d }, edge)?;
-        let curves = curve
-            .paper_bezier()
-            .ok_or_else(|| invalid(F, format!("edge {edge} is a {:?}, not a Segment", curve.edge_kind())))?;
+        let curves = curve.paper_bezier().ok_or_else(|| {
+            invalid(
+                F,
+                format!("edge {edge} is a {:?}, not a Segment", curve.edge_kind()),
+            )
+        })?;
         debug_assert!(curves.len() <= 2);
         for (i, c) in curves.iter().take(2).enumerate() {
             // SAFETY: non-NULL and, by the contract, valid for two elements; i < 2.
@@ -190,13 +219,21 @@ pub unsafe extern "C" fn evd_diagram_edge_arcs(
 ) -> evd_status {
     const F: &str = "evd_diagram_edge_arcs";
     guard(|| {
-        let pointers = [(d.is_null(), "d"), (bound_center.is_null(), "bound_center"), (out.is_null(), "out"), (len.is_null(), "len")];
+        let pointers = [
+            (d.is_null(), "d"),
+            (bound_center.is_null(), "bound_center"),
+            (out.is_null(), "out"),
+            (len.is_null(), "len"),
+        ];
         require(F, &pointers)?;
         // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
         let bound = unsafe { bound_of(F, bound_center, bound_radius)? };
         // SAFETY: non-NULL and, by the contract, a live diagram.
         let curve = curve_of(F, unsafe { &*d }, edge)?;
-        let res = Resolution { max_edge_length: f64::INFINITY, bound };
+        let res = Resolution {
+            max_edge_length: f64::INFINITY,
+            bound,
+        };
         let arcs = try_map(&curve.arcs(&res), "Bézier arcs", |b| evd_bezier::from(b))?;
         let n = arcs.len();
         // SAFETY: non-NULL and, by the contract, writable.
@@ -244,16 +281,27 @@ pub unsafe extern "C" fn evd_diagram_edge_polyline(
 ) -> evd_status {
     const F: &str = "evd_diagram_edge_polyline";
     guard(|| {
-        let pointers = [(d.is_null(), "d"), (bound_center.is_null(), "bound_center"), (xyz.is_null(), "xyz"), (points.is_null(), "points")];
+        let pointers = [
+            (d.is_null(), "d"),
+            (bound_center.is_null(), "bound_center"),
+            (xyz.is_null(), "xyz"),
+            (points.is_null(), "points"),
+        ];
         require(F, &pointers)?;
         if !(max_edge_length > 0.0 && max_edge_length.is_finite()) {
-            return Err(invalid(F, format!("max_edge_length = {max_edge_length} (must be finite and > 0)")));
+            return Err(invalid(
+                F,
+                format!("max_edge_length = {max_edge_length} (must be finite and > 0)"),
+            ));
         }
         // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
         let bound = unsafe { bound_of(F, bound_center, bound_radius)? };
         // SAFETY: non-NULL and, by the contract, a live diagram.
         let curve = curve_of(F, unsafe { &*d }, edge)?;
-        let line = curve.polyline(&Resolution { max_edge_length, bound });
+        let line = curve.polyline(&Resolution {
+            max_edge_length,
+            bound,
+        });
         let flat = try_map(line.as_flattened(), "polyline coordinates", |&x| x)?;
         // SAFETY: non-NULL and, by the contract, writable.
         unsafe {

@@ -48,8 +48,8 @@ pub(crate) struct PlaneArc {
 }
 
 impl PlaneArc {
-    pub fn to_space(self, conic: &Conic) -> RationalBezier {
-        RationalBezier { p: self.p.map(|q| conic.to_space(q).to_array()), w1: self.w1 }
+    pub fn in_space(self, conic: &Conic) -> RationalBezier {
+        RationalBezier { p: self.p.map(|q| conic.plane_to_space(q).to_array()), w1: self.w1 }
     }
 }
 
@@ -68,10 +68,12 @@ pub(crate) enum Meet {
 pub(crate) fn tangent_meet(p0: DVec2, t0: DVec2, p2: DVec2, t2: DVec2) -> Meet {
     let cross = t0.perp_dot(t2);
     let sin = cross.abs() / (t0.length() * t2.length());
-    if t0.dot(t2) < 0.0 && !(sin > PARALLEL) {
+    // A NaN (a zero tangent) counts as parallel.
+    let within = |limit: f64| sin.is_nan() || sin <= limit;
+    if t0.dot(t2) < 0.0 && within(PARALLEL) {
         return Meet::Opposite;
     }
-    if !(sin > STRAIGHT) {
+    if within(STRAIGHT) {
         return Meet::Straight;
     }
     Meet::At(p0 + t0 * ((p2 - p0).perp_dot(t2) / cross))
@@ -86,7 +88,7 @@ pub(crate) fn signed_weight(p: [DVec2; 3], s: DVec2) -> Option<f64> {
     let bary = |i: usize, j: usize| (p[i] - s).perp_dot(p[j] - s) / area;
     let (t0, t1, t2) = (bary(1, 2), bary(2, 0), bary(0, 1));
     let product = t0 * t2;
-    if !(product > 0.0) || !product.is_finite() || t0.abs().min(t2.abs()) < MIN_END_SHARE {
+    if !product.is_finite() || product <= 0.0 || t0.abs().min(t2.abs()) < MIN_END_SHARE {
         return None;
     }
     Some(t0.signum() * t1 / (2.0 * product.sqrt()))
@@ -157,15 +159,15 @@ mod tests {
             assert!(!arcs.is_empty());
             for arc in &arcs {
                 assert!(arc.w1 > 0.0);
-                let bez = arc.to_space(&c);
+                let bez = arc.in_space(&c);
                 for i in 0..=10 {
                     let p = DVec3::from_array(bez.point(i as f64 / 10.0));
-                    let q = c.to_plane(p) / c.lambda;
+                    let q = c.space_to_plane(p) / c.lambda;
                     let f = q.x * q.x + kappa * q.y * q.y - 2.0 * q.y;
                     assert!(f.abs() < 1e-9 * (1.0 + q.length_squared()), "κ {kappa}: {f}");
                 }
             }
-            assert!((DVec3::from_array(arcs[0].to_space(&c).p[0]) - c.point(a)).length() < 1e-12);
+            assert!((DVec3::from_array(arcs[0].in_space(&c).p[0]) - c.point(a)).length() < 1e-12);
         }
     }
 }

@@ -148,18 +148,18 @@ impl Conic {
     }
 
     /// Maps plane coordinates relative to V into space.
-    pub(crate) fn to_space(&self, q: DVec2) -> DVec3 {
+    pub(crate) fn plane_to_space(&self, q: DVec2) -> DVec3 {
         self.vertex + q.x * self.along + q.y * self.inward
     }
 
     /// Plane coordinates of (the projection of) a point of space.
-    pub(crate) fn to_plane(&self, p: DVec3) -> DVec2 {
+    pub(crate) fn space_to_plane(&self, p: DVec3) -> DVec2 {
         let d = p - self.vertex;
         DVec2::new(d.dot(self.along), d.dot(self.inward))
     }
 
     pub(crate) fn point(&self, theta: f64) -> DVec3 {
-        self.to_space(self.plane_point(theta))
+        self.plane_to_space(self.plane_point(theta))
     }
 
     /// A tangent vector in space at θ (towards increasing θ; length not meaningful).
@@ -171,7 +171,7 @@ impl Conic {
     /// The parameter of a point on (or projected onto) the conic: tan(θ/2) = b/a. On a closed
     /// conic the result is in (−π, π].
     pub(crate) fn param_of(&self, p: DVec3) -> f64 {
-        let q = self.to_plane(p);
+        let q = self.space_to_plane(p);
         if self.is_straight() {
             return q.x;
         }

@@ -41,7 +41,7 @@ impl EdgeCurve {
     /// at `res.bound`, empty when they miss it. End points that are vertices are exact.
     pub fn arcs(&self, res: &Resolution) -> Vec<RationalBezier> {
         let Some((a, b)) = self.clipped(&res.bound) else { return Vec::new() };
-        let mut arcs: Vec<RationalBezier> = conic_arcs(self.conic(), a, b).into_iter().map(|arc| arc.to_space(self.conic())).collect();
+        let mut arcs: Vec<RationalBezier> = conic_arcs(self.conic(), a, b).into_iter().map(|arc| arc.in_space(self.conic())).collect();
         let (Some(first), Some(last)) = (arcs.first().map(|x| x.p[0]), arcs.last().map(|x| x.p[2])) else { return arcs };
         let (start, end) = self.vertex_ends();
         let (from, to) = self.range();
@@ -69,7 +69,7 @@ impl EdgeCurve {
     /// One curve from (θ0, p0) to (θ1, p2), or two halves when the end tangents are parallel.
     fn paper_piece(&self, (t0, p0): (f64, DVec3), (t1, p2): (f64, DVec3), halvings: u32, out: &mut Vec<RationalBezier>) -> Option<()> {
         let c = self.conic();
-        let (q0, q2) = (c.to_plane(p0), c.to_plane(p2));
+        let (q0, q2) = (c.space_to_plane(p0), c.space_to_plane(p2));
         if c.is_straight() {
             out.push(RationalBezier { p: [p0, (p0 + p2) / 2.0, p2].map(|p| p.to_array()), w1: 1.0 });
             return Some(());
@@ -93,7 +93,7 @@ impl EdgeCurve {
         };
         let triangle = [q0, q1, q2];
         let w1 = self.passing_weight(triangle, t0, t1).or_else(|| signed_weight(triangle, c.plane_point(0.5 * (t0 + t1))))?;
-        out.push(RationalBezier { p: [p0, c.to_space(q1), p2].map(|p| p.to_array()), w1 });
+        out.push(RationalBezier { p: [p0, c.plane_to_space(q1), p2].map(|p| p.to_array()), w1 });
         Some(())
     }
 
@@ -102,7 +102,7 @@ impl EdgeCurve {
     fn passing_weight(&self, triangle: [DVec2; 3], t0: f64, t1: f64) -> Option<f64> {
         let c = self.conic();
         planar_apollonius_points(self.gates()).into_iter().find_map(|s| {
-            let w = signed_weight(triangle, c.to_plane(s))?;
+            let w = signed_weight(triangle, c.space_to_plane(s))?;
             let on_piece = c.param_between(c.param_of(s), t0, t1, ON_SEGMENT_SLACK);
             Some(if on_piece { w } else { -w })
         })

@@ -23,7 +23,7 @@ const REFINE: usize = 80;
 pub(crate) fn clip(conic: &Conic, from: f64, to: f64, open_from: bool, open_to: bool, bound: &Bound) -> Option<(f64, f64)> {
     let centre = DVec3::from_array(bound.center);
     let radius = bound.radius;
-    if !(radius >= 0.0) || !radius.is_finite() || !centre.is_finite() {
+    if !radius.is_finite() || radius < 0.0 || !centre.is_finite() {
         return None;
     }
     let dir = if to >= from { 1.0 } else { -1.0 };

@@ -237,7 +237,8 @@ impl EdgeCurve {
     /// every chord is at most `max_len`.
     fn refine(&self, t0: f64, t1: f64, p1: DVec3, max_len: f64, depth: u32, out: &mut Vec<DVec3>) {
         let p0 = *out.last().unwrap();
-        if depth == 0 || !(max_len > 0.0) || (p1 - p0).length() <= max_len {
+        let unlimited = max_len.is_nan() || max_len <= 0.0;
+        if depth == 0 || unlimited || (p1 - p0).length() <= max_len {
             out.push(p1);
             return;
         }

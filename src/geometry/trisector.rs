@@ -77,7 +77,7 @@ fn reduce(gates: &[Ball; 3], f: &Frame) -> Option<Reduced> {
     let ((r1, k1), (r2, k2)) = (row(&gates[1]), row(&gates[2]));
     let m = r1.cross(r2);
     let mm = m.length_squared();
-    if !(mm > 0.0) || !mm.is_finite() {
+    if !mm.is_finite() || mm <= 0.0 {
         return None;
     }
     // Minimal solution of r1·y = k1, r2·y = k2: y0 = (k1 r2 − k2 r1) × m / |m|².
@@ -118,7 +118,7 @@ pub fn trisector(gates: &[Ball; 3]) -> Option<Conic> {
     let vertex = in_plane(&f, r.y0.x + alpha * r.m.x, r.y0.y + alpha * r.m.y);
     let inward = (into * (r.m.x * f.e1 + r.m.y * f.e2) / spatial).normalize();
     let lambda = disc_root / spatial;
-    if !(lambda > 0.0) || !lambda.is_finite() || !kappa.is_finite() || !vertex.is_finite() {
+    if !lambda.is_finite() || lambda <= 0.0 || !kappa.is_finite() || !vertex.is_finite() {
         return None;
     }
     if kappa > 0.0 && !closed_is_valid(gates, &r, alpha, into * 2.0 * lambda / (kappa * spatial)) {
@@ -155,7 +155,7 @@ fn classify(kappa: f64, collinear: bool) -> ConicKind {
 /// α, hence t, grows into the curve.
 fn vertex_root(r: &Reduced) -> Option<(f64, f64)> {
     let disc = r.b * r.b - r.a * r.c;
-    if !(disc > 0.0) {
+    if disc.is_nan() || disc <= 0.0 {
         return None;
     }
     let sgn = if r.b >= 0.0 { 1.0 } else { -1.0 };
