@@ -309,3 +309,24 @@ fn closed_edges_form_loops() {
         }
     }
 }
+
+/// A bound far from every vertex: unbounded edges give no points and no arcs, bounded ones are
+/// unaffected.
+#[test]
+fn unbounded_edges_outside_the_bound_vanish() {
+    let mut rng = Rng::new(11);
+    let s = scene(random_balls(&mut rng, 40, 10.0, 0.2, 2.0));
+    let far = Resolution { max_edge_length: s.res.max_edge_length, bound: Bound { center: [1e3, -2e3, 5e2], radius: 1.0 } };
+    let mut unbounded = 0;
+    for (e, edge) in s.d.edges().iter().enumerate() {
+        let line = edge_polyline(&s.d, e, &far);
+        let arcs = s.d.edge_curve(e).unwrap().arcs(&far);
+        if matches!(edge.kind, EdgeKind::Ray | EdgeKind::Line) {
+            assert!(line.is_empty() && arcs.is_empty(), "edge {e} ({:?}) reaches the far bound", edge.kind);
+            unbounded += 1;
+        } else {
+            assert_eq!(line, edge_polyline(&s.d, e, &s.res), "edge {e}: a bounded edge depends on the bound");
+        }
+    }
+    assert!(unbounded > 0);
+}
