@@ -18,7 +18,7 @@
 //! ("the tangent sphere that comes first along the edge") with the angular distance replaced by
 //! the rational parameter m.
 
-use crate::height_order::HeightOrder;
+use crate::height_order::{FarWalk, HeightOrder};
 use crate::minkowski::{cross4, eta, lower};
 use crate::predicates;
 use glam::{DVec3, DVec4};
@@ -94,18 +94,25 @@ impl EdgeFrame {
     /// Faces the other way along the edge.
     pub fn reverse(&mut self) {
         self.tangent = -self.tangent;
-        if self.far.is_some() {
-            self.far = HeightOrder::new(self.gates, self.origin, self.tangent);
+        if let Some(order) = &mut self.far {
+            order.reverse();
         }
     }
 
     /// On an unbounded edge whose origin sphere is far compared with `extent` (the size of the
     /// scene), finds touches with the four-ball solver, which works in the balls' coordinates,
     /// and orders them by height over the gates' plane (`height_order.rs`) instead of by m.
-    /// Call after choosing the direction. Such searches cover no arc: every ball is a candidate.
-    pub fn order_by_height_if_far(&mut self, extent: f64) {
+    /// The direction is decided again from `walk` near the balls, where it is well conditioned;
+    /// when that fails, the frame's own direction is kept. Such searches cover no arc: every
+    /// ball is a candidate.
+    pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
-        self.far = if far { HeightOrder::new(self.gates, self.origin, self.tangent) } else { None };
+        self.far = if far {
+            HeightOrder::walking(self.gates, self.origin, walk)
+                .or_else(|| HeightOrder::new(self.gates, self.origin, self.tangent))
+        } else {
+            None
+        };
     }
 
     pub fn is_closed(&self) -> bool {

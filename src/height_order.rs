@@ -11,6 +11,17 @@
 use crate::predicates;
 use glam::{DVec3, DVec4};
 
+/// Which way a far frame walks.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum FarWalk {
+    /// Away from the start vertex's fourth ball (its event): ahead, the gates are closer.
+    /// `twin` is the other tangent sphere of the start vertex's four balls, if there is one:
+    /// the second point where that ball's cone meets the edge.
+    Leaving { start: DVec4, twin: Option<DVec4> },
+    /// Towards the balls, from a far point of an unbounded edge.
+    Inward,
+}
+
 pub(crate) struct HeightOrder {
     base: DVec3,
     normal: DVec3,
@@ -36,6 +47,42 @@ impl HeightOrder {
         }
         let start_height = (origin.truncate() - base).dot(normal);
         Some(HeightOrder { base, normal, start_height, direction: climb.signum() })
+    }
+
+    /// The order on the branch through a far `origin`, walking as `walk` says. The direction is
+    /// read at the branch's crossing of the gates' plane (the planar Apollonius sphere), which
+    /// lies near the balls: walking towards it is inward, and it is ahead when leaving a start
+    /// ball exactly if that ball is farther from it than the gates — the start ball's cone meets
+    /// the branch at the origin and at the twin only, so that sign holds from the origin up to
+    /// the twin, and flips beyond it. `None` when the crossing or the sign cannot be told.
+    pub fn walking(gates: [DVec4; 3], origin: DVec4, walk: FarWalk) -> Option<HeightOrder> {
+        let crossings = crate::far::in_plane_tangent_spheres(gates);
+        let [apex] = crossings[..] else { return None };
+        let mut order = HeightOrder::new(gates, origin, apex - origin)?;
+        if let FarWalk::Leaving { start, twin } = walk {
+            let d = apex.truncate() - start.truncate();
+            let gap = d.length() + start.w - apex.w;
+            let tolerance = 1e-9 * (d.length() + apex.w.abs());
+            if gap.abs() <= tolerance || !gap.is_finite() {
+                return None;
+            }
+            let twin_before_apex = match twin {
+                Some(y) => {
+                    let (to_twin, to_apex) = (order.key(y), order.key(apex));
+                    matches!((to_twin, to_apex), (Some(a), Some(b)) if a > b)
+                }
+                None => false,
+            };
+            if predicates::is_future(gap) == twin_before_apex {
+                order.direction = -order.direction;
+            }
+        }
+        Some(order)
+    }
+
+    /// Walks the other way.
+    pub fn reverse(&mut self) {
+        self.direction = -self.direction;
     }
 
     /// A key for the point `y` of the branch if it lies ahead of the origin: larger keys come

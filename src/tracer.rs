@@ -19,6 +19,7 @@ use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::grid::Grid;
 use crate::far::{far_point, in_plane_tangent_spheres, is_empty, no_ball_reaches_into};
+use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
@@ -94,7 +95,7 @@ impl<'a> Tracer<'a> {
         if frame.radius_rate() > 0.0 {
             frame.reverse();
         }
-        frame.order_by_height_if_far(self.extent);
+        frame.order_by_height_if_far(self.extent, FarWalk::Inward);
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
@@ -270,7 +271,7 @@ impl<'a> Tracer<'a> {
         let mut frame =
             EdgeFrame::new(gates.map(ev), rec.event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
-        frame.order_by_height_if_far(self.extent);
+        frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin: rec.twin });
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
