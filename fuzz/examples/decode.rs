@@ -1,0 +1,77 @@
+//! Prints fuzz inputs as they decode: kind, options, the balls as Rust source, and what
+//! `evd_build` and the checks make of them. For turning a crash artifact into a regression test:
+//!
+//!     cargo run --release --manifest-path fuzz/Cargo.toml --example decode -- fuzz/artifacts/build_check/crash-*
+//!
+//! With `--stats DIR...` it runs every file of the directories instead and prints the
+//! per-kind counts only. With `--minimize FILE...` it removes balls one at a time as long as the
+//! input still gives a finding, and prints the smallest such set (any finding, not necessarily
+//! the same message). Set `EVD_FUZZ_KINDS` as for the run that made the files: it changes
+//! how the bytes decode.
+use evd_fuzz::{decode_among, kinds_from_env, run, rust_literal, Stats};
+
+fn main() {
+    let kinds = kinds_from_env();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--stats") {
+        let stats = Stats::new();
+        let mut findings = 0;
+        let mut by_kind = std::collections::BTreeMap::new();
+        for dir in &args[1..] {
+            for entry in std::fs::read_dir(dir).expect("readable directory") {
+                let path = entry.expect("directory entry").path();
+                let data = std::fs::read(&path).expect("readable file");
+                let input = decode_among(&data, &kinds);
+                match run(&input) {
+                    Ok(o) => stats.record(input.kind, &o),
+                    Err(e) => {
+                        findings += 1;
+                        *by_kind.entry(format!("{:?}", input.kind)).or_insert(0usize) += 1;
+                        eprintln!("{}: {:?}: {}", path.display(), input.kind, e.lines().nth(1).unwrap_or(""));
+                    }
+                }
+            }
+        }
+        print!("{}", stats.report());
+        println!("findings: {findings} {by_kind:?}");
+        return;
+    }
+    if args.first().map(String::as_str) == Some("--minimize") {
+        for path in &args[1..] {
+            let data = std::fs::read(path).expect("readable file");
+            let mut input = decode_among(&data, &kinds);
+            if run(&input).is_ok() {
+                println!("// {path}: no finding");
+                continue;
+            }
+            loop {
+                let mut smaller = None;
+                for i in 0..input.balls.len() {
+                    let mut t = input.clone();
+                    t.balls.remove(i);
+                    if run(&t).is_err() {
+                        smaller = Some(t);
+                        break;
+                    }
+                }
+                match smaller {
+                    Some(t) => input = t,
+                    None => break,
+                }
+            }
+            println!("// {path}: minimized to {} balls, grid_cell {:?}", input.balls.len(), input.options.grid_cell);
+            println!("/* finding:\n{}\n*/", run(&input).unwrap_err());
+        }
+        return;
+    }
+    for path in &args {
+        let data = std::fs::read(path).expect("readable file");
+        let input = decode_among(&data, &kinds);
+        println!("// {path}: kind {:?}, grid_cell {:?}, {} balls", input.kind, input.options.grid_cell, input.balls.len());
+        println!("let balls = {};", rust_literal(&input.balls));
+        match run(&input) {
+            Ok(o) => println!("// outcome: {o:?}"),
+            Err(e) => println!("/* finding:\n{e}\n*/"),
+        }
+    }
+}

@@ -1,0 +1,247 @@
+//! Regression tests from the fuzzer (`fuzz/`, target `build_check`). Each case is the decoded
+//! ball set of a crash artifact, minimized by `fuzz/examples/decode.rs --minimize` (balls
+//! removed while the failure stays), written as literals. The comment says what failed.
+//!
+//! The rule every case checks is the fuzz target's: `Diagram::build` either returns
+//! `Error::Degenerate` (allowed for undecidable input) or a diagram that passes
+//! `evd::check::check`. Cases the core still fails are `#[ignore]`d with the failure; run them
+//! with `cargo test --release --test fuzz_regressions -- --ignored`.
+
+mod common;
+
+use common::*;
+use evd::{Ball, Diagram, Error, Options};
+
+/// Builds with `grid_cell`; `Degenerate` passes, any other error or a checker violation fails.
+fn builds_valid_or_degenerate(balls: &[Ball], grid_cell: f64) {
+    match Diagram::build(balls, &Options { grid_cell }) {
+        Ok(d) => {
+            if let Err(m) = evd::check::check(&d) {
+                panic!(
+                    "checker: {} violation(s):\n  {}\nballs: {}",
+                    m.len(),
+                    m.join("\n  "),
+                    format_balls(balls)
+                );
+            }
+        }
+        Err(Error::Degenerate { detail }) => eprintln!("note: Degenerate: {detail}"),
+        Err(e) => panic!("build failed: {e}\nballs: {}", format_balls(balls)),
+    }
+}
+
+fn scaled(balls: &[Ball], s: f64) -> Vec<Ball> {
+    balls.iter().map(|b| Ball::new(b.center.map(|c| c * s), b.radius * s)).collect()
+}
+
+// ------------------------------------------------------------------------------------------
+// Scale: kind Scaled (a random set times 10^e). At 1e-6..1e-4 the core emits vertex-less Line
+// edges where the same balls at unit scale have vertices.
+// ------------------------------------------------------------------------------------------
+
+/// crash-0a3da471 (kind Scaled, e = -6), 4 balls.
+const SCALED_1E6_SMALL: [Ball; 4] = [
+    Ball::new([-2.975829134331942e-6, 1.56470873314852e-6, 4.428721377235476e-7], 1.5657415645346143e-6),
+    Ball::new([1.760744329471807e-6, -9.151650754759997e-7, -4.879705878451263e-6], 1.3048385998647534e-6),
+    Ball::new([2.546236747721128e-6, -4.938881601234471e-6, -5.122885039109004e-7], 5.245806369012377e-7),
+    Ball::new([-4.440719833236031e-6, -3.445513619257401e-8, 1.8152861760635552e-7], 1.1395922890513028e-6),
+];
+
+/// crash-1de402ec (kind Scaled, e = -5), 4 balls.
+const SCALED_1E5_SMALL: [Ball; 4] = [
+    Ball::new([-4.0526957752211996e-5, 1.845564742096291e-5, 4.118682156449545e-6], 9.075465895568178e-6),
+    Ball::new([1.9285875009648477e-5, -3.2261280589008837e-6, 2.3213222995633897e-5], 1.3903841243165345e-5),
+    Ball::new([-4.107644934342592e-6, -2.565732346104135e-5, 8.036623075011847e-6], 1.21988586584408e-5),
+    Ball::new([-1.4834618858569517e-5, -4.5385980724617314e-5, -3.450814180675117e-5], 1.9603547908492914e-5),
+];
+
+#[test]
+fn scaled_sets_are_valid_at_unit_scale() {
+    // The same two sets blown up to unit size build and pass: the failures below depend on
+    // the scale alone.
+    builds_valid_or_degenerate(&scaled(&SCALED_1E6_SMALL, 1e6), 0.0);
+    builds_valid_or_degenerate(&scaled(&SCALED_1E5_SMALL, 1e5), 0.0);
+    // Also when brought to unit size by a power of two (an exact scaling).
+    builds_valid_or_degenerate(&scaled(&SCALED_1E6_SMALL, 2f64.powi(20)), 0.0);
+}
+
+#[test]
+#[ignore = "core bug: at scale 1e-6 the diagram has vertex-less Line edges [0,1,2] and [0,2,3] that balls 3 and 1 reach into (checker); the same balls times 1e6 are fine"]
+fn scaled_1e_minus_6_four_balls() {
+    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // at its point [-2.39e-6, -4.16e-6, -2.01e-6] (by 7.28e-7); edge 5 [0, 2, 3] likewise.
+    builds_valid_or_degenerate(&SCALED_1E6_SMALL, 0.0);
+}
+
+#[test]
+#[ignore = "core bug: at scale 1e-5 the diagram has three vertex-less Line edges that other balls reach into (checker); the same balls times 1e5 are fine"]
+fn scaled_1e_minus_5_four_balls() {
+    // checker: edge 4 [0, 1, 2] Line: vertex-less, ... ball 3 is closer ... (by 2.38e-5);
+    // edges [0, 2, 3] and [1, 2, 3] likewise.
+    builds_valid_or_degenerate(&SCALED_1E5_SMALL, 0.0);
+}
+
+// ------------------------------------------------------------------------------------------
+// Near-duplicates: kind NearDuplicates (copies with one value moved by 1e-12..3e-12).
+// ------------------------------------------------------------------------------------------
+
+#[test]
+#[ignore = "near-duplicates (pure shift by 2e-12 in z): the diagram has a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
+fn near_duplicate_shifted_2e_minus_12() {
+    // crash-428751f2, grid_cell 3.5. Balls 0 and 2 differ only by 2e-12 in z.
+    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // at its point [-4.2004, 0.5730, -0.2945] (distance 3.74, by 2.75e-2).
+    let balls = [
+        Ball::new([-1.2280581184348227, -2.2205110185060537, -0.29451430099140746], 0.3345626574890468),
+        Ball::new([-4.662817177341385, 3.5347357791043805, -3.616419232905388], 0.7299275176710793),
+        Ball::new([-1.2280581184348227, -2.2205110185060537, -0.2945143009934075], 0.3345626574890468),
+        Ball::new([-3.555406417021535, -2.786015201327828, 3.288160709113038], 1.236297707833421),
+    ];
+    builds_valid_or_degenerate(&balls, 3.5);
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "near-internal tangency (x and r both +1e-12): edge-less face [2,3] that ball 0 reaches into (checker)"]
+fn near_duplicate_nearly_internally_tangent_edgeless_face() {
+    // crash-31bedeb7. Ball 3 is ball 2 moved by 1e-12 in x with a radius 1e-12 larger: internally
+    // tangent up to rounding, and neither is hidden.
+    // checker: face 3 [2, 3]: edge-less, so the whole bisector sheet, but ball 0 is closer at its
+    // point [-36.54, 2.61, 1.91] (distance 38.8, by 7.36).
+    let balls = [
+        Ball::new([-4.518905614310221, 1.2316588929604722, 0.659933094492696], 0.6521634296747449),
+        Ball::new([-2.931654368767378, 3.5601800371822794, -4.491568661838732], 0.2919481918549427),
+        Ball::new([2.421870059933548, 2.664382314134297, 1.4103051751666378], 0.1809834719475587),
+        Ball::new([2.421870059934548, 2.664382314134297, 1.4103051751666378], 0.1809834719485587),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "near-internal tangency (x and r both +3e-12) and a 1e-12 shift: a Line edge [1,2,3] on a trisector that is an ellipse (checker)"]
+fn near_duplicate_line_on_an_ellipse() {
+    // crash-23d03f54. Ball 2 is ball 1 moved by 3e-12 in x with radius +3e-12; ball 3 is ball 0
+    // moved by -1e-12 in y.
+    // checker: edge 1 [1, 2, 3] Line: the trisector of its gates is an ellipse (form 5.040e-3).
+    let balls = [
+        Ball::new([4.614272378636427, 4.177281439646205, 4.4348177929834804], 0.36008342682898253),
+        Ball::new([4.961122924743247, -2.0428023620931954, 0.3638884222705716], 0.16953763838613978),
+        Ball::new([4.961122924746247, -2.0428023620931954, 0.3638884222705716], 0.16953763838913977),
+        Ball::new([4.614272378636427, 4.1772814396452045, 4.4348177929834804], 0.36008342682898253),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "three balls within 2e-12 of each other, nearly internally tangent: a Closed edge [0,1,2] whose trisector does not cross the centre plane (checker)"]
+fn near_duplicate_triple_closed_edge() {
+    // crash-0480c768, minimized to 3 balls. Ball 2 contains balls 0 and 1 up to rounding
+    // (|dc| = dr = 1e-12 and 2e-12); none is hidden.
+    // checker: edge 0 [0, 1, 2] Closed: the trisector of its gates does not cross their centre
+    // plane (no such edge).
+    let balls = [
+        Ball::new([-3.83364595715575, 3.575826337218583, 3.8957121919698103], 1.8929590388480941),
+        Ball::new([-3.83364595715475, 3.575826337218583, 3.89571219196781], 1.8929590388490942),
+        Ball::new([-3.83364595715575, 3.575826337218583, 3.89571219196781], 1.892959038850094),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "three near-copies of one ball (1e-12 apart) and one other ball, grid_cell 8: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
+fn near_duplicate_triple_line_edge() {
+    // crash-41f5522e, minimized to 4 balls, grid_cell 8.
+    // checker: edge 0 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // at its point [2.47, -2.41, 2.00] (distance 8.84, by 2.59).
+    let balls = [
+        Ball::new([-1.0242418984110149, 4.581368154866977, -4.987605646356111], 1.6436828511514239),
+        Ball::new([-1.0242418984110149, 4.5813681548689775, -4.987605646354111], 1.6436828511514239),
+        Ball::new([-1.0242418984100148, 4.5813681548689775, -4.987605646356111], 1.643682851152424),
+        Ball::new([1.7600747167631035, 4.82915103620679, 1.3411526157107465], 1.0508228857537856),
+    ];
+    builds_valid_or_degenerate(&balls, 8.0);
+}
+
+// ------------------------------------------------------------------------------------------
+// Exact grids: kind Grid05 (centres and radii on multiples of 0.5).
+// ------------------------------------------------------------------------------------------
+
+#[test]
+#[ignore = "exact grid (multiples of 0.5), 4 balls: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
+fn grid05_four_balls_line_edge() {
+    // crash-f0e94fb6, minimized to 4 balls.
+    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // at its point [14.37, -7.56, -7.62] (distance 14.7, by 3.53e-2).
+    let balls = [
+        Ball::new([3.5, -2.0, 3.0], 1.5),
+        Ball::new([3.0, 3.0, -1.5], 2.0),
+        Ball::new([4.0, -2.5, 3.0], 1.0),
+        Ball::new([0.5, -1.5, -2.0], 1.5),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "exact grid (multiples of 0.5), 6 balls: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
+fn grid05_six_balls_line_edge() {
+    // crash-934c6ce1 (a run restricted to six kinds), minimized to 6 balls.
+    // checker: edge 14 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // at its point [4.93, 1.01, -0.97] (distance 0.508, by 0.183).
+    let balls = [
+        Ball::new([4.0, 2.5, 0.0], 1.5),
+        Ball::new([4.0, 0.0, 0.5], 1.5),
+        Ball::new([3.5, -1.0, -0.5], 2.0),
+        Ball::new([3.5, 0.0, -2.5], 2.0),
+        Ball::new([-4.0, -3.5, 3.0], 2.0),
+        Ball::new([-3.5, -1.0, -1.5], 1.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+// ------------------------------------------------------------------------------------------
+// Zero radii mixed with balls: kind ZeroRadii.
+// ------------------------------------------------------------------------------------------
+
+#[test]
+#[ignore = "points mixed with balls, 5 balls: balls 1 and 4 must share a face (the point between them is free) but the diagram has none (checker)"]
+fn zero_radii_mixed_missing_face() {
+    // crash-9cde7b89, minimized to 5 balls.
+    // checker: pair [1, 4]: the point [-1.636, 1.098, 4.067] between them is nearer to them
+    // (distance 9.44e-2) than to any other ball, but they share no face.
+    let balls = [
+        Ball::new([4.136951759096622, -0.12240485665698131, -1.6186805463729224], 0.0),
+        Ball::new([-2.797899625372694, 0.5927209834530958, 3.5310411364809013], 1.2814678687467833),
+        Ball::new([-1.0014279158284145, 1.1851160410032406, 4.015641452101487], 0.0),
+        Ball::new([0.5325248454051943, 1.5160956078310228, 3.482180497174575], 1.6539394531057716),
+        Ball::new([-1.5560486047642366, 1.1327533493192954, 4.103712079450695], 0.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+// ------------------------------------------------------------------------------------------
+// Huge finite coordinates (the first fuzz run, before negative values were kept to radii).
+// ------------------------------------------------------------------------------------------
+
+#[test]
+#[ignore = "finite but huge coordinates (-1e300) are accepted; squared distances overflow and the build returns OK with balls 1 and 2 having no face (checker: 'ball 1: not hidden, 5 balls visible, but it has no face', sample points NaN)"]
+fn huge_finite_coordinates() {
+    // First fuzz run: kind Invalid then still wrote -1e300 into coordinates too (22 balls, two
+    // of them with a coordinate -1e300). Rebuilt here with 5 balls. The input is valid by the
+    // README (finite, radius >= 0), so evd must build a valid diagram or fail with an error
+    // (any error: such a scene cannot be represented), not return a corrupt diagram.
+    let balls = [
+        Ball::new([1.197146867570108, 6.9907401900821275, 4.701300727713239], 1.4070142383888335),
+        Ball::new([-1e300, 7.539751852840096, 0.513178230089395], 0.7635524409884789),
+        Ball::new([0.9760773734242134, 9.634040581857414, -1e300], 1.4876380302610133),
+        Ball::new([4.026306795358895, 6.115235701302126, 1.4699556354821641], 1.4202447438733954),
+        Ball::new([4.29588865595106, 5.430273782279421, 1.4233327405847696], 1.4772035100900038),
+    ];
+    match Diagram::build(&balls, &Options::default()) {
+        Ok(d) => {
+            if let Err(m) = evd::check::check(&d) {
+                panic!("checker: {} violation(s):\n  {}", m.len(), m.join("\n  "));
+            }
+        }
+        Err(e) => eprintln!("note: rejected: {e}"),
+    }
+}
