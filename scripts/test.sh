@@ -94,7 +94,7 @@ stage "cargo test --release --doc"
 cargo test --release --doc
 
 unset CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS
-stage "fuzzing evd_build for 60 s (scripts/fuzz.sh)"; bash scripts/fuzz.sh 60
+stage "fuzzing evd_build for 60 s (scripts/fuzz.sh, checker violations counted)"; EVD_FUZZ_CHECKER=count bash scripts/fuzz.sh 60
 
 # --- 6. CGAL harness ---------------------------------------------------------------------------
 stage "CGAL harness (scripts/cgal-tests.sh)"

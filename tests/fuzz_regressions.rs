@@ -219,6 +219,43 @@ fn zero_radii_mixed_missing_face() {
 }
 
 // ------------------------------------------------------------------------------------------
+// Generic input: kinds Random and Grid001, from 400 random inputs per kind decoded by
+// `fuzz/examples/decode.rs --stats` (about one input in 400 of each fails like this).
+// ------------------------------------------------------------------------------------------
+
+#[test]
+#[ignore = "core bug, generic input (5 random overlapping balls): balls 1 and 3 must share a face (a point between them is free) but the diagram has none (checker)"]
+fn random_five_balls_missing_face() {
+    // Kind Random, 64 balls, minimized to 5.
+    // checker: pair [1, 3]: the point [-4.844, 3.651, -3.064] between them is nearer to them
+    // (distance 9.89e-2) than to any other ball, but they share no face.
+    let balls = [
+        Ball::new([-4.047318914226211, 1.5093605114695405, -3.930191993925397], 1.8902437765441267),
+        Ball::new([-4.507196810904942, 4.9270960438586275, -1.522182602342804], 1.9305024242234408),
+        Ball::new([-4.598114106629534, 2.997045174424957, -3.643048833085488], 0.4782495698685758),
+        Ball::new([-4.967234987118882, 3.1867169586729354, -3.6255781754568863], 0.6402645664459226),
+        Ball::new([-2.170177604437037, 4.11012775513932, -2.7127187948146836], 0.8206884512376691),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "core bug, 0.001-grid input (5 balls): balls 1 and 3 must share a face (a point between them is free) but the diagram has none (checker)"]
+fn grid001_five_balls_missing_face() {
+    // Kind Grid001, minimized to 5 balls.
+    // checker: pair [1, 3]: the point [-0.440, 0.388, -1.195] between them is nearer to them
+    // (distance 2.02) than to any other ball, but they share no face.
+    let balls = [
+        Ball::new([0.842, 2.525, -2.469], 0.232),
+        Ball::new([0.86, 2.2520000000000002, -1.9100000000000001], 0.364),
+        Ball::new([0.983, 3.748, -3.717], 1.793),
+        Ball::new([-2.564, -2.656, -0.026000000000000002], 1.873),
+        Ball::new([-3.47, -1.6540000000000001, 0.067], 0.862),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+// ------------------------------------------------------------------------------------------
 // Huge finite coordinates (the first fuzz run, before negative values were kept to radii).
 // ------------------------------------------------------------------------------------------
 

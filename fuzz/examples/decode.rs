@@ -27,7 +27,12 @@ fn main() {
                     Err(e) => {
                         findings += 1;
                         *by_kind.entry(format!("{:?}", input.kind)).or_insert(0usize) += 1;
-                        eprintln!("{}: {:?}: {}", path.display(), input.kind, e.lines().nth(1).unwrap_or(""));
+                        eprintln!(
+                            "{}: {:?}: {}",
+                            path.display(),
+                            input.kind,
+                            e.lines().nth(1).unwrap_or("")
+                        );
                     }
                 }
             }
@@ -59,7 +64,11 @@ fn main() {
                     None => break,
                 }
             }
-            println!("// {path}: minimized to {} balls, grid_cell {:?}", input.balls.len(), input.options.grid_cell);
+            println!(
+                "// {path}: minimized to {} balls, grid_cell {:?}",
+                input.balls.len(),
+                input.options.grid_cell
+            );
             println!("/* finding:\n{}\n*/", run(&input).unwrap_err());
         }
         return;
@@ -67,7 +76,12 @@ fn main() {
     for path in &args {
         let data = std::fs::read(path).expect("readable file");
         let input = decode_among(&data, &kinds);
-        println!("// {path}: kind {:?}, grid_cell {:?}, {} balls", input.kind, input.options.grid_cell, input.balls.len());
+        println!(
+            "// {path}: kind {:?}, grid_cell {:?}, {} balls",
+            input.kind,
+            input.options.grid_cell,
+            input.balls.len()
+        );
         println!("let balls = {};", rust_literal(&input.balls));
         match run(&input) {
             Ok(o) => println!("// outcome: {o:?}"),

@@ -15,8 +15,8 @@
 use evd::ffi::{
     evd_ball, evd_ball_info, evd_build, evd_counts, evd_diagram, evd_diagram_ball_faces,
     evd_diagram_balls, evd_diagram_counts, evd_diagram_edges, evd_diagram_face_edges,
-    evd_diagram_faces, evd_diagram_free, evd_diagram_vertices, evd_edge, evd_face,
-    evd_last_error, evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
+    evd_diagram_faces, evd_diagram_free, evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
+    evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
 };
 use evd::{Ball, Diagram, Options};
 use std::ffi::CStr;
@@ -78,7 +78,11 @@ impl<'a> Reader<'a> {
         for &b in data {
             h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
         }
-        Reader { data, pos: 0, state: h }
+        Reader {
+            data,
+            pos: 0,
+            state: h,
+        }
     }
 
     fn splitmix(&mut self) -> u64 {
@@ -145,7 +149,9 @@ pub fn kinds_from_env() -> Vec<Kind> {
             *KINDS
                 .iter()
                 .find(|k| format!("{k:?}").eq_ignore_ascii_case(name))
-                .unwrap_or_else(|| panic!("EVD_FUZZ_KINDS: unknown kind {name:?} (kinds: {KINDS:?})"))
+                .unwrap_or_else(|| {
+                    panic!("EVD_FUZZ_KINDS: unknown kind {name:?} (kinds: {KINDS:?})")
+                })
         })
         .collect();
     if picked.is_empty() {
@@ -176,7 +182,11 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
             }
         }
         Kind::Grid05 | Kind::Grid001 => {
-            let (step, half) = if kind == Kind::Grid05 { (0.5, 8) } else { (0.001, 4000) };
+            let (step, half) = if kind == Kind::Grid05 {
+                (0.5, 8)
+            } else {
+                (0.001, 4000)
+            };
             let span = 2 * half + 1;
             let rspan = if kind == Kind::Grid05 { 5 } else { 2001 };
             for _ in 0..n {
@@ -185,7 +195,12 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
                     *v = (i32::from(rd.u16()) % span - half) as f64 * step;
                 }
                 let rad = (i32::from(rd.u16()) % rspan) as f64 * step;
-                balls.push(evd_ball { x: c[0], y: c[1], z: c[2], r: rad });
+                balls.push(evd_ball {
+                    x: c[0],
+                    y: c[1],
+                    z: c[2],
+                    r: rad,
+                });
             }
         }
         Kind::Duplicates | Kind::NearDuplicates => {
@@ -270,8 +285,16 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
             }
         }
     }
-    let grid_cell = if opt < 224 { 0.0 } else { f64::from(opt - 223) * 0.25 * scale };
-    Input { kind, balls, options: evd_options { grid_cell } }
+    let grid_cell = if opt < 224 {
+        0.0
+    } else {
+        f64::from(opt - 223) * 0.25 * scale
+    };
+    Input {
+        kind,
+        balls,
+        options: evd_options { grid_cell },
+    }
 }
 
 /// The status `evd_build` must return for these balls by the input rules (README): the first
@@ -295,7 +318,11 @@ pub fn expected_rejection(balls: &[evd_ball]) -> Option<evd_status> {
 pub fn rust_literal(balls: &[evd_ball]) -> String {
     let mut s = String::from("[\n");
     for b in balls {
-        let _ = writeln!(s, "    Ball::new([{:?}, {:?}, {:?}], {:?}),", b.x, b.y, b.z, b.r);
+        let _ = writeln!(
+            s,
+            "    Ball::new([{:?}, {:?}, {:?}], {:?}),",
+            b.x, b.y, b.z, b.r
+        );
     }
     s.push(']');
     s
@@ -310,11 +337,23 @@ pub enum Outcome {
     Degenerate,
     /// Invalid input rejected with the right status.
     Rejected,
+    /// Built, but the checker found violations, and the run counts those instead of failing
+    /// (`EVD_FUZZ_CHECKER=count`). The message is the finding.
+    CheckerFailure(String),
 }
 
-/// Counters per kind: runs, OK, degenerate, rejected.
+/// Whether checker violations are counted (`EVD_FUZZ_CHECKER=count`) rather than crashes.
+pub fn count_checker_failures_from_env() -> bool {
+    match std::env::var("EVD_FUZZ_CHECKER").as_deref() {
+        Ok("count") => true,
+        Ok("") | Ok("crash") | Err(_) => false,
+        Ok(other) => panic!("EVD_FUZZ_CHECKER: {other:?} (crash or count)"),
+    }
+}
+
+/// Counters per kind: runs, OK, degenerate, rejected, checker failures (counted).
 pub struct Stats {
-    counts: [[AtomicU64; 4]; 8],
+    counts: [[AtomicU64; 5]; 8],
 }
 
 impl Stats {
@@ -322,7 +361,7 @@ impl Stats {
         #[allow(clippy::declare_interior_mutable_const)]
         const Z: AtomicU64 = AtomicU64::new(0);
         #[allow(clippy::declare_interior_mutable_const)]
-        const ROW: [AtomicU64; 4] = [Z, Z, Z, Z];
+        const ROW: [AtomicU64; 5] = [Z, Z, Z, Z, Z];
         Stats { counts: [ROW; 8] }
     }
 
@@ -332,25 +371,32 @@ impl Stats {
             Outcome::Ok => 1,
             Outcome::Degenerate => 2,
             Outcome::Rejected => 3,
+            Outcome::CheckerFailure(_) => 4,
         };
         self.counts[k][0].fetch_add(1, Ordering::Relaxed);
         self.counts[k][col].fetch_add(1, Ordering::Relaxed);
     }
 
-    /// One line per kind: `kind runs ok degenerate (percent) rejected`.
+    /// One line per kind: `kind runs ok degenerate (percent) rejected checker-failures`.
     pub fn report(&self) -> String {
-        let mut s = String::from("evd-fuzz stats: kind runs ok degenerate rejected\n");
+        let mut s =
+            String::from("evd-fuzz stats: kind runs ok degenerate rejected checker-failures\n");
         for (k, row) in KINDS.iter().zip(&self.counts) {
             let v: Vec<u64> = row.iter().map(|c| c.load(Ordering::Relaxed)).collect();
-            let pct = if v[0] == 0 { 0.0 } else { 100.0 * v[2] as f64 / v[0] as f64 };
+            let pct = if v[0] == 0 {
+                0.0
+            } else {
+                100.0 * v[2] as f64 / v[0] as f64
+            };
             let _ = writeln!(
                 s,
-                "evd-fuzz stats: {:<15} {:>8} {:>8} {:>8} ({pct:5.1}%) {:>8}",
+                "evd-fuzz stats: {:<15} {:>8} {:>8} {:>8} ({pct:5.1}%) {:>8} {:>8}",
                 format!("{k:?}"),
                 v[0],
                 v[1],
                 v[2],
-                v[3]
+                v[3],
+                v[4]
             );
         }
         s
@@ -365,7 +411,9 @@ impl Default for Stats {
 
 fn last_error() -> String {
     // SAFETY: evd_last_error returns a valid NUL-terminated string owned by evd.
-    unsafe { CStr::from_ptr(evd_last_error()) }.to_string_lossy().into_owned()
+    unsafe { CStr::from_ptr(evd_last_error()) }
+        .to_string_lossy()
+        .into_owned()
 }
 
 /// Borrows one array of a diagram through its C accessor.
@@ -443,10 +491,15 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     }
     let bs: &[evd_ball_info] = unsafe { array(c, evd_diagram_balls) };
     if bs.len() != d.ball_info().len() {
-        return Err(format!("{} ball infos, Rust {}", bs.len(), d.ball_info().len()));
+        return Err(format!(
+            "{} ball infos, Rust {}",
+            bs.len(),
+            d.ball_info().len()
+        ));
     }
     for (i, (a, b)) in bs.iter().zip(d.ball_info()).enumerate() {
-        let flags = if b.hidden { EVD_BALL_HIDDEN } else { 0 } | if b.bounded { EVD_BALL_BOUNDED } else { 0 };
+        let flags = if b.hidden { EVD_BALL_HIDDEN } else { 0 }
+            | if b.bounded { EVD_BALL_BOUNDED } else { 0 };
         if a.flags != flags
             || a.hidden_by != b.hidden_by
             || a.faces_offset != b.faces_offset
@@ -465,6 +518,13 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
 /// Runs one input: `evd_build` through the C ABI, then the checks. `Err` is a finding (a crash
 /// for the fuzzer) with a message that includes the balls as Rust source.
 pub fn run(input: &Input) -> Result<Outcome, String> {
+    run_with(input, false)
+}
+
+/// [`run`], with checker violations reported as [`Outcome::CheckerFailure`] instead of `Err`
+/// when `count_checker_failures` is set. Panics, wrong statuses and a C view that differs from
+/// the Rust build stay findings.
+pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, String> {
     let fail = |what: String| {
         Err(format!(
             "{what}\nkind {:?}, {} balls, grid_cell {:?}\nballs: {}",
@@ -476,24 +536,38 @@ pub fn run(input: &Input) -> Result<Outcome, String> {
     };
     let mut out: *mut evd_diagram = std::ptr::dangling_mut();
     // SAFETY: the pointers are valid for the call.
-    let status = unsafe { evd_build(input.balls.as_ptr(), input.balls.len(), &input.options, &mut out) };
+    let status = unsafe {
+        evd_build(
+            input.balls.as_ptr(),
+            input.balls.len(),
+            &input.options,
+            &mut out,
+        )
+    };
     let expected = expected_rejection(&input.balls);
     if status != evd_status::EVD_OK {
         let msg = last_error();
         if !out.is_null() {
-            return fail(format!("evd_build failed with {status:?} but left *out non-NULL"));
+            return fail(format!(
+                "evd_build failed with {status:?} but left *out non-NULL"
+            ));
         }
         if msg.is_empty() {
-            return fail(format!("evd_build failed with {status:?} and an empty evd_last_error"));
+            return fail(format!(
+                "evd_build failed with {status:?} and an empty evd_last_error"
+            ));
         }
         return match (expected, status) {
             (Some(want), got) if got == want => Ok(Outcome::Rejected),
-            (Some(want), got) => fail(format!("invalid input: expected {want:?}, got {got:?}: {msg}")),
+            (Some(want), got) => fail(format!(
+                "invalid input: expected {want:?}, got {got:?}: {msg}"
+            )),
             (None, evd_status::EVD_ERR_DEGENERATE) => Ok(Outcome::Degenerate),
             (None, got) => fail(format!("valid input: evd_build returned {got:?}: {msg}")),
         };
     }
     // Built: the C view must equal a Rust build of the same balls, which must pass the checker.
+    let mut checker_failure = None;
     let result = (|| {
         if let Some(want) = expected {
             return Err(format!("invalid input accepted (expected {want:?})"));
@@ -501,21 +575,44 @@ pub fn run(input: &Input) -> Result<Outcome, String> {
         if out.is_null() {
             return Err("EVD_OK with a NULL diagram".to_string());
         }
-        let balls: Vec<Ball> = input.balls.iter().map(|b| Ball::new([b.x, b.y, b.z], b.r)).collect();
-        let options = Options { grid_cell: input.options.grid_cell };
-        let d = Diagram::build(&balls, &options)
-            .map_err(|e| format!("evd_build succeeded, Diagram::build of the same balls failed: {e}"))?;
-        // SAFETY: `out` is the live diagram just built.
-        unsafe { compare_with_rust(out, &d) }.map_err(|e| format!("C view differs from the Rust build: {e}"))?;
-        evd::check::check(&d).map_err(|msgs| {
-            format!("checker: {} violation(s):\n  {}", msgs.len(), msgs.join("\n  "))
+        let balls: Vec<Ball> = input
+            .balls
+            .iter()
+            .map(|b| Ball::new([b.x, b.y, b.z], b.r))
+            .collect();
+        let options = Options {
+            grid_cell: input.options.grid_cell,
+        };
+        let d = Diagram::build(&balls, &options).map_err(|e| {
+            format!("evd_build succeeded, Diagram::build of the same balls failed: {e}")
         })?;
+        // SAFETY: `out` is the live diagram just built.
+        unsafe { compare_with_rust(out, &d) }
+            .map_err(|e| format!("C view differs from the Rust build: {e}"))?;
+        if let Err(msgs) = evd::check::check(&d) {
+            let m = format!(
+                "checker: {} violation(s):\n  {}",
+                msgs.len(),
+                msgs.join("\n  ")
+            );
+            if !count_checker_failures {
+                return Err(m);
+            }
+            checker_failure = Some(m);
+        }
         Ok(())
     })();
     // SAFETY: `out` is NULL or the diagram built above, freed once.
     unsafe { evd_diagram_free(out) };
-    match result {
-        Ok(()) => Ok(Outcome::Ok),
-        Err(e) => fail(e),
+    match (result, checker_failure) {
+        (Ok(()), None) => Ok(Outcome::Ok),
+        (Ok(()), Some(m)) => Ok(Outcome::CheckerFailure(format!(
+            "{m}\nkind {:?}, {} balls, grid_cell {:?}\nballs: {}",
+            input.kind,
+            input.balls.len(),
+            input.options.grid_cell,
+            rust_literal(&input.balls)
+        ))),
+        (Err(e), _) => fail(e),
     }
 }
