@@ -66,17 +66,16 @@ fn scaled_sets_are_valid_at_unit_scale() {
 }
 
 #[test]
-#[ignore = "core bug: at scale 1e-6 the diagram has vertex-less Line edges [0,1,2] and [0,2,3] that balls 3 and 1 reach into (checker); the same balls times 1e6 are fine"]
 fn scaled_1e_minus_6_four_balls() {
-    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // Passes since far frames order by height (3749f3f); before, the checker said:
+    // edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
     // at its point [-2.39e-6, -4.16e-6, -2.01e-6] (by 7.28e-7); edge 5 [0, 2, 3] likewise.
     builds_valid_or_degenerate(&SCALED_1E6_SMALL, 0.0);
 }
 
 #[test]
-#[ignore = "core bug: at scale 1e-5 the diagram has three vertex-less Line edges that other balls reach into (checker); the same balls times 1e5 are fine"]
 fn scaled_1e_minus_5_four_balls() {
-    // checker: edge 4 [0, 1, 2] Line: vertex-less, ... ball 3 is closer ... (by 2.38e-5);
+    // Passes since far frames order by height (3749f3f); before, the checker said: edge 4 [0, 1, 2] Line: vertex-less, ... ball 3 is closer ... (by 2.38e-5);
     // edges [0, 2, 3] and [1, 2, 3] likewise.
     builds_valid_or_degenerate(&SCALED_1E5_SMALL, 0.0);
 }
@@ -86,10 +85,10 @@ fn scaled_1e_minus_5_four_balls() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "near-duplicates (pure shift by 2e-12 in z): the diagram has a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
 fn near_duplicate_shifted_2e_minus_12() {
     // crash-428751f2, grid_cell 3.5. Balls 0 and 2 differ only by 2e-12 in z.
-    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // Passes since far frames order by height (3749f3f); before, the checker said:
+    // edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
     // at its point [-4.2004, 0.5730, -0.2945] (distance 3.74, by 2.75e-2).
     let balls = [
         Ball::new([-1.2280581184348227, -2.2205110185060537, -0.29451430099140746], 0.3345626574890468),
@@ -170,7 +169,8 @@ fn near_duplicate_triple_line_edge() {
 #[ignore = "exact grid (multiples of 0.5), 4 balls: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
 fn grid05_four_balls_line_edge() {
     // crash-f0e94fb6, minimized to 4 balls.
-    // checker: edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // Passes since far frames order by height (3749f3f); before, the checker said:
+    // edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
     // at its point [14.37, -7.56, -7.62] (distance 14.7, by 3.53e-2).
     let balls = [
         Ball::new([3.5, -2.0, 3.0], 1.5),
@@ -182,10 +182,9 @@ fn grid05_four_balls_line_edge() {
 }
 
 #[test]
-#[ignore = "exact grid (multiples of 0.5), 6 balls: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
 fn grid05_six_balls_line_edge() {
     // crash-934c6ce1 (a run restricted to six kinds), minimized to 6 balls.
-    // checker: edge 14 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
+    // Passes since far frames order by height (3749f3f); before, the checker said: edge 14 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
     // at its point [4.93, 1.01, -0.97] (distance 0.508, by 0.183).
     let balls = [
         Ball::new([4.0, 2.5, 0.0], 1.5),

@@ -246,13 +246,11 @@ fn scale_two_to_the_20_gives_the_scaled_diagram() {
 }
 
 #[test]
-#[ignore = "core bug: scale dependence: at 1e-6 (also at 2^-20, an exact scaling) Diagram::build returns Error::Degenerate (a traced vertex that is not empty (lost precision far out)), the unit-scale set builds; see tests/fuzz_regressions.rs"]
 fn scale_1e_minus_6_gives_the_scaled_diagram() {
     assert_scales(&scale_scene(), 1e-6);
 }
 
 #[test]
-#[ignore = "core bug: scale dependence: at 1e-6 (also at 2^-20, an exact scaling) Diagram::build returns Error::Degenerate (a traced vertex that is not empty (lost precision far out)), the unit-scale set builds; see tests/fuzz_regressions.rs"]
 fn scale_two_to_the_minus_20_gives_the_scaled_diagram() {
     assert_scales(&scale_scene(), 2f64.powi(-20));
 }
