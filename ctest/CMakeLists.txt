@@ -124,12 +124,9 @@ foreach(protein 1crn 4hhb)
   endif()
 endforeach()
 
-# Known failure, kept visible: on this seed evd_build stops with EVD_ERR_DEGENERATE ("a traced
-# vertex that is not empty"): an edge leaving a vertex whose tangent sphere has radius ~4e6 (a
-# nearly flat quadruple on the cube's face) is searched in a floating-point frame that misses its
-# true first ball. The certified predicates of the robustness issue are the fix. WILL_FAIL makes
-# this test pass only while the failure persists, so a fix shows up as a failing test to update.
-set_tests_properties(rt_mol_n10000_s1 PROPERTIES WILL_FAIL TRUE)
+# rt_mol_n10000_s1 used to fail (EVD_ERR_DEGENERATE at a vertex with tangent radius ~4e6 on a
+# nearly flat hull quadruple); far edge frames now order touches by height over the gates' plane
+# and read their direction near the balls (src/height_order.rs), and it builds and passes.
 
 # Minimal inputs cut out of failing runs; with four balls both diagrams have all 6 pairs.
 foreach(case far_second_tangent_sphere hull_sliver_edge_frame hull_sliver_traced_edge)

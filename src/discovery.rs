@@ -29,7 +29,13 @@ pub(crate) enum Found {
 /// Walks from ball `b` to the first vertex of the diagram (or vertex-less edge, or edge-less face).
 pub(crate) fn walk(scene: &Scene, b: u32) -> Result<Found, Error> {
     let Some((b1, y1)) = first_on_ray(scene, b) else { return Ok(Found::Alone) };
-    let Some((b2, y2)) = first_on_face(scene, b, b1, y1)? else {
+    walk_from_face(scene, b, b1, y1)
+}
+
+/// Walks from a point `y` of face (b, b1) to the first vertex (or vertex-less edge, or the
+/// conclusion that the face has no edge).
+pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result<Found, Error> {
+    let Some((b2, y2)) = first_on_face(scene, b, b1, y)? else {
         return Ok(Found::EdgelessFace([b, b1]));
     };
     let gates = [b, b1, b2];

@@ -33,6 +33,7 @@ mod height_order;
 mod hidden;
 mod infinity;
 mod minkowski;
+mod missing_faces;
 #[cfg(feature = "molecule")]
 pub mod molecule;
 mod options;

@@ -30,6 +30,35 @@ pub(crate) struct Scene {
     pub visible: Vec<u32>,
 }
 
+impl Scene {
+    /// The visible balls but `b` whose centres are within r_b + r_k + 2 r_max of b's: those
+    /// that can share a face with b through a small ball between them.
+    pub fn balls_near(&self, b: u32) -> Vec<u32> {
+        struct Near<'a> {
+            scene: &'a Scene,
+            b: u32,
+            limit: f64,
+            found: Vec<u32>,
+        }
+        impl crate::grid::Visitor for Near<'_> {
+            fn limit(&self) -> f64 {
+                self.limit
+            }
+            fn visit(&mut self, k: u32) {
+                let (eb, ek) = (self.scene.events[self.b as usize], self.scene.events[k as usize]);
+                let reach = -eb.w - ek.w + 2.0 * self.scene.max_radius;
+                if k != self.b && (eb.truncate() - ek.truncate()).length() <= reach {
+                    self.found.push(k);
+                }
+            }
+        }
+        let eb = self.events[b as usize];
+        let mut near = Near { scene: self, b, limit: -eb.w + 3.0 * self.max_radius, found: Vec::new() };
+        self.grid.search(eb.truncate(), &mut near);
+        near.found
+    }
+}
+
 /// The first ball to touch an edge ahead of the frame's origin, and where.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Hit {

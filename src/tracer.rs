@@ -14,7 +14,7 @@
 use crate::assemble::{assemble, Traced, TracedVertex};
 use crate::ball::Ball;
 use crate::diagram::{Diagram, Edge, EdgeKind, NONE};
-use crate::discovery::{first_along, walk, Found};
+use crate::discovery::{first_along, walk, walk_from_face, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::grid::Grid;
@@ -23,6 +23,7 @@ use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
+use crate::missing_faces::free_unknown_pairs;
 use crate::options::Options;
 use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
@@ -50,6 +51,7 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
         tracer.discover_from_infinity(tri)?;
     }
     tracer.probe_untraced_triangles()?;
+    tracer.discover_missing_faces()?;
     tracer.discover_from_lonely_balls()?;
     Ok(assemble(balls, &hidden_by, tracer.traced))
 }
@@ -224,8 +226,31 @@ impl<'a> Tracer<'a> {
         }
     }
 
+    /// Walks from the free bisector points of nearby pairs that share no traced face
+    /// (`missing_faces.rs`), e.g. the two balls of a face bounded by one closed edge alone.
+    fn discover_missing_faces(&mut self) -> Result<(), Error> {
+        let mut known: HashSet<[u32; 2]> = HashSet::new();
+        let mut edges_seen = 0;
+        note_face_pairs(&mut known, &self.traced, &mut edges_seen);
+        for (a, b, y) in free_unknown_pairs(self.scene, &known) {
+            // An earlier walk of this loop may have traced this face already.
+            note_face_pairs(&mut known, &self.traced, &mut edges_seen);
+            if !known.contains(&[a, b]) {
+                let found = walk_from_face(self.scene, a, b, y)?;
+                self.take_found(a, found)?;
+            }
+        }
+        Ok(())
+    }
+
     fn discover_from(&mut self, b: u32) -> Result<(), Error> {
-        match walk(self.scene, b)? {
+        let found = walk(self.scene, b)?;
+        self.take_found(b, found)
+    }
+
+    /// Records what a walk from ball `b` found, tracing a new component from a vertex.
+    fn take_found(&mut self, b: u32, found: Found) -> Result<(), Error> {
+        match found {
             Found::Vertex(balls, y) => {
                 let (id, _) = self.vertex_at(balls, y)?;
                 self.stack.extend((0..4).map(|s| (id, s)));
@@ -346,6 +371,17 @@ impl<'a> Tracer<'a> {
             }
         }
     }
+}
+
+/// Adds the ball pairs of the faces traced so far to `known`: those of the edges from index
+/// `edges_seen` on (then advanced), and of every vertex-less edge and edge-less face (few).
+fn note_face_pairs(known: &mut HashSet<[u32; 2]>, traced: &Traced, edges_seen: &mut usize) {
+    let new_edges = traced.edges[*edges_seen..].iter().map(|e| e.gates);
+    for [a, b, c] in new_edges.chain(traced.vertexless.keys().copied()) {
+        known.extend([[a, b], [a, c], [b, c]]);
+    }
+    known.extend(traced.edgeless_faces.iter().copied());
+    *edges_seen = traced.edges.len();
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding

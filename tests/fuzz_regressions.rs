@@ -202,10 +202,9 @@ fn grid05_six_balls_line_edge() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "points mixed with balls, 5 balls: balls 1 and 4 must share a face (the point between them is free) but the diagram has none (checker)"]
 fn zero_radii_mixed_missing_face() {
-    // crash-9cde7b89, minimized to 5 balls.
-    // checker: pair [1, 4]: the point [-1.636, 1.098, 4.067] between them is nearer to them
+    // crash-9cde7b89, minimized to 5 balls. Passes since the missing-face pass; before, the
+    // checker said: pair [1, 4]: the point [-1.636, 1.098, 4.067] between them is nearer to them
     // (distance 9.44e-2) than to any other ball, but they share no face.
     let balls = [
         Ball::new([4.136951759096622, -0.12240485665698131, -1.6186805463729224], 0.0),
@@ -223,10 +222,10 @@ fn zero_radii_mixed_missing_face() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "core bug, generic input (5 random overlapping balls): balls 1 and 3 must share a face (a point between them is free) but the diagram has none (checker)"]
 fn random_five_balls_missing_face() {
-    // Kind Random, 64 balls, minimized to 5.
-    // checker: pair [1, 3]: the point [-4.844, 3.651, -3.064] between them is nearer to them
+    // Kind Random, 64 balls, minimized to 5. A closed edge [0, 1, 3] bounds face (1, 3) alone;
+    // passes since the tracer walks from free bisector points of nearby pairs with no face
+    // (missing_faces.rs). Before, the checker said: pair [1, 3]: the point [-4.844, 3.651, -3.064] between them is nearer to them
     // (distance 9.89e-2) than to any other ball, but they share no face.
     let balls = [
         Ball::new([-4.047318914226211, 1.5093605114695405, -3.930191993925397], 1.8902437765441267),
@@ -239,7 +238,7 @@ fn random_five_balls_missing_face() {
 }
 
 #[test]
-#[ignore = "core bug, 0.001-grid input (5 balls): balls 1 and 3 must share a face (a point between them is free) but the diagram has none (checker)"]
+#[ignore = "core bug, 0.001-grid input (5 balls): balls 1 and 3 share a face (a point between them is free) but the diagram has none; their centres are farther apart than the missing-face pass looks (r1 + r3 + 2 r_max)"]
 fn grid001_five_balls_missing_face() {
     // Kind Grid001, minimized to 5 balls.
     // checker: pair [1, 3]: the point [-0.440, 0.388, -1.195] between them is nearer to them
