@@ -93,6 +93,9 @@ cargo test --release --all-targets
 stage "cargo test --release --doc"
 cargo test --release --doc
 
+stage "Python bindings (scripts/python-tests.sh)"
+bash scripts/python-tests.sh
+
 unset CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS
 
 # --- 6. CGAL harness ---------------------------------------------------------------------------
