@@ -7,6 +7,8 @@
 #   3. scripts/check-header.sh      include/evd.h is what cbindgen generates
 #   4. cargo test --release --all-targets   (debug assertions and overflow checks on)
 #   5. cargo test --release --doc
+#      scripts/python-tests.sh       the Python bindings (venv, pip install ./python, pytest)
+#      scripts/fuzz.sh 60            cargo-fuzz on evd_build for 60 s (checker violations counted)
 #   6. scripts/cgal-tests.sh         the CMake/CTest harness against CGAL, if present
 set -Eeuo pipefail
 
@@ -97,7 +99,11 @@ stage "Python bindings (scripts/python-tests.sh)"
 bash scripts/python-tests.sh
 
 unset CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS
-stage "fuzzing evd_build for 60 s (scripts/fuzz.sh, checker violations counted)"; EVD_FUZZ_CHECKER=count bash scripts/fuzz.sh 60
+
+# Checker violations are counted, not fatal: the core still fails the checker on some fuzz
+# inputs (tests/fuzz_regressions.rs, the ignored cases); panics and wrong statuses fail.
+stage "fuzzing evd_build for 60 s (scripts/fuzz.sh)"
+EVD_FUZZ_CHECKER=count bash scripts/fuzz.sh 60
 
 # --- 6. CGAL harness ---------------------------------------------------------------------------
 stage "CGAL harness (scripts/cgal-tests.sh)"
