@@ -20,3 +20,11 @@ pub struct Resolution {
     /// Unbounded edges, faces and regions are cut at this sphere.
     pub bound: Bound,
 }
+
+mod canonical;
+mod face_boundary;
+mod sheet;
+mod triangulate;
+
+pub use canonical::CanonicalFrame;
+pub use sheet::BisectorSheet;
