@@ -23,8 +23,17 @@ pub struct Resolution {
 
 mod canonical;
 mod face_boundary;
+mod face_mesh;
+mod membership;
+mod region;
+mod rim;
 mod sheet;
+mod straight_edges;
 mod triangulate;
 
 pub use canonical::CanonicalFrame;
+pub use face_mesh::{resolution_problem, FaceMesh};
+pub use region::Measure;
 pub use sheet::BisectorSheet;
+// TEMPORARY until geom-edges is merged.
+pub(crate) use straight_edges::straight_polyline as edge_polyline;

@@ -33,72 +33,126 @@ pub struct PlanarMesh {
     pub rim_edges: Vec<[u32; 2]>,
 }
 
-/// Triangulates the region bounded by `boundary` (even-odd rule), with interior grid points
-/// `spacing` apart. Points that spade cannot take (non-finite or beyond its range) are skipped.
+/// Triangulates the region bounded by `boundary` (even-odd rule), with interior lattice
+/// points `spacing` apart. Non-finite points are skipped.
 pub fn triangulate(boundary: &[Polyline], spacing: f64) -> PlanarMesh {
-    let mut cdt = Cdt::new();
-    let rim = insert_boundary(&mut cdt, boundary);
-    for p in interior_grid(boundary, spacing) {
-        let _ = cdt.insert(SpadePoint::new(p[0], p[1]));
-    }
+    let graph = BoundaryGraph::new(boundary);
+    let mut points = graph.points.clone();
+    points.extend(interior_grid(boundary, spacing));
+    let Some(cdt) = constrained_triangulation(&points, &graph.segments) else {
+        return PlanarMesh::default();
+    };
     let inside = inside_faces(&cdt);
-    collect(&cdt, &inside, &rim)
+    collect(&cdt, &inside, &graph.rim)
 }
 
-/// Inserts the polylines as constraint edges; returns the rim segments as vertex pairs.
-fn insert_boundary(cdt: &mut Cdt, boundary: &[Polyline]) -> HashSet<(usize, usize)> {
-    let mut rim = HashSet::new();
-    for line in boundary {
-        let handles: Vec<FixedVertexHandle> = line
-            .points
-            .iter()
-            .filter_map(|p| cdt.insert(SpadePoint::new(p[0], p[1])).ok())
-            .collect();
-        let n = handles.len();
-        let segments = if line.closed { n } else { n.saturating_sub(1) };
-        for k in 0..segments {
-            let (a, b) = (handles[k], handles[(k + 1) % n]);
-            if a == b {
-                continue;
-            }
-            // Splitting (instead of panicking) where two boundary chords cross: they can only
-            // cross where two edges leave a vertex almost tangentially, a tiny region.
-            cdt.add_constraint_and_split(a, b, |p| p);
-            if line.rim {
-                rim.insert(undirected(a.index(), b.index()));
+/// The boundary's distinct finite points and its segments between them, by index.
+struct BoundaryGraph {
+    points: Vec<Point2>,
+    segments: Vec<[usize; 2]>,
+    /// Segments of rim polylines, as ascending index pairs.
+    rim: HashSet<(usize, usize)>,
+}
+
+impl BoundaryGraph {
+    fn new(boundary: &[Polyline]) -> BoundaryGraph {
+        let mut graph = BoundaryGraph {
+            points: Vec::new(),
+            segments: Vec::new(),
+            rim: HashSet::new(),
+        };
+        let mut index_of: HashMap<[u64; 2], usize> = HashMap::new();
+        for line in boundary {
+            let ids: Vec<usize> = line
+                .points
+                .iter()
+                .filter(|p| p.iter().all(|v| v.is_finite()))
+                .map(|p| {
+                    // Exact duplicates (the shared ends of chained edges) become one point.
+                    *index_of.entry(p.map(f64::to_bits)).or_insert_with(|| {
+                        graph.points.push(*p);
+                        graph.points.len() - 1
+                    })
+                })
+                .collect();
+            let n = ids.len();
+            let count = if line.closed { n } else { n.saturating_sub(1) };
+            for k in 0..count {
+                let (a, b) = (ids[k], ids[(k + 1) % n]);
+                if a != b {
+                    graph.segments.push([a, b]);
+                    if line.rim {
+                        graph.rim.insert(undirected(a, b));
+                    }
+                }
             }
         }
+        graph
     }
-    rim
+}
+
+/// Bulk-loads `points` (distinct, finite) with `segments` as constraints; segments that cross
+/// an earlier one are then added by splitting both at the crossing. Boundary chords cross
+/// only where two edges leave a vertex almost tangentially (a tiny region), but leaving one
+/// out would open the boundary and let the even-odd fill leak.
+fn constrained_triangulation(points: &[Point2], segments: &[[usize; 2]]) -> Option<Cdt> {
+    let vertices: Vec<SpadePoint<f64>> = points.iter().map(|p| SpadePoint::new(p[0], p[1])).collect();
+    let mut conflicts = Vec::new();
+    let mut cdt = Cdt::try_bulk_load_cdt(vertices, segments.to_vec(), |e| conflicts.push(e)).ok()?;
+    // Indices are handles only if spade kept every point (it drops exact duplicates only).
+    if cdt.num_vertices() != points.len() {
+        return None;
+    }
+    for [a, b] in conflicts {
+        let (a, b) = (FixedVertexHandle::from_index(a), FixedVertexHandle::from_index(b));
+        cdt.add_constraint_and_split(a, b, |p| p);
+    }
+    Some(cdt)
 }
 
 fn undirected(a: usize, b: usize) -> (usize, usize) {
     (a.min(b), a.max(b))
 }
 
-/// Grid points inside the boundary's bounding box, not closer than half a spacing to any
-/// boundary segment (to keep slivers out).
+/// Points of a triangular lattice of side `spacing` inside the boundary's bounding box, not
+/// closer than half a spacing to any boundary segment (to keep slivers out). A triangular
+/// lattice, unlike a square one, has no four cocircular neighbours, so its Delaunay
+/// triangulation is unique and needs no flips between equivalent diagonals.
 fn interior_grid(boundary: &[Polyline], spacing: f64) -> Vec<Point2> {
     let segments = boundary_segments(boundary);
     let Some((lo, hi)) = bounding_box(&segments) else {
         return Vec::new();
     };
+    let spacing = spacing.max(capped_spacing(lo, hi));
     let near = SegmentHash::new(&segments, spacing);
+    let row = spacing * 0.75f64.sqrt();
     let nx = ((hi[0] - lo[0]) / spacing).floor() as usize;
-    let ny = ((hi[1] - lo[1]) / spacing).floor() as usize;
-    // Centre the grid in the box so that both sides keep the same margin.
+    let ny = ((hi[1] - lo[1]) / row).floor() as usize;
+    // Centre the lattice in the box so that both sides keep the same margin.
     let x0 = 0.5 * (lo[0] + hi[0]) - 0.5 * nx as f64 * spacing;
-    let y0 = 0.5 * (lo[1] + hi[1]) - 0.5 * ny as f64 * spacing;
+    let y0 = 0.5 * (lo[1] + hi[1]) - 0.5 * ny as f64 * row;
     let mut points = Vec::new();
-    for i in 0..=nx {
-        for j in 0..=ny {
-            let p = [x0 + i as f64 * spacing, y0 + j as f64 * spacing];
+    for j in 0..=ny {
+        let shift = if j % 2 == 1 { 0.5 * spacing } else { 0.0 };
+        for i in 0..=nx {
+            let p = [x0 + shift + i as f64 * spacing, y0 + j as f64 * row];
             if !near.any_within(p, 0.5 * spacing) {
                 points.push(p);
             }
         }
     }
     points
+}
+
+/// At most this many lattice points per face: a guard against running out of memory when a
+/// bound far larger than the scene meets a fine resolution (a clipped face then spans the whole
+/// bound); beyond it the lattice is coarsened to fit.
+pub const MAX_LATTICE_POINTS: f64 = 4.0e6;
+
+/// The smallest lattice spacing whose points in the box `lo..hi` stay within the cap.
+fn capped_spacing(lo: Point2, hi: Point2) -> f64 {
+    let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+    (area / (0.75f64.sqrt() * MAX_LATTICE_POINTS)).sqrt()
 }
 
 fn boundary_segments(boundary: &[Polyline]) -> Vec<[Point2; 2]> {
