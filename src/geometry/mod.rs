@@ -21,6 +21,19 @@ pub struct Resolution {
     pub bound: Bound,
 }
 
+mod bezier;
+mod conic;
+mod edge_bezier;
+mod edge_clip;
+mod edge_curve;
+mod trisector;
+
+pub use bezier::RationalBezier;
+pub use conic::{Conic, ConicKind};
+pub use edge_bezier::EDGE_ARC_MAX_TURN;
+pub use edge_curve::{edge_point_radius, edge_polyline, EdgeCurve};
+pub use trisector::{equal_angle_tangent, planar_apollonius, trisector};
+
 mod canonical;
 mod face_boundary;
 mod face_mesh;
@@ -28,12 +41,10 @@ mod membership;
 mod region;
 mod rim;
 mod sheet;
-mod straight_edges;
 mod triangulate;
 
 pub use canonical::CanonicalFrame;
 pub use face_mesh::{resolution_problem, FaceMesh};
-pub use region::Measure;
+pub use region::{Measure, RegionMeasure};
 pub use sheet::BisectorSheet;
-// TEMPORARY until geom-edges is merged.
-pub(crate) use straight_edges::straight_polyline as edge_polyline;
+pub use triangulate::MAX_LATTICE_POINTS;
