@@ -185,3 +185,161 @@ fn mesh_vertices_are_on_the_face_equal_radii() {
     }
 }
 
+
+
+/// Unequal balls: `n` centres in a cube of side `side`, radii in [0.5, 1.5].
+fn unequal(n: usize, side: f64, seed: u64) -> Diagram {
+    let mut rng = Rng::new(seed);
+    Diagram::build(&random_balls(&mut rng, n, side, 0.5, 1.5), &Options::default()).unwrap()
+}
+
+#[test]
+fn mesh_vertices_are_on_the_face_unequal_radii_with_clipped_faces() {
+    let (mut worst_sheet, mut worst_intrusion, mut clipped) = (0.0f64, 0.0f64, 0);
+    for seed in [11, 12, 13] {
+        let d = unequal(10, 6.0, seed);
+        // The bound holds every vertex; the spacing scales with it so the test stays fast.
+        let bound = bound_for(&d);
+        let res = Resolution {
+            max_edge_length: bound.radius / 40.0,
+            bound,
+        };
+        for f in 0..d.faces().len() {
+            let (s, i) = check_mesh_on_face(&d, f, &res);
+            worst_sheet = worst_sheet.max(s);
+            worst_intrusion = worst_intrusion.max(i);
+            let mesh = d.face_mesh(f, &res);
+            assert!(!mesh.triangles.is_empty(), "seed {seed} face {f}: empty mesh");
+            clipped += usize::from(mesh.clipped);
+        }
+    }
+    assert!(clipped > 10, "only {clipped} clipped faces");
+    println!("sheet error {worst_sheet:.2e}, intrusion {worst_intrusion:.2e} (relative)");
+}
+
+/// The nearest ball to `p` by `|p − c| − r`.
+fn nearest(balls: &[Ball], p: [f64; 3]) -> usize {
+    (0..balls.len())
+        .min_by(|&a, &b| ball_dist(&balls[a], p).total_cmp(&ball_dist(&balls[b], p)))
+        .unwrap()
+}
+
+/// The bounding box of the region of ball `b` (from its faces' meshes).
+fn region_box(d: &Diagram, b: usize, res: &Resolution) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for &f in d.ball_faces(b) {
+        for p in d.face_mesh(f as usize, res).vertices {
+            lo = [0, 1, 2].map(|k| lo[k].min(p[k]));
+            hi = [0, 1, 2].map(|k| hi[k].max(p[k]));
+        }
+    }
+    (lo, hi)
+}
+
+/// Monte Carlo volume of the points in the box whose nearest ball satisfies `pick`: the
+/// estimate and its standard error.
+fn monte_carlo(
+    balls: &[Ball],
+    (lo, hi): ([f64; 3], [f64; 3]),
+    samples: usize,
+    rng: &mut Rng,
+    pick: impl Fn(usize) -> bool,
+) -> (f64, f64) {
+    let box_volume: f64 = (0..3).map(|k| hi[k] - lo[k]).product();
+    let hits = (0..samples)
+        .filter(|_| {
+            let p = [0, 1, 2].map(|k| rng.range(lo[k], hi[k]));
+            pick(nearest(balls, p))
+        })
+        .count();
+    let frac = hits as f64 / samples as f64;
+    let se = box_volume * (frac * (1.0 - frac) / samples as f64).sqrt();
+    (box_volume * frac, se)
+}
+
+#[test]
+fn bounded_region_volumes_agree_with_monte_carlo() {
+    let d = unequal(60, 12.0, 21);
+    let res = resolution(&d, 0.25);
+    let mut rng = Rng::new(99);
+    let mut checked = 0;
+    for b in (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded) {
+        let m = d.region_measure(b, &res);
+        let (mc, se) = monte_carlo(d.balls(), region_box(&d, b, &res), 40_000, &mut rng, |k| k == b);
+        println!("ball {b}: mesh {:.4} MC {mc:.4} ± {se:.4} ({:+.2} SE)", m.volume, (m.volume - mc) / se);
+        assert!((m.volume - mc).abs() <= 4.0 * se, "ball {b}: {} vs {mc} ± {se}", m.volume);
+        checked += 1;
+    }
+    assert!(checked >= 5, "only {checked} bounded regions");
+}
+
+#[test]
+fn bounded_region_volumes_add_up_to_their_union() {
+    // The union of all bounded regions, sampled in one box: checks that the regions neither
+    // overlap nor leave gaps between them.
+    let d = unequal(80, 12.0, 31);
+    let res = resolution(&d, 0.3);
+    let bounded: Vec<usize> = (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded).collect();
+    let mut total = 0.0;
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for &b in &bounded {
+        total += d.region_measure(b, &res).volume;
+        let (l, h) = region_box(&d, b, &res);
+        lo = [0, 1, 2].map(|k| lo[k].min(l[k]));
+        hi = [0, 1, 2].map(|k| hi[k].max(h[k]));
+    }
+    let info = d.ball_info();
+    let (mc, se) = monte_carlo(d.balls(), (lo, hi), 200_000, &mut Rng::new(5), |k| info[k].bounded);
+    println!("{} bounded regions: sum {total:.3}, MC of the union {mc:.3} ± {se:.3}", bounded.len());
+    assert!((total - mc).abs() <= 4.0 * se, "{total} vs {mc} ± {se}");
+}
+
+#[test]
+fn all_region_volumes_fill_the_bound() {
+    // Inside the bound, the regions partition the ball: their volumes (unbounded ones cut at
+    // the bound, closed by their patches of the bound sphere) add up to the bound's volume.
+    let d = unequal(12, 6.0, 41);
+    let bound = bound_for(&d);
+    let res = Resolution {
+        max_edge_length: bound.radius / 30.0,
+        bound,
+    };
+    let measures = d.region_measures(&res);
+    let total: f64 = measures.iter().map(|m| m.volume).sum();
+    let exact = 4.0 / 3.0 * std::f64::consts::PI * bound.radius.powi(3);
+    assert!(measures.iter().any(|m| m.clipped));
+    assert!(measures.iter().all(|m| m.volume > 0.0));
+    assert!(relative(total, exact) < 1e-9, "{total} vs {exact}");
+}
+
+/// Area and volume errors against a fine reference, for the convergence table.
+#[test]
+fn convergence_of_areas_and_volumes() {
+    let d = unequal(40, 10.0, 51);
+    let bounded: Vec<usize> = (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded).collect();
+    assert!(!bounded.is_empty());
+    let totals = |h: f64| -> (f64, f64) {
+        let res = resolution(&d, h);
+        bounded.iter().fold((0.0, 0.0), |(a, v), &b| {
+            let m = d.region_measure(b, &res);
+            (a + m.area, v + m.volume)
+        })
+    };
+    let (ref_area, ref_volume) = totals(0.05);
+    println!("{} bounded regions; reference (h = 0.05): area {ref_area:.6}, volume {ref_volume:.6}", bounded.len());
+    println!("{:>6} {:>12} {:>12}", "h", "area err", "volume err");
+    let mut previous: Option<(f64, f64)> = None;
+    for h in [0.8, 0.4, 0.2, 0.1] {
+        let (a, v) = totals(h);
+        let (ea, ev) = (relative(a, ref_area), relative(v, ref_volume));
+        println!("{h:>6} {ea:>12.3e} {ev:>12.3e}");
+        if let Some((pa, pv)) = previous {
+            // Chords of the edges and flat triangles: second order, so halving h should cut
+            // the error by about four; demand at least two.
+            assert!(ea < pa / 2.0 && ev < pv / 2.0, "h {h}: {ea:.2e} {ev:.2e} after {pa:.2e} {pv:.2e}");
+        }
+        previous = Some((ea, ev));
+    }
+}
+

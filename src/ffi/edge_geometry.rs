@@ -54,7 +54,7 @@ fn conic_code(kind: ConicKind) -> u32 {
     }
 }
 
-fn invalid(function: &str, what: String) -> Failure {
+pub(super) fn invalid(function: &str, what: String) -> Failure {
     Failure::new(
         evd_status::EVD_ERR_INVALID_ARGUMENT,
         format!("{function}: {what}"),
@@ -62,7 +62,7 @@ fn invalid(function: &str, what: String) -> Failure {
 }
 
 /// Checks that no pointer is NULL; the names are the C parameter names.
-fn require(function: &str, pointers: &[(bool, &str)]) -> Result<(), Failure> {
+pub(super) fn require(function: &str, pointers: &[(bool, &str)]) -> Result<(), Failure> {
     match pointers.iter().find(|(is_null, _)| *is_null) {
         Some((_, name)) => Err(Failure::null(function, name)),
         None => Ok(()),
@@ -90,7 +90,7 @@ fn curve_of(function: &str, d: &evd_diagram, edge: u32) -> Result<EdgeCurve, Fai
 ///
 /// # Safety
 /// `center` must be non-NULL and point to three readable doubles.
-unsafe fn bound_of(function: &str, center: *const f64, radius: f64) -> Result<Bound, Failure> {
+pub(super) unsafe fn bound_of(function: &str, center: *const f64, radius: f64) -> Result<Bound, Failure> {
     // SAFETY: non-NULL (checked by the caller) and, by the contract, three readable doubles.
     let c = unsafe { [center.read(), center.add(1).read(), center.add(2).read()] };
     if !c.iter().all(|x| x.is_finite()) {

@@ -24,12 +24,15 @@ mod build;
 mod edge_geometry;
 mod guard;
 mod last_error;
+mod mesh;
 mod status;
 mod types;
 mod version;
 
 #[cfg(test)]
 mod edge_geometry_tests;
+#[cfg(test)]
+mod mesh_tests;
 #[cfg(test)]
 mod tests;
 
@@ -44,6 +47,11 @@ pub use edge_geometry::{
     EVD_CONIC_ELLIPSE, EVD_CONIC_HYPERBOLA, EVD_CONIC_LINE, EVD_CONIC_PARABOLA,
 };
 pub use last_error::evd_last_error;
+pub use mesh::{
+    evd_diagram_face_area, evd_diagram_region_measure, evd_face_mesh, evd_face_mesh_build,
+    evd_face_mesh_free, evd_face_mesh_measure, evd_face_mesh_triangles, evd_face_mesh_vertices,
+    evd_measure, evd_region_measure, EVD_CLIPPED,
+};
 pub use status::{evd_status, evd_status_code, evd_status_message};
 pub use types::{
     evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_vertex,

@@ -78,8 +78,30 @@ impl Diagram {
     /// # Panics
     /// If `f` is out of range or `res` is invalid ([`resolution_problem`]).
     pub fn face_mesh(&self, f: usize, res: &Resolution) -> FaceMesh {
-        face_mesh_with(self, f, res, |e| super::edge_polyline(self, e, res))
+        face_mesh_with(self, f, res, |e| edge_samples(self, e, res))
     }
+}
+
+/// The edge's polyline, with at least one interior point: a short edge sampled by its two
+/// ends alone would make a face bounded by two short edges (a lens between two close
+/// vertices) collapse to a segment.
+fn edge_samples(d: &Diagram, e: usize, res: &Resolution) -> Vec<[f64; 3]> {
+    let points = super::edge_polyline(d, e, res);
+    if let [a, b] = points[..] {
+        let chord = norm(sub(a, b));
+        if chord > 0.0 && chord.is_finite() {
+            let finer = Resolution {
+                max_edge_length: 0.5 * chord,
+                ..*res
+            };
+            return super::edge_polyline(d, e, &finer);
+        }
+    }
+    points
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
 
 /// [`Diagram::face_mesh`] with the edge sampler given (edge index to world polyline).
@@ -99,17 +121,20 @@ pub(crate) fn face_mesh_with(
     };
     let boundary = face_boundary(d, f, &sheet, sample);
     let margin = |q: Point2| face_margin(d, pair, sheet.lift(q[0], q[1]));
-    let (polylines, clipped) = closed_boundary(d, pair, &sheet, &boundary, res, margin);
+    let edgeless = d.face_edges(f).is_empty();
+    let (polylines, clipped) = closed_boundary(d, pair, edgeless, &sheet, &boundary, res, margin);
     let spacing = res.max_edge_length / sheet.stretch(farthest(&polylines));
     let planar = triangulate(&polylines, spacing);
     lift(&sheet, planar, clipped, boundary.defects)
 }
 
 /// The face's boundary as closed curves: loops, plus for an unbounded face its open chains
-/// closed along the rim (or the whole rim). Also says whether the face was clipped.
+/// closed along the rim (or the whole rim: `edgeless` faces are the whole sheet). Also says
+/// whether the face was clipped.
 fn closed_boundary(
     d: &Diagram,
     pair: [u32; 2],
+    edgeless: bool,
     sheet: &BisectorSheet,
     boundary: &FaceBoundary,
     res: &Resolution,
@@ -140,7 +165,7 @@ fn closed_boundary(
     }
     let both_bounded = pair.iter().all(|&i| d.ball_info()[i as usize].bounded);
     let unbounded = match &rim {
-        Some(_) if boundary.loops.is_empty() => true,
+        Some(_) if edgeless => true,
         Some(rim) => !both_bounded && rim.mostly_inside(&margin),
         None => false,
     };
