@@ -42,6 +42,13 @@
 #define EVD_CONIC_HYPERBOLA 4
 
 /**
+ * Flag bit of `evd_measure.flags` (from `evd_face_mesh_measure`, `evd_diagram_face_area`) and
+ * of `evd_region_measure.flags`: the face or region is unbounded, and what was meshed or
+ * measured is its part inside the bound.
+ */
+#define EVD_CLIPPED 1u
+
+/**
  * An absent index (an edge end at infinity, a ball that is not hidden).
  */
 #define EVD_NONE 4294967295u
@@ -127,6 +134,12 @@ typedef enum evd_status {
  * modified after `evd_build`, so several threads may read one diagram at the same time.
  */
 typedef struct evd_diagram evd_diagram;
+
+/**
+ * A triangle mesh of one face, opaque to C. Created by `evd_face_mesh_build`, owned by the
+ * caller, released with `evd_face_mesh_free`. The arrays read from it are valid until then.
+ */
+typedef struct evd_face_mesh evd_face_mesh;
 
 /**
  * A Voronoi vertex: the centre of an empty sphere tangent to four balls.
@@ -280,6 +293,35 @@ typedef struct evd_bezier {
   double p[3][3];
   double w1;
 } evd_bezier;
+
+/**
+ * A measured quantity (a face's area). Caller-owned; written by the call.
+ */
+typedef struct evd_measure {
+  double value;
+  /**
+   * `EVD_CLIPPED` or 0.
+   */
+  uint32_t flags;
+} evd_measure;
+
+/**
+ * Area and volume of one ball's region. Caller-owned; written by the call.
+ */
+typedef struct evd_region_measure {
+  /**
+   * The sum of the region's face areas (inside the bound; the bound sphere is not counted).
+   */
+  double area;
+  /**
+   * The region's volume (inside the bound when `flags & EVD_CLIPPED`).
+   */
+  double volume;
+  /**
+   * `EVD_CLIPPED` or 0.
+   */
+  uint32_t flags;
+} evd_region_measure;
 
 #ifdef __cplusplus
 extern "C" {
@@ -505,6 +547,113 @@ void evd_points_free(double *xyz, size_t points);
  * returned `evd_status` first, then read the message.
  */
 const char *evd_last_error(void);
+
+/**
+ * Builds a triangle mesh of face `face` of `d`: vertices on the face's sheet, triangles whose
+ * normals point from the face's `balls[0]` towards `balls[1]`, edges of about
+ * `max_edge_length`. An unbounded face is cut at the bound sphere (`bound_center`,
+ * `bound_radius`, which should contain every vertex of the diagram with room to spare).
+ *
+ * Ownership: `d` and `bound_center` (3 doubles) are borrowed for the call. On success `*out`
+ * receives a new mesh owned by the caller, to be released with `evd_face_mesh_free`.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+ * doubles; `out` NULL or writable.
+ */
+enum evd_status evd_face_mesh_build(const struct evd_diagram *d,
+                                    uint32_t face,
+                                    double max_edge_length,
+                                    const double *bound_center,
+                                    double bound_radius,
+                                    struct evd_face_mesh **out);
+
+/**
+ * Releases a mesh from `evd_face_mesh_build`, with the arrays read from it. `mesh == NULL`
+ * is a no-op. Freeing the same mesh twice is undefined behaviour.
+ *
+ * # Safety
+ * `mesh` must be NULL or a mesh from `evd_face_mesh_build` that has not been freed yet.
+ */
+void evd_face_mesh_free(struct evd_face_mesh *mesh);
+
+/**
+ * The vertices of `mesh`: on success `*xyz` points to `3 * *count` doubles (x, y, z per
+ * vertex) and `*count` is the number of vertices (NULL and 0 for an empty mesh).
+ *
+ * Ownership: the array is owned by `mesh`, valid until `evd_face_mesh_free(mesh)`; do not
+ * write or free it.
+ *
+ * # Safety
+ * `mesh` must be NULL or a live mesh from `evd_face_mesh_build`; `xyz` and `count` NULL or
+ * writable.
+ */
+enum evd_status evd_face_mesh_vertices(const struct evd_face_mesh *mesh,
+                                       const double **xyz,
+                                       size_t *count);
+
+/**
+ * The triangles of `mesh`: on success `*indices` points to `3 * *count` vertex indices (three
+ * per triangle, counterclockwise seen from the face's `balls[1]` side) and `*count` is the
+ * number of triangles (NULL and 0 for an empty mesh).
+ *
+ * Ownership: the array is owned by `mesh`, valid until `evd_face_mesh_free(mesh)`; do not
+ * write or free it.
+ *
+ * # Safety
+ * `mesh` must be NULL or a live mesh from `evd_face_mesh_build`; `indices` and `count` NULL
+ * or writable.
+ */
+enum evd_status evd_face_mesh_triangles(const struct evd_face_mesh *mesh,
+                                        const uint32_t **indices,
+                                        size_t *count);
+
+/**
+ * Writes the area of `mesh` and its flags (`EVD_CLIPPED` when the face is unbounded and was
+ * cut at the bound) into `*out` (caller-owned; written only on success, no pointer kept).
+ *
+ * # Safety
+ * `mesh` must be NULL or a live mesh from `evd_face_mesh_build`; `out` NULL or writable.
+ */
+enum evd_status evd_face_mesh_measure(const struct evd_face_mesh *mesh, struct evd_measure *out);
+
+/**
+ * The area of face `face` of `d` (inside the bound when the face is unbounded; then
+ * `flags` has `EVD_CLIPPED`), from a mesh of edges about `max_edge_length` long.
+ *
+ * Ownership: `d` and `bound_center` (3 doubles) are borrowed; `out` is caller-owned, written
+ * only on success.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+ * doubles; `out` NULL or writable.
+ */
+enum evd_status evd_diagram_face_area(const struct evd_diagram *d,
+                                      uint32_t face,
+                                      double max_edge_length,
+                                      const double *bound_center,
+                                      double bound_radius,
+                                      struct evd_measure *out);
+
+/**
+ * The area (sum of its faces' areas) and volume of ball `ball`'s region in `d`, from face
+ * meshes of edges about `max_edge_length` long. An unbounded region is measured inside the
+ * bound (its volume includes the part of the bound ball in the region) and flagged
+ * `EVD_CLIPPED`; a hidden ball's region is empty (0, 0).
+ *
+ * Ownership: `d` and `bound_center` (3 doubles) are borrowed; `out` is caller-owned, written
+ * only on success.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+ * doubles; `out` NULL or writable.
+ */
+enum evd_status evd_diagram_region_measure(const struct evd_diagram *d,
+                                           uint32_t ball,
+                                           double max_edge_length,
+                                           const double *bound_center,
+                                           double bound_radius,
+                                           struct evd_region_measure *out);
 
 /**
  * A short English description of `s`.

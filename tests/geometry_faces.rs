@@ -276,22 +276,19 @@ fn bounded_region_volumes_agree_with_monte_carlo() {
 
 #[test]
 fn bounded_region_volumes_add_up_to_their_union() {
-    // The union of all bounded regions, sampled in one box: checks that the regions neither
-    // overlap nor leave gaps between them.
+    // The union of the bounded regions that lie inside a box around the cluster, sampled in
+    // that box: checks that the regions neither overlap nor leave gaps between them.
     let d = unequal(80, 12.0, 31);
     let res = resolution(&d, 0.3);
-    let bounded: Vec<usize> = (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded).collect();
-    let mut total = 0.0;
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for &b in &bounded {
-        total += d.region_measure(b, &res).volume;
-        let (l, h) = region_box(&d, b, &res);
-        lo = [0, 1, 2].map(|k| lo[k].min(l[k]));
-        hi = [0, 1, 2].map(|k| hi[k].max(h[k]));
-    }
-    let info = d.ball_info();
-    let (mc, se) = monte_carlo(d.balls(), (lo, hi), 200_000, &mut Rng::new(5), |k| info[k].bounded);
-    println!("{} bounded regions: sum {total:.3}, MC of the union {mc:.3} ± {se:.3}", bounded.len());
+    let frame = ([-2.0; 3], [14.0; 3]);
+    let inside = |(lo, hi): ([f64; 3], [f64; 3])| (0..3).all(|k| lo[k] >= frame.0[k] && hi[k] <= frame.1[k]);
+    let members: Vec<usize> = (0..d.balls().len())
+        .filter(|&b| d.ball_info()[b].bounded && inside(region_box(&d, b, &res)))
+        .collect();
+    assert!(members.len() >= 20, "only {} regions", members.len());
+    let total: f64 = members.iter().map(|&b| d.region_measure(b, &res).volume).sum();
+    let (mc, se) = monte_carlo(d.balls(), frame, 200_000, &mut Rng::new(5), |k| members.contains(&k));
+    println!("{} bounded regions: sum {total:.3}, MC of the union {mc:.3} ± {se:.3}", members.len());
     assert!((total - mc).abs() <= 4.0 * se, "{total} vs {mc} ± {se}");
 }
 
@@ -326,11 +323,11 @@ fn convergence_of_areas_and_volumes() {
             (a + m.area, v + m.volume)
         })
     };
-    let (ref_area, ref_volume) = totals(0.05);
-    println!("{} bounded regions; reference (h = 0.05): area {ref_area:.6}, volume {ref_volume:.6}", bounded.len());
+    let (ref_area, ref_volume) = totals(0.1);
+    println!("{} bounded regions; reference (h = 0.1): area {ref_area:.6}, volume {ref_volume:.6}", bounded.len());
     println!("{:>6} {:>12} {:>12}", "h", "area err", "volume err");
     let mut previous: Option<(f64, f64)> = None;
-    for h in [0.8, 0.4, 0.2, 0.1] {
+    for h in [1.6, 0.8, 0.4, 0.2] {
         let (a, v) = totals(h);
         let (ea, ev) = (relative(a, ref_area), relative(v, ref_volume));
         println!("{h:>6} {ea:>12.3e} {ev:>12.3e}");

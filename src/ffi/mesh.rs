@@ -16,8 +16,9 @@ use super::status::evd_status;
 use crate::geometry::{FaceMesh, RegionMeasure};
 use crate::Resolution;
 
-/// Flag bit of `evd_face_mesh_flags`, `evd_measure.flags` and `evd_region_measure.flags`: the
-/// face or region is unbounded, and what was meshed or measured is its part inside the bound.
+/// Flag bit of `evd_measure.flags` (from `evd_face_mesh_measure`, `evd_diagram_face_area`) and
+/// of `evd_region_measure.flags`: the face or region is unbounded, and what was meshed or
+/// measured is its part inside the bound.
 pub const EVD_CLIPPED: u32 = 1u32;
 
 /// A triangle mesh of one face, opaque to C. Created by `evd_face_mesh_build`, owned by the

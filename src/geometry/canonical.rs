@@ -30,7 +30,8 @@ impl CanonicalFrame {
         let (a, b) = (DVec3::from_array(first), DVec3::from_array(second));
         let axis = b - a;
         let length = axis.length();
-        if !(length > 0.0) || !length.is_finite() {
+        // Also refuses NaN: only a positive finite length passes.
+        if !(length.is_finite() && length > 0.0) {
             return None;
         }
         let z_axis = axis / length;

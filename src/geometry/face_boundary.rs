@@ -94,10 +94,10 @@ fn chain_pieces(pieces: Vec<Piece>, boundary: &mut FaceBoundary) {
         at_vertex: &at_vertex,
         used: &mut used,
     };
-    for k in 0..pieces.len() {
-        let start = if pieces[k].from == End::Open {
+    for (k, piece) in pieces.iter().enumerate() {
+        let start = if piece.from == End::Open {
             Some(false)
-        } else if pieces[k].to == End::Open {
+        } else if piece.to == End::Open {
             Some(true)
         } else {
             None

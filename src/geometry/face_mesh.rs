@@ -63,7 +63,8 @@ pub fn resolution_problem(res: &Resolution) -> Option<String> {
         return Some(format!("max_edge_length = {h} (must be finite and > 0)"));
     }
     let b = &res.bound;
-    if !(b.radius.is_finite() && b.radius > 0.0) || !b.center.iter().all(|c| c.is_finite()) {
+    let radius_ok = b.radius.is_finite() && b.radius > 0.0;
+    if !radius_ok || !b.center.iter().all(|c| c.is_finite()) {
         return Some(format!("bound {b:?} (centre must be finite, radius finite and > 0)"));
     }
     None

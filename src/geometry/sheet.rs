@@ -48,7 +48,7 @@ impl BisectorSheet {
         let d = frame.half_distance();
         let alpha = 0.5 * (a.radius - b.radius);
         let beta_sq = (d - alpha.abs()) * (d + alpha.abs());
-        if !(beta_sq > 0.0) {
+        if beta_sq.is_nan() || beta_sq <= 0.0 {
             return None;
         }
         Some(BisectorSheet {
