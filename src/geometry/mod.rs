@@ -33,3 +33,18 @@ pub use conic::{Conic, ConicKind};
 pub use edge_bezier::EDGE_ARC_MAX_TURN;
 pub use edge_curve::{edge_point_radius, edge_polyline, EdgeCurve};
 pub use trisector::{equal_angle_tangent, planar_apollonius, trisector};
+
+mod canonical;
+mod face_boundary;
+mod face_mesh;
+mod membership;
+mod region;
+mod rim;
+mod sheet;
+mod triangulate;
+
+pub use canonical::CanonicalFrame;
+pub use face_mesh::{resolution_problem, FaceMesh};
+pub use region::{Measure, RegionMeasure};
+pub use sheet::BisectorSheet;
+pub use triangulate::MAX_LATTICE_POINTS;
