@@ -3,25 +3,16 @@
 
 use crate::ball::Ball;
 use crate::diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
-use glam::{DVec3, DVec4};
+use glam::DVec3;
 use std::collections::{BTreeMap, BTreeSet};
-
-/// A vertex as the tracer keeps it: sorted balls, sphere label, event (centre, radius) and the
-/// edge in each slot (slot k: the edge whose gates omit the k-th ball).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct TracedVertex {
-    pub balls: [u32; 4],
-    pub sphere: u8,
-    pub event: DVec4,
-    pub edges: [u32; 4],
-    /// The other external tangent sphere of the same four balls, if there is one.
-    pub twin: Option<DVec4>,
-}
 
 /// Everything the tracer found.
 #[derive(Default)]
 pub(crate) struct Traced {
-    pub vertices: Vec<TracedVertex>,
+    /// The vertices, already in their output form (the event is centre and radius).
+    pub vertices: Vec<Vertex>,
+    /// Per vertex, the edge in each slot (slot k: the edge whose gates omit the k-th ball).
+    pub slots: Vec<[u32; 4]>,
     pub edges: Vec<Edge>,
     /// Vertex-less edges by their sorted gates, with whether the conic is closed.
     pub vertexless: BTreeMap<[u32; 3], bool>,
@@ -29,52 +20,165 @@ pub(crate) struct Traced {
     pub edgeless_faces: BTreeSet<[u32; 2]>,
 }
 
+/// Vertices and edges per visible ball reserved up front: molecular inputs have 6.4–6.8
+/// vertices and twice as many edges per ball. Growing by doubling instead copies each array
+/// and leaves the old copies' pages resident (a sixth of the peak); reserved pages that are
+/// never written cost no memory, and the arrays are shrunk to their length at the end.
+const VERTICES_PER_BALL: usize = 7;
+const EDGES_PER_BALL: usize = 14;
+
+impl Traced {
+    pub fn with_capacity(visible: usize) -> Traced {
+        Traced {
+            vertices: Vec::with_capacity(VERTICES_PER_BALL * visible),
+            slots: Vec::with_capacity(VERTICES_PER_BALL * visible),
+            edges: Vec::with_capacity(EDGES_PER_BALL * visible),
+            ..Traced::default()
+        }
+    }
+}
+
+/// The output model from the tracer's records. Each step frees what the next does not need,
+/// so that the peak stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden_by: &[Option<u32>], traced: Traced) -> Diagram {
-    let vertices: Vec<Vertex> = traced
-        .vertices
-        .iter()
-        .map(|v| Vertex { balls: v.balls, sphere: v.sphere, center: [v.event.x, v.event.y, v.event.z], radius: v.event.w })
-        .collect();
-    let mut edges = traced.edges;
-    for (gates, closed) in &traced.vertexless {
+    let Traced { mut vertices, slots, mut edges, vertexless, edgeless_faces } = traced;
+    drop(slots);
+    edges.reserve_exact(vertexless.len());
+    for (gates, closed) in &vertexless {
         let kind = if *closed { EdgeKind::Closed } else { EdgeKind::Line };
         edges.push(Edge { gates: *gates, start: NONE, end: NONE, kind });
     }
-    let mut by_pair: BTreeMap<[u32; 2], Vec<u32>> = BTreeMap::new();
-    for (id, e) in edges.iter().enumerate() {
-        let [a, b, c] = e.gates;
-        for pair in [[a, b], [a, c], [b, c]] {
-            by_pair.entry(pair).or_default().push(id as u32);
+    vertices.shrink_to_fit();
+    edges.shrink_to_fit();
+    let components = count_components(vertices.len(), &edges);
+    let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
+    let (ball_info, ball_face_list) = regions(balls, hidden_by, &faces, &face_edge_list, &edges);
+    Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
+}
+
+/// The faces, one per ball pair (a, b) that shares an edge or is an edge-less face, ascending
+/// by (a, b), with their edges ascending in one flat list.
+///
+/// An edge with gates g0 < g1 < g2 bounds faces (g0, g1), (g0, g2) and (g1, g2): it is filed
+/// twice under g0 and once under g1, and those 3 slots per edge become the face edge list in
+/// place, ball by ball: each ball's entries are sorted by (other ball, edge) in a small scratch
+/// buffer and written back. (A map from pair to a vector of edges cost a heap vector per face.)
+fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Vec<u32>) {
+    let (start, mut list) = file_by_lower_gates(n, edges);
+    let mut scratch: Vec<(u32, u32)> = Vec::new();
+    // A first pass counts the faces, so that their array is allocated once at its final size
+    // (growing it by doubling left the old copies' pages resident, a sixth of the peak).
+    let mut count = 0;
+    let mut pending = edgeless.iter().peekable();
+    for a in 0..n {
+        pairs_of(a, &start, &list, edges, &mut pending, &mut scratch);
+        count += scratch.chunk_by(|p, q| p.0 == q.0).count();
+    }
+    let mut faces = Vec::with_capacity(count);
+    let mut pending = edgeless.iter().peekable();
+    let mut write = 0usize;
+    for a in 0..n {
+        pairs_of(a, &start, &list, edges, &mut pending, &mut scratch);
+        // Ball a's entries are all read into the scratch, so its slots can be overwritten.
+        for group in scratch.chunk_by(|p, q| p.0 == q.0) {
+            let offset = write;
+            for &(_, e) in group.iter().filter(|(_, e)| *e != NONE) {
+                list[write] = e;
+                write += 1;
+            }
+            let count = (write - offset) as u32;
+            faces.push(Face { balls: [a as u32, group[0].0], edges_offset: offset as u32, edges_count: count });
         }
     }
-    for pair in &traced.edgeless_faces {
-        by_pair.entry(*pair).or_default();
+    debug_assert_eq!(write, list.len());
+    (faces, list)
+}
+
+/// Ball a's (other ball, edge) entries for its faces with larger balls, sorted; an edge-less
+/// face (a, b) gives (b, NONE), which sorts after that pair's edges and is not written out.
+fn pairs_of<'a>(
+    a: usize,
+    start: &[u32],
+    list: &[u32],
+    edges: &[Edge],
+    edgeless: &mut std::iter::Peekable<impl Iterator<Item = &'a [u32; 2]>>,
+    scratch: &mut Vec<(u32, u32)>,
+) {
+    scratch.clear();
+    let mut previous = NONE;
+    for &e in &list[start[a] as usize..start[a + 1] as usize] {
+        // The two entries of an edge under its smallest gate are adjacent.
+        if e != previous {
+            scratch.extend(edges[e as usize].gates.iter().filter(|&&g| g as usize > a).map(|&g| (g, e)));
+            previous = e;
+        }
     }
-    let mut faces = Vec::with_capacity(by_pair.len());
-    let mut face_edge_list = Vec::new();
-    let mut faces_of_ball: Vec<Vec<u32>> = vec![Vec::new(); balls.len()];
-    for (pair, list) in &by_pair {
-        let id = faces.len() as u32;
-        faces.push(Face { balls: *pair, edges_offset: face_edge_list.len() as u32, edges_count: list.len() as u32 });
-        face_edge_list.extend_from_slice(list);
-        faces_of_ball[pair[0] as usize].push(id);
-        faces_of_ball[pair[1] as usize].push(id);
+    while let Some(&&[x, y]) = edgeless.peek() {
+        if x as usize != a {
+            break;
+        }
+        scratch.push((y, NONE));
+        edgeless.next();
     }
-    let mut ball_info = Vec::with_capacity(balls.len());
-    let mut ball_face_list = Vec::new();
-    for (b, list) in faces_of_ball.iter().enumerate() {
-        let bounded = region_is_bounded(b, list, &faces, &face_edge_list, &edges, balls);
-        ball_info.push(BallInfo {
-            hidden: hidden_by[b].is_some(),
-            hidden_by: hidden_by[b].unwrap_or(NONE),
-            bounded,
-            faces_offset: ball_face_list.len() as u32,
-            faces_count: list.len() as u32,
-        });
-        ball_face_list.extend_from_slice(list);
+    scratch.sort_unstable();
+}
+
+/// Edge ids filed per ball: twice under the smallest gate, once under the middle one,
+/// ascending per ball; with the offsets (ball a owns `list[start[a]..start[a + 1]]`).
+fn file_by_lower_gates(n: usize, edges: &[Edge]) -> (Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; n + 1];
+    for e in edges {
+        debug_assert!(e.gates[0] < e.gates[1] && e.gates[1] < e.gates[2]);
+        start[e.gates[0] as usize + 1] += 2;
+        start[e.gates[1] as usize + 1] += 1;
     }
-    let components = count_components(vertices.len(), &edges);
-    Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
+    for a in 0..n {
+        start[a + 1] += start[a];
+    }
+    let mut fill = start.clone();
+    let mut list = vec![0u32; 3 * edges.len()];
+    for (id, e) in edges.iter().enumerate() {
+        for g in [e.gates[0], e.gates[0], e.gates[1]] {
+            list[fill[g as usize] as usize] = id as u32;
+            fill[g as usize] += 1;
+        }
+    }
+    (start, list)
+}
+
+/// Per ball: what the diagram says of it, and its faces ascending in one flat list.
+fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], fel: &[u32], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
+    let n = balls.len();
+    let mut start = vec![0u32; n + 1];
+    for f in faces {
+        start[f.balls[0] as usize + 1] += 1;
+        start[f.balls[1] as usize + 1] += 1;
+    }
+    for b in 0..n {
+        start[b + 1] += start[b];
+    }
+    let mut fill = start.clone();
+    let mut list = vec![0u32; 2 * faces.len()];
+    for (id, f) in faces.iter().enumerate() {
+        for b in f.balls {
+            list[fill[b as usize] as usize] = id as u32;
+            fill[b as usize] += 1;
+        }
+    }
+    drop(fill);
+    let ball_info = (0..n)
+        .map(|b| {
+            let mine = &list[start[b] as usize..start[b + 1] as usize];
+            BallInfo {
+                hidden: hidden_by[b].is_some(),
+                hidden_by: hidden_by[b].unwrap_or(NONE),
+                bounded: region_is_bounded(b, mine, faces, fel, edges, balls),
+                faces_offset: start[b],
+                faces_count: mine.len() as u32,
+            }
+        })
+        .collect();
+    (ball_info, list)
 }
 
 /// A region is bounded when it has faces, none of its edges runs to infinity and none of its

@@ -11,9 +11,9 @@
 //! and the trisectors of neighbour triples without a traced edge, probed where they cross the
 //! plane of their centres (closed conics, lines).
 
-use crate::assemble::{assemble, Traced, TracedVertex};
+use crate::assemble::{assemble, Traced};
 use crate::ball::Ball;
-use crate::diagram::{Diagram, Edge, EdgeKind, NONE};
+use crate::diagram::{Diagram, Edge, EdgeKind, Vertex, NONE};
 use crate::discovery::{first_along, walk, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
@@ -26,21 +26,21 @@ use crate::options::Options;
 use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
-use std::collections::hash_map::Entry;
-use std::collections::{HashMap, HashSet};
+use index::VertexIndex;
+
+mod index;
+mod triangles;
 
 pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
     let hidden_by = find_hidden(balls, options.grid_cell);
     let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[i as usize].is_none()).collect();
-    let points: Vec<(u32, DVec3)> =
-        visible.iter().map(|&i| (i, DVec3::from_array(balls[i as usize].center))).collect();
+    let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
     let scene = Scene {
         events: balls.iter().map(event).collect(),
-        grid: Grid::new(&points, options.grid_cell),
+        grid,
         max_radius: visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max),
         visible,
     };
-    let extent = 2.0 * points.iter().fold(0.0f64, |m, (_, p)| m.max((*p - points[0].1).length()));
     let mut tracer = Tracer::new(&scene, balls.len(), extent);
     tracer.discover_from_lonely_balls()?;
     // Unbounded edges with no vertex, and components no walk reached, are found from their
@@ -48,9 +48,24 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
     for tri in hull_triangles(balls, &scene.visible) {
         tracer.discover_from_infinity(tri)?;
     }
+    // The stack held up to about one entry per vertex; its memory goes to the probes' lists.
+    tracer.stack = Vec::new();
     tracer.probe_untraced_triangles()?;
     tracer.discover_from_lonely_balls()?;
-    Ok(assemble(balls, &hidden_by, tracer.traced))
+    // Only what the output needs stays alive while it is assembled: the index, the stack and
+    // the scene go first.
+    let traced = tracer.into_traced();
+    drop(scene);
+    Ok(assemble(balls, &hidden_by, traced))
+}
+
+/// The grid over the visible centres, and the scale of tolerances (twice the largest distance
+/// of a visible centre from the first: an upper bound on their spread). The points array is
+/// gone once the grid is built.
+fn grid_and_extent(balls: &[Ball], visible: &[u32], cell: f64) -> (Grid, f64) {
+    let points: Vec<(u32, DVec3)> = visible.iter().map(|&i| (i, DVec3::from_array(balls[i as usize].center))).collect();
+    let extent = 2.0 * points.iter().fold(0.0f64, |m, (_, p)| m.max((*p - points[0].1).length()));
+    (Grid::new(&points, cell), extent)
 }
 
 struct Tracer<'a> {
@@ -58,14 +73,21 @@ struct Tracer<'a> {
     /// The largest distance between visible centres (an upper bound): the scale of tolerances.
     extent: f64,
     traced: Traced,
-    index: HashMap<([u32; 4], u8), u32>,
+    index: VertexIndex,
     stack: Vec<(u32, u8)>,
     has_face: Vec<bool>,
 }
 
 impl<'a> Tracer<'a> {
     fn new(scene: &'a Scene, n: usize, extent: f64) -> Self {
-        Tracer { scene, extent, traced: Traced::default(), index: HashMap::new(), stack: Vec::new(), has_face: vec![false; n] }
+        let traced = Traced::with_capacity(scene.visible.len());
+        Tracer { scene, extent, traced, index: VertexIndex::default(), stack: Vec::new(), has_face: vec![false; n] }
+    }
+
+    /// The records, the rest being dropped here (a partial move would keep it to the end of
+    /// `build`).
+    fn into_traced(self) -> Traced {
+        self.traced
     }
 
     /// Walks from every visible ball that has no face yet.
@@ -116,38 +138,7 @@ impl<'a> Tracer<'a> {
     /// vertex-less edge (a closed conic around a small ball, or a line), or an untraced component:
     /// their trisector is probed where it crosses the plane of their centres.
     fn probe_untraced_triangles(&mut self) -> Result<(), Error> {
-        let n = self.has_face.len();
-        let mut neighbours: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut triples: HashSet<[u32; 3]> = self.traced.vertexless.keys().copied().collect();
-        for e in &self.traced.edges {
-            let [a, b, c] = e.gates;
-            triples.insert(e.gates);
-            for (x, y) in [(a, b), (a, c), (b, c)] {
-                neighbours[x as usize].push(y);
-                neighbours[y as usize].push(x);
-            }
-        }
-        for [a, b] in &self.traced.edgeless_faces {
-            neighbours[*a as usize].push(*b);
-            neighbours[*b as usize].push(*a);
-        }
-        for list in &mut neighbours {
-            list.sort_unstable();
-            list.dedup();
-        }
-        let mut candidates = Vec::new();
-        for a in 0..n as u32 {
-            let na = &neighbours[a as usize];
-            for &b in na.iter().filter(|&&b| b > a) {
-                let nb = &neighbours[b as usize];
-                for &c in na.iter().filter(|&&c| c > b) {
-                    if nb.binary_search(&c).is_ok() && !triples.contains(&[a, b, c]) {
-                        candidates.push([a, b, c]);
-                    }
-                }
-            }
-        }
-        for gates in candidates {
+        for gates in triangles::untraced_triangles(self.has_face.len(), &self.traced) {
             self.probe_trisector(gates)?;
         }
         Ok(())
@@ -254,7 +245,7 @@ impl<'a> Tracer<'a> {
     /// there are finitely many vertices (at most two per quadruple of balls).
     fn run(&mut self) -> Result<(), Error> {
         while let Some((v, slot)) = self.stack.pop() {
-            if self.traced.vertices[v as usize].edges[slot as usize] != NONE {
+            if self.traced.slots[v as usize][slot as usize] != NONE {
                 continue;
             }
             self.trace(v, slot)?;
@@ -264,18 +255,18 @@ impl<'a> Tracer<'a> {
 
     fn trace(&mut self, v: u32, slot: u8) -> Result<(), Error> {
         let rec = self.traced.vertices[v as usize];
-        let start = rec.balls[slot as usize];
+        let (start, event) = (rec.balls[slot as usize], event_of(&rec));
         let gates = omit(rec.balls, slot);
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
-            EdgeFrame::new(gates.map(ev), rec.event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
+            EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
         frame.order_by_height_if_far(self.extent);
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
         let mut exclude = vec![gates[0], gates[1], gates[2]];
-        let start_ball = match rec.twin {
+        let start_ball = match self.twin_of(&rec) {
             Some(twin) => Some((start, twin)),
             None => {
                 exclude.push(start);
@@ -283,19 +274,19 @@ impl<'a> Tracer<'a> {
             }
         };
         let edge_id = self.traced.edges.len() as u32;
-        let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, rec.event, gates, &mut exclude, start_ball)? else {
-            self.traced.vertices[v as usize].edges[slot as usize] = edge_id;
+        let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, event, gates, &mut exclude, start_ball)? else {
+            self.traced.slots[v as usize][slot as usize] = edge_id;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
         let (w, created) = self.vertex_from(quad, hit.touch.point, solution)?;
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
-        let arrival = self.traced.vertices[w as usize].edges[w_slot as usize];
+        let arrival = self.traced.slots[w as usize][w_slot as usize];
         if (w == v && w_slot == slot) || arrival != NONE {
             return Err(degenerate("an edge that ends at an already traced edge", &quad));
         }
-        self.traced.vertices[w as usize].edges[w_slot as usize] = edge_id;
-        self.traced.vertices[v as usize].edges[slot as usize] = edge_id;
+        self.traced.slots[w as usize][w_slot as usize] = edge_id;
+        self.traced.slots[v as usize][slot as usize] = edge_id;
         self.traced.edges.push(Edge { gates, start: v, end: w, kind: EdgeKind::Segment });
         if created {
             self.stack.extend((0..4u8).filter(|&s| s != w_slot).map(|s| (w, s)));
@@ -322,7 +313,7 @@ impl<'a> Tracer<'a> {
     fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
         let (id, created) = self.vertex_entry(balls, y, solution);
         if created {
-            let event = self.traced.vertices[id as usize].event;
+            let event = event_of(&self.traced.vertices[id as usize]);
             if !vertex_is_empty(self.scene, &balls, event, self.extent) {
                 return Err(degenerate("a traced vertex that is not empty (lost precision far out)", &balls));
             }
@@ -333,18 +324,30 @@ impl<'a> Tracer<'a> {
     fn vertex_entry(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
-        match self.index.entry((balls, label)) {
-            Entry::Occupied(e) => (*e.get(), false),
-            Entry::Vacant(e) => {
-                e.insert(id);
-                let event = solution.roots[(label as usize).min(solution.roots.len() - 1)];
-                let twin = (solution.roots.len() == 2).then(|| solution.roots[1 - label as usize]);
-                self.traced.vertices.push(TracedVertex { balls, sphere: label, event, edges: [NONE; 4], twin });
-                balls.iter().for_each(|&b| self.has_face[b as usize] = true);
-                (id, true)
-            }
+        if let Some(known) = self.index.find_or_insert(balls, label, &self.traced.vertices, id) {
+            return (known, false);
         }
+        let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
+        self.traced.vertices.push(Vertex { balls, sphere: label, center: [e.x, e.y, e.z], radius: e.w });
+        self.traced.slots.push([NONE; 4]);
+        balls.iter().for_each(|&b| self.has_face[b as usize] = true);
+        (id, true)
     }
+
+    /// The other external tangent sphere of a vertex's four balls, if there is one. It is solved
+    /// again rather than kept (32 bytes a vertex): the solver is a pure function of the four
+    /// events, so this is the very root the vertex was created beside, at the cost of one
+    /// small solve per traced edge.
+    fn twin_of(&self, v: &Vertex) -> Option<DVec4> {
+        let events = v.balls.map(|b| self.scene.events[b as usize]);
+        let solution = tangent::solve(events, true)?;
+        (solution.roots.len() == 2).then(|| solution.roots[1 - v.sphere as usize])
+    }
+}
+
+/// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
+fn event_of(v: &Vertex) -> DVec4 {
+    DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding

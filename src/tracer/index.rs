@@ -1,0 +1,101 @@
+//! The vertex index (the paper's VIDIC): vertex ids by their four balls and sphere label.
+//!
+//! An open-addressing table of bare vertex ids, whose keys are read from the vertex array
+//! itself: 4 bytes per slot instead of the 24 of a `HashMap<([u32; 4], u8), u32>` entry, which
+//! held about a tenth of the build's peak memory. Only lookups and inserts are needed; the
+//! table's order never shows in the output.
+
+use crate::diagram::Vertex;
+
+const EMPTY: u32 = u32::MAX;
+/// Smallest table, in slots (a power of two).
+const MIN_SLOTS: usize = 64;
+
+#[derive(Default)]
+pub(super) struct VertexIndex {
+    /// Vertex ids, or EMPTY; the length is zero or a power of two.
+    slots: Vec<u32>,
+    len: usize,
+}
+
+impl VertexIndex {
+    /// The id of the vertex with these balls and label, or else records `new_id` for it (the
+    /// caller then pushes that vertex, so that `vertices[new_id]` has this key).
+    pub fn find_or_insert(&mut self, balls: [u32; 4], label: u8, vertices: &[Vertex], new_id: u32) -> Option<u32> {
+        // Grow before probing, so the slot found is the one the new id goes to. Linear probing
+        // stays short up to a load of 3/4.
+        if 4 * (self.len + 1) > 3 * self.slots.len() {
+            self.grow(vertices);
+        }
+        let mask = self.slots.len() - 1;
+        let mut i = hash(balls, label) & mask;
+        loop {
+            match self.slots[i] {
+                EMPTY => {
+                    self.slots[i] = new_id;
+                    self.len += 1;
+                    return None;
+                }
+                id => {
+                    let v = &vertices[id as usize];
+                    if v.balls == balls && v.sphere == label {
+                        return Some(id);
+                    }
+                }
+            }
+            i = (i + 1) & mask;
+        }
+    }
+
+    fn grow(&mut self, vertices: &[Vertex]) {
+        let size = (2 * self.slots.len()).max(MIN_SLOTS);
+        let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
+        let mask = size - 1;
+        for id in old.into_iter().filter(|&id| id != EMPTY) {
+            let v = &vertices[id as usize];
+            let mut i = hash(v.balls, v.sphere) & mask;
+            while self.slots[i] != EMPTY {
+                i = (i + 1) & mask;
+            }
+            self.slots[i] = id;
+        }
+    }
+}
+
+/// A multiplicative (Fx-style) hash of the key, folded so that the low bits used for the slot
+/// depend on every word.
+fn hash(balls: [u32; 4], label: u8) -> usize {
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+    let mut h = 0u64;
+    for w in balls.into_iter().chain([label as u32]) {
+        h = (h.rotate_left(5) ^ w as u64).wrapping_mul(K);
+    }
+    (h ^ (h >> 29) ^ (h >> 47)) as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(balls: [u32; 4], sphere: u8) -> Vertex {
+        Vertex { balls, sphere, center: [0.0; 3], radius: 0.0 }
+    }
+
+    #[test]
+    fn finds_what_it_inserted_and_only_that() {
+        let mut index = VertexIndex::default();
+        let mut vertices = Vec::new();
+        for k in 0..5000u32 {
+            let key = [k / 7, k / 7 + 1, k % 7 + 1000, 5000 + k / 2];
+            let label = (k % 2) as u8;
+            assert_eq!(index.find_or_insert(key, label, &vertices, k), None);
+            vertices.push(vertex(key, label));
+        }
+        for (k, v) in vertices.iter().enumerate() {
+            assert_eq!(index.find_or_insert(v.balls, v.sphere, &vertices, NEW), Some(k as u32));
+        }
+        assert_eq!(index.len, vertices.len());
+    }
+
+    const NEW: u32 = 999_999;
+}

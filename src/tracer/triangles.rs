@@ -1,0 +1,100 @@
+//! Neighbour triples without a traced edge: the candidates the tracer probes for vertex-less
+//! edges and untraced components.
+//!
+//! Two balls are neighbours when they share a traced edge or an edge-less face. The triples
+//! are enumerated as a < b < c with b, c neighbours of a and c a neighbour of b, so only each
+//! ball's larger neighbours are kept, in one flat (CSR) array; the edges are filed by their
+//! smallest two balls, also flat. This replaces a heap vector per ball and a hash set of every
+//! edge's triple, which were the largest transient structures of a build.
+
+use crate::assemble::Traced;
+use crate::diagram::Edge;
+
+/// Lists of u32 per ball in one array: ball a owns `items[start[a]..start[a + 1]]`.
+struct Flat {
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Flat {
+    fn of(&self, a: usize) -> &[u32] {
+        &self.items[self.start[a] as usize..self.start[a + 1] as usize]
+    }
+}
+
+/// The triples [a, b, c] (a < b < c) of pairwise neighbours with neither a traced nor a
+/// vertex-less edge, ascending: a first, then b, then c.
+pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> Vec<[u32; 3]> {
+    let by_low = edges_by_lower_gates(n, &traced.edges);
+    let up = larger_neighbours(n, traced, &by_low);
+    let mut candidates = Vec::new();
+    let mut own = Vec::new();
+    for a in 0..n {
+        // The (b, c) of the edges whose smallest gate is a.
+        own.clear();
+        own.extend(by_low.of(a).iter().map(|&e| traced.edges[e as usize].gates).filter(|g| g[0] as usize == a).map(|g| (g[1], g[2])));
+        own.sort_unstable();
+        let na = up.of(a);
+        for (i, &b) in na.iter().enumerate() {
+            let nb = up.of(b as usize);
+            for &c in &na[i + 1..] {
+                let triple = [a as u32, b, c];
+                if nb.binary_search(&c).is_ok()
+                    && own.binary_search(&(b, c)).is_err()
+                    && !traced.vertexless.contains_key(&triple)
+                {
+                    candidates.push(triple);
+                }
+            }
+        }
+    }
+    candidates
+}
+
+/// Each edge's id under its smallest and its middle gate (gates ascend), ascending per ball.
+fn edges_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
+    let mut start = vec![0u32; n + 1];
+    for e in edges {
+        start[e.gates[0] as usize + 1] += 1;
+        start[e.gates[1] as usize + 1] += 1;
+    }
+    for a in 0..n {
+        start[a + 1] += start[a];
+    }
+    let mut fill = start.clone();
+    let mut items = vec![0u32; 2 * edges.len()];
+    for (id, e) in edges.iter().enumerate() {
+        for g in &e.gates[..2] {
+            items[fill[*g as usize] as usize] = id as u32;
+            fill[*g as usize] += 1;
+        }
+    }
+    Flat { start, items }
+}
+
+/// Each ball's neighbours larger than itself, ascending, without repeats.
+fn larger_neighbours(n: usize, traced: &Traced, by_low: &Flat) -> Flat {
+    let mut start = Vec::with_capacity(n + 1);
+    let mut items = Vec::new();
+    let mut faces = traced.edgeless_faces.iter().peekable();
+    start.push(0);
+    let mut scratch = Vec::new();
+    for a in 0..n {
+        scratch.clear();
+        for &e in by_low.of(a) {
+            scratch.extend(traced.edges[e as usize].gates.iter().filter(|&&g| g as usize > a));
+        }
+        while let Some(&&[x, y]) = faces.peek() {
+            if x as usize != a {
+                break;
+            }
+            scratch.push(y);
+            faces.next();
+        }
+        scratch.sort_unstable();
+        scratch.dedup();
+        items.extend_from_slice(&scratch);
+        start.push(items.len() as u32);
+    }
+    Flat { start, items }
+}
