@@ -14,19 +14,22 @@
 use crate::assemble::{assemble, Traced};
 use crate::ball::Ball;
 use crate::diagram::{Diagram, Edge, EdgeKind, Vertex, NONE};
-use crate::discovery::{first_along, walk, Found};
+use crate::discovery::{first_along, walk, walk_from_face, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::grid::Grid;
 use crate::far::{far_point, in_plane_tangent_spheres, is_empty, no_ball_reaches_into};
+use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
+use crate::missing_faces::free_unknown_pairs;
 use crate::options::Options;
 use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
+use std::collections::HashSet;
 
 mod index;
 mod triangles;
@@ -51,6 +54,7 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
     // The stack held up to about one entry per vertex; its memory goes to the probes' lists.
     tracer.stack = Vec::new();
     tracer.probe_untraced_triangles()?;
+    tracer.discover_missing_faces()?;
     tracer.discover_from_lonely_balls()?;
     // Only what the output needs stays alive while it is assembled: the index, the stack and
     // the scene go first.
@@ -116,7 +120,7 @@ impl<'a> Tracer<'a> {
         if frame.radius_rate() > 0.0 {
             frame.reverse();
         }
-        frame.order_by_height_if_far(self.extent);
+        frame.order_by_height_if_far(self.extent, FarWalk::Inward);
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
@@ -214,8 +218,31 @@ impl<'a> Tracer<'a> {
         }
     }
 
+    /// Walks from the free bisector points of nearby pairs that share no traced face
+    /// (`missing_faces.rs`), e.g. the two balls of a face bounded by one closed edge alone.
+    fn discover_missing_faces(&mut self) -> Result<(), Error> {
+        let mut known: HashSet<[u32; 2]> = HashSet::new();
+        let mut edges_seen = 0;
+        note_face_pairs(&mut known, &self.traced, &mut edges_seen);
+        for (a, b, y) in free_unknown_pairs(self.scene, &known) {
+            // An earlier walk of this loop may have traced this face already.
+            note_face_pairs(&mut known, &self.traced, &mut edges_seen);
+            if !known.contains(&[a, b]) {
+                let found = walk_from_face(self.scene, a, b, y)?;
+                self.take_found(a, found)?;
+            }
+        }
+        Ok(())
+    }
+
     fn discover_from(&mut self, b: u32) -> Result<(), Error> {
-        match walk(self.scene, b)? {
+        let found = walk(self.scene, b)?;
+        self.take_found(b, found)
+    }
+
+    /// Records what a walk from ball `b` found, tracing a new component from a vertex.
+    fn take_found(&mut self, b: u32, found: Found) -> Result<(), Error> {
+        match found {
             Found::Vertex(balls, y) => {
                 let (id, _) = self.vertex_at(balls, y)?;
                 self.stack.extend((0..4).map(|s| (id, s)));
@@ -255,18 +282,18 @@ impl<'a> Tracer<'a> {
 
     fn trace(&mut self, v: u32, slot: u8) -> Result<(), Error> {
         let rec = self.traced.vertices[v as usize];
-        let (start, event) = (rec.balls[slot as usize], event_of(&rec));
+        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(&rec));
         let gates = omit(rec.balls, slot);
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
-        frame.order_by_height_if_far(self.extent);
+        frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin });
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
         let mut exclude = vec![gates[0], gates[1], gates[2]];
-        let start_ball = match self.twin_of(&rec) {
+        let start_ball = match twin {
             Some(twin) => Some((start, twin)),
             None => {
                 exclude.push(start);
@@ -348,6 +375,17 @@ impl<'a> Tracer<'a> {
 /// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
 fn event_of(v: &Vertex) -> DVec4 {
     DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
+}
+
+/// Adds the ball pairs of the faces traced so far to `known`: those of the edges from index
+/// `edges_seen` on (then advanced), and of every vertex-less edge and edge-less face (few).
+fn note_face_pairs(known: &mut HashSet<[u32; 2]>, traced: &Traced, edges_seen: &mut usize) {
+    let new_edges = traced.edges[*edges_seen..].iter().map(|e| e.gates);
+    for [a, b, c] in new_edges.chain(traced.vertexless.keys().copied()) {
+        known.extend([[a, b], [a, c], [b, c]]);
+    }
+    known.extend(traced.edgeless_faces.iter().copied());
+    *edges_seen = traced.edges.len();
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
