@@ -3,6 +3,7 @@
 
 use crate::ball::Ball;
 use crate::diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
+use crate::flat::Flat;
 use glam::DVec3;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -64,7 +65,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden_by: &[Option<u32>], traced: Traced
 /// place, ball by ball: each ball's entries are sorted by (other ball, edge) in a small scratch
 /// buffer and written back. (A map from pair to a vector of edges cost a heap vector per face.)
 fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Vec<u32>) {
-    let (start, mut list) = file_by_lower_gates(n, edges);
+    let Flat { start, items: mut list } = file_by_lower_gates(n, edges);
     let mut scratch: Vec<(u32, u32)> = Vec::new();
     // A first pass counts the faces, so that their array is allocated once at its final size
     // (growing it by doubling left the old copies' pages resident, a sixth of the peak).
@@ -124,48 +125,19 @@ fn pairs_of<'a>(
 }
 
 /// Edge ids filed per ball: twice under the smallest gate, once under the middle one,
-/// ascending per ball; with the offsets (ball a owns `list[start[a]..start[a + 1]]`).
-fn file_by_lower_gates(n: usize, edges: &[Edge]) -> (Vec<u32>, Vec<u32>) {
-    let mut start = vec![0u32; n + 1];
-    for e in edges {
-        debug_assert!(e.gates[0] < e.gates[1] && e.gates[1] < e.gates[2]);
-        start[e.gates[0] as usize + 1] += 2;
-        start[e.gates[1] as usize + 1] += 1;
-    }
-    for a in 0..n {
-        start[a + 1] += start[a];
-    }
-    let mut fill = start.clone();
-    let mut list = vec![0u32; 3 * edges.len()];
-    for (id, e) in edges.iter().enumerate() {
-        for g in [e.gates[0], e.gates[0], e.gates[1]] {
-            list[fill[g as usize] as usize] = id as u32;
-            fill[g as usize] += 1;
-        }
-    }
-    (start, list)
+/// ascending per ball.
+fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
+    debug_assert!(edges.iter().all(|e| e.gates[0] < e.gates[1] && e.gates[1] < e.gates[2]));
+    Flat::file(n, || {
+        edges.iter().enumerate().flat_map(|(id, e)| [e.gates[0], e.gates[0], e.gates[1]].map(|g| (g, id as u32)))
+    })
 }
 
 /// Per ball: what the diagram says of it, and its faces ascending in one flat list.
 fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], fel: &[u32], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
     let n = balls.len();
-    let mut start = vec![0u32; n + 1];
-    for f in faces {
-        start[f.balls[0] as usize + 1] += 1;
-        start[f.balls[1] as usize + 1] += 1;
-    }
-    for b in 0..n {
-        start[b + 1] += start[b];
-    }
-    let mut fill = start.clone();
-    let mut list = vec![0u32; 2 * faces.len()];
-    for (id, f) in faces.iter().enumerate() {
-        for b in f.balls {
-            list[fill[b as usize] as usize] = id as u32;
-            fill[b as usize] += 1;
-        }
-    }
-    drop(fill);
+    let Flat { start, items: list } =
+        Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));
     let ball_info = (0..n)
         .map(|b| {
             let mine = &list[start[b] as usize..start[b + 1] as usize];

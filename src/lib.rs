@@ -27,6 +27,7 @@ mod diagram;
 mod discovery;
 mod error;
 mod far;
+mod flat;
 pub mod geometry;
 mod grid;
 mod height_order;

@@ -166,7 +166,7 @@ impl<'a> Tracer<'a> {
                 }
             }
         }
-        met.extend(near_balls(self.scene, b));
+        met.extend(self.scene.balls_near(b));
         met.sort_unstable();
         met.dedup();
         let before = (self.traced.edges.len(), self.traced.vertexless.len());
@@ -392,32 +392,6 @@ fn note_face_pairs(known: &mut HashSet<[u32; 2]>, traced: &Traced, edges_seen: &
 /// (1e-8 of the scene extent plus the radius).
 fn vertex_is_empty(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> bool {
     no_ball_reaches_into(scene, own, y, 1e-8 * (extent + y.w.abs()))
-}
-
-/// The visible balls whose centres are within r_b + r_k + 2 r_max of ball b's centre.
-fn near_balls(scene: &Scene, b: u32) -> Vec<u32> {
-    struct Near<'a> {
-        scene: &'a Scene,
-        b: u32,
-        limit: f64,
-        found: Vec<u32>,
-    }
-    impl crate::grid::Visitor for Near<'_> {
-        fn limit(&self) -> f64 {
-            self.limit
-        }
-        fn visit(&mut self, k: u32) {
-            let (eb, ek) = (self.scene.events[self.b as usize], self.scene.events[k as usize]);
-            let reach = -eb.w - ek.w + 2.0 * self.scene.max_radius;
-            if k != self.b && (eb.truncate() - ek.truncate()).length() <= reach {
-                self.found.push(k);
-            }
-        }
-    }
-    let eb = scene.events[b as usize];
-    let mut near = Near { scene, b, limit: -eb.w + 3.0 * scene.max_radius, found: Vec::new() };
-    scene.grid.search(eb.truncate(), &mut near);
-    near.found
 }
 
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {

@@ -9,18 +9,7 @@
 
 use crate::assemble::Traced;
 use crate::diagram::Edge;
-
-/// Lists of u32 per ball in one array: ball a owns `items[start[a]..start[a + 1]]`.
-struct Flat {
-    start: Vec<u32>,
-    items: Vec<u32>,
-}
-
-impl Flat {
-    fn of(&self, a: usize) -> &[u32] {
-        &self.items[self.start[a] as usize..self.start[a + 1] as usize]
-    }
-}
+use crate::flat::Flat;
 
 /// The triples [a, b, c] (a < b < c) of pairwise neighbours with neither a traced nor a
 /// vertex-less edge, ascending: a first, then b, then c.
@@ -53,23 +42,7 @@ pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> Vec<[u32; 3]> {
 
 /// Each edge's id under its smallest and its middle gate (gates ascend), ascending per ball.
 fn edges_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
-    let mut start = vec![0u32; n + 1];
-    for e in edges {
-        start[e.gates[0] as usize + 1] += 1;
-        start[e.gates[1] as usize + 1] += 1;
-    }
-    for a in 0..n {
-        start[a + 1] += start[a];
-    }
-    let mut fill = start.clone();
-    let mut items = vec![0u32; 2 * edges.len()];
-    for (id, e) in edges.iter().enumerate() {
-        for g in &e.gates[..2] {
-            items[fill[*g as usize] as usize] = id as u32;
-            fill[*g as usize] += 1;
-        }
-    }
-    Flat { start, items }
+    Flat::file(n, || edges.iter().enumerate().flat_map(|(id, e)| [e.gates[0], e.gates[1]].map(|g| (g, id as u32))))
 }
 
 /// Each ball's neighbours larger than itself, ascending, without repeats.

@@ -1,0 +1,48 @@
+//! Items filed under small integer keys in one flat array (compressed rows): cheaper than a
+//! vector per key when there are hundreds of thousands of keys.
+
+/// Key `k` owns `items[start[k]..start[k + 1]]`.
+pub(crate) struct Flat {
+    pub start: Vec<u32>,
+    pub items: Vec<u32>,
+}
+
+impl Flat {
+    /// Files the `(key, item)` pairs that `pairs` yields (it is called twice: once to count,
+    /// once to fill), for keys below `n`. Per key, items keep the order they were given in.
+    pub fn file<I: Iterator<Item = (u32, u32)>>(n: usize, pairs: impl Fn() -> I) -> Flat {
+        let mut start = vec![0u32; n + 1];
+        for (key, _) in pairs() {
+            start[key as usize + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; start[n] as usize];
+        for (key, item) in pairs() {
+            items[fill[key as usize] as usize] = item;
+            fill[key as usize] += 1;
+        }
+        Flat { start, items }
+    }
+
+    pub fn of(&self, k: usize) -> &[u32] {
+        &self.items[self.start[k] as usize..self.start[k + 1] as usize]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Flat;
+
+    #[test]
+    fn files_items_by_key_in_order() {
+        let pairs = [(2u32, 10u32), (0, 11), (2, 12), (2, 13)];
+        let flat = Flat::file(4, || pairs.iter().copied());
+        assert_eq!(flat.of(0), &[11]);
+        assert!(flat.of(1).is_empty() && flat.of(3).is_empty());
+        assert_eq!(flat.of(2), &[10, 12, 13]);
+        assert_eq!(flat.start, vec![0, 1, 1, 4, 4]);
+    }
+}
