@@ -97,7 +97,7 @@ typedef enum evd_status {
    */
   EVD_ERR_NULL_POINTER = 1,
   /**
-   * A coordinate or radius is NaN or infinite.
+   * A coordinate or radius is NaN, infinite, or larger in magnitude than 1e50.
    */
   EVD_ERR_NON_FINITE = 2,
   /**

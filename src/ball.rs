@@ -15,13 +15,17 @@ impl Ball {
     }
 }
 
-/// Rejects non-finite coordinates and negative or non-finite radii, naming the first bad ball.
+/// The largest magnitude of a coordinate or radius. The predicates take products of up to six
+/// coordinate differences (the tangent solver's cubic cross product, squared), which overflow
+/// a double beyond about 1e51; such values are refused like non-finite ones.
+pub const MAX_MAGNITUDE: f64 = 1e50;
+
+/// Rejects non-finite (or larger than [`MAX_MAGNITUDE`]) coordinates and radii, and negative
+/// radii, naming the first bad ball.
 pub(crate) fn validate(balls: &[Ball]) -> Result<(), Error> {
+    let in_range = |v: f64| v.is_finite() && v.abs() <= MAX_MAGNITUDE;
     for (index, b) in balls.iter().enumerate() {
-        if !b.center.iter().all(|v| v.is_finite()) {
-            return Err(Error::NonFinite { index });
-        }
-        if !b.radius.is_finite() {
+        if !b.center.iter().all(|&v| in_range(v)) || !in_range(b.radius) {
             return Err(Error::NonFinite { index });
         }
         if b.radius < 0.0 {
@@ -32,4 +36,19 @@ pub(crate) fn validate(balls: &[Ball]) -> Result<(), Error> {
         return Err(Error::TooLarge { n: balls.len() });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn magnitudes_beyond_the_limit_are_refused_like_non_finite_values() {
+        let ok = Ball::new([MAX_MAGNITUDE, -MAX_MAGNITUDE, 0.0], MAX_MAGNITUDE);
+        assert_eq!(validate(&[ok]), Ok(()));
+        let far = Ball::new([0.0, -1e300, 0.0], 1.0);
+        assert_eq!(validate(&[ok, far]), Err(Error::NonFinite { index: 1 }));
+        let wide = Ball::new([0.0; 3], 2.0 * MAX_MAGNITUDE);
+        assert_eq!(validate(&[wide]), Err(Error::NonFinite { index: 0 }));
+    }
 }

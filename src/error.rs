@@ -5,7 +5,8 @@ use std::fmt;
 /// The ways [`crate::Diagram::build`] can fail. Each maps to one C status code.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Error {
-    /// A coordinate or radius is NaN or infinite.
+    /// A coordinate or radius is NaN, infinite, or larger in magnitude than
+    /// [`crate::MAX_MAGNITUDE`] (1e50), where the predicates would overflow.
     NonFinite { index: usize },
     /// A radius is negative.
     NegativeRadius { index: usize },
@@ -21,7 +22,7 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::NonFinite { index } => write!(f, "ball {index}: coordinate or radius is not finite"),
+            Error::NonFinite { index } => write!(f, "ball {index}: coordinate or radius is not finite (or beyond ±1e50)"),
             Error::NegativeRadius { index } => write!(f, "ball {index}: radius is negative"),
             Error::TooLarge { n } => write!(f, "{n} balls are more than evd can index"),
             Error::Degenerate { detail } => write!(f, "degenerate input: {detail}"),

@@ -46,7 +46,7 @@ mod tracer;
 
 pub mod ffi;
 
-pub use ball::Ball;
+pub use ball::{Ball, MAX_MAGNITUDE};
 pub use diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
 pub use error::Error;
 pub use geometry::{Bound, Resolution};

@@ -258,7 +258,6 @@ fn grid001_five_balls_missing_face() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "finite but huge coordinates (-1e300) are accepted; squared distances overflow and the build returns OK with balls 1 and 2 having no face (checker: 'ball 1: not hidden, 5 balls visible, but it has no face', sample points NaN)"]
 fn huge_finite_coordinates() {
     // First fuzz run: kind Invalid then still wrote -1e300 into coordinates too (22 balls, two
     // of them with a coordinate -1e300). Rebuilt here with 5 balls. The input is valid by the
@@ -279,4 +278,6 @@ fn huge_finite_coordinates() {
         }
         Err(e) => eprintln!("note: rejected: {e}"),
     }
+    // Beyond evd::MAX_MAGNITUDE the input is refused like a non-finite one.
+    assert_eq!(Diagram::build(&balls, &Options::default()).err(), Some(evd::Error::NonFinite { index: 1 }));
 }

@@ -298,12 +298,13 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
 }
 
 /// The status `evd_build` must return for these balls by the input rules (README): the first
-/// ball with a non-finite coordinate or radius gives `EVD_ERR_NON_FINITE`, with a negative
+/// ball with a non-finite coordinate or radius, or one beyond `evd::MAX_MAGNITUDE`, gives
+/// `EVD_ERR_NON_FINITE`, with a negative
 /// radius `EVD_ERR_NEGATIVE_RADIUS`; else the build may succeed or report a degenerate input.
 /// `None` when the input is valid.
 pub fn expected_rejection(balls: &[evd_ball]) -> Option<evd_status> {
     for b in balls {
-        if ![b.x, b.y, b.z, b.r].iter().all(|v| v.is_finite()) {
+        if ![b.x, b.y, b.z, b.r].iter().all(|v| v.is_finite() && v.abs() <= evd::MAX_MAGNITUDE) {
             return Some(evd_status::EVD_ERR_NON_FINITE);
         }
         if b.r < 0.0 {

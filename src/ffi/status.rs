@@ -13,7 +13,7 @@ pub enum evd_status {
     EVD_OK = 0,
     /// A required pointer argument is NULL.
     EVD_ERR_NULL_POINTER = 1,
-    /// A coordinate or radius is NaN or infinite.
+    /// A coordinate or radius is NaN, infinite, or larger in magnitude than 1e50.
     EVD_ERR_NON_FINITE = 2,
     /// A radius is negative.
     EVD_ERR_NEGATIVE_RADIUS = 3,
@@ -66,7 +66,7 @@ impl evd_status {
         match self {
             EVD_OK => b"ok\0",
             EVD_ERR_NULL_POINTER => b"a required pointer argument is NULL\0",
-            EVD_ERR_NON_FINITE => b"a coordinate or radius is NaN or infinite\0",
+            EVD_ERR_NON_FINITE => b"a coordinate or radius is NaN, infinite or beyond 1e50\0",
             EVD_ERR_NEGATIVE_RADIUS => b"a radius is negative\0",
             EVD_ERR_TOO_LARGE => b"too many balls to index or allocate\0",
             EVD_ERR_DEGENERATE => b"input degenerate beyond what the predicates decide\0",
