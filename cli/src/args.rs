@@ -16,7 +16,14 @@ Usage:
                                         `i j k l x y z r` (four ball indices, ascending,
                                         0-based in input order; centre; signed radius);
                                         --labels: atom labels `A:ALA12:CA` for i j k l
-  evd stats [OPTIONS] [FILE]            print counts and the build time as one JSON line
+  evd stats [OPTIONS] [--measure] [FILE]
+                                        print counts and the build time as one JSON line;
+                                        --measure adds bounded_volume and bounded_area (sums
+                                        over the bounded regions, from their face meshes)
+  evd mesh [OPTIONS] [--ball I] [--edges] -o OUT [FILE]
+                                        write the faces (of ball I's region with --ball) as
+                                        triangles, or with --edges the edges as polylines;
+                                        OUT ends in .obj or .ply (ASCII)
   evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
   evd bench [--max N] [--seed S]        time Diagram::build on random balls at protein
                                         density (n = 1e3, 1e4, 1e5, 1e6 up to N, default
@@ -34,6 +41,12 @@ PDB 1CRN, 327 balls) is used.
 Options:
   --grid-cell F   edge length of a spatial-grid cell; 0 (the default) picks one from the
                   ball density
+Mesh options (mesh, and stats --measure):
+  --max-edge-length H  longest triangle edge / polyline chord (default: 0.25 x the median
+                  radius of the input balls)
+  --bound R       unbounded faces and edges are cut at the sphere of radius R around the
+                  centre of the balls' bounding box (default: half the box's diagonal
+                  + 2 x the largest radius)
 Structure options (.pdb/.cif input only):
   --radii R       bondi (Bondi 1964, by element), mantina (Mantina et al. 2009, by
                   element), protor (default: Tsai et al. 1999, by atom type), or a FILE
@@ -93,6 +106,24 @@ pub struct RunArgs {
     pub structure: StructureArgs,
     /// `vertices --labels`: atom labels instead of ball indices.
     pub labels: bool,
+    /// `stats --measure`: add the bounded regions' volume and area.
+    pub measure: bool,
+    /// `mesh` (and `stats --measure`): what to write and how finely.
+    pub mesh: MeshArgs,
+}
+
+/// The options of `evd mesh`; `max_edge_length` and `bound` also serve `stats --measure`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshArgs {
+    /// `--ball I`: only the faces (or edges) of ball I's region.
+    pub ball: Option<usize>,
+    /// `--edges`: polylines of the edges instead of triangles.
+    pub edges: bool,
+    /// `-o`/`--output`: the file written; its extension gives the format.
+    pub output: Option<PathBuf>,
+    pub max_edge_length: Option<f64>,
+    /// `--bound R`: the radius of the clip sphere.
+    pub bound: Option<f64>,
 }
 
 /// What a `bench-one` child process measures.
@@ -109,6 +140,7 @@ pub enum Command {
     Vertices(RunArgs),
     Stats(RunArgs),
     Atoms(RunArgs),
+    Mesh(RunArgs),
     Bench {
         max: usize,
         seed: u64,
@@ -139,9 +171,16 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
     match utf8(&first)? {
         "--help" | "-h" | "help" => Ok(Command::Help),
         "--version" | "-V" | "version" => Ok(Command::Version),
-        "vertices" => Ok(Command::Vertices(parse_run(rest, true)?)),
-        "stats" => Ok(Command::Stats(parse_run(rest, false)?)),
-        "atoms" => Ok(Command::Atoms(parse_run(rest, false)?)),
+        "vertices" => Ok(Command::Vertices(parse_run(rest, Kind::Vertices)?)),
+        "stats" => Ok(Command::Stats(parse_run(rest, Kind::Stats)?)),
+        "atoms" => Ok(Command::Atoms(parse_run(rest, Kind::Atoms)?)),
+        "mesh" => {
+            let run = parse_run(rest, Kind::Mesh)?;
+            if run.mesh.output.is_none() {
+                return Err(usage("mesh needs an output file: -o OUT.obj or -o OUT.ply"));
+            }
+            Ok(Command::Mesh(run))
+        }
         "bench" => parse_bench(rest),
         "bench-one" => parse_bench_one(rest),
         other => Err(usage(format!("unknown command `{other}`"))),
@@ -149,16 +188,37 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
 }
 
 /// Options that take a value.
-const VALUE_OPTIONS: [&str; 3] = ["--grid-cell", "--radii", "--model"];
+const VALUE_OPTIONS: [&str; 8] = [
+    "--grid-cell",
+    "--radii",
+    "--model",
+    "--ball",
+    "--output",
+    "-o",
+    "--max-edge-length",
+    "--bound",
+];
 
-/// `[--grid-cell F] [structure options] [--labels] [--] [FILE]`; `--labels` only where
-/// `labels_allowed` (the `vertices` command).
-fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failure> {
+/// The commands that share `parse_run`; each allows its own extra options.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    Vertices,
+    Stats,
+    Atoms,
+    Mesh,
+}
+
+/// `[--grid-cell F] [structure options] [command options] [--] [FILE]`: `--labels` for
+/// `vertices`, `--measure` for `stats`, the mesh options for `mesh` (and, with `--measure`,
+/// `--max-edge-length`/`--bound` for `stats`).
+fn parse_run(args: Vec<OsString>, kind: Kind) -> Result<RunArgs, Failure> {
     let mut run = RunArgs {
         source: Source::Sample,
         options: Options::default(),
         structure: StructureArgs::default(),
         labels: false,
+        measure: false,
+        mesh: MeshArgs::default(),
     };
     let mut file: Option<OsString> = None;
     let mut it = args.into_iter();
@@ -167,7 +227,7 @@ fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failu
         let text = arg.to_str().filter(|_| !options_done);
         match text {
             Some("--") => options_done = true,
-            Some(t) if t.starts_with("--") => {
+            Some(t) if t.starts_with("--") || t == "-o" => {
                 let (key, inline) = match t.split_once('=') {
                     Some((k, v)) => (k, Some(v.to_owned())),
                     None => (t, None),
@@ -186,7 +246,7 @@ fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failu
                 } else {
                     None
                 };
-                apply_option(&mut run, key, value, labels_allowed)?;
+                apply_option(&mut run, key, value, kind)?;
             }
             Some(t) if t.starts_with('-') && t != "-" => {
                 return Err(usage(format!("unknown option `{t}`")))
@@ -204,6 +264,12 @@ fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failu
         Some(f) if f == "-" => Source::Stdin,
         Some(f) => Source::File(PathBuf::from(f)),
     };
+    let sizes_given = run.mesh.max_edge_length.is_some() || run.mesh.bound.is_some();
+    if kind == Kind::Stats && sizes_given && !run.measure {
+        return Err(usage(
+            "--max-edge-length and --bound need --measure in `stats`",
+        ));
+    }
     Ok(run)
 }
 
@@ -212,16 +278,54 @@ fn apply_option(
     run: &mut RunArgs,
     key: &str,
     value: Option<String>,
-    labels_allowed: bool,
+    kind: Kind,
 ) -> Result<(), Failure> {
     let value = value.unwrap_or_default();
     let s = &mut run.structure;
+    let m = &mut run.mesh;
     let name: &'static str = match key {
         "--grid-cell" => {
             run.options.grid_cell = parse_grid_cell(&value)?;
             return Ok(());
         }
-        "--labels" if labels_allowed => {
+        "--measure" if kind == Kind::Stats => {
+            run.measure = true;
+            return Ok(());
+        }
+        "--max-edge-length" | "--bound" if matches!(kind, Kind::Stats | Kind::Mesh) => {
+            let v = parse_positive(&value, key)?;
+            if key == "--bound" {
+                m.bound = Some(v);
+            } else {
+                m.max_edge_length = Some(v);
+            }
+            return Ok(());
+        }
+        "--ball" if kind == Kind::Mesh => {
+            m.ball = Some(parse_index(&value)?);
+            return Ok(());
+        }
+        "--edges" if kind == Kind::Mesh => {
+            m.edges = true;
+            return Ok(());
+        }
+        "-o" | "--output" if kind == Kind::Mesh => {
+            if value.is_empty() {
+                return Err(usage(format!("{key} needs a file name")));
+            }
+            m.output = Some(PathBuf::from(&value));
+            return Ok(());
+        }
+        "--measure" | "--max-edge-length" | "--bound" | "--ball" | "--edges" | "-o"
+        | "--output" => {
+            let which = match key {
+                "--measure" => "`stats`",
+                "--max-edge-length" | "--bound" => "`mesh` and `stats --measure`",
+                _ => "`mesh`",
+            };
+            return Err(usage(format!("{key} applies to {which} only")));
+        }
+        "--labels" if kind == Kind::Vertices => {
             run.labels = true;
             return Ok(());
         }
@@ -254,6 +358,22 @@ fn apply_option(
     };
     s.given.push(name);
     Ok(())
+}
+
+/// A finite number > 0 (`--max-edge-length`, `--bound`).
+fn parse_positive(text: &str, what: &str) -> Result<f64, Failure> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(usage(format!(
+            "{what} `{text}`: expected a finite number > 0"
+        ))),
+    }
+}
+
+/// A 0-based ball index (`--ball`).
+fn parse_index(text: &str) -> Result<usize, Failure> {
+    text.parse::<usize>()
+        .map_err(|_| usage(format!("--ball `{text}`: expected a ball index (0-based)")))
 }
 
 fn parse_grid_cell(text: &str) -> Result<f64, Failure> {
@@ -399,6 +519,32 @@ mod tests {
         };
         assert!(r.labels);
         assert_eq!(r.structure.radii, RadiiChoice::File("my.txt".into()));
+        let Command::Mesh(r) = p(&[
+            "mesh",
+            "--ball=7",
+            "-o",
+            "c.obj",
+            "--max-edge-length",
+            "0.5",
+            "--bound=30",
+            "--edges",
+            "x.xyzr",
+        ])
+        .unwrap() else {
+            panic!()
+        };
+        let want = MeshArgs {
+            ball: Some(7),
+            edges: true,
+            output: Some("c.obj".into()),
+            max_edge_length: Some(0.5),
+            bound: Some(30.0),
+        };
+        assert_eq!((r.mesh, r.source), (want, Source::File("x.xyzr".into())));
+        let Command::Stats(r) = p(&["stats", "--measure", "--max-edge-length=2"]).unwrap() else {
+            panic!()
+        };
+        assert!(r.measure && r.mesh.max_edge_length == Some(2.0));
         assert_eq!(
             p(&["bench-one", "random", "1000", "3"]).unwrap(),
             Command::BenchOne(BenchInput::Random { n: 1000, seed: 3 })
@@ -424,6 +570,17 @@ mod tests {
             &["bench", "--max", "1.5"],
             &["bench", "--seed", "-3"],
             &["bench-one", "random", "10"],
+            &["mesh"],
+            &["mesh", "x.xyzr"],
+            &["mesh", "-o"],
+            &["mesh", "-o", "a.obj", "--ball", "-1"],
+            &["mesh", "-o", "a.obj", "--max-edge-length", "0"],
+            &["mesh", "-o", "a.obj", "--bound", "inf"],
+            &["mesh", "-o", "a.obj", "--measure"],
+            &["stats", "--ball", "3"],
+            &["stats", "--max-edge-length", "1"],
+            &["vertices", "--measure"],
+            &["atoms", "--bound", "3"],
         ] {
             assert!(matches!(p(bad), Err(Failure::Usage(_))), "{bad:?}");
         }

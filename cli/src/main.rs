@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! evd vertices [OPTIONS] [--labels] [FILE]  Voronoi vertices, one per line
-//! evd stats    [OPTIONS] [FILE]   counts and build time, one JSON line
+//! evd stats    [OPTIONS] [--measure] [FILE]   counts and build time, one JSON line
+//! evd mesh     [OPTIONS] [--ball I] [--edges] -o OUT.obj|OUT.ply [FILE]   faces or edges
 //! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
 //! ```
@@ -17,6 +18,8 @@ mod atoms;
 mod bench;
 mod input;
 mod json;
+mod mesh;
+mod mesh_io;
 mod output;
 mod structure;
 
@@ -90,8 +93,16 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
         }
         Command::Stats(run) => {
             let (input, d, seconds) = build(&run)?;
-            let json = output::stats_json(&d, seconds, input.molecule.as_ref());
+            let mut object = output::stats_object(&d, seconds, input.molecule.as_ref());
+            if run.measure {
+                object = mesh::add_measures(object, &d, &run.mesh);
+            }
+            let json = object.finish();
             emit(|out| writeln!(out, "{json}"))
+        }
+        Command::Mesh(run) => {
+            let (input, d, _) = build(&run)?;
+            mesh::run(&input.name, &d, &run.mesh)
         }
         Command::Atoms(run) => {
             let input = input::read(&run.source, &run.structure)?;

@@ -52,10 +52,10 @@ pub fn write_vertices(
     Ok(())
 }
 
-/// The `stats` object. `seconds` is the time of `Diagram::build` alone. For a structure,
-/// `model`, `atoms_in_model`, `fallback_radii` (atoms that got the fallback radius) and
-/// `radii` (the sources) follow.
-pub fn stats_json(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> String {
+/// The `stats` object, not yet finished (`stats --measure` adds keys). `seconds` is the time
+/// of `Diagram::build` alone. For a structure, `model`, `atoms_in_model`, `fallback_radii`
+/// (atoms that got the fallback radius) and `radii` (the sources) follow.
+pub fn stats_object(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> json::Object {
     let mut by_kind = [0u64; 4];
     for e in d.edges() {
         let k = match e.kind {
@@ -85,12 +85,11 @@ pub fn stats_json(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> Str
         .int("components", u64::from(d.components()))
         .float("seconds", seconds);
     match molecule {
-        None => object.finish(),
+        None => object,
         Some(m) => object
             .int("model", m.model as u64)
             .int("atoms_in_model", m.report.atoms_in_model as u64)
             .int("fallback_radii", m.report.fallbacks.total() as u64)
-            .string("radii", &m.report.radii)
-            .finish(),
+            .string("radii", &m.report.radii),
     }
 }
