@@ -16,10 +16,10 @@
 # Tests (named by category):
 #   dt_*   equal radii vs CGAL::Delaunay_triangulation_3      (src/dt_compare.cpp)
 #   rt_*   weighted vs CGAL::Regular_triangulation_3 + exact certification (src/rt_compare.cpp)
-#   api_*  header compiles alone (C11, C++17), statuses on bad input, ASan+UBSan, valgrind
-#          (api/api_test.c)
-# Not here: cdt_* (comparison of face meshes) -- evd does not produce face meshes yet, so there is
-# nothing to compare; it will be added when they exist.
+#   cdt_*  face meshes vs CGAL::Constrained_Delaunay_triangulation_2 of the same samples
+#          (src/cdt_compare.cpp)
+#   api_*  header compiles alone (C11, C++17), statuses on bad input (diagram, edge geometry,
+#          face meshes, measures), ASan+UBSan, valgrind (api/api_test.c)
 cmake_minimum_required(VERSION 3.16)
 project(evd_cgal_tests LANGUAGES C CXX)
 
@@ -133,6 +133,20 @@ foreach(case far_second_tangent_sphere hull_sliver_edge_frame hull_sliver_traced
   add_test(NAME rt_case_${case} COMMAND rt_compare rt_case_${case} file
            "${CMAKE_CURRENT_SOURCE_DIR}/cases/rt_${case}.xyzr" 1.0)
 endforeach()
+
+# ---------------------------------------------------------------------------------------------
+# cdt_: evd's face meshes (faces of bounded regions) vs CGAL's constrained Delaunay triangulation
+# of the same samples in the canonical plane; the last argument is max_edge_length (A).
+add_executable(cdt_compare src/cdt_compare.cpp)
+target_link_libraries(cdt_compare PRIVATE evd::evd CGAL::CGAL ${MPFR_LIBRARY} ${GMP_LIBRARY})
+
+foreach(seed 1 2 3)
+  add_test(NAME cdt_random_n50_s${seed} COMMAND cdt_compare cdt_random_n50_s${seed} random 50 ${seed} 0.5)
+endforeach()
+evd_input_file(1crn.xyzr _path)
+if(_path)
+  add_test(NAME cdt_1crn COMMAND cdt_compare cdt_1crn file "${_path}" 0.5)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # api_: the C API
