@@ -3,7 +3,7 @@
 #
 #   1. cmake -S ctest -B build/ctest -DCMAKE_BUILD_TYPE=Release   (builds evd with cargo too)
 #   2. cmake --build build/ctest -j2
-#   3. ctest --test-dir build/ctest --output-on-failure           (dt_*, rt_*, api_* tests)
+#   3. ctest --test-dir build/ctest --output-on-failure           (dt_*, rt_*, cdt_*, api_* tests)
 #   4. install evd to a temporary prefix, then: file layout, SONAME (readelf), the consumer
 #      example examples/consumer (find_package(evd CONFIG) + evd::evd / evd::evd_static), and
 #      pkg-config --cflags --libs evd (compile, link and run main.c with those flags)

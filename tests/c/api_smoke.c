@@ -4,6 +4,9 @@
  *   api_smoke            every check: error paths, then real diagrams (needs the tracer)
  *   api_smoke --errors   only the checks that need no successful evd_build
  *
+ * The geometry calls (edge conic, Bezier, arcs, polyline, face meshes, face area, region
+ * measure) are covered by check_geometry_errors (d = NULL) and check_geometry (a real diagram).
+ *
  * Prints each check; exits 0 when all pass, 1 at the first failure.
  */
 #include "evd.h"
@@ -53,12 +56,12 @@ static void check_statics(void) {
   CHECK(v != NULL && v[0] >= '0' && v[0] <= '9' && strchr(v, '.') != NULL, "version \"%s\"",
         v ? v : "(null)");
   printf("ok   evd_version = \"%s\"\n", v);
-  for (int s = EVD_OK; s <= EVD_ERR_INVALID_OPTIONS; s++) {
+  for (int s = EVD_OK; s <= EVD_ERR_INVALID_ARGUMENT; s++) {
     const char *m = evd_status_message((evd_status)s);
     CHECK(m != NULL && m[0] != '\0', "message of status %d", s);
   }
   CHECK(strcmp(evd_status_message((evd_status)99), "unknown evd_status") == 0, "unknown status");
-  printf("ok   evd_status_message for all 8 statuses and an unknown one\n");
+  printf("ok   evd_status_message for all 9 statuses and an unknown one\n");
 
   evd_options o;
   o.grid_cell = 9.0;
@@ -256,12 +259,149 @@ static void check_builds(void) {
   }
 }
 
+
+/* The geometry calls with d = NULL (or a NULL output), and the frees with NULL. */
+static void check_geometry_errors(void) {
+  const double c[3] = {0.0, 0.0, 0.0};
+  uint32_t kind = 77;
+  evd_bezier bz[2];
+  evd_bezier *arcs = NULL;
+  double *xyz = NULL;
+  size_t n = 77;
+  evd_face_mesh *mesh = (evd_face_mesh *)(uintptr_t)0x10;
+  evd_measure m;
+  evd_region_measure rm;
+
+  CHECK(evd_diagram_edge_conic(NULL, 0, &kind) == EVD_ERR_NULL_POINTER, "edge_conic(NULL)");
+  CHECK(evd_diagram_edge_bezier(NULL, 0, bz, &n) == EVD_ERR_NULL_POINTER, "edge_bezier(NULL)");
+  CHECK(evd_diagram_edge_arcs(NULL, 0, c, 10.0, &arcs, &n) == EVD_ERR_NULL_POINTER, "edge_arcs(NULL)");
+  CHECK(evd_diagram_edge_polyline(NULL, 0, 0.5, c, 10.0, &xyz, &n) == EVD_ERR_NULL_POINTER,
+        "edge_polyline(NULL)");
+  CHECK(evd_face_mesh_build(NULL, 0, 0.5, c, 10.0, &mesh) == EVD_ERR_NULL_POINTER, "mesh_build(NULL)");
+  CHECK(evd_face_mesh_vertices(NULL, (const double **)&xyz, &n) == EVD_ERR_NULL_POINTER,
+        "mesh_vertices(NULL)");
+  CHECK(evd_face_mesh_triangles(NULL, (const uint32_t **)(void *)&xyz, &n) == EVD_ERR_NULL_POINTER,
+        "mesh_triangles(NULL)");
+  CHECK(evd_face_mesh_measure(NULL, &m) == EVD_ERR_NULL_POINTER, "mesh_measure(NULL)");
+  CHECK(evd_diagram_face_area(NULL, 0, 0.5, c, 10.0, &m) == EVD_ERR_NULL_POINTER, "face_area(NULL)");
+  CHECK(evd_diagram_region_measure(NULL, 0, 0.5, c, 10.0, &rm) == EVD_ERR_NULL_POINTER,
+        "region_measure(NULL)");
+  CHECK(kind == 77 && n == 77 && arcs == NULL && xyz == NULL && mesh == (evd_face_mesh *)(uintptr_t)0x10,
+        "geometry outputs written on failure");
+  evd_face_mesh_free(NULL);
+  evd_beziers_free(NULL, 0);
+  evd_points_free(NULL, 0);
+  printf("ok   geometry calls with d = NULL -> EVD_ERR_NULL_POINTER; frees accept NULL\n");
+}
+
+/* The geometry calls on the seven-ball diagram: every edge and face, then bad arguments. */
+static void check_geometry(void) {
+  const double c[3] = {0.0, 0.0, 0.0}, c_nan[3] = {0.0, NAN, 0.0};
+  const double bound = 40.0, h = 1.0;
+  evd_diagram *d = SENTINEL;
+  const evd_edge *es;
+  const evd_face *fs;
+  const evd_vertex *vs;
+  size_t ne, nf, nv, segments = 0, arcs_total = 0, points_total = 0, triangles_total = 0;
+  double face_sum = 0.0;
+  CHECK(evd_build(SEVEN, N_SEVEN, NULL, &d) == EVD_OK, "build of 7 balls");
+  CHECK(evd_diagram_edges(d, &es, &ne) == EVD_OK && evd_diagram_faces(d, &fs, &nf) == EVD_OK &&
+            evd_diagram_vertices(d, &vs, &nv) == EVD_OK,
+        "accessors");
+
+  for (uint32_t e = 0; e < ne; e++) {
+    uint32_t kind = 99;
+    evd_bezier bz[2];
+    size_t count = 0, len = 0, points = 0;
+    evd_bezier *arcs = NULL;
+    double *xyz = NULL;
+    CHECK(evd_diagram_edge_conic(d, e, &kind) == EVD_OK && kind <= EVD_CONIC_HYPERBOLA, "edge %u conic", e);
+    evd_status s = evd_diagram_edge_bezier(d, e, bz, &count);
+    if (es[e].kind == EVD_EDGE_SEGMENT) {
+      CHECK(s == EVD_OK && (count == 1 || count == 2), "edge %u bezier: %d, %zu curves", e, (int)s, count);
+      segments++;
+    } else {
+      CHECK(s == EVD_ERR_INVALID_ARGUMENT, "edge %u (kind %u) bezier: %d", e, (unsigned)es[e].kind, (int)s);
+    }
+    CHECK(evd_diagram_edge_arcs(d, e, c, bound, &arcs, &len) == EVD_OK && (len == 0) == (arcs == NULL),
+          "edge %u arcs", e);
+    for (size_t k = 0; k < len; k++) CHECK(arcs[k].w1 > 0.0, "edge %u arc %zu weight %g", e, k, arcs[k].w1);
+    evd_beziers_free(arcs, len);
+    arcs_total += len;
+    CHECK(evd_diagram_edge_polyline(d, e, h, c, bound, &xyz, &points) == EVD_OK && (points == 0) == (xyz == NULL),
+          "edge %u polyline", e);
+    if (es[e].kind == EVD_EDGE_SEGMENT)
+      CHECK(points >= 2 && memcmp(xyz, vs[es[e].start].center, sizeof vs[0].center) == 0 &&
+                memcmp(xyz + 3 * (points - 1), vs[es[e].end].center, sizeof vs[0].center) == 0,
+            "segment %u polyline ends at its vertices", e);
+    evd_points_free(xyz, points);
+    points_total += points;
+  }
+  CHECK(segments > 0, "some segments");
+  printf("ok   %zu edges: conic, bezier (%zu segments), %zu arcs, %zu polyline points\n", ne, segments,
+         arcs_total, points_total);
+
+  for (uint32_t f = 0; f < nf; f++) {
+    evd_face_mesh *mesh = NULL;
+    const double *xyz = NULL;
+    const uint32_t *tri = NULL;
+    size_t nvx = 0, nt = 0;
+    evd_measure m, a;
+    CHECK(evd_face_mesh_build(d, f, h, c, bound, &mesh) == EVD_OK && mesh != NULL, "face %u mesh", f);
+    CHECK(evd_face_mesh_vertices(mesh, &xyz, &nvx) == EVD_OK && evd_face_mesh_triangles(mesh, &tri, &nt) == EVD_OK &&
+              evd_face_mesh_measure(mesh, &m) == EVD_OK,
+          "face %u mesh accessors", f);
+    CHECK(nvx >= 3 && nt >= 1 && xyz != NULL && tri != NULL && m.value > 0.0, "face %u: %zu vertices, %zu triangles",
+          f, nvx, nt);
+    for (size_t k = 0; k < 3 * nt; k++) CHECK(tri[k] < nvx, "face %u index %u of %zu", f, tri[k], nvx);
+    CHECK(evd_diagram_face_area(d, f, h, c, bound, &a) == EVD_OK && a.value == m.value && a.flags == m.flags,
+          "face %u: face_area %g vs mesh %g", f, a.value, m.value);
+    if (fs[f].balls[0] == 0 || fs[f].balls[1] == 0) face_sum += m.value;
+    triangles_total += nt;
+    evd_face_mesh_free(mesh);
+  }
+  evd_region_measure rm;
+  CHECK(evd_diagram_region_measure(d, 0, h, c, bound, &rm) == EVD_OK, "region 0");
+  CHECK(fabs(rm.area - face_sum) <= 1e-12 * face_sum && rm.volume > 0.0, "region 0 area %g, faces %g", rm.area,
+        face_sum);
+  printf("ok   %zu faces meshed (%zu triangles); region 0: area %g = sum of its faces, volume %g, flags %u\n", nf,
+         triangles_total, rm.area, rm.volume, (unsigned)rm.flags);
+
+  /* bad arguments; outputs untouched */
+  evd_face_mesh *mesh = (evd_face_mesh *)(uintptr_t)0x10;
+  uint32_t kind = 77;
+  size_t n = 77;
+  double *xyz = NULL;
+  evd_measure m = {77.0, 77u};
+  CHECK(evd_diagram_edge_conic(d, (uint32_t)ne, &kind) == EVD_ERR_INVALID_ARGUMENT, "conic: edge out of range");
+  CHECK(evd_diagram_edge_conic(d, 0, NULL) == EVD_ERR_NULL_POINTER, "conic: out NULL");
+  CHECK(evd_diagram_edge_polyline(d, 0, 0.0, c, bound, &xyz, &n) == EVD_ERR_INVALID_ARGUMENT, "polyline: h = 0");
+  CHECK(evd_diagram_edge_polyline(d, 0, h, c, -1.0, &xyz, &n) == EVD_ERR_INVALID_ARGUMENT, "polyline: radius -1");
+  CHECK(evd_diagram_edge_polyline(d, 0, h, c_nan, bound, &xyz, &n) == EVD_ERR_NON_FINITE, "polyline: NaN centre");
+  CHECK(evd_face_mesh_build(d, (uint32_t)nf, h, c, bound, &mesh) == EVD_ERR_INVALID_ARGUMENT, "mesh: face range");
+  CHECK(evd_face_mesh_build(d, 0, NAN, c, bound, &mesh) == EVD_ERR_INVALID_ARGUMENT, "mesh: h NaN");
+  CHECK(evd_face_mesh_build(d, 0, h, c, 0.0, &mesh) == EVD_ERR_INVALID_ARGUMENT, "mesh: radius 0");
+  CHECK(evd_face_mesh_build(d, 0, h, NULL, bound, &mesh) == EVD_ERR_NULL_POINTER, "mesh: centre NULL");
+  CHECK(evd_face_mesh_build(d, 0, h, c_nan, bound, &mesh) == EVD_ERR_NON_FINITE, "mesh: NaN centre");
+  CHECK(evd_diagram_face_area(d, (uint32_t)nf, h, c, bound, &m) == EVD_ERR_INVALID_ARGUMENT, "face_area: range");
+  CHECK(evd_diagram_region_measure(d, N_SEVEN, h, c, bound, &rm) == EVD_ERR_INVALID_ARGUMENT, "region: range");
+  CHECK(evd_diagram_region_measure(d, 0, -1.0, c, bound, &rm) == EVD_ERR_INVALID_ARGUMENT, "region: h -1");
+  CHECK(kind == 77 && n == 77 && xyz == NULL && mesh == (evd_face_mesh *)(uintptr_t)0x10 && m.value == 77.0,
+        "outputs written on failure");
+  printf("ok   geometry calls with bad index, step, bound -> their statuses, outputs untouched\n");
+  evd_diagram_free(d);
+}
+
 int main(int argc, char **argv) {
   int errors_only = argc > 1 && strcmp(argv[1], "--errors") == 0;
   printf("evd C API smoke test, evd %s%s\n", evd_version(), errors_only ? " (error paths only)" : "");
   check_statics();
   check_errors();
-  if (!errors_only) check_builds();
+  check_geometry_errors();
+  if (!errors_only) {
+    check_builds();
+    check_geometry();
+  }
   printf("all %d checks passed\n", checks);
   return 0;
 }
