@@ -32,11 +32,12 @@
 //     they are not visible from inside across the constraints), both libraries decide with
 //     exact predicates, and the triangular lattice has no cocircular neighbours. The 2D points
 //     here differ from evd's by the rounding of the round trip through 3D (~1e-16 relative), so
-//     only a near-tie closer than that could flip a diagonal; none was seen (measured: 0 of
-//     231 + 2244 faces, cdt_random_n50_s1 and cdt_1crn at h = 0.25 and 0.5). A failure lists
-//     the faces; their area difference is reported separately.
+//     only a near-tie closer than that could flip a diagonal; none was seen (measured: no face
+//     differs in random n = 50 seeds 1..10 at h = 0.5 (187..233 faces each), seeds 1 and 2 at
+//     h = 0.25, 1crn at h = 0.5 (2244 faces)). A failure lists the faces; their area
+//     difference is reported separately.
 //   - 3D face area 1e-9 (the issue's), region area 1e-9: with the same triangles the areas
-//     differ by summation order only (measured: below 1e-15). A flipped diagonal would change
+//     differ by summation order only (measured: at most 1.8e-15). A flipped diagonal would change
 //     the lifted area by about (curvature * h^2) times the quadrilateral's area, which is why
 //     the triangles, not only the areas, are compared.
 //   - 2D face area 1e-12.
