@@ -9,6 +9,7 @@
 
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
+use crate::height_order::FarWalk;
 use crate::predicates;
 use crate::search::{confirmed_touch, first_touch, Scene};
 use glam::{DVec3, DVec4};
@@ -43,6 +44,8 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result
     // A walk point where the edge's frame degenerates was reached by rounding far out on a
     // straight, vertex-less edge (collinear equal balls): the face is taken as edge-less.
     let Some(mut frame) = EdgeFrame::new(ev, y2) else { return Ok(Found::EdgelessFace([b, b1])) };
+    // Both ways are searched, so which one comes first does not matter.
+    frame.order_by_height_if_far(scene.extent, FarWalk::Inward);
     for _ in 0..2 {
         let mut exclude = gates.to_vec();
         if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y2, gates, &mut exclude, None)? {

@@ -28,6 +28,9 @@ pub(crate) struct Scene {
     pub grid: Grid,
     pub max_radius: f64,
     pub visible: Vec<u32>,
+    /// An upper bound on the spread of the visible centres: the scale of tolerances, and what
+    /// makes an edge frame's origin far (`EdgeFrame::order_by_height_if_far`).
+    pub extent: f64,
 }
 
 impl Scene {

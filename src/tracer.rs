@@ -43,6 +43,7 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
         grid,
         max_radius: visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max),
         visible,
+        extent,
     };
     let mut tracer = Tracer::new(&scene, balls.len(), extent);
     tracer.discover_from_lonely_balls()?;

@@ -166,10 +166,10 @@ fn near_duplicate_triple_line_edge() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "exact grid (multiples of 0.5), 4 balls: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
 fn grid05_four_balls_line_edge() {
     // crash-f0e94fb6, minimized to 4 balls.
-    // Passes since far frames order by height (3749f3f); before, the checker said:
+    // Passes since the walk's edge search from a far face point orders by height too; before,
+    // the checker said:
     // edge 4 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
     // at its point [14.37, -7.56, -7.62] (distance 14.7, by 3.53e-2).
     let balls = [
