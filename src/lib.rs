@@ -23,6 +23,7 @@
 mod assemble;
 mod ball;
 pub mod check;
+pub mod contacts;
 mod diagram;
 mod discovery;
 mod error;
