@@ -171,10 +171,18 @@ fn huge_probe_gives_whole_bounded_faces() {
     let res = Resolution { max_edge_length: 0.1, bound: bound_for(&d) };
     let mut checked = 0;
     for c in set.contacts.iter().step_by(5) {
-        let m = d.face_area(c.face as usize, &res);
-        if m.clipped {
+        // Faces reaching vertices farther than half the probe can be cut by the SAS circle;
+        // faces of unbounded regions would be meshed out to the bound (slow).
+        let f = c.face as usize;
+        let far = d.face_edges(f).iter().any(|&e| {
+            let e = d.edges()[e as usize];
+            [e.start, e.end].iter().any(|&v| v == evd::NONE || d.vertices()[v as usize].radius > 30.0)
+        });
+        let bounded = d.faces()[f].balls.iter().all(|&b| d.ball_info()[b as usize].bounded);
+        if far || !bounded {
             continue;
         }
+        let m = d.face_area(f, &res);
         checked += 1;
         assert!((c.area - m.value).abs() < 2e-3 * m.value + 1e-4, "face {}: {} vs mesh {}", c.face, c.area, m.value);
     }
