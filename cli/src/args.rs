@@ -18,6 +18,12 @@ Usage:
                                         --labels: atom labels `A:ALA12:CA` for i j k l
   evd stats [OPTIONS] [FILE]            print counts and the build time as one JSON line
   evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
+  evd contacts [OPTIONS] [--probe P] [--max-edge-length H] [--atoms] [--sas-points N]
+               [--json] [--timing] [FILE]
+                                        contact areas: per atom pair, the part of its face
+                                        within P (default 1.4 A) of both atoms (TSV);
+                                        --atoms: per atom SAS area (Shrake-Rupley, N points,
+                                        default 2000) and region volume inside the SAS ball
   evd bench [--max N] [--seed S]        time Diagram::build on random balls at protein
                                         density (n = 1e3, 1e4, 1e5, 1e6 up to N, default
                                         1e6; seed S, default 1) and on 1aon if present
@@ -109,6 +115,7 @@ pub enum Command {
     Vertices(RunArgs),
     Stats(RunArgs),
     Atoms(RunArgs),
+    Contacts(crate::contacts::ContactArgs),
     Bench {
         max: usize,
         seed: u64,
@@ -142,6 +149,7 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
         "vertices" => Ok(Command::Vertices(parse_run(rest, true)?)),
         "stats" => Ok(Command::Stats(parse_run(rest, false)?)),
         "atoms" => Ok(Command::Atoms(parse_run(rest, false)?)),
+        "contacts" => Ok(Command::Contacts(crate::contacts::parse(rest)?)),
         "bench" => parse_bench(rest),
         "bench-one" => parse_bench_one(rest),
         other => Err(usage(format!("unknown command `{other}`"))),
@@ -153,7 +161,7 @@ const VALUE_OPTIONS: [&str; 3] = ["--grid-cell", "--radii", "--model"];
 
 /// `[--grid-cell F] [structure options] [--labels] [--] [FILE]`; `--labels` only where
 /// `labels_allowed` (the `vertices` command).
-fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failure> {
+pub(crate) fn parse_run(args: Vec<OsString>, labels_allowed: bool) -> Result<RunArgs, Failure> {
     let mut run = RunArgs {
         source: Source::Sample,
         options: Options::default(),

@@ -4,6 +4,7 @@
 //! evd vertices [OPTIONS] [--labels] [FILE]  Voronoi vertices, one per line
 //! evd stats    [OPTIONS] [FILE]   counts and build time, one JSON line
 //! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
+//! evd contacts [OPTIONS] [FILE]   contact areas, SAS areas and volumes (TSV or JSON)
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
 //! ```
 //!
@@ -15,6 +16,7 @@
 mod args;
 mod atoms;
 mod bench;
+mod contacts;
 mod input;
 mod json;
 mod output;
@@ -97,6 +99,7 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
             let input = input::read(&run.source, &run.structure)?;
             emit(|out| atoms::write(&input, out))
         }
+        Command::Contacts(c) => contacts::run(&c),
         Command::Bench { max, seed } => bench::run(max, seed),
         Command::BenchOne(what) => bench::run_one(&what),
     }
