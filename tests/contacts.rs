@@ -234,3 +234,42 @@ fn crambin_measures_are_finite_nonnegative_order_independent_and_match_monte_car
     assert!(relative(total_sas, fine_total) < 2e-3, "{total_sas} vs {fine_total}");
 }
 
+
+/// `scripts/check-sasa.py` against FreeSASA (Lee–Richards) on the same balls; skipped, saying
+/// why, when python3 or its `freesasa` module is missing.
+#[test]
+fn sas_areas_agree_with_freesasa_when_available() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let probe = std::process::Command::new("python3").args(["-c", "import freesasa"]).output();
+    match probe {
+        Ok(o) if o.status.success() => {}
+        Ok(o) => {
+            eprintln!("SKIP: python3 cannot import freesasa: {}", String::from_utf8_lossy(&o.stderr).trim());
+            return;
+        }
+        Err(e) => {
+            eprintln!("SKIP: cannot run python3: {e}");
+            return;
+        }
+    }
+    let balls = crambin();
+    let d = Diagram::build(&balls, &Options::default()).unwrap();
+    let sas = sas_areas(&d, 1.4, 2000);
+    let mut table = String::from("# x y z r sas (evd, probe 1.4, 2000 points)\n");
+    for (b, a) in balls.iter().zip(&sas) {
+        let [x, y, z] = b.center;
+        table.push_str(&format!("{x} {y} {z} {} {a}\n", b.radius));
+    }
+    let path = std::env::temp_dir().join(format!("evd-check-sasa-{}.tsv", std::process::id()));
+    std::fs::write(&path, table).unwrap();
+    let out = std::process::Command::new("python3")
+        .arg(format!("{root}/scripts/check-sasa.py"))
+        .arg("--table")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_file(&path);
+    let text = String::from_utf8_lossy(&out.stdout);
+    eprintln!("{text}");
+    assert!(out.status.success(), "check-sasa.py failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+}
