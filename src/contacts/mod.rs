@@ -128,6 +128,72 @@ impl Default for FaceSum {
     }
 }
 
+impl FaceSum {
+    fn merge(&mut self, o: &FaceSum) {
+        for k in 0..3 {
+            self.sum[k] += o.sum[k];
+        }
+        self.theta_sum += o.theta_sum;
+        if o.min_theta < self.min_theta {
+            self.min_theta = o.min_theta;
+            self.min_inward = o.min_inward;
+        }
+        self.crossings += o.crossings;
+    }
+}
+
+/// Adds edge `e`'s boundary integrals and SAS-circle crossings to the sums of its faces
+/// `list`.
+#[allow(clippy::too_many_arguments)]
+fn add_edge(
+    d: &Diagram,
+    e: usize,
+    list: &[u32],
+    frames: &[Option<PairFrame>],
+    o: &ContactOptions,
+    nodes: &mut Vec<Node>,
+    crossings: &mut Vec<Crossing>,
+    sums: &mut [FaceSum],
+) {
+    let (balls, faces) = (d.balls(), d.faces());
+    let Some(curve) = d.edge_curve(e) else { return };
+    near_part(&curve, o.probe, o.max_edge_length, nodes, crossings);
+    if nodes.is_empty() {
+        return;
+    }
+    let gates = d.edges()[e].gates;
+    for &f in list {
+        let frame = frames[f as usize].as_ref().unwrap();
+        let pair = faces[f as usize].balls;
+        let third = gates.iter().copied().find(|g| !pair.contains(g)).unwrap_or(NONE);
+        if third == NONE {
+            continue;
+        }
+        let sign = orientation(frame, nodes, balls[pair[0] as usize].center, balls[third as usize].center);
+        let acc = &mut sums[f as usize];
+        for n in nodes.iter() {
+            let [x, y] = frame.project(n.point);
+            let [tx, ty] = frame.project_vector(n.weighted_tangent);
+            let w = sign * (x * ty - y * tx);
+            let v = frame.phi_over_rho_sq(x * x + y * y);
+            for k in 0..3 {
+                acc.sum[k] += w * v[k];
+            }
+        }
+        for c in crossings.iter() {
+            let [x, y] = frame.project(c.point);
+            let theta = y.atan2(x);
+            let outward = c.leaving == (sign > 0.0);
+            acc.theta_sum += if outward { -theta } else { theta };
+            if theta < acc.min_theta {
+                acc.min_theta = theta;
+                acc.min_inward = !outward;
+            }
+            acc.crossings += 1;
+        }
+    }
+}
+
 pub(crate) fn visible(d: &Diagram) -> Vec<bool> {
     d.ball_info().iter().map(|b| !b.hidden).collect()
 }
@@ -171,50 +237,41 @@ pub fn contacts(d: &Diagram, o: &ContactOptions) -> ContactSet {
             }
         }
     }
-    let mut sums = vec![FaceSum::default(); faces.len()];
-    let (mut nodes, mut crossings) = (Vec::<Node>::new(), Vec::<Crossing>::new());
-    for e in 0..ne {
-        let list = &edge_faces[starts[e] as usize..starts[e + 1] as usize];
-        if list.is_empty() {
-            continue;
-        }
-        let Some(curve) = d.edge_curve(e) else { continue };
-        near_part(&curve, p, o.max_edge_length, &mut nodes, &mut crossings);
-        if nodes.is_empty() {
-            continue;
-        }
-        let gates = d.edges()[e].gates;
-        for &f in list {
-            let frame = frames[f as usize].as_ref().unwrap();
-            let pair = faces[f as usize].balls;
-            let third = gates.iter().copied().find(|g| !pair.contains(g)).unwrap_or(NONE);
-            if third == NONE {
-                continue;
-            }
-            let sign = orientation(frame, &nodes, balls[pair[0] as usize].center, balls[third as usize].center);
-            let acc = &mut sums[f as usize];
-            for n in &nodes {
-                let [x, y] = frame.project(n.point);
-                let [tx, ty] = frame.project_vector(n.weighted_tangent);
-                let w = sign * (x * ty - y * tx);
-                let v = frame.phi_over_rho_sq(x * x + y * y);
-                for k in 0..3 {
-                    acc.sum[k] += w * v[k];
-                }
-            }
-            for c in &crossings {
-                let [x, y] = frame.project(c.point);
-                let theta = y.atan2(x);
-                let outward = c.leaving == (sign > 0.0);
-                acc.theta_sum += if outward { -theta } else { theta };
-                if theta < acc.min_theta {
-                    acc.min_theta = theta;
-                    acc.min_inward = !outward;
-                }
-                acc.crossings += 1;
+    let edge_work = |range: std::ops::Range<usize>| -> Vec<FaceSum> {
+        let mut sums = vec![FaceSum::default(); faces.len()];
+        let (mut nodes, mut crossings) = (Vec::<Node>::new(), Vec::<Crossing>::new());
+        for e in range {
+            let list = &edge_faces[starts[e] as usize..starts[e + 1] as usize];
+            if !list.is_empty() {
+                add_edge(d, e, list, &frames, o, &mut nodes, &mut crossings, &mut sums);
             }
         }
-    }
+        sums
+    };
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).clamp(1, 8);
+    let threads = if ne < 20_000 { 1 } else { threads };
+    let sums = if threads == 1 {
+        edge_work(0..ne)
+    } else {
+        let chunk = ne.div_ceil(threads);
+        let parts: Vec<Vec<FaceSum>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..threads)
+                .map(|t| {
+                    let work = &edge_work;
+                    s.spawn(move || work(t * chunk..((t + 1) * chunk).min(ne)))
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().expect("contacts worker panicked")).collect()
+        });
+        let mut it = parts.into_iter();
+        let mut total = it.next().unwrap();
+        for part in it {
+            for (t, p) in total.iter_mut().zip(part) {
+                t.merge(&p);
+            }
+        }
+        total
+    };
     let mut out = ContactSet::default();
     for (f, face) in faces.iter().enumerate() {
         let Some(frame) = &frames[f] else { continue };
