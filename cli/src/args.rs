@@ -25,6 +25,12 @@ Usage:
                                         triangles, or with --edges the edges as polylines;
                                         OUT ends in .obj or .ply (ASCII)
   evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
+  evd contacts [OPTIONS] [--probe P] [--max-edge-length H] [--atoms] [--sas-points N]
+               [--json] [--timing] [FILE]
+                                        contact areas: per atom pair, the part of its face
+                                        within P (default 1.4 A) of both atoms (TSV);
+                                        --atoms: per atom SAS area (Shrake-Rupley, N points,
+                                        default 2000) and region volume inside the SAS ball
   evd bench [--max N] [--seed S]        time Diagram::build on random balls at protein
                                         density (n = 1e3, 1e4, 1e5, 1e6 up to N, default
                                         1e6; seed S, default 1) and on 1aon if present
@@ -141,6 +147,7 @@ pub enum Command {
     Stats(RunArgs),
     Atoms(RunArgs),
     Mesh(RunArgs),
+    Contacts(crate::contacts::ContactArgs),
     Bench {
         max: usize,
         seed: u64,
@@ -181,6 +188,7 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
             }
             Ok(Command::Mesh(run))
         }
+        "contacts" => Ok(Command::Contacts(crate::contacts::parse(rest)?)),
         "bench" => parse_bench(rest),
         "bench-one" => parse_bench_one(rest),
         other => Err(usage(format!("unknown command `{other}`"))),
@@ -201,17 +209,19 @@ const VALUE_OPTIONS: [&str; 8] = [
 
 /// The commands that share `parse_run`; each allows its own extra options.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Kind {
+pub(crate) enum Kind {
     Vertices,
     Stats,
     Atoms,
     Mesh,
+    /// `contacts`, whose own options `crate::contacts::parse` takes first.
+    Contacts,
 }
 
 /// `[--grid-cell F] [structure options] [command options] [--] [FILE]`: `--labels` for
 /// `vertices`, `--measure` for `stats`, the mesh options for `mesh` (and, with `--measure`,
 /// `--max-edge-length`/`--bound` for `stats`).
-fn parse_run(args: Vec<OsString>, kind: Kind) -> Result<RunArgs, Failure> {
+pub(crate) fn parse_run(args: Vec<OsString>, kind: Kind) -> Result<RunArgs, Failure> {
     let mut run = RunArgs {
         source: Source::Sample,
         options: Options::default(),

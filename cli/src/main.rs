@@ -5,6 +5,7 @@
 //! evd stats    [OPTIONS] [--measure] [FILE]   counts and build time, one JSON line
 //! evd mesh     [OPTIONS] [--ball I] [--edges] -o OUT.obj|OUT.ply [FILE]   faces or edges
 //! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
+//! evd contacts [OPTIONS] [FILE]   contact areas, SAS areas and volumes (TSV or JSON)
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
 //! ```
 //!
@@ -16,6 +17,7 @@
 mod args;
 mod atoms;
 mod bench;
+mod contacts;
 mod input;
 mod json;
 mod mesh;
@@ -108,6 +110,7 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
             let input = input::read(&run.source, &run.structure)?;
             emit(|out| atoms::write(&input, out))
         }
+        Command::Contacts(c) => contacts::run(&c),
         Command::Bench { max, seed } => bench::run(max, seed),
         Command::BenchOne(what) => bench::run_one(&what),
     }
