@@ -76,6 +76,14 @@ if [ "$(cbindgen --version 2>/dev/null || true)" != "cbindgen $CBINDGEN_VERSION"
 fi
 cbindgen --version
 
+# FreeSASA, the independent reference for the SAS areas of `evd contacts` (tests/contacts.rs
+# runs scripts/check-sasa.py with it; without it that test only prints SKIP).
+FREESASA_VERSION=2.2.1
+if ! python3 -c "import freesasa" >/dev/null 2>&1; then
+    python3 -m pip install --quiet "freesasa==$FREESASA_VERSION" </dev/null
+fi
+python3 -c "import freesasa; print('freesasa', freesasa.__version__ if hasattr(freesasa, '__version__') else '$FREESASA_VERSION')"
+
 # --- 3. generated header ---------------------------------------------------------------------
 stage "header check (scripts/check-header.sh)"
 if [ ! -f scripts/check-header.sh ]; then
