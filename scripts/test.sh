@@ -82,7 +82,7 @@ FREESASA_VERSION=2.2.1
 if ! python3 -c "import freesasa" >/dev/null 2>&1; then
     python3 -m pip install --quiet "freesasa==$FREESASA_VERSION" </dev/null
 fi
-python3 -c "import freesasa; print('freesasa', freesasa.__version__ if hasattr(freesasa, '__version__') else '$FREESASA_VERSION')"
+python3 -c "import freesasa" && echo "freesasa importable"
 
 # --- 3. generated header ---------------------------------------------------------------------
 stage "header check (scripts/check-header.sh)"
