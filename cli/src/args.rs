@@ -24,6 +24,10 @@ Usage:
                                         write the faces (of ball I's region with --ball) as
                                         triangles, or with --edges the edges as polylines;
                                         OUT ends in .obj or .ply (ASCII)
+  evd picture [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT.svg [FILE]
+                                        draw the edges (or ball I's region, shaded
+                                        triangles) projected along x, y, z or (1,1,1)
+                                        (iso, the default) as SVG
   evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
   evd contacts [OPTIONS] [--probe P] [--max-edge-length H] [--atoms] [--sas-points N]
                [--json] [--timing] [FILE]
@@ -147,6 +151,7 @@ pub enum Command {
     Stats(RunArgs),
     Atoms(RunArgs),
     Mesh(RunArgs),
+    Picture(crate::picture::PictureArgs),
     Contacts(crate::contacts::ContactArgs),
     Bench {
         max: usize,
@@ -188,6 +193,7 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
             }
             Ok(Command::Mesh(run))
         }
+        "picture" => Ok(Command::Picture(crate::picture::parse(rest)?)),
         "contacts" => Ok(Command::Contacts(crate::contacts::parse(rest)?)),
         "bench" => parse_bench(rest),
         "bench-one" => parse_bench_one(rest),
@@ -214,6 +220,8 @@ pub(crate) enum Kind {
     Stats,
     Atoms,
     Mesh,
+    /// `picture`, whose `--view` `crate::picture::parse` takes first.
+    Picture,
     /// `contacts`, whose own options `crate::contacts::parse` takes first.
     Contacts,
 }
@@ -302,7 +310,7 @@ fn apply_option(
             run.measure = true;
             return Ok(());
         }
-        "--max-edge-length" | "--bound" if matches!(kind, Kind::Stats | Kind::Mesh) => {
+        "--max-edge-length" | "--bound" if matches!(kind, Kind::Stats | Kind::Mesh | Kind::Picture) => {
             let v = parse_positive(&value, key)?;
             if key == "--bound" {
                 m.bound = Some(v);
@@ -311,7 +319,7 @@ fn apply_option(
             }
             return Ok(());
         }
-        "--ball" if kind == Kind::Mesh => {
+        "--ball" if matches!(kind, Kind::Mesh | Kind::Picture) => {
             m.ball = Some(parse_index(&value)?);
             return Ok(());
         }
@@ -319,7 +327,7 @@ fn apply_option(
             m.edges = true;
             return Ok(());
         }
-        "-o" | "--output" if kind == Kind::Mesh => {
+        "-o" | "--output" if matches!(kind, Kind::Mesh | Kind::Picture) => {
             if value.is_empty() {
                 return Err(usage(format!("{key} needs a file name")));
             }
@@ -330,8 +338,9 @@ fn apply_option(
         | "--output" => {
             let which = match key {
                 "--measure" => "`stats`",
-                "--max-edge-length" | "--bound" => "`mesh` and `stats --measure`",
-                _ => "`mesh`",
+                "--max-edge-length" | "--bound" => "`mesh`, `picture` and `stats --measure`",
+                "--edges" => "`mesh`",
+                _ => "`mesh` and `picture`",
             };
             return Err(usage(format!("{key} applies to {which} only")));
         }

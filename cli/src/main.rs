@@ -4,6 +4,7 @@
 //! evd vertices [OPTIONS] [--labels] [FILE]  Voronoi vertices, one per line
 //! evd stats    [OPTIONS] [--measure] [FILE]   counts and build time, one JSON line
 //! evd mesh     [OPTIONS] [--ball I] [--edges] -o OUT.obj|OUT.ply [FILE]   faces or edges
+//! evd picture  [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT.svg [FILE]   SVG drawing
 //! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
 //! evd contacts [OPTIONS] [FILE]   contact areas, SAS areas and volumes (TSV or JSON)
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
@@ -23,6 +24,7 @@ mod json;
 mod mesh;
 mod mesh_io;
 mod output;
+mod picture;
 mod structure;
 
 use std::io::{self, BufWriter, Write};
@@ -105,6 +107,10 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
         Command::Mesh(run) => {
             let (input, d, _) = build(&run)?;
             mesh::run(&input.name, &d, &run.mesh)
+        }
+        Command::Picture(p) => {
+            let (input, d, _) = build(&p.run)?;
+            picture::run(&input.name, &d, &p)
         }
         Command::Atoms(run) => {
             let input = input::read(&run.source, &run.structure)?;
