@@ -176,13 +176,20 @@ impl Fit {
     }
 }
 
-fn header(svg: &mut String, title: &str) {
+/// The opening tag, `notes[0]` as the title and the other notes as comments, and a white
+/// background.
+fn header(svg: &mut String, notes: &[String]) {
     let _ = writeln!(
         svg,
         "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {SIZE} {SIZE}\" \
          width=\"{SIZE}\" height=\"{SIZE}\">"
     );
-    let _ = writeln!(svg, "<title>{}</title>", escape(title));
+    if let Some((title, rest)) = notes.split_first() {
+        let _ = writeln!(svg, "<title>{}</title>", escape(title));
+        for note in rest {
+            let _ = writeln!(svg, "<!-- {} -->", escape(note).replace("--", "- -"));
+        }
+    }
     let _ = writeln!(
         svg,
         "<rect x=\"0\" y=\"0\" width=\"{SIZE}\" height=\"{SIZE}\" fill=\"white\"/>"
@@ -216,7 +223,7 @@ fn nearness(d: f64, lo: f64, hi: f64) -> f64 {
 /// The SVG of the diagram's edges: one `<polyline>` per non-empty edge polyline, far ones
 /// first, nearer ones darker and thicker; the visible balls' centres as small grey circles
 /// underneath. Returns the text and the number of polylines.
-pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, title: &str) -> (String, usize) {
+pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, notes: &[String]) -> (String, usize) {
     let mut lines: Vec<(f64, Vec<(f64, f64)>)> = Vec::new();
     for e in 0..d.edges().len() {
         let poly = edge_polyline(d, e, res);
@@ -255,7 +262,7 @@ pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, title: &str) 
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (z, _)| (l.min(*z), h.max(*z)));
     let mut svg = String::new();
-    header(&mut svg, title);
+    header(&mut svg, notes);
     svg.push_str("<g fill=\"#bbb\" stroke=\"none\">\n");
     for &c in &centres {
         let (x, y) = fit.map(c);
@@ -285,7 +292,7 @@ pub fn region_svg(
     ball: usize,
     res: &evd::Resolution,
     cam: &Camera,
-    title: &str,
+    notes: &[String],
 ) -> (String, usize) {
     let light = unit([0, 1, 2].map(|k| 2.0 * cam.toward[k] + cam.up[k] - 0.5 * cam.right[k]));
     // (depth, projected corners, brightness)
@@ -310,7 +317,7 @@ pub fn region_svg(
     let fit = Fit::new(tris.iter().flat_map(|(_, p, _)| p.iter().copied()));
     tris.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut svg = String::new();
-    header(&mut svg, title);
+    header(&mut svg, notes);
     svg.push_str("<g stroke-linejoin=\"round\" stroke-width=\"0.3\">\n");
     for (_, pts, lambert) in &tris {
         let k = 0.25 + 0.75 * lambert;
@@ -341,15 +348,22 @@ pub fn run(name: &str, d: &Diagram, args: &PictureArgs) -> Result<(), Failure> {
     let res = mesh::resolution(d.balls(), m);
     let cam = Camera::new(args.view);
     let start = Instant::now();
+    let [x, y, z] = res.bound.center;
+    let mut notes = vec![
+        String::new(),
+        format!("view {:?}", args.view).to_lowercase(),
+        format!("max_edge_length {}", res.max_edge_length),
+        format!("bound_center {x} {y} {z} bound_radius {}", res.bound.radius),
+    ];
     let (svg, what) = match m.ball {
         Some(b) => {
-            let title = format!("evd {}: region of ball {b} of {name}", evd::VERSION);
-            let (svg, k) = region_svg(d, b, &res, &cam, &title);
+            notes[0] = format!("evd {}: region of ball {b} of {name}", evd::VERSION);
+            let (svg, k) = region_svg(d, b, &res, &cam, &notes);
             (svg, format!("{k} triangles of the region of ball {b}"))
         }
         None => {
-            let title = format!("evd {}: edges of the diagram of {name}", evd::VERSION);
-            let (svg, k) = edges_svg(d, &res, &cam, &title);
+            notes[0] = format!("evd {}: edges of the diagram of {name}", evd::VERSION);
+            let (svg, k) = edges_svg(d, &res, &cam, &notes);
             (svg, format!("{k} edge polylines"))
         }
     };
