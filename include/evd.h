@@ -17,6 +17,12 @@
 #include <stdint.h>
 
 /**
+ * Points per sphere of the Shrake–Rupley SAS areas computed by `evd_contacts_build` (the
+ * default of the Rust API and of `evd contacts`).
+ */
+#define EVD_CONTACTS_SAS_POINTS 2000
+
+/**
  * `evd_diagram_edge_conic`: a straight line (three equal radii).
  */
 #define EVD_CONIC_LINE 0
@@ -126,6 +132,13 @@ typedef enum evd_status {
    */
   EVD_ERR_INVALID_ARGUMENT = 8,
 } evd_status;
+
+/**
+ * The contacts of one diagram, opaque to C. Created by `evd_contacts_build`, owned by the
+ * caller, released with `evd_contacts_free`. The arrays read from it are valid until then. It
+ * is never modified after it is built, so several threads may read it at the same time.
+ */
+typedef struct evd_contacts evd_contacts;
 
 /**
  * A built diagram, opaque to C. Created by `evd_build`, owned by the caller from then on, and
@@ -283,6 +296,48 @@ typedef struct evd_ball {
   double z;
   double r;
 } evd_ball;
+
+/**
+ * The contact of balls `a < b` across face `face` of the diagram: `area` is the part of the
+ * face within distance `probe` of both balls (always > 0). Owned by an `evd_contacts`.
+ */
+typedef struct evd_contact {
+  /**
+   * The face index in the diagram (as in `evd_diagram_faces`).
+   */
+  uint32_t face;
+  /**
+   * The smaller ball index.
+   */
+  uint32_t a;
+  /**
+   * The larger ball index.
+   */
+  uint32_t b;
+  /**
+   * The contact area.
+   */
+  double area;
+} evd_contact;
+
+/**
+ * Per-ball results; all zero for a hidden ball. Owned by an `evd_contacts`.
+ */
+typedef struct evd_atom_measure {
+  /**
+   * The solvent accessible surface area: the part of the SAS sphere (radius r + probe)
+   * outside every other SAS ball (Shrake–Rupley, `EVD_CONTACTS_SAS_POINTS` points).
+   */
+  double sas_area;
+  /**
+   * The volume of the ball's Voronoi region inside its SAS ball.
+   */
+  double volume;
+  /**
+   * The sum of the ball's contact areas.
+   */
+  double contact_area;
+} evd_atom_measure;
 
 /**
  * A rational quadratic Bézier curve in standard form: control points `p[0]`, `p[1]`, `p[2]`
@@ -444,6 +499,75 @@ enum evd_status evd_build(const struct evd_ball *balls,
  * other thread may be using it.
  */
 void evd_diagram_free(struct evd_diagram *d);
+
+/**
+ * Computes the contact areas of every pair of balls of `d` sharing a face, with probe radius
+ * `probe` (balls grow to r + probe; 1.4 for water), and for every ball its SAS area, the
+ * volume of its region inside its SAS ball and its total contact area. `max_edge_length` is
+ * the longest edge piece integrated with one 5-point Gauss rule (0.5 is the default of the
+ * Rust API; areas hardly depend on it). No face is meshed.
+ *
+ * Ownership: `d` is borrowed for the call (the result keeps no pointer to it). On success
+ * `*out` receives a new `evd_contacts` owned by the caller, to be released with
+ * `evd_contacts_free`.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `out` NULL or writable.
+ */
+enum evd_status evd_contacts_build(const struct evd_diagram *d,
+                                   double probe,
+                                   double max_edge_length,
+                                   struct evd_contacts **out);
+
+/**
+ * Releases contacts from `evd_contacts_build`, with the arrays read from them.
+ * `contacts == NULL` is a no-op. Freeing the same contacts twice is undefined behaviour.
+ *
+ * # Safety
+ * `contacts` must be NULL or from `evd_contacts_build` and not freed yet.
+ */
+void evd_contacts_free(struct evd_contacts *contacts);
+
+/**
+ * The contact pairs: on success `*pairs` points to `*count` contacts, one per face with a
+ * positive contact area, in face order (NULL and 0 when there is none).
+ *
+ * Ownership: the array is owned by `contacts`, valid until `evd_contacts_free(contacts)`; do
+ * not write or free it.
+ *
+ * # Safety
+ * `contacts` must be NULL or live contacts from `evd_contacts_build`; `pairs` and `count`
+ * NULL or writable.
+ */
+enum evd_status evd_contacts_pairs(const struct evd_contacts *contacts,
+                                   const struct evd_contact **pairs,
+                                   size_t *count);
+
+/**
+ * The per-ball measures: on success `*atoms` points to `*count` entries, one per input ball in
+ * input order (`*count` is the number of balls of the diagram; NULL and 0 for none).
+ *
+ * Ownership: the array is owned by `contacts`, valid until `evd_contacts_free(contacts)`; do
+ * not write or free it.
+ *
+ * # Safety
+ * `contacts` must be NULL or live contacts from `evd_contacts_build`; `atoms` and `count`
+ * NULL or writable.
+ */
+enum evd_status evd_contacts_atoms(const struct evd_contacts *contacts,
+                                   const struct evd_atom_measure **atoms,
+                                   size_t *count);
+
+/**
+ * Writes into `*count` how many faces looked inconsistent while computing the contacts (their
+ * boundary crossed the SAS circle an odd number of times, or their area came out clearly
+ * negative): 0 normally; more means some areas may be wrong.
+ *
+ * # Safety
+ * `contacts` must be NULL or live contacts from `evd_contacts_build`; `count` NULL or
+ * writable.
+ */
+enum evd_status evd_contacts_anomalies(const struct evd_contacts *contacts, size_t *count);
 
 /**
  * Writes the conic type of edge `edge` (one of `EVD_CONIC_*`) into `*out_kind`.

@@ -21,6 +21,7 @@
 
 mod access;
 mod build;
+mod contacts;
 mod edge_geometry;
 mod guard;
 mod last_error;
@@ -29,6 +30,8 @@ mod status;
 mod types;
 mod version;
 
+#[cfg(test)]
+mod contacts_tests;
 #[cfg(test)]
 mod edge_geometry_tests;
 #[cfg(test)]
@@ -41,6 +44,10 @@ pub use access::{
     evd_diagram_face_edges, evd_diagram_faces, evd_diagram_vertices,
 };
 pub use build::{evd_build, evd_diagram, evd_diagram_free, evd_options_default};
+pub use contacts::{
+    evd_atom_measure, evd_contact, evd_contacts, evd_contacts_anomalies, evd_contacts_atoms,
+    evd_contacts_build, evd_contacts_free, evd_contacts_pairs, EVD_CONTACTS_SAS_POINTS,
+};
 pub use edge_geometry::{
     evd_bezier, evd_beziers_free, evd_diagram_edge_arcs, evd_diagram_edge_bezier,
     evd_diagram_edge_conic, evd_diagram_edge_polyline, evd_points_free, EVD_CONIC_CIRCLE,
