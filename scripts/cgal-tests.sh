@@ -5,7 +5,8 @@
 #   2. cmake --build build/ctest -j2
 #   3. ctest --test-dir build/ctest --output-on-failure           (dt_*, rt_*, cdt_*, api_* tests)
 #   4. install evd to a temporary prefix, then: file layout, SONAME (readelf), the consumer
-#      example examples/consumer (find_package(evd CONFIG) + evd::evd / evd::evd_static), and
+#      example examples/consumer (find_package(evd CONFIG) + evd::evd / evd::evd_static), the
+#      contacts example examples/contacts (10 `i j area` lines on data/1crn.xyzr), and
 #      pkg-config --cflags --libs evd (compile, link and run main.c with those flags)
 #   5. the RESULT line of every comparison test (numbers: counts, Jaccard, deviations, times)
 #
@@ -129,6 +130,23 @@ if cmake -S examples/consumer -B "$WORK/consumer" -DCMAKE_PREFIX_PATH="$PREFIX" 
         bad "app_static depends on libevd.so" || ok "app_static is linked statically against evd"
 else
     bad "examples/consumer failed to configure or build:"; cat "$WORK/consumer.log"
+fi
+
+# contacts example: the same find_package(evd CONFIG REQUIRED) build; 10 `i j area` lines on 1crn
+if cmake -S examples/contacts -B "$WORK/contacts" -DCMAKE_PREFIX_PATH="$PREFIX" \
+        -DCMAKE_BUILD_TYPE=Release >"$WORK/contacts.log" 2>&1 &&
+   cmake --build "$WORK/contacts" >>"$WORK/contacts.log" 2>&1; then
+    ok "examples/contacts configures (find_package(evd CONFIG REQUIRED)) and builds"
+    if out=$("$WORK/contacts/contacts" "$ROOT/data/1crn.xyzr" 2>"$WORK/contacts.err"); then
+        lines=$(printf '%s\n' "$out" | grep -cE '^[0-9]+ [0-9]+ [0-9]+\.[0-9]+$')
+        [ "$lines" -eq 10 ] && [ "$(printf '%s\n' "$out" | wc -l)" -eq 10 ] &&
+            ok "contacts on 1crn prints 10 contacts, largest: $(echo "$out" | head -n1)" ||
+            bad "contacts on 1crn printed $lines well-formed lines, want 10: $out"
+    else
+        bad "contacts failed: $out $(cat "$WORK/contacts.err")"
+    fi
+else
+    bad "examples/contacts failed to configure or build:"; cat "$WORK/contacts.log"
 fi
 
 # pkg-config
