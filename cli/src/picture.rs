@@ -226,20 +226,18 @@ fn nearness(d: f64, lo: f64, hi: f64) -> f64 {
 pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, notes: &[String]) -> (String, usize) {
     let mut lines: Vec<(f64, Vec<(f64, f64)>)> = Vec::new();
     for e in 0..d.edges().len() {
-        let poly = edge_polyline(d, e, res);
-        if poly.is_empty() {
-            continue;
+        for run in runs_inside(&edge_polyline(d, e, res), &res.bound) {
+            let mut depth = 0.0;
+            let pts: Vec<(f64, f64)> = run
+                .iter()
+                .map(|&p| {
+                    let (x, y, z) = cam.project(p);
+                    depth += z;
+                    (x, y)
+                })
+                .collect();
+            lines.push((depth / run.len() as f64, pts));
         }
-        let mut depth = 0.0;
-        let pts: Vec<(f64, f64)> = poly
-            .iter()
-            .map(|&p| {
-                let (x, y, z) = cam.project(p);
-                depth += z;
-                (x, y)
-            })
-            .collect();
-        lines.push((depth / poly.len() as f64, pts));
     }
     let centres: Vec<(f64, f64)> = d
         .balls()
@@ -282,6 +280,18 @@ pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, notes: &[Stri
     }
     svg.push_str("</g>\n</svg>\n");
     (svg, lines.len())
+}
+
+/// The runs of at least two consecutive points of `poly` inside the bound sphere. Segments to
+/// far vertices (a few edges of surface atoms reach hundreds of Å out) would otherwise set the
+/// picture's scale and shrink the molecule to a dot; they are drawn up to their last point
+/// inside the bound.
+pub fn runs_inside<'a>(poly: &'a [[f64; 3]], bound: &evd::Bound) -> Vec<&'a [[f64; 3]]> {
+    let inside = |p: &[f64; 3]| {
+        let d = sub(*p, bound.center);
+        dot(d, d) <= bound.radius * bound.radius
+    };
+    poly.split(|p| !inside(p)).filter(|run| run.len() >= 2).collect()
 }
 
 /// The SVG of ball `ball`'s region: one `<polygon>` per triangle of its faces' meshes, far

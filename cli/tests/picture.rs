@@ -1,5 +1,5 @@
 //! End-to-end tests of `evd picture`: the SVG is well-formed enough, holds one `<polyline>`
-//! per non-empty edge polyline (or one `<polygon>` per triangle of a region's mesh), and
+//! per run of edge polyline points inside the bound sphere (or one `<polygon>` per triangle of a region's mesh), and
 //! usage errors exit 2.
 
 use std::path::PathBuf;
@@ -107,15 +107,22 @@ fn points_in_view(svg: &str) -> usize {
 }
 
 #[test]
-fn edges_one_polyline_per_nonempty_edge() {
+fn edges_one_polyline_per_run_inside_the_bound() {
     let balls = crambin();
     let d = Diagram::build(&balls, &Options::default()).unwrap();
     let res = resolution(&balls);
     let polylines: Vec<Vec<[f64; 3]>> = (0..d.edges().len())
         .map(|e| edge_polyline(&d, e, &res))
         .collect();
-    let kept = polylines.iter().filter(|p| !p.is_empty()).count();
-    let points: usize = polylines.iter().map(Vec::len).sum();
+    // Only the runs of two or more consecutive points inside the bound sphere are drawn.
+    let inside = |p: &[f64; 3]| {
+        let d: f64 = (0..3).map(|k| (p[k] - res.bound.center[k]).powi(2)).sum();
+        d <= res.bound.radius * res.bound.radius
+    };
+    let runs: Vec<&[[f64; 3]]> =
+        polylines.iter().flat_map(|p| p.split(|q| !inside(q))).filter(|r| r.len() >= 2).collect();
+    let kept = runs.len();
+    let points: usize = runs.iter().map(|r| r.len()).sum();
     assert!(kept > 1000);
     for view in ["iso", "x", "y", "z"] {
         let svg = picture(&["--view", view]);
