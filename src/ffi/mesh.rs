@@ -79,6 +79,30 @@ unsafe fn resolution_of(
     }
 }
 
+/// The arguments the mesh and measure calls share, checked: `d`, `bound_center` and the output
+/// (`out_is_null`) non-NULL, in that order, and a valid resolution. Returns the core diagram
+/// and the resolution.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `bound_center` NULL or three readable
+/// doubles.
+unsafe fn checked_arguments<'a>(
+    function: &str,
+    d: *const evd_diagram,
+    max_edge_length: f64,
+    bound_center: *const f64,
+    bound_radius: f64,
+    out_is_null: bool,
+) -> Result<(&'a crate::Diagram, Resolution), Failure> {
+    let pointers = [(d.is_null(), "d"), (bound_center.is_null(), "bound_center"), (out_is_null, "out")];
+    require(function, &pointers)?;
+    // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
+    let res = unsafe { resolution_of(function, max_edge_length, bound_center, bound_radius)? };
+    // SAFETY: non-NULL and, by the contract, a live diagram.
+    let core = unsafe { &(*d).core };
+    Ok((core, res))
+}
+
 /// Checks that `index` is below `count` (`what`: "face" or "ball").
 fn in_range(function: &str, what: &str, index: u32, count: usize) -> Result<usize, Failure> {
     if (index as usize) < count {
@@ -113,16 +137,9 @@ pub unsafe extern "C" fn evd_face_mesh_build(
 ) -> evd_status {
     const F: &str = "evd_face_mesh_build";
     guard(|| {
-        let pointers = [
-            (d.is_null(), "d"),
-            (bound_center.is_null(), "bound_center"),
-            (out.is_null(), "out"),
-        ];
-        require(F, &pointers)?;
-        // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
-        let res = unsafe { resolution_of(F, max_edge_length, bound_center, bound_radius)? };
-        // SAFETY: non-NULL and, by the contract, a live diagram.
-        let core = unsafe { &(*d).core };
+        // SAFETY: the contract of this function is the helper's.
+        let (core, res) =
+            unsafe { checked_arguments(F, d, max_edge_length, bound_center, bound_radius, out.is_null())? };
         let f = in_range(F, "face", face, core.faces().len())?;
         let mesh = core.face_mesh(f, &res);
         let area = mesh.area();
@@ -264,16 +281,9 @@ pub unsafe extern "C" fn evd_diagram_face_area(
 ) -> evd_status {
     const F: &str = "evd_diagram_face_area";
     guard(|| {
-        let pointers = [
-            (d.is_null(), "d"),
-            (bound_center.is_null(), "bound_center"),
-            (out.is_null(), "out"),
-        ];
-        require(F, &pointers)?;
-        // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
-        let res = unsafe { resolution_of(F, max_edge_length, bound_center, bound_radius)? };
-        // SAFETY: non-NULL and, by the contract, a live diagram.
-        let core = unsafe { &(*d).core };
+        // SAFETY: the contract of this function is the helper's.
+        let (core, res) =
+            unsafe { checked_arguments(F, d, max_edge_length, bound_center, bound_radius, out.is_null())? };
         let f = in_range(F, "face", face, core.faces().len())?;
         let m = core.face_area(f, &res);
         // SAFETY: non-NULL and, by the contract, writable.
@@ -309,16 +319,9 @@ pub unsafe extern "C" fn evd_diagram_region_measure(
 ) -> evd_status {
     const F: &str = "evd_diagram_region_measure";
     guard(|| {
-        let pointers = [
-            (d.is_null(), "d"),
-            (bound_center.is_null(), "bound_center"),
-            (out.is_null(), "out"),
-        ];
-        require(F, &pointers)?;
-        // SAFETY: bound_center non-NULL and, by the contract, three readable doubles.
-        let res = unsafe { resolution_of(F, max_edge_length, bound_center, bound_radius)? };
-        // SAFETY: non-NULL and, by the contract, a live diagram.
-        let core = unsafe { &(*d).core };
+        // SAFETY: the contract of this function is the helper's.
+        let (core, res) =
+            unsafe { checked_arguments(F, d, max_edge_length, bound_center, bound_radius, out.is_null())? };
         let b = in_range(F, "ball", ball, core.balls().len())?;
         let m: RegionMeasure = core.region_measure(b, &res);
         // SAFETY: non-NULL and, by the contract, writable.
