@@ -41,6 +41,7 @@ pub mod molecule;
 mod options;
 pub mod predicates;
 mod search;
+mod splitmix;
 mod tangent;
 mod edge_frame;
 mod tracer;

@@ -5,6 +5,7 @@ use std::f64::consts::PI;
 use super::neighbors::Neighbors;
 use super::pair::{add, dist, dot, scale, sub};
 use super::visible;
+use crate::splitmix::SplitMix;
 use crate::Diagram;
 
 /// `n` nearly uniform unit vectors: the golden-angle spiral, z = 1 − (2k + 1)/n.
@@ -94,20 +95,4 @@ pub fn monte_carlo_volume(d: &Diagram, i: usize, probe: f64, samples: usize, see
     let ball = 4.0 / 3.0 * PI * big * big * big;
     let f = hit as f64 / n as f64;
     (ball * f, ball * (f * (1.0 - f) / n as f64).sqrt())
-}
-
-/// SplitMix64 (Steele, Lea & Flood 2014).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
