@@ -20,6 +20,7 @@
 //! assert!(d.vertices().len() >= 2);
 //! ```
 
+mod arc_triangle;
 mod assemble;
 mod ball;
 pub mod check;

@@ -63,6 +63,25 @@ pub fn is_ahead_by_height(ahead: f64) -> bool {
     ahead > 0.0
 }
 
+/// Whether q(m) = c m² - 2a m + d is non-negative somewhere on [lo, +∞) (lo may be -∞): the
+/// test that lets the end-vertex search skip a box of balls (`EdgeFrame::may_reach`). A `false`
+/// skips balls, so anything not a number answers `true`; the callers grow the tested ball by a
+/// margin far above the rounding of c, a and d.
+pub fn quadratic_reaches_positive(c: f64, a: f64, d: f64, lo: f64) -> bool {
+    let at = |m: f64| c * m * m - 2.0 * a * m + d;
+    if !(c.is_finite() && a.is_finite() && d.is_finite()) || c > 0.0 {
+        return true;
+    }
+    if c == 0.0 {
+        // Linear: rising to +∞, or largest at lo.
+        return a < 0.0 || (a == 0.0 && d >= 0.0) || (a > 0.0 && (lo == f64::NEG_INFINITY || at(lo) >= 0.0));
+    }
+    // Concave: largest at the vertex a/c if that is in range, else at lo.
+    let vertex = a / c;
+    let peak = if vertex >= lo { d - a * a / c } else { at(lo) };
+    !(peak < 0.0)
+}
+
 /// Order of two points ahead on an edge by their parameters: the larger `m` comes first.
 /// Equal parameters (five balls tangent to one sphere) are ordered by ball index, so the choice
 /// is deterministic; the tracer's consistency checks catch a choice that breaks the graph.

@@ -2,24 +2,26 @@
 //!
 //! This is the paper's END-VERTEX-L (one scan with a running best) over the grid instead of over
 //! all balls. The stopping rule is provable: a ball can end the edge before the current best
-//! point only if it reaches one of the tangent spheres on the arc up to that point, and
-//! [`EdgeFrame::cover`] gives a few balls that hold all those spheres; so a ball farther than its
-//! radius from every covering ball is never needed, and a box of grid cells farther than the
-//! largest radius from all of them is never opened. (Reaching the best sphere alone is not enough
-//! on a curved edge: a ball can enter and leave the moving tangent sphere before the best point.)
+//! point only if it reaches into one of the tangent spheres on the arc up to that point, and a
+//! ball reaches one only if every ball holding it does; so a box of grid cells whose bounding
+//! ball, grown by the largest radius, reaches none of them ([`EdgeFrame::may_reach`], one
+//! quadratic) holds no candidate. (Reaching the best sphere alone is not enough on a curved
+//! edge: a ball can enter and leave the moving tangent sphere before the best point.)
 //!
-//! The search runs in two phases: a probe around the start sphere usually finds the end; then the
-//! cover of the arc up to the best point decides what else must be looked at, skipping the balls
-//! the probe already judged. The cover shrinks whenever the best point improves.
+//! Boxes are opened nearest the start first, so the end is usually found early, and each box is
+//! judged again when taken from the stack, against the arc up to the best point found so far.
 
+use crate::arc_triangle::ArcTriangle;
 use crate::edge_frame::{EdgeFrame, Touch};
 use crate::grid::{BoxVisitor, Grid};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 use std::cmp::Ordering;
 
-/// Pieces of the arc's cover: more pieces fit growing spheres better but cost more per box.
-const COVER_PIECES: usize = 6;
+/// How much a box's bounding ball is grown, relative to the sizes in play, before asking whether
+/// it reaches the arc: far above the rounding of that test (about 1e-16 relative), far below
+/// anything that would let many more boxes through.
+const REACH_MARGIN: f64 = 1e-9;
 
 /// The balls of a build as the tracer sees them: every ball's event (hidden ones too, by input
 /// index) and a grid over the visible ones.
@@ -72,17 +74,14 @@ pub(crate) struct Hit {
 struct FirstTouch<'a> {
     scene: &'a Scene,
     frame: &'a EdgeFrame,
-    origin: DVec3,
+    /// Boxes nearer this point are opened first.
+    near: DVec3,
     exclude: &'a [u32],
     start: Option<(u32, DVec4)>,
     best: Option<Hit>,
-    /// Balls (centre, radius) holding every sphere that still matters; empty = everything.
-    region: Vec<(DVec3, f64)>,
-    unbounded: bool,
-    /// The probe ball, once probed: balls inside it were judged already.
-    probed: Option<(DVec3, f64)>,
-    /// Whether the region follows the best point (phase 2) or stays the probe (phase 1).
-    track_best: bool,
+    /// For a far frame, the triangle that holds the arc up to the best point; until there is
+    /// one, every box is opened.
+    far_bound: Option<ArcTriangle>,
     buf: Vec<Touch>,
 }
 
@@ -91,33 +90,37 @@ fn box_distance(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
 }
 
 impl BoxVisitor for FirstTouch<'_> {
+    /// Whether the box's bounding ball, grown by the largest radius (so that it holds every ball
+    /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
+    /// best point.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
-        let reach = self.scene.max_radius;
-        self.unbounded || self.region.iter().any(|&(q, r)| box_distance(lo, hi, q) <= r + reach)
+        let center = (lo + hi) / 2.0;
+        let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
+        let reaches = |frame: &EdgeFrame, until: Option<f64>| {
+            let gap = (center - frame.origin().truncate()).length();
+            let margin = REACH_MARGIN * (reach + frame.origin_radius().abs() + gap);
+            frame.may_reach(center, reach + margin, until)
+        };
+        if !self.frame.is_far() {
+            return reaches(self.frame, self.best.map(|b| b.touch.m));
+        }
+        self.far_bound.as_ref().map_or(true, |t| t.may_reach(center, reach))
     }
 
     fn priority(&self, lo: DVec3, hi: DVec3) -> f64 {
-        box_distance(lo, hi, self.origin)
+        box_distance(lo, hi, self.near)
     }
 
     fn visit(&mut self, ball: u32) {
-        let e = self.scene.events[ball as usize];
-        let (c, radius) = (e.truncate(), -e.w);
-        let inside = |&(q, r): &(DVec3, f64)| (c - q).length_squared() <= (r + radius) * (r + radius);
-        if !(self.unbounded || self.region.iter().any(inside)) || self.exclude.contains(&ball) {
+        if self.exclude.contains(&ball) {
             return;
         }
-        if let Some((p, r)) = self.probed {
-            if (c - p).length_squared() <= (r + radius) * (r + radius) {
-                return;
-            }
-        }
+        let e = self.scene.events[ball as usize];
         self.buf.clear();
         match self.start {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
             _ => self.frame.touches(e, false, &mut self.buf),
         }
-        let mut improved = false;
         for t in &self.buf {
             let better = match &self.best {
                 None => true,
@@ -125,35 +128,11 @@ impl BoxVisitor for FirstTouch<'_> {
             };
             if better {
                 self.best = Some(Hit { ball, touch: *t });
-                improved = true;
+                if self.frame.is_far() {
+                    self.far_bound = ArcTriangle::new(self.frame.gates(), self.frame.origin(), t.point);
+                }
             }
         }
-        if improved && self.track_best {
-            self.cover_arc();
-        }
-    }
-}
-
-impl FirstTouch<'_> {
-    /// The spatial box that holds every relevant ball centre: the region's balls grown by the
-    /// largest radius.
-    fn bounds(&self) -> Option<(DVec3, DVec3)> {
-        if self.unbounded {
-            return None;
-        }
-        let grow = self.scene.max_radius;
-        let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-        let b = self.region.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + grow)), hi.max(q + (r + grow))));
-        (b.0.is_finite() && b.1.is_finite()).then_some(b)
-    }
-
-    /// Replaces the region by the cover of the arc up to the best point (the whole traced part
-    /// when there is none).
-    fn cover_arc(&mut self) {
-        let until = self.best.map(|b| b.touch.m);
-        let mut region = std::mem::take(&mut self.region);
-        self.unbounded = !self.frame.cover(until, COVER_PIECES, &mut region);
-        self.region = region;
     }
 }
 
@@ -169,29 +148,11 @@ pub(crate) fn first_touch(
     exclude: &[u32],
     start: Option<(u32, DVec4)>,
 ) -> Option<Hit> {
-    let probe = (origin, frame.origin_radius().abs() + scene.max_radius);
-    let mut v = FirstTouch {
-        scene,
-        frame,
-        origin,
-        exclude,
-        start,
-        best: None,
-        region: vec![probe],
-        unbounded: false,
-        probed: None,
-        track_best: false,
-        buf: Vec::with_capacity(2),
-    };
-    scene.grid.search_boxes(v.bounds(), &mut v);
-    v.probed = Some(probe);
-    v.track_best = true;
-    v.cover_arc();
-    let (p, r) = probe;
-    let covered = !v.unbounded && v.region.iter().all(|&(q, rq)| (q - p).length() + rq <= r);
-    if !covered {
-        scene.grid.search_boxes(v.bounds(), &mut v);
-    }
+    // The end of an edge from a far origin is near the balls, most likely near the gates.
+    let near = if frame.is_far() { frame.gate_centroid() } else { origin };
+    let mut v =
+        FirstTouch { scene, frame, near, exclude, start, best: None, far_bound: None, buf: Vec::with_capacity(2) };
+    scene.grid.search_boxes(None, &mut v);
     v.best
 }
 
