@@ -103,8 +103,9 @@ impl EdgeFrame {
     /// scene), finds touches with the four-ball solver, which works in the balls' coordinates,
     /// and orders them by height over the gates' plane (`height_order.rs`) instead of by m.
     /// The direction is decided again from `walk` near the balls, where it is well conditioned;
-    /// when that fails, the frame's own direction is kept. Such searches cover no arc: every
-    /// ball is a candidate.
+    /// when that fails, the frame's own direction is kept. Such frames bound no arc themselves
+    /// ([`EdgeFrame::cover`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
+    /// arc's triangle (`arc_triangle.rs`).
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
         self.far = if far {
@@ -210,6 +211,87 @@ impl EdgeFrame {
         if point.is_finite() && predicates::is_future(point.w - e.w) {
             out.push(Touch { m, point });
         }
+    }
+
+    /// Balls (centre, radius) that together hold every tangent sphere of the edge from the origin
+    /// up to the point with parameter `until` (the whole traced part when `None`; `None` back for
+    /// an unbounded part). A ball that reaches none of them cannot end the edge before `until`.
+    ///
+    /// The arc is cut into `pieces` by the angle ψ = arccot m, and over each piece (α, β) stays
+    /// in a box whose corners bound both |p - q| (convex in α, β) and t (linear), each largest at
+    /// a corner; q is the piece's middle point. Pieces keep the cover tight where the spheres
+    /// grow along the arc.
+    pub fn cover(&self, until: Option<f64>, pieces: usize, out: &mut Vec<(DVec3, f64)>) -> bool {
+        out.clear();
+        if self.far.is_some() {
+            return false;
+        }
+        let lo = match until {
+            Some(m) => m,
+            None if self.is_closed() => f64::NEG_INFINITY,
+            None => return false,
+        };
+        let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
+        let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
+        for i in 0..pieces {
+            let a = psi_end * i as f64 / pieces as f64;
+            let b = psi_end * (i + 1) as f64 / pieces as f64;
+            let (hi, lo_m) = (m_at(a), if i + 1 == pieces { lo } else { m_at(b) });
+            let (alpha, beta) = self.parameter_box(lo_m, hi);
+            let mid = self.point(m_at((a + b) / 2.0));
+            let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
+            let r = self.box_reach(alpha, beta, q);
+            if !r.is_finite() {
+                return false;
+            }
+            out.push((q, r));
+        }
+        true
+    }
+
+    /// max |p - q| + max t over the corners of the parameter box, with a small safety margin.
+    fn box_reach(&self, alpha: [f64; 2], beta: [f64; 2], q: DVec3) -> f64 {
+        let offset = self.origin.truncate() - q;
+        let (t_p, n_p) = (self.tangent.truncate(), self.normal.truncate());
+        let mut spatial = 0.0f64;
+        let mut time = f64::NEG_INFINITY;
+        for a in alpha {
+            for b in beta {
+                spatial = spatial.max((offset + a * t_p + b * n_p).length());
+                time = time.max(self.origin.w + a * self.tangent.w + b * self.normal.w);
+            }
+        }
+        let r = spatial + time;
+        r * (1.0 + 1e-9) + 1e-12 * (1.0 + q.length() + spatial.abs())
+    }
+
+    /// The ranges of α = 2m/(m² + κ) and β = 2/(m² + κ) for m in [lo, hi] on the traced part
+    /// (hi may be +∞, where both vanish): their values at the ends and, on an ellipse, the
+    /// interior extremes α = ±1/√κ at m = ±√κ and β = 2/κ at m = 0.
+    fn parameter_box(&self, lo: f64, hi: f64) -> ([f64; 2], [f64; 2]) {
+        let k = self.kappa;
+        let (mut alpha, mut beta) = ([f64::INFINITY, f64::NEG_INFINITY], [f64::INFINITY, f64::NEG_INFINITY]);
+        let mut include = |a: f64, b: f64| {
+            alpha = [alpha[0].min(a), alpha[1].max(a)];
+            beta = [beta[0].min(b), beta[1].max(b)];
+        };
+        for m in [lo, hi] {
+            if m.is_finite() {
+                let d = m * m + k;
+                include(2.0 * m / d, 2.0 / d);
+            } else {
+                include(0.0, 0.0);
+            }
+        }
+        if self.is_closed() {
+            let r = k.sqrt();
+            for (m, a, b) in [(r, 1.0 / r, 2.0 / (2.0 * k)), (-r, -1.0 / r, 2.0 / (2.0 * k)), (0.0, 0.0, 2.0 / k)] {
+                if lo <= m && m <= hi {
+                    include(a, b);
+                }
+            }
+        }
+        (alpha, beta)
     }
 
     /// Whether a ball (centre, radius) may reach into one of the tangent spheres of the traced

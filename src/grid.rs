@@ -114,7 +114,8 @@ impl Grid {
     /// visitor's `may_hold` does not rule out, splitting boxes of cells in eight from there down,
     /// skipping empty boxes, best `priority` first. `may_hold` is asked again when a box is taken
     /// from the stack, so a visitor whose region shrinks during the search prunes what it queued.
-    pub fn search_boxes(&self, within: Option<(DVec3, DVec3)>, visitor: &mut dyn BoxVisitor) {
+    /// Returns the box of the cells it went over (`None`: none), for a later search to skip.
+    pub fn search_boxes(&self, within: Option<(DVec3, DVec3)>, visitor: &mut dyn BoxVisitor) -> Option<(DVec3, DVec3)> {
         let (lo, hi) = match within {
             None => ([0, 0, 0], self.dims),
             Some((a, b)) => {
@@ -122,11 +123,12 @@ impl Grid {
                 let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
                 let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
                 if (0..3).any(|k| lo[k] >= hi[k]) {
-                    return;
+                    return None;
                 }
                 (lo, hi)
             }
         };
+        let covered = self.box_bounds(lo, hi);
         let mut stack: Vec<([i64; 3], [i64; 3])> = Vec::with_capacity(64);
         stack.push((lo, hi));
         while let Some((lo, hi)) = stack.pop() {
@@ -142,6 +144,7 @@ impl Grid {
             }
             self.push_children(lo, hi, visitor, &mut stack);
         }
+        Some(covered)
     }
 
     /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the

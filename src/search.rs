@@ -23,6 +23,9 @@ use std::cmp::Ordering;
 /// anything that would let many more boxes through.
 const REACH_MARGIN: f64 = 1e-9;
 
+/// Pieces of the arc's cover, whose bounds limit the second search.
+const COVER_PIECES: usize = 6;
+
 /// The balls of a build as the tracer sees them: every ball's event (hidden ones too, by input
 /// index) and a grid over the visible ones.
 pub(crate) struct Scene {
@@ -82,6 +85,9 @@ struct FirstTouch<'a> {
     /// For a far frame, the triangle that holds the arc up to the best point; until there is
     /// one, every box is opened.
     far_bound: Option<ArcTriangle>,
+    /// The cells a first search around the origin went over: a box inside them holds nothing
+    /// that search did not judge or rule out (for an arc that has only shrunk since).
+    searched: Option<(DVec3, DVec3)>,
     buf: Vec<Touch>,
 }
 
@@ -94,6 +100,11 @@ impl BoxVisitor for FirstTouch<'_> {
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
     /// best point.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
+        if let Some((a, b)) = self.searched {
+            if lo.cmpge(a).all() && hi.cmple(b).all() {
+                return false;
+            }
+        }
         let center = (lo + hi) / 2.0;
         let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
         let reaches = |frame: &EdgeFrame, until: Option<f64>| {
@@ -150,10 +161,46 @@ pub(crate) fn first_touch(
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates.
     let near = if frame.is_far() { frame.gate_centroid() } else { origin };
-    let mut v =
-        FirstTouch { scene, frame, near, exclude, start, best: None, far_bound: None, buf: Vec::with_capacity(2) };
-    scene.grid.search_boxes(None, &mut v);
+    let mut v = FirstTouch {
+        scene,
+        frame,
+        near,
+        exclude,
+        start,
+        best: None,
+        far_bound: None,
+        searched: None,
+        buf: Vec::with_capacity(2),
+    };
+    if frame.is_far() {
+        scene.grid.search_boxes(None, &mut v);
+        return v.best;
+    }
+    // First the cells around the start sphere, where the end usually is; then, if the arc up to
+    // the best point may reach beyond them, the cells around that arc.
+    let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+    v.searched = scene.grid.search_boxes(Some((origin - half, origin + half)), &mut v);
+    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+    let inside = |(a, b): (DVec3, DVec3), (c, d): (DVec3, DVec3)| a.cmpge(c).all() && b.cmple(d).all();
+    match (arc, v.searched) {
+        (Some(arc), Some(done)) if inside(arc, done) => {}
+        _ => {
+            scene.grid.search_boxes(arc, &mut v);
+        }
+    }
     v.best
+}
+
+/// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
+/// the bounds of the arc's cover, grown by the largest radius.
+fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
+    let mut cover = Vec::with_capacity(COVER_PIECES);
+    if !frame.cover(until, COVER_PIECES, &mut cover) {
+        return None;
+    }
+    let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+    let (lo, hi) = cover.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + max_radius)), hi.max(q + (r + max_radius))));
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
 /// The first ball ahead whose four balls with the gates really have an external tangent sphere,
