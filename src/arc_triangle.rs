@@ -32,30 +32,28 @@ const MARGIN: f64 = 1e-8;
 
 impl ArcTriangle {
     /// The triangle of the arc of the edge of `gates` from `a` to `b` (points on it, on one
-    /// branch). `None` when the tangents are parallel or do not cross cleanly.
+    /// branch). `None` when the tangents are parallel (the arc is straight or degenerate).
     pub fn new(gates: [DVec4; 3], a: DVec4, b: DVec4) -> Option<ArcTriangle> {
-        let (ta, tb) = (tangent_at(gates, a)?, tangent_at(gates, b)?);
-        // Least squares for a + s ta = b + u tb.
-        let d = b - a;
-        let (aa, ab, bb) = (ta.dot(ta), ta.dot(tb), tb.dot(tb));
-        let (da, db) = (d.dot(ta), d.dot(tb));
-        let det = aa * bb - ab * ab;
-        if !(det > 1e-12 * aa * bb) {
+        let plane = PlaneBasis::new(gates)?;
+        let (ta, tb) = (plane.tangent_at(a)?, plane.tangent_at(b)?);
+        let d = plane.coordinates(b - a);
+        // a + s ta = b + u tb, in the plane's coordinates.
+        let cross = |p: [f64; 2], q: [f64; 2]| p[0] * q[1] - p[1] * q[0];
+        let sine = cross(ta, tb);
+        if !(sine.abs() > 1e-12) {
             return None;
         }
-        let s = (da * bb - db * ab) / det;
-        let u = (da * ab - db * aa) / det;
-        let p = a + s * ta;
-        let scale = [a, b, p].iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
-        let residual = (p - (b + u * tb)).length();
-        if !(p.is_finite() && residual <= 1e-9 * (scale + d.length())) {
-            return None;
-        }
-        Some(ArcTriangle { corners: [a, p, b], gate: gates[0], scale })
+        let s = cross(d, tb) / sine;
+        let p = a + s * (ta[0] * plane.axes[0] + ta[1] * plane.axes[1]);
+        let largest = [a, b, p].iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
+        // The crossing moves by about the tangents' rounding times |s| / sine.
+        let scale = largest + 1e-5 * (s.abs() + d[0].abs() + d[1].abs()) / sine.abs();
+        (p.is_finite() && scale.is_finite()).then_some(ArcTriangle { corners: [a, p, b], gate: gates[0], scale })
     }
 
-    /// Whether a ball (centre, radius) may reach into a sphere of the arc: `false` only when it
-    /// is outside every sphere of the triangle's corners' affine span, with a margin.
+    /// Whether a ball (centre, radius) may reach into a sphere of the arc: `false` only when,
+    /// grown by the margin, it reaches into no sphere of the triangle's corners (for the
+    /// affine D that is the same as none of the triangle's events).
     pub fn may_reach(&self, center: DVec3, radius: f64) -> bool {
         let radius = radius + MARGIN * (self.scale + radius + center.abs().max_element());
         let e = DVec4::new(center.x, center.y, center.z, -radius);
@@ -65,11 +63,38 @@ impl ArcTriangle {
     }
 }
 
-/// The direction of the edge at `y`, from the gates' differences (exact up to one rounding)
-/// rather than from y - G_i, which cancel when y is far.
-fn tangent_at(gates: [DVec4; 3], y: DVec4) -> Option<DVec4> {
-    let t = cross4(lower(gates[0] - y), lower(gates[1] - gates[0]), lower(gates[2] - gates[0]));
-    (t.length() > 0.0 && t.is_finite()).then(|| t / t.length())
+/// A Euclidean orthonormal basis of the edge's 2-plane of directions (those eta-orthogonal to
+/// the gates' differences), made from the differences alone: they are exact up to one rounding
+/// and as small as the scene, whatever the points of the edge.
+struct PlaneBasis {
+    first_gate: DVec4,
+    axes: [DVec4; 2],
+}
+
+impl PlaneBasis {
+    fn new(gates: [DVec4; 3]) -> Option<PlaneBasis> {
+        let (l1, l2) = (lower(gates[1] - gates[0]), lower(gates[2] - gates[0]));
+        let unit = |k: usize| DVec4::from_array(std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }));
+        let first = (0..4).map(|k| cross4(l1, l2, unit(k))).max_by(|p, q| p.length().total_cmp(&q.length()))?;
+        let first = first.try_normalize()?;
+        let second = cross4(l1, l2, first).try_normalize()?;
+        Some(PlaneBasis { first_gate: gates[0], axes: [first, second] })
+    }
+
+    /// The unit tangent of the edge at its point `y`, in plane coordinates: the plane direction
+    /// eta-orthogonal to y - G_0, so that it stays on the first gate's cone. Each coordinate is
+    /// one inner product, accurate even when y is far and the tangent nearly null (the tangent
+    /// from y - G_i alone cancels there).
+    fn tangent_at(&self, y: DVec4) -> Option<[f64; 2]> {
+        let w = y - self.first_gate;
+        let t = [eta(self.axes[1], w), -eta(self.axes[0], w)];
+        let n = (t[0] * t[0] + t[1] * t[1]).sqrt();
+        (n > 0.0 && n.is_finite()).then(|| [t[0] / n, t[1] / n])
+    }
+
+    fn coordinates(&self, v: DVec4) -> [f64; 2] {
+        [v.dot(self.axes[0]), v.dot(self.axes[1])]
+    }
 }
 
 #[cfg(test)]
@@ -79,10 +104,7 @@ mod tests {
     use crate::minkowski::event;
     use crate::Ball;
 
-    /// Every point of the arc between two points of an edge is in the triangle's reach: a ball
-    /// that reaches into a sphere of the arc is never ruled out.
-    #[test]
-    fn balls_reaching_the_arc_are_kept() {
+    fn sample_edge() -> ([DVec4; 3], EdgeFrame) {
         let gates = [
             Ball::new([0.0, 0.0, 0.0], 1.0),
             Ball::new([3.0, 0.0, 0.0], 1.4),
@@ -91,19 +113,43 @@ mod tests {
         .map(|b| event(&b));
         let fourth = Ball::new([1.0, 1.0, -3.0], 1.0);
         let sol = crate::tangent::solve([gates[0], gates[1], gates[2], event(&fourth)], false).unwrap();
-        let frame = EdgeFrame::new(gates, sol.roots[0]).unwrap();
+        (gates, EdgeFrame::new(gates, sol.roots[0]).unwrap())
+    }
+
+    /// Balls just inside the spheres of the arc at many points, `depth` deep.
+    fn all_kept(triangle: &ArcTriangle, frame: &EdgeFrame, m_a: f64, m_b: f64, depth: f64) -> bool {
+        (0..=200).all(|i| {
+            let y = frame.point(m_b + (m_a - m_b) * i as f64 / 200.0);
+            let dir = DVec3::new(0.3, -0.5, 0.8).normalize();
+            triangle.may_reach(y.truncate() + dir * (y.w + 0.2 - depth), 0.2)
+        })
+    }
+
+    /// Far along a hyperbola branch, where the spheres are thousands of times the balls' size,
+    /// the triangle still holds the arc, and still rules out balls away from it.
+    #[test]
+    fn far_arcs_are_held() {
+        let (gates, frame) = sample_edge();
+        let asymptote = (-frame.kappa()).max(0.0).sqrt();
+        assert!(asymptote > 0.0, "the sample edge is a hyperbola");
+        let (m_a, m_b) = (asymptote * (1.0 + 1e-3), asymptote * (1.0 + 1e-5));
+        let (a, b) = (frame.point(m_a), frame.point(m_b));
+        assert!(b.w > 1e4 && a.w > 10.0, "radii {} {}", a.w, b.w);
+        let triangle = ArcTriangle::new(gates, a, b).unwrap();
+        assert!(all_kept(&triangle, &frame, m_a, m_b, 1e-4));
+        assert!(!triangle.may_reach(DVec3::new(0.0, 0.0, 60.0), 0.5) || !triangle.may_reach(DVec3::new(0.0, 0.0, -60.0), 0.5));
+    }
+
+    /// Every point of the arc between two points of an edge is in the triangle's reach: a ball
+    /// that reaches into a sphere of the arc is never ruled out.
+    #[test]
+    fn balls_reaching_the_arc_are_kept() {
+        let (gates, frame) = sample_edge();
         let (m_a, m_b) = (6.0, 0.7);
         let (a, b) = (frame.point(m_a), frame.point(m_b));
         let triangle = ArcTriangle::new(gates, a, b).unwrap();
+        assert!(all_kept(&triangle, &frame, m_a, m_b, 1e-6));
         let mut ruled_out = 0;
-        for i in 0..=200 {
-            let m = m_b + (m_a - m_b) * i as f64 / 200.0;
-            let y = frame.point(m);
-            // A small ball just inside this sphere's boundary reaches it.
-            let dir = DVec3::new(0.3, -0.5, 0.8).normalize();
-            let c = y.truncate() + dir * (y.w + 0.2 - 1e-6);
-            assert!(triangle.may_reach(c, 0.2), "m = {m}");
-        }
         // A ball far from the edge's spheres is ruled out.
         for c in [DVec3::new(40.0, 40.0, 40.0), DVec3::new(-50.0, 0.0, 0.0)] {
             if !triangle.may_reach(c, 0.5) {

@@ -131,6 +131,12 @@ impl EdgeFrame {
         self.gates
     }
 
+    /// The conic's shape parameter (see the module notes).
+    #[cfg(test)]
+    pub fn kappa(&self) -> f64 {
+        self.kappa
+    }
+
     pub fn is_closed(&self) -> bool {
         predicates::is_closed_conic(self.kappa)
     }
