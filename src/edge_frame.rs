@@ -105,7 +105,7 @@ impl EdgeFrame {
     /// The direction is decided again from `walk` near the balls, where it is well conditioned;
     /// when that fails, the frame's own direction is kept. Such frames bound no arc themselves
     /// ([`EdgeFrame::cover`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
-    /// arc's triangle (`arc_triangle.rs`).
+    /// arc's affine hull (`arc_hull.rs`).
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
         self.far = if far {
@@ -119,6 +119,11 @@ impl EdgeFrame {
     /// Whether touches are ordered by height (a far origin).
     pub fn is_far(&self) -> bool {
         self.far.is_some()
+    }
+
+    /// For a far frame, the direction in which walking forward climbs over the gates' plane.
+    pub fn far_climb(&self) -> Option<DVec3> {
+        self.far.as_ref().map(HeightOrder::climb)
     }
 
     /// The gates' centres: where the end of an edge from a far origin is looked for first.

@@ -80,6 +80,11 @@ impl HeightOrder {
         Some(order)
     }
 
+    /// The gates' plane normal, pointing the way the height grows when walking forward.
+    pub fn climb(&self) -> DVec3 {
+        self.normal * self.direction
+    }
+
     /// Walks the other way.
     pub fn reverse(&mut self) {
         self.direction = -self.direction;

@@ -20,7 +20,7 @@
 //! assert!(d.vertices().len() >= 2);
 //! ```
 
-mod arc_triangle;
+mod arc_hull;
 mod assemble;
 mod ball;
 pub mod check;

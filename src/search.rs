@@ -11,7 +11,7 @@
 //! Boxes are opened nearest the start first, so the end is usually found early, and each box is
 //! judged again when taken from the stack, against the arc up to the best point found so far.
 
-use crate::arc_triangle::ArcTriangle;
+use crate::arc_hull::ArcHull;
 use crate::edge_frame::{EdgeFrame, Touch};
 use crate::grid::{BoxVisitor, Grid};
 use crate::predicates;
@@ -82,9 +82,9 @@ struct FirstTouch<'a> {
     exclude: &'a [u32],
     start: Option<(u32, DVec4)>,
     best: Option<Hit>,
-    /// For a far frame, the triangle that holds the arc up to the best point; until there is
-    /// one, every box is opened.
-    far_bound: Option<ArcTriangle>,
+    /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
+    /// part until there is one, then the triangle of the arc. `None`: every box is opened.
+    far_bound: Option<ArcHull>,
     /// The cells a first search around the origin went over: a box inside them holds nothing
     /// that search did not judge or rule out (for an arc that has only shrunk since).
     searched: Option<(DVec3, DVec3)>,
@@ -140,7 +140,7 @@ impl BoxVisitor for FirstTouch<'_> {
             if better {
                 self.best = Some(Hit { ball, touch: *t });
                 if self.frame.is_far() {
-                    self.far_bound = ArcTriangle::new(self.frame.gates(), self.frame.origin(), t.point);
+                    self.far_bound = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point);
                 }
             }
         }
@@ -168,7 +168,7 @@ pub(crate) fn first_touch(
         exclude,
         start,
         best: None,
-        far_bound: None,
+        far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         searched: None,
         buf: Vec::with_capacity(2),
     };

@@ -1,26 +1,31 @@
-//! A triangle of events that holds the arc of an edge between two of its points, so that the
-//! end-vertex search can skip balls on edges whose frame cannot bound the arc itself.
+//! Affine hulls of arcs of an edge — a triangle for an arc between two points, a cone for an
+//! arc running to infinity — so that the end-vertex search can skip balls on edges whose frame
+//! cannot bound the arc itself (frames from far origins).
 //!
-//! An edge is a conic in a 2-plane of events, and the arc between two of its points on one
-//! branch is convex and turns by less than half a turn, so it lies in the triangle of its two
-//! ends and the crossing of their tangent lines (the control polygon of a quadratic Bézier).
-//! A ball of event E reaches into the sphere at a point y of the edge exactly when
-//! eta(y - E, y - E) < 0; on the gates' cones this equals
+//! An edge is a conic in a 2-plane of events. The arc between two points of one branch is
+//! convex and turns by less than half a turn, so it lies in the triangle of its two ends and
+//! the crossing of their tangent lines (the control polygon of a quadratic Bézier). The arc
+//! from a point to infinity turns from the point's tangent T towards the asymptote's null
+//! direction A, so it lies in the cone {y + s T + u A : s, u >= 0}. A ball of event E reaches
+//! into the sphere at a point y of the edge exactly when eta(y - E, y - E) < 0; on the gates'
+//! cones this equals
 //!
 //! ```text
 //!     D(y) = 2 eta(y - G, G - E) + eta(G - E, G - E)        (G: the first gate)
 //! ```
 //!
-//! which is affine in y, so its least value over the triangle, and hence over the arc, is at a
-//! corner. Written with y - G and G - E, no term is much larger than what it multiplies, even
-//! when y is a sphere a million times the size of the scene: that is why frames from far
-//! origins use this bound (their own parameters keep too few digits near the balls).
+//! which is affine in y, so it is non-negative on a hull exactly when it is at the hull's
+//! corners and does not decrease along its rays. Written with y - G and G - E, no term is much
+//! larger than what it multiplies, even when y is a sphere a million times the scene's size.
 
 use crate::minkowski::{cross4, eta, lower};
 use glam::{DVec3, DVec4};
 
-pub(crate) struct ArcTriangle {
+pub(crate) struct ArcHull {
+    /// The corners; unused ones repeat the first.
     corners: [DVec4; 3],
+    /// Directions of the rays (a cone's); unused ones are zero.
+    rays: [DVec4; 3],
     gate: DVec4,
     /// The largest magnitude in play: the scale of the rounding margin.
     scale: f64,
@@ -30,10 +35,10 @@ pub(crate) struct ArcTriangle {
 /// (a few units in the last place of the largest coordinate, amplified by the crossing).
 const MARGIN: f64 = 1e-8;
 
-impl ArcTriangle {
+impl ArcHull {
     /// The triangle of the arc of the edge of `gates` from `a` to `b` (points on it, on one
     /// branch). `None` when the tangents are parallel (the arc is straight or degenerate).
-    pub fn new(gates: [DVec4; 3], a: DVec4, b: DVec4) -> Option<ArcTriangle> {
+    pub fn triangle(gates: [DVec4; 3], a: DVec4, b: DVec4) -> Option<ArcHull> {
         let plane = PlaneBasis::new(gates)?;
         let (ta, tb) = (plane.tangent_at(a)?, plane.tangent_at(b)?);
         let d = plane.coordinates(b - a);
@@ -48,18 +53,48 @@ impl ArcTriangle {
         let largest = [a, b, p].iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
         // The crossing moves by about the tangents' rounding times |s| / sine.
         let scale = largest + 1e-5 * (s.abs() + d[0].abs() + d[1].abs()) / sine.abs();
-        (p.is_finite() && scale.is_finite()).then_some(ArcTriangle { corners: [a, p, b], gate: gates[0], scale })
+        let hull = ArcHull { corners: [a, p, b], rays: [DVec4::ZERO; 3], gate: gates[0], scale };
+        (p.is_finite() && scale.is_finite()).then_some(hull)
+    }
+
+    /// The cone of the arc of the edge of `gates` from its point `y` to infinity, walking the
+    /// way in which the height along `climb` grows (the branch is monotone in the height over
+    /// the gates' plane, whose signed normal `climb` is; see `height_order.rs`). Its rays are
+    /// the forward tangent and the asymptote, the null direction of the edge's plane that
+    /// climbs; when that cannot be told, both null directions are rays, which only widens the
+    /// cone. `None` when the plane has no null direction or the tangent's climb is unclear.
+    pub fn cone(gates: [DVec4; 3], y: DVec4, climb: DVec3) -> Option<ArcHull> {
+        let plane = PlaneBasis::new(gates)?;
+        let [x, z] = plane.tangent_at(y)?;
+        let tangent = x * plane.axes[0] + z * plane.axes[1];
+        let rise = |v: DVec4| v.truncate().dot(climb) / (v.length() * climb.length());
+        let tangent = match rise(tangent) {
+            r if r > 1e-9 => tangent,
+            r if r < -1e-9 => -tangent,
+            _ => return None,
+        };
+        let nulls = plane.null_directions()?;
+        let rays = match nulls.map(|a| rise(a) > 1e-9) {
+            [true, false] => [tangent, nulls[0], DVec4::ZERO],
+            [false, true] => [tangent, nulls[1], DVec4::ZERO],
+            _ => [tangent, nulls[0], nulls[1]],
+        };
+        let scale = y.abs().max_element();
+        scale.is_finite().then_some(ArcHull { corners: [y; 3], rays, gate: gates[0], scale })
     }
 
     /// Whether a ball (centre, radius) may reach into a sphere of the arc: `false` only when,
-    /// grown by the margin, it reaches into no sphere of the triangle's corners (for the
-    /// affine D that is the same as none of the triangle's events).
+    /// grown by the margin, D is non-negative at every corner and non-decreasing along every
+    /// ray, hence on the whole hull.
     pub fn may_reach(&self, center: DVec3, radius: f64) -> bool {
         let radius = radius + MARGIN * (self.scale + radius + center.abs().max_element());
         let e = DVec4::new(center.x, center.y, center.z, -radius);
         let g = self.gate - e;
         let gg = eta(g, g);
-        self.corners.iter().any(|&y| !(2.0 * eta(y - self.gate, g) + gg >= 0.0))
+        let below_at = |y: &DVec4| !(2.0 * eta(*y - self.gate, g) + gg >= 0.0);
+        // A ray must rise by more than a rounding allowance (rays are unit vectors).
+        let falls_along = |r: &DVec4| *r != DVec4::ZERO && !(eta(*r, g) >= MARGIN * (g.length() + 1.0));
+        self.corners.iter().any(below_at) || self.rays.iter().any(falls_along)
     }
 }
 
@@ -92,6 +127,26 @@ impl PlaneBasis {
         (n > 0.0 && n.is_finite()).then(|| [t[0] / n, t[1] / n])
     }
 
+    /// The plane's two null directions (eta(a, a) = 0), as unit vectors with a growing radius
+    /// (w > 0): where the edge's spheres tend at its two ends at infinity. `None` when the plane
+    /// has none or one (a closed edge, or a parabola).
+    fn null_directions(&self) -> Option<[DVec4; 2]> {
+        let [p, q] = self.axes;
+        let (a, b, c) = (eta(p, p), eta(p, q), eta(q, q));
+        // a x² + 2 b x z + c z² = 0 for the direction x p + z q.
+        let disc = b * b - a * c;
+        if !(disc > 0.0) {
+            return None;
+        }
+        let root = disc.sqrt();
+        let pair = if a.abs() >= c.abs() { [(-b + root, a), (-b - root, a)] } else { [(c, -b + root), (c, -b - root)] };
+        let direction = |(x, z): (f64, f64)| {
+            let d = (x * p + z * q).try_normalize()?;
+            (d.w != 0.0).then(|| d * d.w.signum())
+        };
+        Some([direction(pair[0])?, direction(pair[1])?])
+    }
+
     fn coordinates(&self, v: DVec4) -> [f64; 2] {
         [v.dot(self.axes[0]), v.dot(self.axes[1])]
     }
@@ -117,7 +172,7 @@ mod tests {
     }
 
     /// Balls just inside the spheres of the arc at many points, `depth` deep.
-    fn all_kept(triangle: &ArcTriangle, frame: &EdgeFrame, m_a: f64, m_b: f64, depth: f64) -> bool {
+    fn all_kept(triangle: &ArcHull, frame: &EdgeFrame, m_a: f64, m_b: f64, depth: f64) -> bool {
         (0..=200).all(|i| {
             let y = frame.point(m_b + (m_a - m_b) * i as f64 / 200.0);
             let dir = DVec3::new(0.3, -0.5, 0.8).normalize();
@@ -135,7 +190,7 @@ mod tests {
         let (m_a, m_b) = (asymptote * (1.0 + 1e-3), asymptote * (1.0 + 1e-5));
         let (a, b) = (frame.point(m_a), frame.point(m_b));
         assert!(b.w > 1e4 && a.w > 10.0, "radii {} {}", a.w, b.w);
-        let triangle = ArcTriangle::new(gates, a, b).unwrap();
+        let triangle = ArcHull::triangle(gates, a, b).unwrap();
         assert!(all_kept(&triangle, &frame, m_a, m_b, 1e-4));
         assert!(!triangle.may_reach(DVec3::new(0.0, 0.0, 60.0), 0.5) || !triangle.may_reach(DVec3::new(0.0, 0.0, -60.0), 0.5));
     }
@@ -147,7 +202,7 @@ mod tests {
         let (gates, frame) = sample_edge();
         let (m_a, m_b) = (6.0, 0.7);
         let (a, b) = (frame.point(m_a), frame.point(m_b));
-        let triangle = ArcTriangle::new(gates, a, b).unwrap();
+        let triangle = ArcHull::triangle(gates, a, b).unwrap();
         assert!(all_kept(&triangle, &frame, m_a, m_b, 1e-6));
         let mut ruled_out = 0;
         // A ball far from the edge's spheres is ruled out.
