@@ -24,10 +24,11 @@ Usage:
                                         write the faces (of ball I's region with --ball) as
                                         triangles, or with --edges the edges as polylines;
                                         OUT ends in .obj or .ply (ASCII)
-  evd picture [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT.svg [FILE]
+  evd picture [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT [FILE]
                                         draw the edges (or ball I's region, shaded
                                         triangles) projected along x, y, z or (1,1,1)
-                                        (iso, the default) as SVG
+                                        (iso, the default); OUT ends in .svg (SVG) or
+                                        .png (the same drawing, 800 x 800 pixels)
   evd atoms [OPTIONS] [FILE]            print the balls (and atoms) read, as TSV
   evd contacts [OPTIONS] [--probe P] [--max-edge-length H] [--atoms] [--sas-points N]
                [--json] [--timing] [FILE]

@@ -4,7 +4,7 @@
 //! evd vertices [OPTIONS] [--labels] [FILE]  Voronoi vertices, one per line
 //! evd stats    [OPTIONS] [--measure] [FILE]   counts and build time, one JSON line
 //! evd mesh     [OPTIONS] [--ball I] [--edges] -o OUT.obj|OUT.ply [FILE]   faces or edges
-//! evd picture  [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT.svg [FILE]   SVG drawing
+//! evd picture  [OPTIONS] [--ball I] [--view x|y|z|iso] -o OUT.svg|OUT.png [FILE]   drawing
 //! evd atoms    [OPTIONS] [FILE]   the balls read (with atom identities), TSV
 //! evd contacts [OPTIONS] [FILE]   contact areas, SAS areas and volumes (TSV or JSON)
 //! evd bench    [--max N] [--seed S]     timing and memory on random inputs
@@ -25,6 +25,7 @@ mod mesh;
 mod mesh_io;
 mod output;
 mod picture;
+mod png;
 mod structure;
 
 use std::io::{self, BufWriter, Write};

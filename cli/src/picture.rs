@@ -1,9 +1,10 @@
 //! `evd picture`: an SVG drawing of the diagram's edges, or of one region's faces, projected
 //! orthographically along a view direction, so that a diagram can be looked at without a 3D
-//! viewer.
+//! viewer; written as SVG, or rasterised to PNG (`crate::png`) when the output ends in `.png`.
 
 use std::ffi::OsString;
 use std::fmt::Write as _;
+use std::path::Path;
 use std::time::Instant;
 
 use evd::geometry::edge_polyline;
@@ -74,16 +75,59 @@ pub fn parse(args: Vec<OsString>) -> Result<PictureArgs, Failure> {
     }
     let run = parse_run(rest, Kind::Picture)?;
     match &run.mesh.output {
-        None => return Err(Failure::Usage("picture needs an output file: -o OUT.svg".into())),
-        Some(p) if !p.to_string_lossy().to_ascii_lowercase().ends_with(".svg") => {
+        None => {
+            return Err(Failure::Usage(
+                "picture needs an output file: -o OUT.svg or -o OUT.png".into(),
+            ))
+        }
+        Some(p) if Format::of(p).is_none() => {
             return Err(Failure::Usage(format!(
-                "{}: the output must end in .svg",
+                "{}: the output must end in .svg or .png",
                 p.display()
             )))
         }
         Some(_) => {}
     }
     Ok(PictureArgs { run, view })
+}
+
+/// The file format of the picture, chosen by the output's extension (case-insensitive) so that
+/// no extra option is needed and a name cannot disagree with its contents.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Format {
+    Svg,
+    /// The SVG rendered at its size, `SIZE` × `SIZE` pixels.
+    Png,
+}
+
+impl Format {
+    pub fn of(path: &Path) -> Option<Format> {
+        let name = path.to_string_lossy().to_ascii_lowercase();
+        if name.ends_with(".svg") {
+            Some(Format::Svg)
+        } else if name.ends_with(".png") {
+            Some(Format::Png)
+        } else {
+            None
+        }
+    }
+
+    /// The name the summary line uses.
+    fn name(self) -> &'static str {
+        match self {
+            Format::Svg => "SVG",
+            Format::Png => "PNG",
+        }
+    }
+}
+
+/// The bytes of the file to write: the SVG text itself, or its rendering.
+fn encode(svg: String, format: Format) -> Result<Vec<u8>, Failure> {
+    match format {
+        Format::Svg => Ok(svg.into_bytes()),
+        Format::Png => crate::png::render(&svg)
+            .map_err(|e| Failure::Io(format!("rendering the picture: {e}"))),
+    }
 }
 
 type V3 = [f64; 3];
@@ -345,7 +389,7 @@ pub fn region_svg(
     (svg, tris.len())
 }
 
-/// Runs `evd picture`: writes the SVG; a summary goes to stderr.
+/// Runs `evd picture`: writes the SVG or the PNG; a summary goes to stderr.
 pub fn run(name: &str, d: &Diagram, args: &PictureArgs) -> Result<(), Failure> {
     let m = &args.run.mesh;
     let path = m.output.as_deref().expect("parse requires -o for picture");
@@ -377,12 +421,15 @@ pub fn run(name: &str, d: &Diagram, args: &PictureArgs) -> Result<(), Failure> {
             (svg, format!("{k} edge polylines"))
         }
     };
-    std::fs::write(path, &svg)
+    let format = Format::of(path).expect("parse requires .svg or .png");
+    let bytes = encode(svg, format)?;
+    std::fs::write(path, &bytes)
         .map_err(|e| Failure::Io(format!("{}: cannot write: {e}", path.display())))?;
     eprintln!(
-        "evd: {}: {what}; {} bytes; max_edge_length {}, bound radius {}; {:.3} s",
+        "evd: {}: {what}; {} bytes of {}; max_edge_length {}, bound radius {}; {:.3} s",
         path.display(),
-        svg.len(),
+        bytes.len(),
+        format.name(),
         res.max_edge_length,
         res.bound.radius,
         start.elapsed().as_secs_f64()
