@@ -6,8 +6,11 @@
 #   3. ctest --test-dir build/ctest --output-on-failure           (dt_*, rt_*, cdt_*, api_* tests)
 #   4. install evd to a temporary prefix, then: file layout, SONAME (readelf), the consumer
 #      example examples/consumer (find_package(evd CONFIG) + evd::evd / evd::evd_static), the
-#      contacts example examples/contacts (10 `i j area` lines on data/1crn.xyzr), and
-#      pkg-config --cflags --libs evd (compile, link and run main.c with those flags)
+#      contacts example examples/contacts (10 `i j area` lines on data/1crn.xyzr), the C++
+#      example examples/cpp (10 atoms with the most neighbours on 1crn, their region volumes and
+#      areas, checked against the face count and the isoperimetric inequality; a failing
+#      evd_build reported through its exception), and pkg-config --cflags --libs evd (compile,
+#      link and run main.c with those flags)
 #   5. the RESULT line of every comparison test (numbers: counts, Jaccard, deviations, times)
 #
 # Needs: cmake (>= 3.20 for ctest --test-dir), libcgal-dev, libgmp-dev, libmpfr-dev, g++,
@@ -80,6 +83,40 @@ fail=0
 ok() { echo "  [ok]   $*"; pass=$((pass + 1)); }
 bad() { echo "  [FAIL] $*"; fail=$((fail + 1)); }
 
+# Checks the output of examples/cpp on 1crn (327 balls). Every line must be well formed, the
+# counts non-increasing, and the numbers must obey what any Voronoi diagram does:
+#  - every face has two balls, so the neighbour counts sum to 2 x faces;
+#  - a bounded region is a closed solid with at least 4 faces, volume V > 0 and surface area A
+#    with A^3 >= 36 pi V^2 (the isoperimetric inequality; equality only for a ball, so a volume
+#    or an area off by a large factor, e.g. the bound ball's, fails it).
+check_cpp_neighbours() {
+    local out=$1 problems
+    # No {4} in the regular expressions: mawk, Debian's default awk, has no intervals.
+    problems=$(printf '%s\n' "$out" | awk '
+        NR <= 10 {
+            if ($0 !~ /^[0-9]+ [0-9]+ [0-9]+\.[0-9][0-9][0-9][0-9] [0-9]+\.[0-9][0-9][0-9][0-9] (bounded|clipped)$/) {
+                print "line " NR " malformed: " $0; next
+            }
+            if (NR > 1 && $2 > prev) print "line " NR " has more neighbours than line " NR - 1
+            prev = $2
+            if ($5 == "bounded" && ($2 < 4 || $3 <= 0 || $4 ^ 3 < 36 * 3.14159265358979 * $3 ^ 2 * (1 - 1e-9)))
+                print "line " NR " is not a closed solid: " $0
+            next
+        }
+        NR == 11 {
+            if ($0 !~ /^# balls 327 faces [0-9]+ neighbours [0-9]+$/) { print "summary malformed: " $0; next }
+            if ($7 != 2 * $5) print "neighbours " $7 " != 2 x faces " $5
+            next
+        }
+        { print "extra line " NR ": " $0 }
+        END { if (NR != 11) print NR " lines, want 11" }')
+    if [ -z "$problems" ]; then
+        ok "examples/cpp on 1crn: $(echo "$out" | tail -n1), most neighbours: $(echo "$out" | head -n1)"
+    else
+        bad "examples/cpp on 1crn: $problems"; printf '%s\n' "$out" | sed 's/^/    /'
+    fi
+}
+
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 PREFIX=$WORK/prefix
@@ -147,6 +184,29 @@ if cmake -S examples/contacts -B "$WORK/contacts" -DCMAKE_PREFIX_PATH="$PREFIX" 
     fi
 else
     bad "examples/contacts failed to configure or build:"; cat "$WORK/contacts.log"
+fi
+
+# C++ example: find_package(evd CONFIG REQUIRED) from a CXX-only project; on 1crn 10 lines
+# `ball neighbours volume area bounded|clipped`, most neighbours first, then the summary
+# `# balls 327 faces F neighbours S`
+if cmake -S examples/cpp -B "$WORK/cpp" -DCMAKE_PREFIX_PATH="$PREFIX" \
+        -DCMAKE_BUILD_TYPE=Release >"$WORK/cpp.log" 2>&1 &&
+   cmake --build "$WORK/cpp" >>"$WORK/cpp.log" 2>&1; then
+    ok "examples/cpp (C++17) configures (find_package(evd CONFIG REQUIRED)) and builds"
+    if out=$("$WORK/cpp/neighbours" "$ROOT/data/1crn.xyzr" 2>"$WORK/cpp.err"); then
+        check_cpp_neighbours "$out"
+    else
+        bad "examples/cpp neighbours failed: $out $(cat "$WORK/cpp.err")"
+    fi
+    # A library failure must come back as the C++ exception with evd's message, exit 1.
+    printf '0 0 0 1\n1 0 0 -1\n' >"$WORK/negative.xyzr"
+    "$WORK/cpp/neighbours" "$WORK/negative.xyzr" >/dev/null 2>"$WORK/cpp.err"
+    rc=$?
+    grep -q 'evd_build: .*negative' "$WORK/cpp.err" && [ "$rc" -eq 1 ] &&
+        ok "examples/cpp reports a negative radius: $(cat "$WORK/cpp.err")" ||
+        bad "examples/cpp on a negative radius: exit $rc, stderr '$(cat "$WORK/cpp.err")'"
+else
+    bad "examples/cpp failed to configure or build:"; cat "$WORK/cpp.log"
 fi
 
 # pkg-config
