@@ -8,8 +8,15 @@
 //! quadratic) holds no candidate. (Reaching the best sphere alone is not enough on a curved
 //! edge: a ball can enter and leave the moving tangent sphere before the best point.)
 //!
-//! Boxes are opened nearest the start first, so the end is usually found early, and each box is
-//! judged again when taken from the stack, against the arc up to the best point found so far.
+//! The search runs in two phases: the cells around the start sphere, where the end usually is;
+//! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
+//! the arc's cover ([`EdgeFrame::cover`]), skipping those already gone over. Boxes are opened
+//! nearest the start first, and each is judged again when taken from the stack, against the arc
+//! up to the best point found so far.
+//!
+//! A frame from a far origin cannot bound its own arc (its parameters keep too few digits near
+//! the balls), so there the arc is bounded by an affine hull (`arc_hull.rs`): the cone of the
+//! whole traced part until a first touch, then the triangle of the arc up to the best one.
 
 use crate::arc_hull::ArcHull;
 use crate::edge_frame::{EdgeFrame, Touch};
@@ -139,8 +146,11 @@ impl BoxVisitor for FirstTouch<'_> {
             };
             if better {
                 self.best = Some(Hit { ball, touch: *t });
+                // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
-                    self.far_bound = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point);
+                    if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
+                        self.far_bound = Some(hull);
+                    }
                 }
             }
         }
@@ -176,8 +186,6 @@ pub(crate) fn first_touch(
         scene.grid.search_boxes(None, &mut v);
         return v.best;
     }
-    // First the cells around the start sphere, where the end usually is; then, if the arc up to
-    // the best point may reach beyond them, the cells around that arc.
     let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
     v.searched = scene.grid.search_boxes(Some((origin - half, origin + half)), &mut v);
     let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
