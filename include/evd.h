@@ -90,6 +90,32 @@
 #define EVD_BALL_BOUNDED 2u
 
 /**
+ * `evd_progress.stage`: finding the hidden balls and building the spatial grid.
+ */
+#define EVD_STAGE_PREPARING 0
+
+/**
+ * `evd_progress.stage`: walks to first vertices and tracing edges from vertex to vertex (the
+ * bulk of the time).
+ */
+#define EVD_STAGE_TRACING 1
+
+/**
+ * `evd_progress.stage`: unbounded edges from infinity, vertex-less edges, edge-less faces.
+ */
+#define EVD_STAGE_COMPLETING 2
+
+/**
+ * `evd_progress.stage`: building faces and regions from the traced edges.
+ */
+#define EVD_STAGE_ASSEMBLING 3
+
+/**
+ * `evd_progress.stage`: the diagram is complete; reported once, last.
+ */
+#define EVD_STAGE_DONE 4
+
+/**
  * The result of an evd call. `EVD_OK` (0) is success; every other value is a failure, and then
  * `evd_last_error()` on the same thread describes it.
  */
@@ -131,6 +157,10 @@ typedef enum evd_status {
    * the wrong kind, a negative or non-finite bound).
    */
   EVD_ERR_INVALID_ARGUMENT = 8,
+  /**
+   * The progress callback of `evd_options` returned nonzero; no diagram was made.
+   */
+  EVD_ERR_CANCELLED = 9,
 } evd_status;
 
 /**
@@ -275,6 +305,44 @@ typedef struct evd_counts {
 } evd_counts;
 
 /**
+ * One progress report of `evd_build`, passed to `evd_options.progress`. Owned by evd and valid
+ * only during that call: copy what you need.
+ */
+typedef struct evd_progress {
+  /**
+   * One of `EVD_STAGE_*`, never decreasing.
+   */
+  uint32_t stage;
+  /**
+   * Number of input balls.
+   */
+  size_t balls;
+  /**
+   * Vertices found so far; at `EVD_STAGE_DONE`, the diagram's vertex count.
+   */
+  size_t vertices;
+  /**
+   * Edges traced so far; at `EVD_STAGE_DONE`, the diagram's edge count.
+   */
+  size_t edges;
+  /**
+   * An estimate of the part of the build done, in [0, 1]: never decreasing, and 1 only at
+   * `EVD_STAGE_DONE`. It assumes about 13 edges per ball (molecular and random inputs) and
+   * is no promise of the remaining time.
+   */
+  double fraction;
+} evd_progress;
+
+/**
+ * A progress callback: called by `evd_build` on the calling thread, at the start of every
+ * stage and every few thousand traced edges. `progress` is valid only during the call;
+ * `user_data` is `evd_options.user_data`. Return 0 to go on, nonzero to cancel the build (then
+ * `evd_build` returns `EVD_ERR_CANCELLED`; the return value at `EVD_STAGE_DONE` is ignored).
+ * It must not call `longjmp` or throw a C++ exception out of itself (that would abort).
+ */
+typedef int (*evd_progress_fn)(const struct evd_progress *progress, void *user_data);
+
+/**
  * Build options. Owned by the caller; read only during `evd_build`. Fill it with
  * `evd_options_default` so that fields added later get their defaults.
  */
@@ -284,6 +352,15 @@ typedef struct evd_options {
    * Must be finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
    */
   double grid_cell;
+  /**
+   * Called with the progress of the build; NULL (the default) for none.
+   */
+  evd_progress_fn progress;
+  /**
+   * Passed to `progress` unchanged; evd never reads or frees it. Owned by the caller, who
+   * keeps it valid during `evd_build`. NULL by default.
+   */
+  void *user_data;
 } evd_options;
 
 /**
@@ -455,7 +532,8 @@ enum evd_status evd_diagram_ball_faces(const struct evd_diagram *d,
 enum evd_status evd_diagram_counts(const struct evd_diagram *d, struct evd_counts *out);
 
 /**
- * Writes the default options into `*out` (today: `grid_cell = 0`, automatic).
+ * Writes the default options into `*out` (today: `grid_cell = 0`, automatic; `progress` and
+ * `user_data` NULL).
  *
  * Ownership: `out` points to caller-owned memory; evd writes it only on success and keeps no
  * pointer. Returns `EVD_ERR_NULL_POINTER` if `out` is NULL.
@@ -476,12 +554,19 @@ enum evd_status evd_options_default(struct evd_options *out);
  * Arguments: `balls` may be NULL only when `n == 0` (an empty diagram); `opts` NULL means the
  * defaults. Failures: `EVD_ERR_NULL_POINTER` (`out` NULL, or `balls` NULL with `n > 0`),
  * `EVD_ERR_INVALID_OPTIONS`, `EVD_ERR_TOO_LARGE` (checked before `balls` is read),
- * `EVD_ERR_NON_FINITE`, `EVD_ERR_NEGATIVE_RADIUS`, `EVD_ERR_DEGENERATE`, `EVD_ERR_INTERNAL`.
+ * `EVD_ERR_NON_FINITE`, `EVD_ERR_NEGATIVE_RADIUS`, `EVD_ERR_DEGENERATE`, `EVD_ERR_INTERNAL`,
+ * `EVD_ERR_CANCELLED` (the progress callback returned nonzero).
  * Thread-safe: independent calls may run on several threads at once.
+ *
+ * Progress: if `opts->progress` is not NULL, it is called on the calling thread, before
+ * `evd_build` returns and never after, with `opts->user_data` (see `evd_progress_fn`). Invalid
+ * arguments and balls fail before the first call.
  *
  * # Safety
  * `balls` must be NULL or point to `n` readable, properly aligned `evd_ball`s; `opts` must be
- * NULL or point to a readable `evd_options`; `out` must be NULL or valid for writing a pointer.
+ * NULL or point to a readable `evd_options`, whose `progress`, if not NULL, is a function of
+ * that signature that may be called with its `user_data`; `out` must be NULL or valid for
+ * writing a pointer.
  */
 enum evd_status evd_build(const struct evd_ball *balls,
                           size_t n,

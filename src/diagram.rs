@@ -6,6 +6,7 @@
 use crate::ball::Ball;
 use crate::error::Error;
 use crate::options::Options;
+use crate::progress::{Flow, Progress, Reporter};
 
 /// Marks an absent index.
 pub const NONE: u32 = u32::MAX;
@@ -94,8 +95,24 @@ pub struct Diagram {
 impl Diagram {
     /// Builds the diagram of `balls`. An empty slice gives an empty diagram.
     pub fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
+        Diagram::build_with_progress(balls, options, &mut |_| Flow::Continue)
+    }
+
+    /// [`Diagram::build`], reporting its progress to `observer` on the calling thread: at the
+    /// start of every [`crate::Stage`], every [`crate::REPORT_EVERY`] units of work within a stage,
+    /// and once at [`crate::Stage::Done`] with the diagram's counts. [`Flow::Cancel`] stops the build
+    /// with [`Error::Cancelled`]; nothing of it is kept, and building again starts afresh.
+    /// Invalid input fails before the first report.
+    pub fn build_with_progress(
+        balls: &[Ball],
+        options: &Options,
+        observer: &mut dyn FnMut(Progress) -> Flow,
+    ) -> Result<Diagram, Error> {
         crate::ball::validate(balls)?;
-        crate::tracer::build(balls, options)
+        let mut reporter = Reporter::new(observer, balls.len());
+        let d = crate::tracer::build(balls, options, &mut reporter)?;
+        reporter.done(d.vertices.len(), d.edges.len());
+        Ok(d)
     }
 
     /// The input balls, in input order.

@@ -17,6 +17,8 @@ pub enum Error {
     Degenerate { detail: String },
     /// A bug: an internal invariant failed. The message says which.
     Internal { detail: String },
+    /// The progress observer of [`crate::Diagram::build_with_progress`] asked to stop.
+    Cancelled,
 }
 
 impl fmt::Display for Error {
@@ -27,6 +29,7 @@ impl fmt::Display for Error {
             Error::TooLarge { n } => write!(f, "{n} balls are more than evd can index"),
             Error::Degenerate { detail } => write!(f, "degenerate input: {detail}"),
             Error::Internal { detail } => write!(f, "internal error: {detail}"),
+            Error::Cancelled => write!(f, "build cancelled by its progress observer"),
         }
     }
 }

@@ -41,6 +41,7 @@ mod missing_faces;
 pub mod molecule;
 mod options;
 pub mod predicates;
+mod progress;
 mod search;
 mod splitmix;
 mod tangent;
@@ -54,6 +55,7 @@ pub use diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
 pub use error::Error;
 pub use geometry::{Bound, Resolution};
 pub use options::Options;
+pub use progress::{Flow, Progress, Stage, EDGES_PER_BALL, REPORT_EVERY};
 pub use tangent::{tangent_spheres, TangentSphere};
 
 /// The crate version, as in Cargo.toml.

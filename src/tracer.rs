@@ -25,6 +25,7 @@ use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
 use crate::missing_faces::free_unknown_pairs;
 use crate::options::Options;
+use crate::progress::{Reporter, Stage};
 use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
@@ -34,7 +35,9 @@ use std::collections::HashSet;
 mod index;
 mod triangles;
 
-pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
+/// The diagram of `balls`, with the stages and the work done reported to `progress`.
+pub(crate) fn build(balls: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
+    progress.stage(Stage::Preparing, 0, 0)?;
     let hidden_by = find_hidden(balls, options.grid_cell);
     let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[i as usize].is_none()).collect();
     let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
@@ -45,8 +48,11 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
         visible,
         extent,
     };
-    let mut tracer = Tracer::new(&scene, balls.len(), extent);
+    progress.set_visible(scene.visible.len());
+    progress.stage(Stage::Tracing, 0, 0)?;
+    let mut tracer = Tracer::new(&scene, balls.len(), extent, progress);
     tracer.discover_from_lonely_balls()?;
+    tracer.enter(Stage::Completing)?;
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
     for tri in hull_triangles(balls, &scene.visible) {
@@ -57,6 +63,7 @@ pub(crate) fn build(balls: &[Ball], options: &Options) -> Result<Diagram, Error>
     tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces()?;
     tracer.discover_from_lonely_balls()?;
+    tracer.enter(Stage::Assembling)?;
     // Only what the output needs stays alive while it is assembled: the index, the stack and
     // the scene go first.
     let traced = tracer.into_traced();
@@ -73,7 +80,7 @@ fn grid_and_extent(balls: &[Ball], visible: &[u32], cell: f64) -> (Grid, f64) {
     (Grid::new(&points, cell), extent)
 }
 
-struct Tracer<'a> {
+struct Tracer<'a, 'p> {
     scene: &'a Scene,
     /// The largest distance between visible centres (an upper bound): the scale of tolerances.
     extent: f64,
@@ -81,12 +88,26 @@ struct Tracer<'a> {
     index: VertexIndex,
     stack: Vec<(u32, u8)>,
     has_face: Vec<bool>,
+    /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
+    progress: &'a mut Reporter<'p>,
 }
 
-impl<'a> Tracer<'a> {
-    fn new(scene: &'a Scene, n: usize, extent: f64) -> Self {
+impl<'a, 'p> Tracer<'a, 'p> {
+    fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
-        Tracer { scene, extent, traced, index: VertexIndex::default(), stack: Vec::new(), has_face: vec![false; n] }
+        let (index, stack, has_face) = (VertexIndex::default(), Vec::new(), vec![false; n]);
+        Tracer { scene, extent, traced, index, stack, has_face, progress }
+    }
+
+    /// Reports the start of `stage` with the counts so far.
+    fn enter(&mut self, stage: Stage) -> Result<(), Error> {
+        self.progress.stage(stage, self.traced.vertices.len(), self.traced.edges.len())
+    }
+
+    /// Counts one unit of work for the progress reports (which may cancel).
+    #[inline]
+    fn tick(&mut self) -> Result<(), Error> {
+        self.progress.tick(self.traced.vertices.len(), self.traced.edges.len())
     }
 
     /// The records, the rest being dropped here (a partial move would keep it to the end of
@@ -100,6 +121,7 @@ impl<'a> Tracer<'a> {
         for &b in &self.scene.visible {
             if !self.has_face[b as usize] {
                 self.discover_from(b)?;
+                self.tick()?;
             }
         }
         Ok(())
@@ -109,6 +131,7 @@ impl<'a> Tracer<'a> {
     /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
     /// nothing touches, a vertex-less unbounded edge.
     fn discover_from_infinity(&mut self, tri: HullTriangle) -> Result<(), Error> {
+        self.tick()?;
         let gates = tri.balls;
         if self.traced.vertexless.contains_key(&gates) {
             return Ok(());
@@ -180,6 +203,7 @@ impl<'a> Tracer<'a> {
     }
 
     fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+        self.tick()?;
         let ev = gates.map(|g| self.scene.events[g as usize]);
         for y in in_plane_tangent_spheres(ev) {
             if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
@@ -231,6 +255,7 @@ impl<'a> Tracer<'a> {
             if !known.contains(&[a, b]) {
                 let found = walk_from_face(self.scene, a, b, y)?;
                 self.take_found(a, found)?;
+                self.tick()?;
             }
         }
         Ok(())
@@ -277,6 +302,7 @@ impl<'a> Tracer<'a> {
                 continue;
             }
             self.trace(v, slot)?;
+            self.tick()?;
         }
         Ok(())
     }

@@ -1,13 +1,15 @@
 //! Building and freeing a diagram: `evd_options_default`, `evd_build`, `evd_diagram_free`.
 
 use std::mem::size_of;
+use std::os::raw::{c_int, c_void};
 
 use super::guard::{guard, guard_value, Failure};
 use super::status::evd_status;
 use super::types::{
-    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_vertex,
+    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_progress,
+    evd_vertex,
 };
-use crate::{Ball, Diagram};
+use crate::{Ball, Diagram, Flow, Options, Progress};
 
 /// A built diagram, opaque to C. Created by `evd_build`, owned by the caller from then on, and
 /// released with `evd_diagram_free` (exactly once). The arrays handed out by the
@@ -63,7 +65,8 @@ impl evd_diagram {
     }
 }
 
-/// Writes the default options into `*out` (today: `grid_cell = 0`, automatic).
+/// Writes the default options into `*out` (today: `grid_cell = 0`, automatic; `progress` and
+/// `user_data` NULL).
 ///
 /// Ownership: `out` points to caller-owned memory; evd writes it only on success and keeps no
 /// pointer. Returns `EVD_ERR_NULL_POINTER` if `out` is NULL.
@@ -110,12 +113,19 @@ fn check_n(n: usize) -> Result<(), Failure> {
 /// Arguments: `balls` may be NULL only when `n == 0` (an empty diagram); `opts` NULL means the
 /// defaults. Failures: `EVD_ERR_NULL_POINTER` (`out` NULL, or `balls` NULL with `n > 0`),
 /// `EVD_ERR_INVALID_OPTIONS`, `EVD_ERR_TOO_LARGE` (checked before `balls` is read),
-/// `EVD_ERR_NON_FINITE`, `EVD_ERR_NEGATIVE_RADIUS`, `EVD_ERR_DEGENERATE`, `EVD_ERR_INTERNAL`.
+/// `EVD_ERR_NON_FINITE`, `EVD_ERR_NEGATIVE_RADIUS`, `EVD_ERR_DEGENERATE`, `EVD_ERR_INTERNAL`,
+/// `EVD_ERR_CANCELLED` (the progress callback returned nonzero).
 /// Thread-safe: independent calls may run on several threads at once.
+///
+/// Progress: if `opts->progress` is not NULL, it is called on the calling thread, before
+/// `evd_build` returns and never after, with `opts->user_data` (see `evd_progress_fn`). Invalid
+/// arguments and balls fail before the first call.
 ///
 /// # Safety
 /// `balls` must be NULL or point to `n` readable, properly aligned `evd_ball`s; `opts` must be
-/// NULL or point to a readable `evd_options`; `out` must be NULL or valid for writing a pointer.
+/// NULL or point to a readable `evd_options`, whose `progress`, if not NULL, is a function of
+/// that signature that may be called with its `user_data`; `out` must be NULL or valid for
+/// writing a pointer.
 #[no_mangle]
 pub unsafe extern "C" fn evd_build(
     balls: *const evd_ball,
@@ -139,6 +149,7 @@ pub unsafe extern "C" fn evd_build(
             // SAFETY: non-NULL and, by the contract, readable.
             unsafe { opts.read() }
         };
+        let callback = (options.progress, options.user_data);
         let options = options.to_core().map_err(|m| {
             Failure::new(
                 evd_status::EVD_ERR_INVALID_OPTIONS,
@@ -153,13 +164,43 @@ pub unsafe extern "C" fn evd_build(
             unsafe { std::slice::from_raw_parts(balls, n) }
         };
         let core_balls: Vec<Ball> = try_map(input, "balls", |b| Ball::from(b))?;
-        let diagram = Diagram::build(&core_balls, &options).map_err(|e| Failure::from(&e))?;
+        // SAFETY: `callback` is the caller's, who vouches for it by the contract above.
+        let diagram = unsafe { build_reporting(&core_balls, &options, callback) }
+            .map_err(|e| Failure::from(&e))?;
         drop(core_balls);
         let boxed = Box::new(evd_diagram::from_core(diagram)?);
         // SAFETY: as above.
         unsafe { out.write(Box::into_raw(boxed)) };
         Ok(())
     })
+}
+
+/// The C progress callback of `evd_options`, with its user data.
+type Callback = (super::types::evd_progress_fn, *mut c_void);
+
+/// Builds the core diagram, reporting to the C callback if there is one.
+///
+/// # Safety
+/// The callback, if not NULL, must be safe to call with a valid `evd_progress` and `user_data`.
+unsafe fn build_reporting(
+    balls: &[Ball],
+    options: &Options,
+    (callback, user_data): Callback,
+) -> Result<Diagram, crate::Error> {
+    let Some(f) = callback else {
+        return Diagram::build(balls, options);
+    };
+    let mut observer = |p: Progress| {
+        let report = evd_progress::from(&p);
+        // SAFETY: by this function's contract; `report` outlives the call.
+        let answer: c_int = unsafe { f(&report, user_data) };
+        if answer == 0 {
+            Flow::Continue
+        } else {
+            Flow::Cancel
+        }
+    };
+    Diagram::build_with_progress(balls, options, &mut observer)
 }
 
 /// Releases a diagram made by `evd_build`, with every array borrowed from it.

@@ -37,6 +37,8 @@ mod edge_geometry_tests;
 #[cfg(test)]
 mod mesh_tests;
 #[cfg(test)]
+mod progress_tests;
+#[cfg(test)]
 mod tests;
 
 pub use access::{
@@ -61,8 +63,9 @@ pub use mesh::{
 };
 pub use status::{evd_status, evd_status_code, evd_status_message};
 pub use types::{
-    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_vertex,
-    EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_EDGE_CLOSED, EVD_EDGE_LINE, EVD_EDGE_RAY,
-    EVD_EDGE_SEGMENT, EVD_NONE,
+    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_progress,
+    evd_progress_fn, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_EDGE_CLOSED,
+    EVD_EDGE_LINE, EVD_EDGE_RAY, EVD_EDGE_SEGMENT, EVD_NONE, EVD_STAGE_ASSEMBLING,
+    EVD_STAGE_COMPLETING, EVD_STAGE_DONE, EVD_STAGE_PREPARING, EVD_STAGE_TRACING,
 };
 pub use version::evd_version;

@@ -28,6 +28,8 @@ pub enum evd_status {
     /// An argument is out of range or does not fit the call (an index past the end, an edge of
     /// the wrong kind, a negative or non-finite bound).
     EVD_ERR_INVALID_ARGUMENT = 8,
+    /// The progress callback of `evd_options` returned nonzero; no diagram was made.
+    EVD_ERR_CANCELLED = 9,
 }
 
 use evd_status::*;
@@ -38,7 +40,7 @@ use evd_status::*;
 pub type evd_status_code = c_uint;
 
 /// All statuses, in code order (not exported: an associated const would leak into the header).
-const ALL: [evd_status; 9] = [
+const ALL: [evd_status; 10] = [
     EVD_OK,
     EVD_ERR_NULL_POINTER,
     EVD_ERR_NON_FINITE,
@@ -48,11 +50,12 @@ const ALL: [evd_status; 9] = [
     EVD_ERR_INTERNAL,
     EVD_ERR_INVALID_OPTIONS,
     EVD_ERR_INVALID_ARGUMENT,
+    EVD_ERR_CANCELLED,
 ];
 
 impl evd_status {
     /// All statuses, in code order.
-    pub fn all() -> [evd_status; 9] {
+    pub fn all() -> [evd_status; 10] {
         ALL
     }
 
@@ -73,6 +76,7 @@ impl evd_status {
             EVD_ERR_INTERNAL => b"internal error (a bug in evd, or a caught panic)\0",
             EVD_ERR_INVALID_OPTIONS => b"invalid options\0",
             EVD_ERR_INVALID_ARGUMENT => b"an argument is out of range or does not fit the call\0",
+            EVD_ERR_CANCELLED => b"the build was cancelled by its progress callback\0",
         }
     }
 }
@@ -85,6 +89,7 @@ impl From<&Error> for evd_status {
             Error::TooLarge { .. } => EVD_ERR_TOO_LARGE,
             Error::Degenerate { .. } => EVD_ERR_DEGENERATE,
             Error::Internal { .. } => EVD_ERR_INTERNAL,
+            Error::Cancelled => EVD_ERR_CANCELLED,
         }
     }
 }
@@ -114,7 +119,7 @@ mod tests {
             assert_eq!(*s as u32, i as u32);
             assert_eq!(evd_status::from_code(i as u32), Some(*s));
         }
-        assert_eq!(evd_status::from_code(9), None);
+        assert_eq!(evd_status::from_code(10), None);
         assert_eq!(evd_status::from_code(u32::MAX), None);
     }
 
@@ -136,6 +141,7 @@ mod tests {
                 },
                 EVD_ERR_INTERNAL,
             ),
+            (Error::Cancelled, EVD_ERR_CANCELLED),
         ];
         for (e, s) in cases {
             assert_eq!(evd_status::from(&e), s, "{e}");
@@ -151,7 +157,7 @@ mod tests {
             assert!(!m.is_empty());
             assert!(seen.insert(m.to_owned()), "duplicate message {m}");
         }
-        for code in [9, 1000, u32::MAX] {
+        for code in [10, 1000, u32::MAX] {
             let m = unsafe { CStr::from_ptr(evd_status_message(code)) };
             assert_eq!(m.to_str().unwrap(), "unknown evd_status");
         }

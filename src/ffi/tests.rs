@@ -42,11 +42,17 @@ unsafe fn build(balls: &[evd_ball], opts: Option<&evd_options>) -> (evd_status, 
     (s, d)
 }
 
+/// A progress callback that must never run (`evd_options_default` overwrites it).
+unsafe extern "C" fn never_called(_: *const evd_progress, _: *mut std::os::raw::c_void) -> std::os::raw::c_int {
+    panic!("a callback that evd_options_default should have reset was called");
+}
+
 #[test]
 fn options_default() {
-    let mut o = evd_options { grid_cell: 9.0 };
+    let mut o = evd_options { grid_cell: 9.0, progress: Some(never_called), user_data: sentinel().cast() };
     assert_eq!(unsafe { evd_options_default(&mut o) }, EVD_OK);
     assert_eq!(o.grid_cell, 0.0);
+    assert!(o.progress.is_none() && o.user_data.is_null());
     assert_eq!(
         unsafe { evd_options_default(ptr::null_mut()) },
         EVD_ERR_NULL_POINTER
@@ -111,7 +117,7 @@ fn build_bad_balls() {
 #[test]
 fn build_bad_options() {
     for g in [-1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let (s, d) = unsafe { build(&seven(), Some(&evd_options { grid_cell: g })) };
+        let (s, d) = unsafe { build(&seven(), Some(&evd_options { grid_cell: g, ..evd_options::defaults() })) };
         assert_eq!(s, EVD_ERR_INVALID_OPTIONS, "grid_cell {g}");
         assert!(d.is_null());
         assert!(last_error().contains("grid_cell"), "{}", last_error());

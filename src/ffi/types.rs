@@ -3,7 +3,9 @@
 //! All indices are `uint32_t`; `EVD_NONE` marks an absent one. Ball indices are input positions;
 //! vertex, edge and face indices refer to the arrays of the same `evd_diagram`.
 
-use crate::{Ball, BallInfo, Edge, EdgeKind, Face, Options, Vertex};
+use std::os::raw::{c_int, c_void};
+
+use crate::{Ball, BallInfo, Edge, EdgeKind, Face, Options, Progress, Stage, Vertex};
 
 /// An absent index (an edge end at infinity, a ball that is not hidden).
 pub const EVD_NONE: u32 = 0xFFFF_FFFFu32;
@@ -20,6 +22,45 @@ pub const EVD_BALL_HIDDEN: u32 = 1u32;
 /// `evd_ball_info.flags` bit: the ball's region is bounded.
 pub const EVD_BALL_BOUNDED: u32 = 2u32;
 
+/// `evd_progress.stage`: finding the hidden balls and building the spatial grid.
+pub const EVD_STAGE_PREPARING: u32 = 0;
+/// `evd_progress.stage`: walks to first vertices and tracing edges from vertex to vertex (the
+/// bulk of the time).
+pub const EVD_STAGE_TRACING: u32 = 1;
+/// `evd_progress.stage`: unbounded edges from infinity, vertex-less edges, edge-less faces.
+pub const EVD_STAGE_COMPLETING: u32 = 2;
+/// `evd_progress.stage`: building faces and regions from the traced edges.
+pub const EVD_STAGE_ASSEMBLING: u32 = 3;
+/// `evd_progress.stage`: the diagram is complete; reported once, last.
+pub const EVD_STAGE_DONE: u32 = 4;
+
+/// One progress report of `evd_build`, passed to `evd_options.progress`. Owned by evd and valid
+/// only during that call: copy what you need.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct evd_progress {
+    /// One of `EVD_STAGE_*`, never decreasing.
+    pub stage: u32,
+    /// Number of input balls.
+    pub balls: usize,
+    /// Vertices found so far; at `EVD_STAGE_DONE`, the diagram's vertex count.
+    pub vertices: usize,
+    /// Edges traced so far; at `EVD_STAGE_DONE`, the diagram's edge count.
+    pub edges: usize,
+    /// An estimate of the part of the build done, in [0, 1]: never decreasing, and 1 only at
+    /// `EVD_STAGE_DONE`. It assumes about 13 edges per ball (molecular and random inputs) and
+    /// is no promise of the remaining time.
+    pub fraction: f64,
+}
+
+/// A progress callback: called by `evd_build` on the calling thread, at the start of every
+/// stage and every few thousand traced edges. `progress` is valid only during the call;
+/// `user_data` is `evd_options.user_data`. Return 0 to go on, nonzero to cancel the build (then
+/// `evd_build` returns `EVD_ERR_CANCELLED`; the return value at `EVD_STAGE_DONE` is ignored).
+/// It must not call `longjmp` or throw a C++ exception out of itself (that would abort).
+pub type evd_progress_fn =
+    Option<unsafe extern "C" fn(progress: *const evd_progress, user_data: *mut c_void) -> c_int>;
+
 /// One input ball: centre `(x, y, z)` and radius `r >= 0`, all finite.
 /// Owned by the caller; evd copies what it needs during `evd_build` and keeps no pointer.
 #[repr(C)]
@@ -33,12 +74,18 @@ pub struct evd_ball {
 
 /// Build options. Owned by the caller; read only during `evd_build`. Fill it with
 /// `evd_options_default` so that fields added later get their defaults.
+// Not PartialEq: comparing function pointers (`progress`) has no reliable meaning in Rust.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct evd_options {
     /// Edge length of a spatial-grid cell in the input's length unit; 0 = automatic.
     /// Must be finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
     pub grid_cell: f64,
+    /// Called with the progress of the build; NULL (the default) for none.
+    pub progress: evd_progress_fn,
+    /// Passed to `progress` unchanged; evd never reads or frees it. Owned by the caller, who
+    /// keeps it valid during `evd_build`. NULL by default.
+    pub user_data: *mut c_void,
 }
 
 /// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
@@ -131,6 +178,8 @@ impl evd_options {
         let o = Options::default();
         evd_options {
             grid_cell: o.grid_cell,
+            progress: None,
+            user_data: std::ptr::null_mut(),
         }
     }
 
@@ -145,6 +194,29 @@ impl evd_options {
         Ok(Options {
             grid_cell: self.grid_cell,
         })
+    }
+}
+
+/// The C code of a stage.
+pub(crate) fn stage_code(stage: Stage) -> u32 {
+    match stage {
+        Stage::Preparing => EVD_STAGE_PREPARING,
+        Stage::Tracing => EVD_STAGE_TRACING,
+        Stage::Completing => EVD_STAGE_COMPLETING,
+        Stage::Assembling => EVD_STAGE_ASSEMBLING,
+        Stage::Done => EVD_STAGE_DONE,
+    }
+}
+
+impl From<&Progress> for evd_progress {
+    fn from(p: &Progress) -> evd_progress {
+        evd_progress {
+            stage: stage_code(p.stage),
+            balls: p.balls,
+            vertices: p.vertices,
+            edges: p.edges,
+            fraction: p.fraction,
+        }
     }
 }
 
@@ -216,7 +288,11 @@ mod tests {
     #[test]
     fn layouts_match_the_header() {
         assert_eq!(size_of::<evd_ball>(), 32);
-        assert_eq!(size_of::<evd_options>(), 8);
+        assert_eq!(size_of::<evd_options>(), 8 + 2 * size_of::<usize>());
+        assert_eq!(offset_of!(evd_options, progress), 8);
+        assert_eq!(offset_of!(evd_options, user_data), 8 + size_of::<usize>());
+        assert_eq!(size_of::<evd_progress>(), 8 + 3 * size_of::<usize>() + 8);
+        assert_eq!(offset_of!(evd_progress, fraction), 8 + 3 * size_of::<usize>());
         assert_eq!(offset_of!(evd_vertex, sphere), 16);
         assert_eq!(offset_of!(evd_vertex, center), 24);
         assert_eq!(size_of::<evd_vertex>(), 56);
@@ -239,6 +315,16 @@ mod tests {
             assert_eq!(edge_kind_code(k), c);
             assert_eq!(k as u32, c);
         }
+    }
+
+    #[test]
+    fn stages_keep_their_order_in_c() {
+        let stages = [Stage::Preparing, Stage::Tracing, Stage::Completing, Stage::Assembling, Stage::Done];
+        let codes: Vec<u32> = stages.iter().map(|&s| stage_code(s)).collect();
+        assert_eq!(codes, [0, 1, 2, 3, 4]);
+        let p = Progress { stage: Stage::Tracing, balls: 7, vertices: 3, edges: 5, fraction: 0.25 };
+        let c = evd_progress::from(&p);
+        assert_eq!((c.stage, c.balls, c.vertices, c.edges, c.fraction), (1, 7, 3, 5, 0.25));
     }
 
     #[test]
@@ -321,8 +407,9 @@ mod tests {
     #[test]
     fn options_are_validated() {
         assert_eq!(evd_options::defaults().to_core(), Ok(Options::default()));
-        assert!(evd_options { grid_cell: 2.5 }.to_core().is_ok());
-        assert!(evd_options { grid_cell: -0.0 }.to_core().is_ok());
+        let with = |grid_cell| evd_options { grid_cell, ..evd_options::defaults() };
+        assert!(with(2.5).to_core().is_ok());
+        assert!(with(-0.0).to_core().is_ok());
         for bad in [
             -1.0,
             f64::NAN,
@@ -330,7 +417,7 @@ mod tests {
             f64::NEG_INFINITY,
             -f64::MIN_POSITIVE,
         ] {
-            assert!(evd_options { grid_cell: bad }.to_core().is_err(), "{bad}");
+            assert!(with(bad).to_core().is_err(), "{bad}");
         }
     }
 }

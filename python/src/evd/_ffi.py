@@ -27,6 +27,8 @@ ERR_TOO_LARGE = 4
 ERR_DEGENERATE = 5
 ERR_INTERNAL = 6
 ERR_INVALID_OPTIONS = 7
+ERR_INVALID_ARGUMENT = 8
+ERR_CANCELLED = 9  # only with a progress callback, which these bindings never set
 
 c_u32 = ctypes.c_uint32
 c_f64 = ctypes.c_double
@@ -38,7 +40,9 @@ class Ball(ctypes.Structure):
 
 
 class Options(ctypes.Structure):
-    _fields_ = [("grid_cell", c_f64)]
+    # progress (a nullable evd_progress_fn) and user_data are left NULL, as
+    # evd_options_default writes them: these bindings report no progress.
+    _fields_ = [("grid_cell", c_f64), ("progress", ctypes.c_void_p), ("user_data", ctypes.c_void_p)]
 
 
 class Vertex(ctypes.Structure):
@@ -89,7 +93,7 @@ class Counts(ctypes.Structure):
 
 # The layouts evd.h promises (x86_64 / aarch64 alike); checked so that a header change that
 # this file missed fails at import instead of reading garbage.
-_SIZES = {Ball: 32, Options: 8, Vertex: 56, Edge: 24, Face: 16, BallInfo: 16}
+_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 56, Edge: 24, Face: 16, BallInfo: 16}
 for _t, _size in _SIZES.items():
     if ctypes.sizeof(_t) != _size:  # pragma: no cover - only on an unexpected ABI
         raise ImportError(f"evd: ctypes layout of {_t.__name__} is {ctypes.sizeof(_t)} bytes, expected {_size}")
