@@ -4,7 +4,8 @@
  * with AddressSanitizer + UndefinedBehaviorSanitizer (api_asan). Exit status 0 = all passed.
  * check_geometry() covers the geometry calls: edge conic, Bezier, arcs and polyline (with
  * evd_beziers_free / evd_points_free), face meshes (build, accessors, measure, free), face area
- * and region measure, on a real diagram and with bad arguments. */
+ * and region measure, on a real diagram and with bad arguments. check_progress() covers the
+ * progress callback of evd_options: its reports, its user_data, and cancelling a build. */
 #include <evd.h>
 
 #include <math.h>
@@ -45,6 +46,7 @@ static const char *status_name(evd_status s) {
     case EVD_ERR_INTERNAL: return "EVD_ERR_INTERNAL";
     case EVD_ERR_INVALID_OPTIONS: return "EVD_ERR_INVALID_OPTIONS";
     case EVD_ERR_INVALID_ARGUMENT: return "EVD_ERR_INVALID_ARGUMENT";
+    case EVD_ERR_CANCELLED: return "EVD_ERR_CANCELLED";
   }
   return "(unknown)";
 }
@@ -466,6 +468,74 @@ static void check_geometry(void) {
   }
 }
 
+/* What the progress callback sees through user_data. */
+typedef struct {
+  int calls;
+  int cancel_at; /* answer nonzero on this call (1-based); 0 = never */
+  int bad;       /* reports out of order, out of [0, 1], or for another input size */
+  size_t balls;
+  evd_progress last;
+} progress_log;
+
+static int record_progress(const evd_progress *p, void *user_data) {
+  progress_log *log = (progress_log *)user_data;
+  if (p == NULL) return ++log->bad, 1;
+  if (log->calls > 0 && (p->stage < log->last.stage || p->fraction < log->last.fraction)) ++log->bad;
+  if (!(p->fraction >= 0.0 && p->fraction <= 1.0) || p->balls != log->balls) ++log->bad;
+  if (p->stage != EVD_STAGE_DONE && p->fraction >= 1.0) ++log->bad;
+  log->last = *p;
+  ++log->calls;
+  return log->cancel_at != 0 && log->calls >= log->cancel_at;
+}
+
+/* Builds `balls` reporting to record_progress; returns the status, the diagram in *d. */
+static evd_status build_with_log(const evd_ball *balls, size_t n, progress_log *log, evd_diagram **d) {
+  evd_options opts;
+  evd_options_default(&opts);
+  opts.progress = record_progress;
+  opts.user_data = log;
+  log->balls = n;
+  *d = SENTINEL;
+  return evd_build(balls, n, &opts, d);
+}
+
+static void check_progress(const evd_ball *balls, size_t n) {
+  progress_log log = {0};
+  evd_diagram *d;
+  evd_counts c;
+  evd_status s = build_with_log(balls, n, &log, &d);
+  int cancel_at;
+  printf("progress callback:\n");
+  CHECK(s == EVD_OK && d != NULL && d != SENTINEL, "with a callback: got %s", status_name(s));
+  if (s != EVD_OK) return;
+  CHECK(evd_diagram_counts(d, &c) == EVD_OK, "counts");
+  CHECK(log.calls >= 5 && log.bad == 0, "%d reports, %d bad", log.calls, log.bad);
+  CHECK(log.last.stage == EVD_STAGE_DONE && log.last.fraction == 1.0, "last report: stage %u", log.last.stage);
+  CHECK(log.last.vertices == c.vertices && log.last.edges == c.edges,
+        "last report %zu vertices %zu edges, diagram %zu %zu", log.last.vertices, log.last.edges,
+        c.vertices, c.edges);
+  printf("  %d reports, last: %zu vertices, %zu edges\n", log.calls, log.last.vertices, log.last.edges);
+  evd_diagram_free(d);
+  /* Cancelling at the first report, and at the last one that can still cancel. */
+  for (cancel_at = 1; cancel_at < log.calls; cancel_at += log.calls - 2) {
+    progress_log again = {0};
+    again.cancel_at = cancel_at;
+    s = build_with_log(balls, n, &again, &d);
+    CHECK(s == EVD_ERR_CANCELLED && d == NULL, "cancel at report %d: got %s", cancel_at, status_name(s));
+    CHECK(again.calls == cancel_at, "cancel at report %d: %d calls", cancel_at, again.calls);
+    CHECK(strstr(evd_last_error(), "cancelled") != NULL, "message \"%s\"", evd_last_error());
+    printf("  cancel at report %-3d -> %s \"%s\"\n", cancel_at, status_name(s), evd_last_error());
+  }
+  /* The answer to the DONE report is ignored: the diagram is complete by then. */
+  {
+    progress_log late = {0};
+    late.cancel_at = log.calls;
+    s = build_with_log(balls, n, &late, &d);
+    CHECK(s == EVD_OK, "nonzero at DONE: got %s", status_name(s));
+    if (s == EVD_OK) evd_diagram_free(d);
+  }
+}
+
 int main(void) {
   const evd_ball five[5] = {
       {0.0, 0.0, 0.0, 1.0}, {4.0, 0.0, 0.0, 1.2}, {0.0, 4.0, 0.0, 0.8},
@@ -482,7 +552,7 @@ int main(void) {
         "evd_version() == \"%s\"", EVD_EXPECTED_VERSION);
 
   /* evd_status_message: static, never NULL, for every status */
-  for (i = EVD_OK; i <= EVD_ERR_INVALID_ARGUMENT; ++i) {
+  for (i = EVD_OK; i <= EVD_ERR_CANCELLED; ++i) {
     const char *m = evd_status_message((evd_status)i);
     CHECK(m != NULL && m[0] != '\0', "evd_status_message(%d)", i);
     printf("  evd_status_message(%-24s) = \"%s\"\n", status_name((evd_status)i), m ? m : "(null)");
@@ -491,6 +561,7 @@ int main(void) {
   /* options */
   memset(&opts, 0xff, sizeof opts);
   CHECK(evd_options_default(&opts) == EVD_OK && opts.grid_cell == 0.0, "evd_options_default");
+  CHECK(opts.progress == NULL && opts.user_data == NULL, "evd_options_default: no callback");
   CHECK(evd_options_default(NULL) == EVD_ERR_NULL_POINTER, "evd_options_default(NULL)");
 
   printf("bad input:\n");
@@ -586,6 +657,7 @@ int main(void) {
       check_diagram("300 random balls", d, N);
       evd_diagram_free(d);
     }
+    check_progress(many, N);
     /* a failure after a success still reports, and a diagram can be rebuilt */
     many[7].r = -1.0;
     expect_build_failure("negative radius (ball 7 of 300)", many, N, NULL, EVD_ERR_NEGATIVE_RADIUS);

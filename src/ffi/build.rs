@@ -166,13 +166,24 @@ pub unsafe extern "C" fn evd_build(
         let core_balls: Vec<Ball> = try_map(input, "balls", |b| Ball::from(b))?;
         // SAFETY: `callback` is the caller's, who vouches for it by the contract above.
         let diagram = unsafe { build_reporting(&core_balls, &options, callback) }
-            .map_err(|e| Failure::from(&e))?;
+            .map_err(|e| build_failure(&e))?;
         drop(core_balls);
         let boxed = Box::new(evd_diagram::from_core(diagram)?);
         // SAFETY: as above.
         unsafe { out.write(Box::into_raw(boxed)) };
         Ok(())
     })
+}
+
+/// The failure of a core build; a cancellation is told in the terms of the C API.
+fn build_failure(e: &crate::Error) -> Failure {
+    match e {
+        crate::Error::Cancelled => Failure::new(
+            evd_status::EVD_ERR_CANCELLED,
+            "evd_build: cancelled (the progress callback returned nonzero)",
+        ),
+        e => Failure::from(e),
+    }
 }
 
 /// The C progress callback of `evd_options`, with its user data.
