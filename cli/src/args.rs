@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use evd::molecule::{ReadOptions, Table};
 use evd::Options;
 
+use crate::progress::ProgressChoice;
 use crate::Failure;
 
 pub const HELP: &str = "\
@@ -51,6 +52,9 @@ PDB 1CRN, 327 balls) is used.
 Options:
   --grid-cell F   edge length of a spatial-grid cell; 0 (the default) picks one from the
                   ball density
+  --progress      show the build's progress on stderr (a bar on a terminal, one line a
+                  second otherwise); the default when stderr is a terminal
+  --no-progress   never show it
 Mesh options (mesh, and stats --measure):
   --max-edge-length H  longest triangle edge / polyline chord (default: 0.25 x the median
                   radius of the input balls)
@@ -120,6 +124,8 @@ pub struct RunArgs {
     pub measure: bool,
     /// `mesh` (and `stats --measure`): what to write and how finely.
     pub mesh: MeshArgs,
+    /// `--progress` / `--no-progress` (the last one given wins).
+    pub progress: ProgressChoice,
 }
 
 /// The options of `evd mesh`; `max_edge_length` and `bound` also serve `stats --measure`.
@@ -237,6 +243,7 @@ pub(crate) fn parse_run(args: Vec<OsString>, kind: Kind) -> Result<RunArgs, Fail
         labels: false,
         measure: false,
         mesh: MeshArgs::default(),
+        progress: ProgressChoice::Auto,
     };
     let mut file: Option<OsString> = None;
     let mut it = args.into_iter();
@@ -304,6 +311,10 @@ fn apply_option(
     let name: &'static str = match key {
         "--grid-cell" => {
             run.options.grid_cell = parse_grid_cell(&value)?;
+            return Ok(());
+        }
+        "--progress" | "--no-progress" => {
+            run.progress = if key == "--progress" { ProgressChoice::On } else { ProgressChoice::Off };
             return Ok(());
         }
         "--measure" if kind == Kind::Stats => {
@@ -498,6 +509,17 @@ mod tests {
             panic!()
         };
         assert_eq!((r.source, r.options.grid_cell), (Source::Stdin, 3.5));
+        assert_eq!(r.progress, ProgressChoice::Auto);
+        for (args, want) in [
+            (&["vertices", "--progress"][..], ProgressChoice::On),
+            (&["vertices", "--no-progress"][..], ProgressChoice::Off),
+            (&["vertices", "--no-progress", "--progress"][..], ProgressChoice::On),
+            (&["vertices", "--progress", "--no-progress"][..], ProgressChoice::Off),
+        ] {
+            let Command::Vertices(r) = p(args).unwrap() else { panic!() };
+            assert_eq!(r.progress, want, "{args:?}");
+        }
+        assert!(p(&["stats", "--progress=yes"]).is_err());
         let Command::Stats(r) = p(&["stats", "--", "-x"]).unwrap() else {
             panic!()
         };

@@ -6,7 +6,6 @@ use std::io::Write;
 use std::time::Instant;
 
 use evd::contacts::{self, ContactOptions};
-use evd::Diagram;
 
 use crate::args::{parse_count, parse_run, Kind, RunArgs};
 use crate::input::Input;
@@ -108,7 +107,7 @@ pub fn run(c: &ContactArgs) -> Result<(), Failure> {
     let input = crate::input::read(&c.run.source, &c.run.structure)?;
     let t_read = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    let d = Diagram::build(&input.balls, &c.run.options)
+    let d = crate::progress::build(&input.balls, &c.run.options, c.run.progress)
         .map_err(|e| Failure::Build(format!("{}: build failed: {e}", input.name)))?;
     let t_build = t1.elapsed().as_secs_f64();
     let t2 = Instant::now();

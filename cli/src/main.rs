@@ -25,6 +25,7 @@ mod mesh;
 mod mesh_io;
 mod output;
 mod picture;
+mod progress;
 mod structure;
 
 use std::io::{self, BufWriter, Write};
@@ -127,7 +128,7 @@ fn run(argv: Vec<std::ffi::OsString>) -> Result<(), Failure> {
 fn build(run: &RunArgs) -> Result<(input::Input, Diagram, f64), Failure> {
     let input = input::read(&run.source, &run.structure)?;
     let start = Instant::now();
-    let result = Diagram::build(&input.balls, &run.options);
+    let result = progress::build(&input.balls, &run.options, run.progress);
     let seconds = start.elapsed().as_secs_f64();
     match result {
         Ok(d) => Ok((input, d, seconds)),
