@@ -59,13 +59,15 @@ pub const REPORT_EVERY: u32 = 4096;
 /// Edges per visible ball that the fraction assumes (molecular inputs: about 13).
 pub const EDGES_PER_BALL: f64 = 13.0;
 
-/// Where each stage starts on the fraction scale; tracing spans most of it, as of the time.
+/// Where each stage starts on the fraction scale: the shares of the time measured on random
+/// inputs at protein density (3e4 and 1e5 balls): preparing under 1 %, tracing about 80 %,
+/// completing 15-20 %, assembling 1-2 %.
 fn stage_start(stage: Stage) -> f64 {
     match stage {
         Stage::Preparing => 0.0,
-        Stage::Tracing => 0.03,
-        Stage::Completing => 0.85,
-        Stage::Assembling => 0.95,
+        Stage::Tracing => 0.02,
+        Stage::Completing => 0.80,
+        Stage::Assembling => 0.98,
         Stage::Done => 1.0,
     }
 }
@@ -181,8 +183,8 @@ mod tests {
         r.done(0, 0);
         assert!(fractions.windows(2).all(|w| w[0] <= w[1]), "{fractions:?}");
         assert!(fractions[..5].iter().all(|&f| (0.0..1.0).contains(&f)), "{fractions:?}");
-        assert!((fractions[1] - (0.03 + 0.82 * 0.5)).abs() < 1e-12, "{fractions:?}");
-        assert!(fractions[2] < 0.85 && fractions[2] > 0.84, "{fractions:?}");
+        assert!((fractions[1] - (0.02 + 0.78 * 0.5)).abs() < 1e-12, "{fractions:?}");
+        assert!(fractions[2] < 0.80 && fractions[2] > 0.79, "{fractions:?}");
         assert_eq!(fractions[5], 1.0);
     }
 

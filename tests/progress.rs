@@ -65,7 +65,7 @@ fn the_estimate_is_near_the_truth_for_molecular_input() {
     let (d, seen) = build_recorded(&balls(), None);
     let per_ball = d.unwrap().edges().len() as f64 / 3000.0;
     let end_of_tracing = seen.iter().filter(|p| p.stage == Stage::Tracing).map(|p| p.fraction).fold(0.0, f64::max);
-    assert!(end_of_tracing > 0.45 && end_of_tracing < 0.85, "{end_of_tracing} with {per_ball} edges a ball");
+    assert!(end_of_tracing > 0.45 && end_of_tracing < 0.80, "{end_of_tracing} with {per_ball} edges a ball");
 }
 
 #[test]
