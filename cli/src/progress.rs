@@ -38,7 +38,7 @@ pub fn build(balls: &[Ball], options: &Options, choice: ProgressChoice) -> Resul
 
 /// A bar redrawn in place (indicatif limits the redraws to 20 a second), gone once done.
 fn build_with_bar(balls: &[Ball], options: &Options) -> Result<Diagram, Error> {
-    let style = ProgressStyle::with_template("[{elapsed_precise}] {bar:30} {percent:>3}% {msg}")
+    let style = ProgressStyle::with_template("[{elapsed_precise}] {bar:25} {percent:>3}% {wide_msg}")
         .expect("the template is valid")
         .progress_chars("=> ");
     let bar = ProgressBar::with_draw_target(Some(STEPS), ProgressDrawTarget::stderr()).with_style(style);
