@@ -293,7 +293,7 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
     Input {
         kind,
         balls,
-        options: evd_options { grid_cell },
+        options: evd_options { grid_cell, ..evd_options::defaults() },
     }
 }
 
