@@ -2,8 +2,8 @@
 //!
 //! Everything here is `#[repr(C)]` data, `extern "C"` functions and constants whose names are
 //! exactly what C sees (`evd_*`, `EVD_*`); `include/evd.h` is generated from this module by
-//! cbindgen 0.29.4 (see `cbindgen.toml` and `scripts/check-header.sh`). The contract is
-//! `notes/c_api_spec.md`.
+//! cbindgen 0.29.4 (see `cbindgen.toml` and `scripts/check-header.sh`). The contract is the
+//! doc comment of each item (copied into the header) and the README's C API section.
 //!
 //! Conventions (as in rustls-ffi):
 //! - every function that can fail returns [`evd_status`]; outputs are written only on success
