@@ -26,7 +26,9 @@ impl Visitor for Container<'_> {
 }
 
 /// For every ball, the smallest index of a ball that hides it, if any. A ball `j` can contain
-/// ball `i` only if |c_i - c_j| <= r_j - r_i <= r_max - r_i, which bounds the grid search.
+/// ball `i` only if |c_i - c_j| <= r_j - r_i <= r_max - r_i, which bounds the grid search; the
+/// bound is widened a little so that the rounding of the grid's distances cannot drop an
+/// internally tangent container before the (exact) predicate sees it.
 pub(crate) fn find_hidden(balls: &[Ball], cell: f64) -> Vec<Option<u32>> {
     let points: Vec<(u32, DVec3)> =
         balls.iter().enumerate().map(|(i, b)| (i as u32, DVec3::from_array(b.center))).collect();
@@ -34,7 +36,9 @@ pub(crate) fn find_hidden(balls: &[Ball], cell: f64) -> Vec<Option<u32>> {
     let r_max = balls.iter().map(|b| b.radius).fold(0.0, f64::max);
     (0..balls.len())
         .map(|i| {
-            let mut c = Container { balls, inner: i, limit: r_max - balls[i].radius, found: None };
+            let reach = r_max - balls[i].radius;
+            let limit = reach * (1.0 + 1e-9) + 1e-9 * DVec3::from_array(balls[i].center).abs().max_element();
+            let mut c = Container { balls, inner: i, limit, found: None };
             grid.search(points[i].1, &mut c);
             c.found
         })

@@ -28,6 +28,7 @@ pub mod contacts;
 mod diagram;
 mod discovery;
 mod error;
+mod exact;
 mod far;
 mod flat;
 pub mod geometry;

@@ -4,23 +4,45 @@
 //! (`tangent.rs`), the edge frame (`edge_frame.rs`) and the ray walk (`discovery.rs`); each
 //! function below turns such numbers into a discrete answer. Keeping the answers in one module
 //! means a certified version (error bounds with an exact fallback) can replace this one without
-//! touching the tracer. Until then the decisions are plain floating-point signs, with ties broken
-//! deterministically where noted; an undecidable tie that would corrupt the graph is caught by the
-//! tracer's consistency checks and reported as `Error::Degenerate`.
+//! touching the tracer. One is certified so far: [`contains`] (which balls are hidden), from the
+//! input doubles, with a floating-point filter and an exact fallback (`exact.rs`). The others
+//! are plain floating-point signs, with ties broken deterministically where noted; an
+//! undecidable tie that would corrupt the graph is caught by the tracer's consistency checks and
+//! reported as `Error::Degenerate`.
 
 use crate::ball::Ball;
 use std::cmp::Ordering;
 
 /// Whether ball `outer` contains ball `inner`, internal tangency included:
-/// |c_inner - c_outer| + r_inner <= r_outer.
+/// |c_inner - c_outer| + r_inner <= r_outer. Certified: the floating-point value of
+/// (r_outer - r_inner)² - |c_inner - c_outer|² decides when it is farther from zero than its
+/// rounding error can be; otherwise the input doubles are evaluated exactly (`exact.rs`).
 pub fn contains(outer: &Ball, inner: &Ball) -> bool {
     let dr = outer.radius - inner.radius;
+    // A rounded difference of two doubles has the sign of the exact one.
     if dr < 0.0 {
         return false;
     }
-    let d2: f64 = (0..3).map(|k| (inner.center[k] - outer.center[k]).powi(2)).sum();
-    d2 <= dr * dr
+    let d2: f64 = (0..3)
+        .map(|k| {
+            let d = inner.center[k] - outer.center[k];
+            d * d
+        })
+        .sum();
+    let value = dr * dr - d2;
+    if value.abs() > CONTAINMENT_ERROR * (dr * dr + d2) + f64::MIN_POSITIVE {
+        return value > 0.0;
+    }
+    match crate::exact::containment_sign((outer.center, outer.radius), (inner.center, inner.radius)) {
+        Some(sign) => sign != Ordering::Less,
+        None => false,
+    }
 }
+
+/// A bound on the relative rounding error of (r_o - r_i)² - Σ (c_i - c_o)² in floating point,
+/// relative to (r_o - r_i)² + Σ (c_i - c_o)²: each difference and square adds at most one unit
+/// in the last place (2^-53) and the three-term sum two, about 6 in all; 16 leaves room.
+const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 
 /// Whether ball `j` hides ball `i`: `j` contains `i`, and for identical balls only the one with
 /// the smaller index is kept, so that exactly one of a group of duplicates stays visible.
@@ -125,6 +147,67 @@ pub fn first_along_ray(s_a: f64, ball_a: u32, s_b: f64, ball_b: u32) -> Ordering
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exact sign of (r_o - r_i)² - |c_i - c_o|² for doubles in [1, 4), which are integer
+    /// multiples of 2^-52: an independent oracle in 128-bit integers.
+    fn containment_oracle(outer: &Ball, inner: &Ball) -> Ordering {
+        let int = |x: f64| {
+            assert!((1.0..4.0).contains(&x));
+            let scaled = x * (1u64 << 52) as f64;
+            assert_eq!(scaled.fract(), 0.0);
+            scaled as i128
+        };
+        let dr = int(outer.radius) - int(inner.radius);
+        let d2: i128 = (0..3).map(|k| (int(inner.center[k]) - int(outer.center[k])).pow(2)).sum();
+        (dr * dr).cmp(&d2)
+    }
+
+    /// Near internal tangency the plain floating-point test answers wrongly now and then; the
+    /// certified one agrees with exact integer arithmetic every time.
+    #[test]
+    fn containment_is_exact_near_tangency() {
+        let mut rng = crate::splitmix::SplitMix(5);
+        let (mut cases, mut plain_wrong, mut tangent) = (0, 0, 0);
+        for _ in 0..200_000 {
+            let co: [f64; 3] = std::array::from_fn(|_| 1.2 + 0.4 * rng.unit());
+            let ci: [f64; 3] = std::array::from_fn(|k| co[k] + 0.4 * (rng.unit() - 0.5));
+            let ri = 1.0 + rng.unit();
+            let d = (0..3).map(|k| (ci[k] - co[k]).powi(2)).sum::<f64>().sqrt();
+            let ulps = (rng.next() % 7) as i64 - 3;
+            let ro = f64::from_bits(((ri + d).to_bits() as i64 + ulps) as u64);
+            if ro >= 4.0 {
+                continue;
+            }
+            let (outer, inner) = (Ball::new(co, ro), Ball::new(ci, ri));
+            let truth = containment_oracle(&outer, &inner);
+            let plain = {
+                let dr = ro - ri;
+                dr >= 0.0 && (0..3).map(|k| (ci[k] - co[k]) * (ci[k] - co[k])).sum::<f64>() <= dr * dr
+            };
+            cases += 1;
+            plain_wrong += usize::from(plain != (truth != Ordering::Less));
+            tangent += usize::from(truth == Ordering::Equal);
+            assert_eq!(contains(&outer, &inner), truth != Ordering::Less, "{outer:?} {inner:?}");
+        }
+        // Exact internal tangency: offsets (3t, 4t, 0) and radius gap 5t, all exact doubles.
+        let grid = |x: f64| (x * (1u64 << 52) as f64).floor() / (1u64 << 52) as f64;
+        for _ in 0..20_000 {
+            let t = grid(0.01 + 0.04 * rng.unit());
+            let co: [f64; 3] = std::array::from_fn(|_| grid(1.2 + 0.4 * rng.unit()));
+            let ci = [co[0] + 3.0 * t, co[1] + 4.0 * t, co[2]];
+            let ri = grid(1.0 + 0.5 * rng.unit());
+            let (outer, inner) = (Ball::new(co, ri + 5.0 * t), Ball::new(ci, ri));
+            assert_eq!(containment_oracle(&outer, &inner), Ordering::Equal);
+            cases += 1;
+            tangent += 1;
+            let dr = outer.radius - ri;
+            let plain = (0..3).map(|k| (ci[k] - co[k]) * (ci[k] - co[k])).sum::<f64>() <= dr * dr;
+            plain_wrong += usize::from(!plain);
+            assert!(contains(&outer, &inner), "{outer:?} {inner:?}");
+        }
+        assert!(plain_wrong > 100, "{cases} cases, plain test wrong in {plain_wrong}");
+        eprintln!("{cases} cases ({tangent} exactly tangent): plain floating point wrong in {plain_wrong}");
+    }
 
     #[test]
     fn containment_includes_internal_tangency_and_duplicates() {
