@@ -33,6 +33,15 @@ impl Dyadic {
         Some(Dyadic { mantissa: if negative { -mantissa } else { mantissa }, exponent: e })
     }
 
+    pub fn zero() -> Dyadic {
+        Dyadic { mantissa: BigInt::ZERO, exponent: 0 }
+    }
+
+    /// Half the value (exact: one less in the exponent).
+    pub fn half(&self) -> Dyadic {
+        Dyadic { mantissa: self.mantissa.clone(), exponent: self.exponent - 1 }
+    }
+
     /// Both mantissas over the smaller exponent.
     fn aligned(&self, other: &Dyadic) -> (BigInt, BigInt, i64) {
         let e = self.exponent.min(other.exponent);
@@ -69,7 +78,7 @@ impl Dyadic {
 pub(crate) fn containment_sign(outer: ([f64; 3], f64), inner: ([f64; 3], f64)) -> Option<Ordering> {
     let d = |x: f64| Dyadic::from_f64(x);
     let gap = d(outer.1)?.sub(&d(inner.1)?);
-    let mut distance2 = d(0.0)?;
+    let mut distance2 = Dyadic::zero();
     for k in 0..3 {
         let delta = d(inner.0[k])?.sub(&d(outer.0[k])?);
         distance2 = distance2.add(&delta.mul(&delta));

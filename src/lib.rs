@@ -29,6 +29,7 @@ mod diagram;
 mod discovery;
 mod error;
 mod exact;
+mod exact_sphere;
 mod far;
 mod flat;
 pub mod geometry;

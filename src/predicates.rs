@@ -5,10 +5,11 @@
 //! function below turns such numbers into a discrete answer. Keeping the answers in one module
 //! means a certified version (error bounds with an exact fallback) can replace this one without
 //! touching the tracer. One is certified so far: [`contains`] (which balls are hidden), from the
-//! input doubles, with a floating-point filter and an exact fallback (`exact.rs`). The others
-//! are plain floating-point signs, with ties broken deterministically where noted; an
-//! undecidable tie that would corrupt the graph is caught by the tracer's consistency checks and
-//! reported as `Error::Degenerate`.
+//! input doubles, with a floating-point filter and an exact fallback (`exact.rs`).
+//! [`side_of_tangent_sphere`] is the exact emptiness test, not yet used by the tracer. The
+//! tracer's decisions are plain floating-point signs, with ties broken deterministically where
+//! noted; an undecidable tie that would corrupt the graph is caught by the tracer's consistency
+//! checks and reported as `Error::Degenerate`.
 
 use crate::ball::Ball;
 use std::cmp::Ordering;
@@ -43,6 +44,18 @@ pub fn contains(outer: &Ball, inner: &Ball) -> bool {
 /// relative to (r_o - r_i)² + Σ (c_i - c_o)²: each difference and square adds at most one unit
 /// in the last place (2^-53) and the three-term sum two, about 6 in all; 16 leaves room.
 const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
+
+/// Where ball `other` is relative to the tangent sphere `sphere` of four balls, decided exactly
+/// on the input doubles: `Greater` when it reaches into the sphere (a vertex there would not be
+/// empty), `Equal` when it touches it from outside (five balls on one empty sphere), `Less`
+/// when it is clear of it. The balls are given in the order of [`crate::Vertex::balls`] and
+/// `sphere` is [`crate::Vertex::sphere`]. `None` when the four balls have no such sphere, or
+/// infinitely many. Not yet used by the tracer, whose decisions are still floating point: it is
+/// the certified form of the emptiness test, and costs about 20 µs a call (big integers throughout,
+/// no floating-point filter yet; 21,057 calls on the vertices of four 40-ball diagrams took 0.38 s).
+pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u8, other: &Ball) -> Option<Ordering> {
+    crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
+}
 
 /// Whether ball `j` hides ball `i`: `j` contains `i`, and for identical balls only the one with
 /// the smaller index is kept, so that exactly one of a group of duplicates stays visible.

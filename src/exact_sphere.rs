@@ -1,0 +1,183 @@
+//! Exactly where a fifth ball is relative to a tangent sphere of four balls: the predicate that
+//! says whether a Voronoi vertex is empty, evaluated on the input doubles without rounding.
+//!
+//! With the balls' events E_i (see `minkowski.rs`) and D_i = E_i - E_0, the centre-and-radius
+//! event y = E_0 + z of a tangent sphere satisfies the three linear equations
+//! eta(D_i, z) = eta(D_i, D_i) / 2 and eta(z, z) = 0. Cramer's rule on the 3x3 minor that
+//! leaves out a coordinate k with n_k != 0 (n: the generalised cross product of the lowered
+//! D_i) gives z = (Z + σ n) / δ with polynomial Z and δ, and the tangency becomes
+//! a σ² + 2 b σ + c = 0 with a = eta(n, n), b = eta(Z, n), c = eta(Z, Z). Every quantity a
+//! predicate needs at a root is then P + Q σ with polynomial P and Q, whose sign at
+//! σ = (-b ± √Δ) / a (Δ = b² - a c) is the sign of (a P - b Q) ± Q √Δ times that of a: a
+//! number α + β √Δ, whose sign needs one comparison of α² with β² Δ. The labels follow the
+//! floating-point solver (`tangent.rs`): the valid roots (future for all four balls) in the
+//! order of their parameter along +n.
+
+use crate::ball::Ball;
+use crate::exact::Dyadic;
+use std::cmp::Ordering;
+
+type Event = [Dyadic; 4];
+
+fn event(b: &Ball) -> Option<Event> {
+    let d = Dyadic::from_f64;
+    Some([d(b.center[0])?, d(b.center[1])?, d(b.center[2])?, d(-b.radius)?])
+}
+
+fn sub(a: &Event, b: &Event) -> Event {
+    std::array::from_fn(|k| a[k].sub(&b[k]))
+}
+
+/// The Minkowski product x·y - w·w' (signature + + + -).
+fn eta(a: &Event, b: &Event) -> Dyadic {
+    let space = a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]));
+    space.sub(&a[3].mul(&b[3]))
+}
+
+fn lower(v: &Event) -> Event {
+    [v[0].clone(), v[1].clone(), v[2].clone(), Dyadic::zero().sub(&v[3])]
+}
+
+fn det3(m: [[&Dyadic; 3]; 3]) -> Dyadic {
+    let minor = |a: usize, b: usize| m[1][a].mul(m[2][b]).sub(&m[1][b].mul(m[2][a]));
+    m[0][0].mul(&minor(1, 2)).sub(&m[0][1].mul(&minor(0, 2))).add(&m[0][2].mul(&minor(0, 1)))
+}
+
+/// The rows with column `k` left out, as a 3x3 matrix of references.
+fn without<'a>(rows: &'a [Event; 3], k: usize) -> [[&'a Dyadic; 3]; 3] {
+    let cols: Vec<usize> = (0..4).filter(|&j| j != k).collect();
+    std::array::from_fn(|i| std::array::from_fn(|j| &rows[i][cols[j]]))
+}
+
+/// n with n·x = det[r_0; r_1; r_2; x] (as `minkowski::cross4`).
+fn cross4(rows: &[Event; 3]) -> Event {
+    let minor = |k: usize| det3(without(rows, k));
+    let neg = |d: Dyadic| Dyadic::zero().sub(&d);
+    [neg(minor(0)), minor(1), neg(minor(2)), minor(3)]
+}
+
+/// A root of a σ² + 2 b σ + c = 0: σ = (-b + sign √Δ) / a, or -c / (2 b) when a = 0.
+#[derive(Clone, Copy)]
+enum Root {
+    Quadratic { plus: bool },
+    Linear,
+}
+
+/// The line of tangent-sphere events of four balls and the quadratic on it.
+struct Line {
+    e0: Event,
+    n: Event,
+    z: Event,
+    delta: Dyadic,
+    a: Dyadic,
+    b: Dyadic,
+    c: Dyadic,
+    disc: Dyadic,
+}
+
+impl Line {
+    fn new(balls: [&Ball; 4]) -> Option<Line> {
+        let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+        let d: [Event; 3] = std::array::from_fn(|i| sub(&e[i + 1], &e[0]));
+        let rows: [Event; 3] = std::array::from_fn(|i| lower(&d[i]));
+        let rhs: [Dyadic; 3] = std::array::from_fn(|i| eta(&d[i], &d[i]).half());
+        let n = cross4(&rows);
+        let k = (0..4).find(|&k| n[k].sign() != Ordering::Equal)?;
+        let delta = det3(without(&rows, k));
+        let cols: Vec<usize> = (0..4).filter(|&j| j != k).collect();
+        let mut z: Event = std::array::from_fn(|_| Dyadic::zero());
+        for (slot, &col) in cols.iter().enumerate() {
+            // Cramer: the minor with this column replaced by the right-hand side.
+            let mut m = without(&rows, k);
+            for (i, row) in m.iter_mut().enumerate() {
+                row[slot] = &rhs[i];
+            }
+            z[col] = det3(m);
+        }
+        let (a, b, c) = (eta(&n, &n), eta(&z, &n), eta(&z, &z));
+        let disc = b.mul(&b).sub(&a.mul(&c));
+        Some(Line { e0: e[0].clone(), n, z, delta, a, b, c, disc })
+    }
+
+    /// The sign of P + Q σ at `root`.
+    fn sign_at(&self, p: &Dyadic, q: &Dyadic, root: Root) -> Ordering {
+        match root {
+            Root::Linear => {
+                let two_b = self.b.add(&self.b);
+                times(self.b.sign(), two_b.mul(p).sub(&self.c.mul(q)).sign())
+            }
+            Root::Quadratic { plus } => {
+                let alpha = self.a.mul(p).sub(&self.b.mul(q));
+                let beta = if plus { q.clone() } else { Dyadic::zero().sub(q) };
+                times(self.a.sign(), sign_with_root(&alpha, &beta, &self.disc))
+            }
+        }
+    }
+
+    /// The sign of the time gap (y - E).w of the root's event to the event `e`:
+    /// δ (E_0 - E).w + Z.w + σ n.w, times the sign of δ.
+    fn time_gap(&self, e: &Event, root: Root) -> Ordering {
+        let p = self.delta.mul(&self.e0[3].sub(&e[3])).add(&self.z[3]);
+        times(self.delta.sign(), self.sign_at(&p, &self.n[3], root))
+    }
+
+    /// The valid (external) roots in the solver's label order.
+    fn labelled_roots(&self, own: &[Event]) -> Vec<Root> {
+        let roots = match (self.a.sign(), self.disc.sign()) {
+            (Ordering::Equal, _) if self.b.sign() == Ordering::Equal => vec![],
+            (Ordering::Equal, _) => vec![Root::Linear],
+            (_, Ordering::Less) => vec![],
+            (_, Ordering::Equal) => vec![Root::Quadratic { plus: true }],
+            // Ascending parameter σ / δ: the + root is the larger σ exactly when a > 0.
+            _ => {
+                let plus_first = times(self.a.sign(), self.delta.sign()) == Ordering::Less;
+                vec![Root::Quadratic { plus: plus_first }, Root::Quadratic { plus: !plus_first }]
+            }
+        };
+        roots.into_iter().filter(|&r| own.iter().all(|e| self.time_gap(e, r) != Ordering::Less)).collect()
+    }
+}
+
+fn times(a: Ordering, b: Ordering) -> Ordering {
+    match a {
+        Ordering::Greater => b,
+        Ordering::Equal => Ordering::Equal,
+        Ordering::Less => b.reverse(),
+    }
+}
+
+/// The sign of α + β √Δ for Δ >= 0.
+fn sign_with_root(alpha: &Dyadic, beta: &Dyadic, disc: &Dyadic) -> Ordering {
+    let root_sign = if disc.sign() == Ordering::Equal { Ordering::Equal } else { beta.sign() };
+    match (alpha.sign(), root_sign) {
+        (s, Ordering::Equal) | (Ordering::Equal, s) => s,
+        (s, t) if s == t => s,
+        (s, _) => {
+            // Opposite signs: the larger magnitude wins.
+            let diff = alpha.mul(alpha).sub(&beta.mul(beta).mul(disc));
+            times(s, diff.sign())
+        }
+    }
+}
+
+/// Where `other` is relative to tangent sphere `label` of `balls` (in the order of
+/// [`crate::Vertex::balls`]; labels as [`crate::Vertex::sphere`]): `Greater` when it reaches
+/// into the sphere, `Equal` when it touches it from outside, `Less` when it is clear of it.
+/// `None` when the four balls have no such sphere or infinitely many.
+pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u8, other: &Ball) -> Option<Ordering> {
+    let line = Line::new(balls)?;
+    let own: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+    let root = *line.labelled_roots(&own).get(label as usize)?;
+    let e = event(other)?;
+    let g = sub(&line.e0, &e);
+    // eta(w, w) for w = y - E = g + z, with eta(z, z) = 0 at a root: eta(g, g) + 2 eta(g, z).
+    let two = |d: Dyadic| d.add(&d);
+    let p = line.delta.mul(&eta(&g, &g)).add(&two(eta(&g, &line.z)));
+    let separation = times(line.delta.sign(), line.sign_at(&p, &two(eta(&g, &line.n)), root));
+    let time = line.time_gap(&e, root);
+    Some(match (separation, time) {
+        (Ordering::Less, Ordering::Greater) => Ordering::Greater,
+        (Ordering::Equal, Ordering::Greater | Ordering::Equal) => Ordering::Equal,
+        _ => Ordering::Less,
+    })
+}
