@@ -12,7 +12,10 @@
 //! ([`VERTEX_TOL`]).
 //!
 //! * equidistance: `| |v − c_i| − r_i − t | ≤ tol(t)` for each of the vertex's four balls;
-//! * emptiness: `|v − c_j| − r_j ≥ t − tol(t)` for every other non-hidden ball `j`;
+//! * emptiness: `|v − c_j| − r_j ≥ t − tol(t)` for every other non-hidden ball `j`, and where
+//!   that slack is within `tol(t)` of zero, the exact predicate
+//!   ([`crate::predicates::side_of_tangent_sphere`]) must not put ball `j` inside the true
+//!   sphere of the vertex's four balls;
 //! * containment ([`CONTAIN_TOL`]): a hidden ball `i` with `hidden_by = j` must satisfy
 //!   `|c_i − c_j| + r_i ≤ r_j + 1e-9·L`; a non-hidden ball `i` must have no ball `j` with
 //!   `|c_i − c_j| + r_i < r_j − 1e-9·L`, and no exact duplicate or concentric larger ball.
@@ -819,6 +822,18 @@ pub(crate) fn check_with_limit(
                         slack + t,
                         -slack
                     );
+                } else if slack < tol {
+                    // Within the tolerance either way: the exact predicate decides whether the
+                    // true sphere of these four balls has ball j inside.
+                    let four = v.balls.map(|i| &balls[i as usize]);
+                    if crate::predicates::side_of_tangent_sphere(four, v.sphere, b) == Some(std::cmp::Ordering::Greater) {
+                        fail!(
+                            r,
+                            "vertex {k} {:?} sphere {}: ball {j} reaches into the exact sphere (float slack {slack:.2e}, tol {tol:.2e})",
+                            v.balls,
+                            v.sphere
+                        );
+                    }
                 }
             };
             match &grid {
@@ -1662,6 +1677,20 @@ mod tests {
         let mut d = tetra_with(vec![Ball::new([0.1, 0.0, 0.0], 0.3)], vec![NONE]);
         d.ball_info[4].bounded = false;
         expect_violation(&d, "ball 4 is closer");
+
+        // A fifth ball inside the vertex's sphere by far less than the tolerance: only the
+        // exact predicate sees it, and only when it is really inside.
+        let root3 = 3f64.sqrt();
+        for (centre, inside) in [(root3 * (1.0 - 1e-12), true), (root3 * (1.0 + 1e-12), false)] {
+            let mut d = tetra_with(vec![Ball::new([centre, 0.0, 0.0], 0.5)], vec![NONE]);
+            d.ball_info[4].bounded = false;
+            let needle = "reaches into the exact sphere";
+            if inside {
+                expect_violation(&d, needle);
+            } else if let Err(msgs) = check(&d) {
+                assert!(!msgs.iter().any(|m| m.contains(needle)), "{}", msgs.join("\n"));
+            }
+        }
 
         let mut d = tetra();
         d.vertices[0].balls = [1, 0, 2, 3];
