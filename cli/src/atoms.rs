@@ -28,24 +28,9 @@ pub fn write(input: &Input, out: &mut dyn Write) -> io::Result<()> {
     }
     writeln!(out, "{}", COLUMNS.join("\t"))?;
     for (i, ball) in input.balls.iter().enumerate() {
-        let identity = match &input.molecule {
-            Some(m) => {
-                let a = &m.atoms[i];
-                [
-                    a.serial.to_string(),
-                    a.chain.clone(),
-                    a.residue_name.clone(),
-                    a.residue_number.to_string(),
-                    a.insertion_code.clone(),
-                    a.name.clone(),
-                    a.element.clone(),
-                ]
-            }
-            None => Default::default(),
-        };
         write!(out, "{i}")?;
-        for field in &identity {
-            write!(out, "\t{}", if field.is_empty() { "." } else { field })?;
+        for field in input.identity(i) {
+            write!(out, "\t{field}")?;
         }
         let [x, y, z] = ball.center;
         writeln!(out, "\t{x}\t{y}\t{z}\t{}", ball.radius)?;

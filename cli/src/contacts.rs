@@ -79,25 +79,11 @@ fn number(text: &str, what: &str, zero_ok: bool) -> Result<f64, Failure> {
     }
 }
 
-/// Identity fields of ball `i`: serial chain resname resnum icode atom (`.` when empty or
-/// for a ball file).
+/// Identity fields of ball `i` as contact rows show them: serial chain resname resnum icode
+/// atom (`.` when empty or for a ball file).
 fn identity(input: &Input, i: usize) -> [String; 6] {
-    match &input.molecule {
-        Some(m) => {
-            let a = &m.atoms[i];
-            [
-                a.serial.to_string(),
-                a.chain.clone(),
-                a.residue_name.clone(),
-                a.residue_number.to_string(),
-                a.insertion_code.clone(),
-                a.name.clone(),
-            ]
-            .map(|f| if f.is_empty() { ".".to_owned() } else { f })
-        }
-        None => Default::default(),
-    }
-    .map(|f: String| if f.is_empty() { ".".to_owned() } else { f })
+    let [serial, chain, resname, resnum, icode, atom, _element] = input.identity(i);
+    [serial, chain, resname, resnum, icode, atom]
 }
 
 const ID: [&str; 6] = ["serial", "chain", "resname", "resnum", "icode", "atom"];

@@ -16,6 +16,29 @@ pub struct Input {
     pub molecule: Option<Molecule>,
 }
 
+impl Input {
+    /// Identity fields of ball `i`: serial chain resname resnum icode atom, then element, each
+    /// `.` when empty (and all of them for a ball file), so that TSV rows have no empty field.
+    pub fn identity(&self, i: usize) -> [String; 7] {
+        let fields = match &self.molecule {
+            Some(m) => {
+                let a = &m.atoms[i];
+                [
+                    a.serial.to_string(),
+                    a.chain.clone(),
+                    a.residue_name.clone(),
+                    a.residue_number.to_string(),
+                    a.insertion_code.clone(),
+                    a.name.clone(),
+                    a.element.clone(),
+                ]
+            }
+            None => Default::default(),
+        };
+        fields.map(|f| if f.is_empty() { ".".to_owned() } else { f })
+    }
+}
+
 /// Reads `source`: a structure when its file name says so, balls otherwise. Structure
 /// options given for a ball file are a usage error rather than silently ignored.
 pub fn read(source: &Source, structure: &StructureArgs) -> Result<Input, Failure> {
