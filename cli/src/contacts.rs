@@ -25,46 +25,18 @@ pub struct ContactArgs {
 pub fn parse(args: Vec<OsString>) -> Result<ContactArgs, Failure> {
     let mut options = ContactOptions::default();
     let (mut atoms, mut json, mut timing) = (false, false, false);
-    let mut rest = Vec::new();
-    let mut it = args.into_iter();
-    while let Some(arg) = it.next() {
-        let Some(text) = arg.to_str().map(str::to_owned) else {
-            rest.push(arg);
-            continue;
-        };
-        if text == "--" {
-            rest.push(arg);
-            rest.extend(it.by_ref());
-            break;
+    let rest = crate::own_options::split(args, |o| {
+        match o.key {
+            "--probe" => options.probe = number(&o.value()?, "--probe", true)?,
+            "--max-edge-length" => options.max_edge_length = number(&o.value()?, "--max-edge-length", false)?,
+            "--sas-points" => options.sas_points = parse_count(&o.value()?, "--sas-points")?,
+            "--atoms" => atoms = o.flag().map(|()| true)?,
+            "--json" => json = o.flag().map(|()| true)?,
+            "--timing" => timing = o.flag().map(|()| true)?,
+            _ => return Ok(false),
         }
-        let (key, inline) = match text.split_once('=') {
-            Some((k, v)) if k.starts_with("--") => (k.to_owned(), Some(v.to_owned())),
-            _ => (text.clone(), None),
-        };
-        let mut value = |key: &str| -> Result<String, Failure> {
-            match &inline {
-                Some(v) => Ok(v.clone()),
-                None => it
-                    .next()
-                    .and_then(|v| v.to_str().map(str::to_owned))
-                    .ok_or_else(|| Failure::Usage(format!("{key} needs a value"))),
-            }
-        };
-        match key.as_str() {
-            "--probe" => options.probe = number(&value("--probe")?, "--probe", true)?,
-            "--max-edge-length" => {
-                options.max_edge_length = number(&value(&key)?, "--max-edge-length", false)?
-            }
-            "--sas-points" => options.sas_points = parse_count(&value(&key)?, "--sas-points")?,
-            "--atoms" | "--json" | "--timing" if inline.is_some() => {
-                return Err(Failure::Usage(format!("{key} takes no value")))
-            }
-            "--atoms" => atoms = true,
-            "--json" => json = true,
-            "--timing" => timing = true,
-            _ => rest.push(arg),
-        }
-    }
+        Ok(true)
+    })?;
     let run = parse_run(rest, Kind::Contacts)?;
     Ok(ContactArgs { run, options, atoms, json, timing })
 }

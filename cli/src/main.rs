@@ -24,6 +24,7 @@ mod json;
 mod mesh;
 mod mesh_io;
 mod output;
+mod own_options;
 mod picture;
 mod png;
 mod progress;

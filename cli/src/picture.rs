@@ -39,40 +39,19 @@ pub struct PictureArgs {
 /// `[--view x|y|z|iso]`, then the options of `parse_run` (`--ball`, `-o`, resolution).
 pub fn parse(args: Vec<OsString>) -> Result<PictureArgs, Failure> {
     let mut view = View::default();
-    let mut rest = Vec::new();
-    let mut it = args.into_iter();
-    while let Some(arg) = it.next() {
-        let Some(text) = arg.to_str().map(str::to_owned) else {
-            rest.push(arg);
-            continue;
-        };
-        if text == "--" {
-            rest.push(arg);
-            rest.extend(it.by_ref());
-            break;
+    let rest = crate::own_options::split(args, |o| {
+        if o.key != "--view" {
+            return Ok(false);
         }
-        let value = if text == "--view" {
-            it.next()
-                .and_then(|v| v.to_str().map(str::to_owned))
-                .ok_or_else(|| Failure::Usage("--view needs a value".into()))?
-        } else if let Some(v) = text.strip_prefix("--view=") {
-            v.to_owned()
-        } else {
-            rest.push(arg);
-            continue;
-        };
-        view = match value.as_str() {
+        view = match o.value()?.as_str() {
             "x" => View::X,
             "y" => View::Y,
             "z" => View::Z,
             "iso" => View::Iso,
-            other => {
-                return Err(Failure::Usage(format!(
-                    "--view `{other}`: expected x, y, z or iso"
-                )))
-            }
+            other => return Err(Failure::Usage(format!("--view `{other}`: expected x, y, z or iso"))),
         };
-    }
+        Ok(true)
+    })?;
     let run = parse_run(rest, Kind::Picture)?;
     match &run.mesh.output {
         None => {
