@@ -1,52 +1,14 @@
 //! End-to-end tests of `evd mesh` and `evd stats --measure`: the files parse back, their
 //! counts match, and what they hold agrees with the library's measures.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod common;
 
+use common::{crambin_balls, evd, ok, temp, CRAMBIN};
 use evd::geometry::edge_polyline;
 use evd::{Ball, Bound, Diagram, Options, Resolution};
 
-fn evd(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_evd"))
-        .args(args)
-        .output()
-        .expect("run evd")
-}
-
-fn ok(o: &Output) {
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
-/// A fresh path under the target's temporary directory.
-fn temp(name: &str) -> PathBuf {
-    static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("mesh-{}-{n}-{name}", std::process::id()))
-}
-
 fn crambin() -> (String, Vec<Ball>) {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/1crn.xyzr").to_owned();
-    let text = std::fs::read_to_string(&path).unwrap();
-    (path, parse_balls(&text))
-}
-
-fn parse_balls(text: &str) -> Vec<Ball> {
-    text.lines()
-        .map(|l| l.split('#').next().unwrap().trim())
-        .filter(|l| !l.is_empty())
-        .map(|l| {
-            let v: Vec<f64> = l.split_whitespace().map(|w| w.parse().unwrap()).collect();
-            Ball::new([v[0], v[1], v[2]], v[3])
-        })
-        .collect()
+    (CRAMBIN.to_owned(), crambin_balls())
 }
 
 /// `n` random balls in a cube of side 12, radii in [1, 2) (a small linear congruential

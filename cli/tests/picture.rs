@@ -3,51 +3,12 @@
 //! region's mesh); a `.png` output is an 800 × 800 PNG of that same SVG with a drawing on it;
 //! usage errors exit 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod common;
 
+use common::{crambin_balls, evd, ok, temp, CRAMBIN};
 use evd::geometry::edge_polyline;
 use evd::{Ball, Bound, Diagram, Options, Resolution};
 use resvg::tiny_skia::{Pixmap, Transform};
-
-fn evd(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_evd"))
-        .args(args)
-        .output()
-        .expect("run evd")
-}
-
-fn ok(o: &Output) {
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
-fn temp(name: &str) -> PathBuf {
-    static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("picture-{}-{n}-{name}", std::process::id()))
-}
-
-const CRAMBIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../data/1crn.xyzr");
-
-fn crambin() -> Vec<Ball> {
-    std::fs::read_to_string(CRAMBIN)
-        .unwrap()
-        .lines()
-        .map(|l| l.split('#').next().unwrap().trim())
-        .filter(|l| !l.is_empty())
-        .map(|l| {
-            let v: Vec<f64> = l.split_whitespace().map(|w| w.parse().unwrap()).collect();
-            Ball::new([v[0], v[1], v[2]], v[3])
-        })
-        .collect()
-}
 
 /// The resolution `--max-edge-length 0.5 --bound 30` gives: the bound is centred at the
 /// centre of the balls' bounding box.
@@ -116,7 +77,7 @@ fn points_in_view(svg: &str) -> usize {
 
 #[test]
 fn edges_one_polyline_per_run_inside_the_bound() {
-    let balls = crambin();
+    let balls = crambin_balls();
     let d = Diagram::build(&balls, &Options::default()).unwrap();
     let res = resolution(&balls);
     let polylines: Vec<Vec<[f64; 3]>> = (0..d.edges().len())
@@ -145,7 +106,7 @@ fn edges_one_polyline_per_run_inside_the_bound() {
 
 #[test]
 fn ball_one_polygon_per_triangle() {
-    let balls = crambin();
+    let balls = crambin_balls();
     let d = Diagram::build(&balls, &Options::default()).unwrap();
     let res = resolution(&balls);
     for ball in [0usize, 10, 100] {
