@@ -107,10 +107,8 @@ impl BoxVisitor for FirstTouch<'_> {
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
     /// best point.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
-        if let Some((a, b)) = self.searched {
-            if lo.cmpge(a).all() && hi.cmple(b).all() {
-                return false;
-            }
+        if self.searched.is_some_and(|done| box_within((lo, hi), done)) {
+            return false;
         }
         let center = (lo + hi) / 2.0;
         let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
@@ -189,14 +187,18 @@ pub(crate) fn first_touch(
     let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
     v.searched = scene.grid.search_boxes(Some((origin - half, origin + half)), &mut v);
     let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-    let inside = |(a, b): (DVec3, DVec3), (c, d): (DVec3, DVec3)| a.cmpge(c).all() && b.cmple(d).all();
     match (arc, v.searched) {
-        (Some(arc), Some(done)) if inside(arc, done) => {}
+        (Some(arc), Some(done)) if box_within(arc, done) => {}
         _ => {
             scene.grid.search_boxes(arc, &mut v);
         }
     }
     v.best
+}
+
+/// Whether the box `inner` (lo, hi) lies within the box `outer`.
+fn box_within(inner: (DVec3, DVec3), outer: (DVec3, DVec3)) -> bool {
+    inner.0.cmpge(outer.0).all() && inner.1.cmple(outer.1).all()
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
