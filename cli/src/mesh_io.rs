@@ -117,13 +117,7 @@ pub fn write_triangles(
             Ok(())
         }
         Format::Ply => {
-            writeln!(out, "ply\nformat ascii 1.0")?;
-            comments(out, "comment ", notes)?;
-            writeln!(out, "element vertex {}", t.vertices.len())?;
-            writeln!(
-                out,
-                "property double x\nproperty double y\nproperty double z"
-            )?;
+            ply_vertex_header(out, notes, t.vertices.len())?;
             writeln!(out, "element face {}", t.triangles.len())?;
             writeln!(out, "property list uchar uint vertex_indices")?;
             writeln!(out, "property uint diagram_face\nend_header")?;
@@ -138,6 +132,15 @@ pub fn write_triangles(
             Ok(())
         }
     }
+}
+
+/// The start of a PLY header: magic, format, the notes as comments, and `count` vertices of
+/// three doubles each.
+fn ply_vertex_header(out: &mut dyn Write, notes: &[String], count: usize) -> io::Result<()> {
+    writeln!(out, "ply\nformat ascii 1.0")?;
+    comments(out, "comment ", notes)?;
+    writeln!(out, "element vertex {count}")?;
+    writeln!(out, "property double x\nproperty double y\nproperty double z")
 }
 
 /// Writes `p` in `format`: OBJ `l` lines (one per edge), PLY `edge` elements (one per
@@ -165,13 +168,7 @@ pub fn write_polylines(
             Ok(())
         }
         Format::Ply => {
-            writeln!(out, "ply\nformat ascii 1.0")?;
-            comments(out, "comment ", notes)?;
-            writeln!(out, "element vertex {}", p.vertices.len())?;
-            writeln!(
-                out,
-                "property double x\nproperty double y\nproperty double z"
-            )?;
+            ply_vertex_header(out, notes, p.vertices.len())?;
             writeln!(out, "element edge {}", p.segments())?;
             writeln!(out, "property uint vertex1\nproperty uint vertex2")?;
             writeln!(out, "property uint diagram_edge\nend_header")?;
