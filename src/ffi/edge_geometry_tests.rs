@@ -2,6 +2,7 @@
 
 use std::ptr;
 
+use super::tests::seven;
 use super::*;
 use crate::geometry::ConicKind;
 use crate::{Ball, Bound, Diagram, EdgeKind, Options, Resolution};
@@ -11,15 +12,7 @@ use evd_status::*;
 fn scenes() -> Vec<Vec<evd_ball>> {
     let b = |x, y, z, r| evd_ball { x, y, z, r };
     vec![
-        vec![
-            b(0.0, 0.0, 0.0, 1.0),
-            b(4.1, 0.3, -0.2, 1.2),
-            b(0.2, 3.9, 0.4, 0.8),
-            b(-0.3, 0.1, 4.2, 1.1),
-            b(3.2, 2.9, 3.1, 0.9),
-            b(-3.7, 2.2, 1.3, 1.3),
-            b(1.9, -3.4, 2.6, 0.7),
-        ],
+        seven(),
         vec![
             b(-3.0, 0.0, 0.0, 2.5),
             b(3.0, 0.0, 0.0, 2.5),

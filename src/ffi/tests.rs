@@ -17,8 +17,9 @@ fn ball(x: f64, y: f64, z: f64, r: f64) -> evd_ball {
     evd_ball { x, y, z, r }
 }
 
-/// Seven balls of unequal radii in general position (several vertices).
-fn seven() -> Vec<evd_ball> {
+/// Seven balls of unequal radii in general position (several vertices); the other C API test
+/// modules use them too.
+pub(super) fn seven() -> Vec<evd_ball> {
     vec![
         ball(0.0, 0.0, 0.0, 1.0),
         ball(4.1, 0.3, -0.2, 1.2),
