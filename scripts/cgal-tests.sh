@@ -147,10 +147,16 @@ case "$soname" in
     *) bad "SONAME is not libevd.so.$major" ;;
 esac
 
+# Configures and builds examples/$1 against the install, as a user's project would
+# (find_package(evd CONFIG REQUIRED)), into $WORK/$1; the log is $WORK/$1.log.
+build_example() {
+    cmake -S "examples/$1" -B "$WORK/$1" -DCMAKE_PREFIX_PATH="$PREFIX" \
+        -DCMAKE_BUILD_TYPE=Release >"$WORK/$1.log" 2>&1 &&
+        cmake --build "$WORK/$1" >>"$WORK/$1.log" 2>&1
+}
+
 # consumer example: find_package(evd CONFIG REQUIRED) against the install
-if cmake -S examples/consumer -B "$WORK/consumer" -DCMAKE_PREFIX_PATH="$PREFIX" \
-        -DCMAKE_BUILD_TYPE=Release >"$WORK/consumer.log" 2>&1 &&
-   cmake --build "$WORK/consumer" >>"$WORK/consumer.log" 2>&1; then
+if build_example consumer; then
     ok "examples/consumer configures (find_package(evd CONFIG REQUIRED)) and builds"
     grep -- "found evd" "$WORK/consumer.log" | sed 's/^/  /'
     needed=$(readelf -d "$WORK/consumer/app" | grep NEEDED | grep -o 'libevd[^]]*')
@@ -170,9 +176,7 @@ else
 fi
 
 # contacts example: the same find_package(evd CONFIG REQUIRED) build; 10 `i j area` lines on 1crn
-if cmake -S examples/contacts -B "$WORK/contacts" -DCMAKE_PREFIX_PATH="$PREFIX" \
-        -DCMAKE_BUILD_TYPE=Release >"$WORK/contacts.log" 2>&1 &&
-   cmake --build "$WORK/contacts" >>"$WORK/contacts.log" 2>&1; then
+if build_example contacts; then
     ok "examples/contacts configures (find_package(evd CONFIG REQUIRED)) and builds"
     if out=$("$WORK/contacts/contacts" "$ROOT/data/1crn.xyzr" 2>"$WORK/contacts.err"); then
         lines=$(printf '%s\n' "$out" | grep -cE '^[0-9]+ [0-9]+ [0-9]+\.[0-9]+$')
@@ -189,9 +193,7 @@ fi
 # C++ example: find_package(evd CONFIG REQUIRED) from a CXX-only project; on 1crn 10 lines
 # `ball neighbours volume area bounded|clipped`, most neighbours first, then the summary
 # `# balls 327 faces F neighbours S`
-if cmake -S examples/cpp -B "$WORK/cpp" -DCMAKE_PREFIX_PATH="$PREFIX" \
-        -DCMAKE_BUILD_TYPE=Release >"$WORK/cpp.log" 2>&1 &&
-   cmake --build "$WORK/cpp" >>"$WORK/cpp.log" 2>&1; then
+if build_example cpp; then
     ok "examples/cpp (C++17) configures (find_package(evd CONFIG REQUIRED)) and builds"
     if out=$("$WORK/cpp/neighbours" "$ROOT/data/1crn.xyzr" 2>"$WORK/cpp.err"); then
         check_cpp_neighbours "$out"
