@@ -59,6 +59,10 @@ impl Dyadic {
         Dyadic { mantissa: a - b, exponent }
     }
 
+    pub fn neg(&self) -> Dyadic {
+        Dyadic { mantissa: -&self.mantissa, exponent: self.exponent }
+    }
+
     pub fn mul(&self, other: &Dyadic) -> Dyadic {
         Dyadic { mantissa: &self.mantissa * &other.mantissa, exponent: self.exponent + other.exponent }
     }

@@ -35,7 +35,7 @@ fn eta(a: &Event, b: &Event) -> Dyadic {
 }
 
 fn lower(v: &Event) -> Event {
-    [v[0].clone(), v[1].clone(), v[2].clone(), Dyadic::zero().sub(&v[3])]
+    [v[0].clone(), v[1].clone(), v[2].clone(), v[3].neg()]
 }
 
 fn det3(m: [[&Dyadic; 3]; 3]) -> Dyadic {
@@ -52,8 +52,7 @@ fn without<'a>(rows: &'a [Event; 3], k: usize) -> [[&'a Dyadic; 3]; 3] {
 /// n with n·x = det[r_0; r_1; r_2; x] (as `minkowski::cross4`).
 fn cross4(rows: &[Event; 3]) -> Event {
     let minor = |k: usize| det3(without(rows, k));
-    let neg = |d: Dyadic| Dyadic::zero().sub(&d);
-    [neg(minor(0)), minor(1), neg(minor(2)), minor(3)]
+    [minor(0).neg(), minor(1), minor(2).neg(), minor(3)]
 }
 
 /// A root of a σ² + 2 b σ + c = 0: σ = (-b + sign √Δ) / a, or -c / (2 b) when a = 0.
@@ -108,7 +107,7 @@ impl Line {
             }
             Root::Quadratic { plus } => {
                 let alpha = self.a.mul(p).sub(&self.b.mul(q));
-                let beta = if plus { q.clone() } else { Dyadic::zero().sub(q) };
+                let beta = if plus { q.clone() } else { q.neg() };
                 times(self.a.sign(), sign_with_root(&alpha, &beta, &self.disc))
             }
         }
