@@ -45,6 +45,7 @@ mod options;
 pub mod predicates;
 mod progress;
 mod search;
+mod spatial_order;
 mod splitmix;
 mod tangent;
 mod edge_frame;

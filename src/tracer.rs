@@ -27,6 +27,7 @@ use crate::missing_faces::free_unknown_pairs;
 use crate::options::Options;
 use crate::progress::{Reporter, Stage};
 use crate::search::{confirmed_touch, Scene};
+use crate::spatial_order::SpatialOrder;
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
@@ -36,10 +37,14 @@ mod index;
 mod triangles;
 
 /// The diagram of `balls`, with the stages and the work done reported to `progress`.
-pub(crate) fn build(balls: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
+pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
-    let hidden_by = find_hidden(balls, options.grid_cell);
-    let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[i as usize].is_none()).collect();
+    let hidden_by = find_hidden(input, options.grid_cell);
+    // From here on balls are numbered in space-filling-curve order, until `restore`.
+    let order = SpatialOrder::of(input);
+    let internal = order.balls(input);
+    let balls = &internal[..];
+    let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[order.input(i) as usize].is_none()).collect();
     let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
     let scene = Scene {
         events: balls.iter().map(event).collect(),
@@ -68,7 +73,9 @@ pub(crate) fn build(balls: &[Ball], options: &Options, progress: &mut Reporter) 
     // the scene go first.
     let traced = tracer.into_traced();
     drop(scene);
-    Ok(assemble(balls, &hidden_by, traced))
+    drop(internal);
+    let traced = order.restore(traced, input);
+    Ok(assemble(input, &hidden_by, traced))
 }
 
 /// The grid over the visible centres, and the scale of tolerances (twice the largest distance

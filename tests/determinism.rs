@@ -267,3 +267,45 @@ fn relabel_detects_a_changed_diagram() {
     let kinds: BTreeSet<u8> = reference.edges().iter().map(|e| e.kind as u8).collect();
     assert!(kinds.contains(&(EdgeKind::Segment as u8)));
 }
+
+/// Balls snapped to a coarse grid meet ties (five balls on one sphere, four around one edge)
+/// that the tracer breaks by ball number, and some builds fail as degenerate. The tracer numbers
+/// balls by position, not input order, so a permutation changes neither the outcome nor, when
+/// it builds, the diagram.
+#[test]
+fn permuted_input_gives_the_same_outcome_where_ties_are_broken() {
+    let (mut built, mut failed) = (0, 0);
+    for seed in 0..24u64 {
+        let mut rng = Rng::new(1000 + seed);
+        let snap = |x: f64| (x * 2.0).round() / 2.0;
+        let balls: Vec<Ball> = molecular_balls(&mut rng, 40)
+            .iter()
+            .map(|b| Ball::new(b.center.map(snap), if b.radius < 1.55 { 1.25 } else { 1.75 }))
+            .collect();
+        let reference = Diagram::build(&balls, &Options::default());
+        let me = reference.as_ref().map(|d| relabel(d, &identity(balls.len()), d, 0.0).unwrap());
+        for round in 0..3 {
+            let mut perm = identity(balls.len());
+            for i in (1..perm.len()).rev() {
+                perm.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+            }
+            let permuted: Vec<Ball> = perm.iter().map(|&p| balls[p]).collect();
+            let name = format!("seed {seed}, permutation {round}");
+            match (&reference, Diagram::build(&permuted, &Options::default())) {
+                (Ok(r), Ok(d)) => {
+                    let again = relabel(&d, &perm, r, 1e-9).unwrap_or_else(|e| panic!("{name}: {e}"));
+                    assert_same(&name, "snapped", me.as_ref().unwrap(), &again);
+                }
+                (Err(a), Err(b)) => assert_eq!(std::mem::discriminant(a), std::mem::discriminant(&b), "{name}"),
+                (a, b) => panic!("{name}: the input order builds {}, the permuted one {}", a.is_ok(), b.is_ok()),
+            }
+        }
+        if reference.is_ok() {
+            built += 1;
+        } else {
+            failed += 1;
+        }
+    }
+    eprintln!("snapped sets: {built} built, {failed} degenerate");
+    assert!(built >= 6, "only {built} of 24 snapped sets built: the test would check little");
+}

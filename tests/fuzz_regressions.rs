@@ -132,12 +132,12 @@ fn near_duplicate_line_on_an_ellipse() {
 }
 
 #[test]
-#[ignore = "three balls within 2e-12 of each other, nearly internally tangent: a Closed edge [0,1,2] whose trisector does not cross the centre plane (checker)"]
 fn near_duplicate_triple_closed_edge() {
     // crash-0480c768, minimized to 3 balls. Ball 2 contains balls 0 and 1 up to rounding
     // (|dc| = dr = 1e-12 and 2e-12); none is hidden.
-    // checker: edge 0 [0, 1, 2] Closed: the trisector of its gates does not cross their centre
-    // plane (no such edge).
+    // checker, while balls were traced in input order: edge 0 [0, 1, 2] Closed: the trisector
+    // of its gates does not cross their centre plane (no such edge). It passes since the tracer
+    // numbers balls by position, which changed the order of its walks; nothing was fixed for it.
     let balls = [
         Ball::new([-3.83364595715575, 3.575826337218583, 3.8957121919698103], 1.8929590388480941),
         Ball::new([-3.83364595715475, 3.575826337218583, 3.89571219196781], 1.8929590388490942),
@@ -238,11 +238,13 @@ fn random_five_balls_missing_face() {
 }
 
 #[test]
-#[ignore = "core bug, 0.001-grid input (5 balls): balls 1 and 3 share a face (a point between them is free) but the diagram has none; their centres are farther apart than the missing-face pass looks (r1 + r3 + 2 r_max)"]
 fn grid001_five_balls_missing_face() {
     // Kind Grid001, minimized to 5 balls.
-    // checker: pair [1, 3]: the point [-0.440, 0.388, -1.195] between them is nearer to them
-    // (distance 2.02) than to any other ball, but they share no face.
+    // checker, while balls were traced in input order: pair [1, 3]: the point [-0.440, 0.388,
+    // -1.195] between them is nearer to them (distance 2.02) than to any other ball, but they
+    // share no face. Their centres are farther apart than the missing-face pass looks
+    // (r1 + r3 + 2 r_max). It passes since the tracer numbers balls by position: a walk from
+    // another ball now finds the face. That reach of the missing-face pass is unchanged.
     let balls = [
         Ball::new([0.842, 2.525, -2.469], 0.232),
         Ball::new([0.86, 2.2520000000000002, -1.9100000000000001], 0.364),

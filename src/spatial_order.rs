@@ -1,0 +1,156 @@
+//! The order in which the tracer numbers the balls: along a Morton (Z-order) curve.
+//!
+//! The tracer reads a ball's event, its face flag and the grid entries of its neighbours for
+//! every edge it follows, and it follows edges from vertex to vertex through space. Numbered in
+//! input order, balls near each other in space can be far apart in memory, so at 10⁵–10⁶ balls
+//! in random order nearly every such read misses the cache. Numbered along a Z-order curve,
+//! neighbours in space are neighbours in memory. (Sorting the input file this way made the build
+//! of 3·10⁵ random balls 17 % faster.)
+//!
+//! The tracer works on the renumbered balls; its records are turned back into input numbering
+//! before the output is assembled ([`SpatialOrder::restore`]), with every vertex solved again
+//! from its balls in input order, so that the output is the one the input order would give.
+//! Ties in the Morton code fall back on the input index: identical balls keep their input order,
+//! and with it the rule that the first of a group of duplicates stays visible.
+
+use crate::assemble::Traced;
+use crate::ball::Ball;
+use crate::minkowski::event;
+use crate::tangent;
+use glam::DVec4;
+
+/// Bits per axis of the Morton code: 3 × 21 = 63 bits.
+const BITS: u32 = 21;
+
+/// A renumbering of the balls: `to_input[i]` is the input index of internal ball `i`.
+pub(crate) struct SpatialOrder {
+    to_input: Vec<u32>,
+}
+
+impl SpatialOrder {
+    /// The Z-order of the ball centres over their bounding box.
+    pub fn of(balls: &[Ball]) -> SpatialOrder {
+        let (lo, hi) = balls.iter().fold(([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]), |(lo, hi), b| {
+            (std::array::from_fn(|k| lo[k].min(b.center[k])), std::array::from_fn(|k| hi[k].max(b.center[k])))
+        });
+        let cells = ((1u64 << BITS) - 1) as f64;
+        let scale: [f64; 3] = std::array::from_fn(|k| if hi[k] > lo[k] { cells / (hi[k] - lo[k]) } else { 0.0 });
+        let mut keyed: Vec<(u64, u32)> = balls
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let cell = |k: usize| (((b.center[k] - lo[k]) * scale[k]) as u64).min(cells as u64);
+                (spread(cell(0)) | spread(cell(1)) << 1 | spread(cell(2)) << 2, i as u32)
+            })
+            .collect();
+        keyed.sort_unstable();
+        SpatialOrder { to_input: keyed.into_iter().map(|(_, i)| i).collect() }
+    }
+
+    /// The balls in internal order.
+    pub fn balls(&self, balls: &[Ball]) -> Vec<Ball> {
+        self.to_input.iter().map(|&i| balls[i as usize]).collect()
+    }
+
+    /// Input index of internal ball `i`.
+    #[inline]
+    pub fn input(&self, i: u32) -> u32 {
+        self.to_input[i as usize]
+    }
+
+    /// The tracer's records in input numbering: ball indices mapped back and sorted again, and
+    /// each vertex solved again from its balls in input order, which is what sets its sphere
+    /// label and, to the last bit, its centre and radius. The slots (edges by vertex position)
+    /// are dropped: they follow the internal order of a vertex's balls, and the output does not
+    /// use them.
+    pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
+        let Traced { vertices, slots, edges, vertexless, edgeless_faces } = traced;
+        drop(slots);
+        let mut vertices = vertices;
+        for v in &mut vertices {
+            v.balls = sorted(v.balls.map(|b| self.input(b)));
+            resolve_in_input_order(v, balls);
+        }
+        let mut edges = edges;
+        for e in &mut edges {
+            e.gates = sorted(e.gates.map(|b| self.input(b)));
+        }
+        Traced {
+            vertices,
+            slots: Vec::new(),
+            edges,
+            vertexless: vertexless.into_iter().map(|(g, closed)| (sorted(g.map(|b| self.input(b))), closed)).collect(),
+            edgeless_faces: edgeless_faces.into_iter().map(|p| sorted(p.map(|b| self.input(b)))).collect(),
+        }
+    }
+}
+
+/// Solves the vertex's four balls (input indices, ascending) again and takes the root nearest
+/// its traced sphere: the label and the numbers a build in input order would have given. When
+/// the solver in this order finds fewer roots than it found in the tracer's (a rounding-level
+/// difference on nearly dependent balls), the traced values stay.
+fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
+    let traced = DVec4::new(v.center[0], v.center[1], v.center[2], v.radius);
+    let Some(solution) = tangent::solve(v.balls.map(|b| event(&balls[b as usize])), true) else { return };
+    let nearest = solution
+        .roots
+        .iter()
+        .enumerate()
+        .min_by(|a, b| (*a.1 - traced).length_squared().total_cmp(&(*b.1 - traced).length_squared()));
+    let Some((label, root)) = nearest else { return };
+    if solution.roots.len() == 1 && v.sphere == 1 {
+        return; // the twin of a sphere this order does not separate: keep the tracer's
+    }
+    v.sphere = label as u8;
+    v.center = [root.x, root.y, root.z];
+    v.radius = root.w;
+}
+
+fn sorted<const N: usize>(mut a: [u32; N]) -> [u32; N] {
+    a.sort_unstable();
+    a
+}
+
+/// The bits of `v` (below 2^21) spread to every third bit.
+fn spread(v: u64) -> u64 {
+    let mut x = v & 0x1f_ffff;
+    x = (x | x << 32) & 0x1f_0000_0000_ffff;
+    x = (x | x << 16) & 0x1f_0000_ff00_00ff;
+    x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
+    x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
+    x = (x | x << 2) & 0x1249_2492_4924_9249;
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_puts_each_bit_three_apart() {
+        for bit in 0..BITS {
+            assert_eq!(spread(1 << bit), 1 << (3 * bit));
+        }
+        assert_eq!(spread(0x1f_ffff).count_ones(), BITS);
+    }
+
+    #[test]
+    fn nearby_balls_get_nearby_numbers_and_duplicates_keep_input_order() {
+        // Two clusters far apart, interleaved in input order, and a duplicated ball.
+        let mut balls = Vec::new();
+        for i in 0..20 {
+            let x = if i % 2 == 0 { 0.0 } else { 100.0 };
+            balls.push(Ball::new([x + (i / 2) as f64 * 0.1, 0.0, 0.0], 1.0));
+        }
+        balls.push(balls[4]);
+        let order = SpatialOrder::of(&balls);
+        let internal = order.balls(&balls);
+        let first_cluster = internal.iter().take_while(|b| b.center[0] < 50.0).count();
+        assert_eq!(first_cluster, 11, "the near cluster (with the duplicate) comes first, unbroken");
+        let at = |input: u32| order.to_input.iter().position(|&i| i == input).unwrap();
+        assert_eq!(at(20), at(4) + 1, "a duplicate follows its original");
+        let mut seen = order.to_input.clone();
+        seen.sort_unstable();
+        assert!(seen.iter().enumerate().all(|(k, &i)| k as u32 == i), "a permutation");
+    }
+}
