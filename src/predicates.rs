@@ -128,6 +128,37 @@ pub fn first_along_edge(m_a: f64, ball_a: u32, m_b: f64, ball_b: u32) -> Orderin
     }
 }
 
+/// Relative gap between two touch parameters within which [`first_along_edge_near_ties`] asks
+/// the exact predicate: about 10⁷ units in the last place, far above the rounding of a
+/// well-conditioned touch and far below the gap between touches of different vertices in
+/// molecular input. It is a filter chosen by those scales, not a proven bound on the error of m.
+const NEAR_TIE: f64 = 1e-9;
+
+/// [`first_along_edge`], with near ties decided exactly. Ball `a` touches first when it reaches
+/// into the tangent sphere of the gates and ball `b` at b's touch (ahead of an empty start
+/// sphere, a ball inside that sphere entered before it): `side_of_b_sphere` answers that from
+/// the input doubles, as [`side_of_tangent_sphere`] does (`Greater`: a reaches in). It is called
+/// only when the two parameters are within [`NEAR_TIE`] of each other and the balls differ;
+/// `Equal` (five balls on one sphere) falls back on the ball order, `None` on floating point.
+pub fn first_along_edge_near_ties(
+    m_a: f64,
+    ball_a: u32,
+    m_b: f64,
+    ball_b: u32,
+    side_of_b_sphere: impl FnOnce() -> Option<Ordering>,
+) -> Ordering {
+    let near = (m_a - m_b).abs() <= NEAR_TIE * m_a.abs().max(m_b.abs());
+    if ball_a == ball_b || !near {
+        return first_along_edge(m_a, ball_a, m_b, ball_b);
+    }
+    match side_of_b_sphere() {
+        Some(Ordering::Greater) => Ordering::Less,
+        Some(Ordering::Less) => Ordering::Greater,
+        Some(Ordering::Equal) => ball_a.cmp(&ball_b),
+        None => first_along_edge(m_a, ball_a, m_b, ball_b),
+    }
+}
+
 /// Whether the frame's tangent direction leaves the start ball's cone, i.e. moving along it makes
 /// the start ball farther than the gates. `rate` is eta(T, w_gate - w_start).
 #[inline]
@@ -220,6 +251,24 @@ mod tests {
         }
         assert!(plain_wrong > 100, "{cases} cases, plain test wrong in {plain_wrong}");
         eprintln!("{cases} cases ({tangent} exactly tangent): plain floating point wrong in {plain_wrong}");
+    }
+
+    #[test]
+    fn near_ties_are_decided_by_the_exact_side_and_clear_gaps_by_the_parameters() {
+        let never = || -> Option<Ordering> { panic!("the exact predicate was asked about a clear gap") };
+        assert_eq!(first_along_edge_near_ties(3.0, 7, 1.0, 2, never), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(1.0, 7, 3.0, 2, never), Ordering::Greater);
+        // The same ball twice (its two touches) is ordered by the parameters alone.
+        assert_eq!(first_along_edge_near_ties(1.0, 7, 1.0 + 1e-15, 7, never), Ordering::Greater);
+        // Within the band the exact answer wins over the parameters, whichever way they lean.
+        let m = 2.0;
+        let close = m * (1.0 + 1e-12);
+        assert_eq!(first_along_edge_near_ties(m, 4, close, 9, || Some(Ordering::Greater)), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, || Some(Ordering::Less)), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(close, 9, m, 4, || Some(Ordering::Equal)), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, || None), Ordering::Less);
+        // Just outside the band the parameters decide.
+        assert_eq!(first_along_edge_near_ties(m * (1.0 + 3e-9), 4, m, 9, never), Ordering::Less);
     }
 
     #[test]
