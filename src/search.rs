@@ -140,7 +140,10 @@ impl BoxVisitor for FirstTouch<'_> {
         for t in &self.buf {
             let better = match &self.best {
                 None => true,
-                Some(b) => predicates::first_along_edge(t.m, ball, b.touch.m, b.ball) == Ordering::Less,
+                Some(b) => {
+                    let side = || self.side_of_sphere(b, ball);
+                    predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, side) == Ordering::Less
+                }
             };
             if better {
                 self.best = Some(Hit { ball, touch: *t });
@@ -152,6 +155,30 @@ impl BoxVisitor for FirstTouch<'_> {
                 }
             }
         }
+    }
+}
+
+impl FirstTouch<'_> {
+    /// The gate balls, when the frame's gates are balls (a walk on a face uses a virtual third).
+    fn gate_balls(&self) -> Option<[u32; 3]> {
+        let gates: [u32; 3] = self.exclude.get(..3)?.try_into().ok()?;
+        let events = self.frame.gates();
+        (0..3).all(|k| events[k] == self.scene.events[gates[k] as usize]).then_some(gates)
+    }
+
+    /// Where `ball` is relative to the tangent sphere of the gates and `hit`'s ball at its touch,
+    /// decided exactly ([`predicates::side_of_tangent_sphere`]); `None` without gate balls.
+    fn side_of_sphere(&self, hit: &Hit, ball: u32) -> Option<Ordering> {
+        let gates = self.gate_balls()?;
+        let mut quad = [gates[0], gates[1], gates[2], hit.ball];
+        quad.sort_unstable();
+        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        let as_ball = |b: u32| {
+            let e = self.scene.events[b as usize];
+            crate::ball::Ball::new([e.x, e.y, e.z], -e.w)
+        };
+        let four = quad.map(as_ball);
+        predicates::side_of_tangent_sphere([&four[0], &four[1], &four[2], &four[3]], solution.label_of(hit.touch.point), &as_ball(ball))
     }
 }
 
@@ -239,3 +266,7 @@ pub(crate) fn confirmed_touch(
         detail: format!("the solver refutes every ball touching the edge of balls {gates:?}"),
     })
 }
+
+#[cfg(test)]
+#[path = "search_near_ties.rs"]
+mod near_ties;
