@@ -11,6 +11,11 @@ use glam::{DVec3, DVec4};
 /// How many times the far sphere's radius may double while some ball still reaches into it.
 const MAX_DOUBLINGS: u32 = 40;
 
+/// How far inside the grid search's limit, relative to the sizes in play, a hint must lie to be
+/// trusted as one the search would visit: far above the rounding of cell bounds, far below the
+/// distances that separate balls.
+const HINT_MARGIN: f64 = 1e-9;
+
 /// The event of an empty sphere tangent to the three gates on the side of `normal`, or `None`
 /// when the gates' centres are collinear (no such sphere family) or no empty one is found.
 pub(crate) fn far_point(scene: &Scene, gates: [u32; 3], normal: DVec3, extent: f64) -> Option<DVec4> {
@@ -100,7 +105,25 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 /// Whether no visible ball outside `own` reaches into the sphere `y` by more than `tolerance`.
 /// Only balls within t + r_max of its centre can, which bounds the grid search.
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
+    no_ball_reaches_into_hinted(scene, own, y, tolerance, std::iter::empty())
+}
+
+/// [`no_ball_reaches_into`], trying the visible balls `hints` before the grid search: a hint
+/// that reaches in and lies within the search's limit is one the search would meet, so the
+/// answer is the same, and cheaper when a hint is likely to reach in.
+pub(crate) fn no_ball_reaches_into_hinted(
+    scene: &Scene,
+    own: &[u32],
+    y: DVec4,
+    tolerance: f64,
+    hints: impl IntoIterator<Item = u32>,
+) -> bool {
     let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    for k in hints {
+        if probe.within_limit_and_reaches_in(k) {
+            return false;
+        }
+    }
     scene.grid.search(y.truncate(), &mut probe);
     !probe.found
 }
@@ -114,16 +137,36 @@ struct Intruder<'a> {
     found: bool,
 }
 
+impl Intruder<'_> {
+    /// The distance from the sphere's centre to ball k's, and how far outside the sphere the
+    /// ball stays (negative: it reaches in).
+    fn distance_and_gap(&self, k: u32) -> (f64, f64) {
+        let e = self.scene.events[k as usize];
+        let distance = (self.y.truncate() - e.truncate()).length();
+        (distance, distance + e.w - self.y.w)
+    }
+
+    fn reaches_in(&self, k: u32) -> bool {
+        !self.own.contains(&k) && self.distance_and_gap(k).1 < -self.tolerance
+    }
+
+    /// Whether ball k reaches in and its centre is within the limit, so that the grid search
+    /// surely visits it: a cell holding a point within the limit is within it too, and the
+    /// margin covers the rounding of the cells' bounds (about 1e-16 of the coordinates).
+    fn within_limit_and_reaches_in(&self, k: u32) -> bool {
+        let (distance, gap) = self.distance_and_gap(k);
+        let margin = HINT_MARGIN * (self.limit + self.y.truncate().abs().max_element());
+        !self.own.contains(&k) && distance <= self.limit - margin && gap < -self.tolerance
+    }
+}
+
 impl Visitor for Intruder<'_> {
     fn limit(&self) -> f64 {
         if self.found { -1.0 } else { self.limit }
     }
     fn visit(&mut self, k: u32) {
-        if self.found || self.own.contains(&k) {
-            return;
+        if !self.found {
+            self.found = self.reaches_in(k);
         }
-        let e = self.scene.events[k as usize];
-        let gap = (self.y.truncate() - e.truncate()).length() + e.w - self.y.w;
-        self.found = gap < -self.tolerance;
     }
 }

@@ -30,6 +30,7 @@ mod discovery;
 mod error;
 mod exact;
 mod exact_sphere;
+mod face_pairs;
 mod far;
 mod flat;
 pub mod geometry;

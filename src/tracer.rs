@@ -17,6 +17,7 @@ use crate::diagram::{Diagram, Edge, EdgeKind, Vertex, NONE};
 use crate::discovery::{first_along, walk, walk_from_face, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
+use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
 use crate::far::{far_point, in_plane_tangent_spheres, is_empty, no_ball_reaches_into};
 use crate::height_order::FarWalk;
@@ -30,7 +31,6 @@ use crate::search::{confirmed_touch, Scene};
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
-use std::collections::HashSet;
 
 mod index;
 mod triangles;
@@ -246,13 +246,12 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// Walks from the free bisector points of nearby pairs that share no traced face
     /// (`missing_faces.rs`), e.g. the two balls of a face bounded by one closed edge alone.
     fn discover_missing_faces(&mut self) -> Result<(), Error> {
-        let mut known: HashSet<[u32; 2]> = HashSet::new();
-        let mut edges_seen = 0;
-        note_face_pairs(&mut known, &self.traced, &mut edges_seen);
+        let mut known = FacePairs::default();
+        known.note(&self.traced);
         for (a, b, y) in free_unknown_pairs(self.scene, &known) {
             // An earlier walk of this loop may have traced this face already.
-            note_face_pairs(&mut known, &self.traced, &mut edges_seen);
-            if !known.contains(&[a, b]) {
+            known.note(&self.traced);
+            if !known.contains(a, b) {
                 let found = walk_from_face(self.scene, a, b, y)?;
                 self.take_found(a, found)?;
                 self.tick()?;
@@ -402,17 +401,6 @@ impl<'a, 'p> Tracer<'a, 'p> {
 /// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
 fn event_of(v: &Vertex) -> DVec4 {
     DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
-}
-
-/// Adds the ball pairs of the faces traced so far to `known`: those of the edges from index
-/// `edges_seen` on (then advanced), and of every vertex-less edge and edge-less face (few).
-fn note_face_pairs(known: &mut HashSet<[u32; 2]>, traced: &Traced, edges_seen: &mut usize) {
-    let new_edges = traced.edges[*edges_seen..].iter().map(|e| e.gates);
-    for [a, b, c] in new_edges.chain(traced.vertexless.keys().copied()) {
-        known.extend([[a, b], [a, c], [b, c]]);
-    }
-    known.extend(traced.edgeless_faces.iter().copied());
-    *edges_seen = traced.edges.len();
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
