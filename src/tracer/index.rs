@@ -4,6 +4,10 @@
 //! itself: 4 bytes per slot instead of the 24 of a `HashMap<([u32; 4], u8), u32>` entry, which
 //! held about a tenth of the build's peak memory. Only lookups and inserts are needed; the
 //! table's order never shows in the output.
+//!
+//! Beside each slot, one byte of its key's hash: a probe reads the vertex array (tens of MB,
+//! one cache and TLB miss per read) only when that byte matches, instead of at every occupied
+//! slot it passes (about three times per lookup at 1e5 balls).
 
 use crate::diagram::Vertex;
 
@@ -15,6 +19,8 @@ const MIN_SLOTS: usize = 64;
 pub(super) struct VertexIndex {
     /// Vertex ids, or EMPTY; the length is zero or a power of two.
     slots: Vec<u32>,
+    /// Per slot, the tag (top hash byte) of its vertex's key.
+    tags: Vec<u8>,
     len: usize,
 }
 
@@ -28,20 +34,23 @@ impl VertexIndex {
             self.grow(vertices);
         }
         let mask = self.slots.len() - 1;
-        let mut i = hash(balls, label) & mask;
+        let h = hash(balls, label);
+        let (mut i, tag) = (h & mask, tag_of(h));
         loop {
             match self.slots[i] {
                 EMPTY => {
                     self.slots[i] = new_id;
+                    self.tags[i] = tag;
                     self.len += 1;
                     return None;
                 }
-                id => {
+                id if self.tags[i] == tag => {
                     let v = &vertices[id as usize];
                     if v.balls == balls && v.sphere == label {
                         return Some(id);
                     }
                 }
+                _ => {}
             }
             i = (i + 1) & mask;
         }
@@ -50,14 +59,17 @@ impl VertexIndex {
     fn grow(&mut self, vertices: &[Vertex]) {
         let size = (2 * self.slots.len()).max(MIN_SLOTS);
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
+        self.tags = vec![0; size];
         let mask = size - 1;
         for id in old.into_iter().filter(|&id| id != EMPTY) {
             let v = &vertices[id as usize];
-            let mut i = hash(v.balls, v.sphere) & mask;
+            let h = hash(v.balls, v.sphere);
+            let mut i = h & mask;
             while self.slots[i] != EMPTY {
                 i = (i + 1) & mask;
             }
             self.slots[i] = id;
+            self.tags[i] = tag_of(h);
         }
     }
 }
@@ -71,6 +83,12 @@ fn hash(balls: [u32; 4], label: u8) -> usize {
         h = (h.rotate_left(5) ^ w as u64).wrapping_mul(K);
     }
     (h ^ (h >> 29) ^ (h >> 47)) as usize
+}
+
+/// The byte of a hash kept beside its slot: the top one, which the slot index (low bits) does
+/// not use.
+fn tag_of(h: usize) -> u8 {
+    (h as u64 >> 56) as u8
 }
 
 #[cfg(test)]
