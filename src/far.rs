@@ -105,27 +105,23 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 /// Whether no visible ball outside `own` reaches into the sphere `y` by more than `tolerance`.
 /// Only balls within t + r_max of its centre can, which bounds the grid search.
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
-    no_ball_reaches_into_hinted(scene, own, y, tolerance, std::iter::empty())
+    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    scene.grid.search(y.truncate(), &mut probe);
+    !probe.found
 }
 
-/// [`no_ball_reaches_into`], trying the visible balls `hints` before the grid search: a hint
-/// that reaches in and lies within the search's limit is one the search would meet, so the
-/// answer is the same, and cheaper when a hint is likely to reach in.
-pub(crate) fn no_ball_reaches_into_hinted(
+/// One of the visible balls `hints` that reaches into the sphere `y` as
+/// [`no_ball_reaches_into`] counts, and that its grid search would surely meet (well within its
+/// limit): when there is one, that answer is false; cheaper when a hint is likely to reach in.
+pub(crate) fn intruder_among(
     scene: &Scene,
     own: &[u32],
     y: DVec4,
     tolerance: f64,
     hints: impl IntoIterator<Item = u32>,
-) -> bool {
-    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
-    for k in hints {
-        if probe.within_limit_and_reaches_in(k) {
-            return false;
-        }
-    }
-    scene.grid.search(y.truncate(), &mut probe);
-    !probe.found
+) -> Option<u32> {
+    let probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    hints.into_iter().find(|&k| probe.within_limit_and_reaches_in(k))
 }
 
 struct Intruder<'a> {

@@ -7,40 +7,83 @@
 //! no other ball is as close, lies on their face; a walk from it finds an edge of that face.
 
 use crate::face_pairs::FacePairs;
-use crate::far::no_ball_reaches_into_hinted;
+use crate::far::{intruder_among, no_ball_reaches_into};
+use crate::flat::Flat;
+use crate::near_pairs::for_each_near_pair;
 use crate::grid::Visitor;
 use crate::search::Scene;
 use glam::DVec4;
 
 /// The pairs (a, b) of balls within `2 r_max` of touching, not in `known`, whose bisector point
 /// on the centre segment is free (no third ball reaches into its sphere), with that point; by
-/// a, then b in the grid's order.
+/// a, then b in the grid's order (the order of the walks from them, which shows in the output).
 ///
 /// Almost every candidate pair is rejected, nearly always by a face neighbour of a: the segment
 /// from a's centre to the point leaves a's region (star-shaped from its centre) through a face
 /// (a, k), and by the triangle inequality k is at least as close to the point as a. So the face
-/// neighbours of a and b are tried before the grid search.
+/// neighbours of a and b are tried before the grid search. The candidates come from a cell
+/// list (`near_pairs.rs`), a few more than needed; the few free ones are then kept and ordered
+/// by the grid's own search around a, which decides which pairs count.
 pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, u32, DVec4)> {
     let n = scene.events.len();
     let mut visible = vec![false; n];
     scene.visible.iter().for_each(|&k| visible[k as usize] = true);
     let neighbours = known.neighbours(n, |k| visible[k as usize]);
-    // neighbour_of[k] == a while a's pairs are sought and k is a's face neighbour.
+    // neighbour_of[k] == a while the pairs of a are looked at and k is a face neighbour of a.
     let mut neighbour_of = vec![u32::MAX; n];
-    let mut candidates = Vec::new();
-    let mut out = Vec::new();
-    for &a in &scene.visible {
-        neighbours.of(a as usize).iter().for_each(|&k| neighbour_of[k as usize] = a);
-        unknown_pairs_near(scene, a, &neighbour_of, &mut candidates);
-        for &b in &candidates {
-            let (ea, eb) = (scene.events[a as usize], scene.events[b as usize]);
-            if let Some(y) = bisector_point(ea, eb) {
-                let tolerance = 1e-12 * (y.w.abs() + (y.truncate() - ea.truncate()).length());
-                let hints = neighbours.of(a as usize).iter().chain(neighbours.of(b as usize)).copied();
+    let mut stamped = u32::MAX;
+    // The last ball that rejected a pair: the next pairs are near it, and it often rejects them.
+    let mut last = None;
+    let mut free = Vec::new();
+    for_each_near_pair(scene, |a, b| {
+        if a != stamped {
+            neighbours.of(a as usize).iter().for_each(|&k| neighbour_of[k as usize] = a);
+            stamped = a;
+        }
+        if neighbour_of[b as usize] == a {
+            return;
+        }
+        let (a, b) = (a.min(b), a.max(b));
+        if let Some(y) = free_bisector_point(scene, a, b, &neighbours, &mut last) {
+            free.push((a, b, y));
+        }
+    });
+    in_grid_order(scene, free, &neighbours, &mut neighbour_of)
+}
 
-                if no_ball_reaches_into_hinted(scene, &[a, b], y, -tolerance, hints) {
-                    out.push((a, b, y));
-                }
+/// The bisector point of a < b, if no third ball reaches into its sphere. The balls most likely
+/// to are tried first: `last` (the one that rejected the previous pair, updated here), then the
+/// face neighbours of a and b.
+fn free_bisector_point(scene: &Scene, a: u32, b: u32, neighbours: &Flat, last: &mut Option<u32>) -> Option<DVec4> {
+    let ea = scene.events[a as usize];
+    let y = bisector_point(ea, scene.events[b as usize])?;
+    let tolerance = 1e-12 * (y.w.abs() + (y.truncate() - ea.truncate()).length());
+    let hints = last.iter().chain(neighbours.of(a as usize)).chain(neighbours.of(b as usize)).copied();
+    if let Some(k) = intruder_among(scene, &[a, b], y, -tolerance, hints) {
+        *last = Some(k);
+        return None;
+    }
+    no_ball_reaches_into(scene, &[a, b], y, -tolerance).then_some(y)
+}
+
+/// The free pairs that the grid search around a finds (b > a, within reach, not a face
+/// neighbour), by a, then b in that search's order.
+fn in_grid_order(
+    scene: &Scene,
+    mut free: Vec<(u32, u32, DVec4)>,
+    neighbours: &Flat,
+    neighbour_of: &mut [u32],
+) -> Vec<(u32, u32, DVec4)> {
+    free.sort_unstable_by_key(|&(a, b, _)| (a, b));
+    let mut out = Vec::with_capacity(free.len());
+    let mut near = Vec::new();
+    for group in free.chunk_by(|p, q| p.0 == q.0) {
+        let a = group[0].0;
+        neighbours.of(a as usize).iter().for_each(|&k| neighbour_of[k as usize] = a);
+        unknown_pairs_near(scene, a, neighbour_of, &mut near);
+        for &b in &near {
+            if let Ok(i) = group.binary_search_by_key(&b, |p| p.1) {
+                out.push(group[i]);
             }
         }
     }
