@@ -30,6 +30,7 @@ mod discovery;
 mod error;
 mod exact;
 mod exact_sphere;
+mod face_pairs;
 mod far;
 mod flat;
 pub mod geometry;
@@ -39,6 +40,7 @@ mod hidden;
 mod infinity;
 mod minkowski;
 mod missing_faces;
+mod near_pairs;
 #[cfg(feature = "molecule")]
 pub mod molecule;
 mod options;
