@@ -10,8 +10,10 @@
 //! The tracer works on the renumbered balls; its records are turned back into input numbering
 //! before the output is assembled ([`SpatialOrder::restore`]), with every vertex solved again
 //! from its balls in input order, so that the output is the one the input order would give.
-//! Ties in the Morton code fall back on the input index: identical balls keep their input order,
-//! and with it the rule that the first of a group of duplicates stays visible.
+//! Balls in one cell of the curve are ordered by centre and radius, and only identical balls by
+//! input index: they keep their input order, and with it the rule that the first of a group of
+//! duplicates stays visible. So the numbering depends on the positions alone, and so do the
+//! tracer's tie-breaks by ball number.
 
 use crate::assemble::Traced;
 use crate::ball::Ball;
@@ -43,7 +45,16 @@ impl SpatialOrder {
                 (spread(cell(0)) | spread(cell(1)) << 1 | spread(cell(2)) << 2, i as u32)
             })
             .collect();
-        keyed.sort_unstable();
+        // Balls in one cell of the curve are ordered by their numbers, so that the order
+        // depends on the input order only for identical balls.
+        let numbers = |i: u32| {
+            let b = &balls[i as usize];
+            [b.center[0], b.center[1], b.center[2], b.radius]
+        };
+        keyed.sort_unstable_by(|&(ka, a), &(kb, b)| {
+            let by_numbers = || numbers(a).iter().zip(numbers(b)).map(|(x, y)| x.total_cmp(&y)).find(|o| o.is_ne());
+            ka.cmp(&kb).then_with(|| by_numbers().unwrap_or(std::cmp::Ordering::Equal)).then(a.cmp(&b))
+        });
         SpatialOrder { to_input: keyed.into_iter().map(|(_, i)| i).collect() }
     }
 
@@ -132,6 +143,17 @@ mod tests {
             assert_eq!(spread(1 << bit), 1 << (3 * bit));
         }
         assert_eq!(spread(0x1f_ffff).count_ones(), BITS);
+    }
+
+    #[test]
+    fn balls_in_one_cell_of_the_curve_are_ordered_by_position_not_input() {
+        // 1e-9 apart in a box of side 10: one cell of 10 / 2^21 holds both.
+        let a = Ball::new([5.0, 5.0, 5.0], 1.0);
+        let b = Ball::new([5.0 + 1e-9, 5.0, 5.0], 1.0);
+        let far = Ball::new([10.0, 10.0, 10.0], 1.0);
+        let forward = SpatialOrder::of(&[a, b, far]).balls(&[a, b, far]);
+        let backward = SpatialOrder::of(&[b, a, far]).balls(&[b, a, far]);
+        assert_eq!(forward, backward);
     }
 
     #[test]
