@@ -115,7 +115,7 @@ impl Grid {
     /// skipping empty boxes, best `priority` first. `may_hold` is asked again when a box is taken
     /// from the stack, so a visitor whose region shrinks during the search prunes what it queued.
     /// Returns the box of the cells it went over (`None`: none), for a later search to skip.
-    pub fn search_boxes(&self, within: Option<(DVec3, DVec3)>, visitor: &mut dyn BoxVisitor) -> Option<(DVec3, DVec3)> {
+    pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, visitor: &mut V) -> Option<(DVec3, DVec3)> {
         let (lo, hi) = match within {
             None => ([0, 0, 0], self.dims),
             Some((a, b)) => {
@@ -149,7 +149,7 @@ impl Grid {
 
     /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the
     /// best priority last so that it is taken first.
-    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], visitor: &dyn BoxVisitor, stack: &mut Vec<([i64; 3], [i64; 3])>) {
+    fn push_children<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &V, stack: &mut Vec<([i64; 3], [i64; 3])>) {
         let halves = |k: usize| -> ([(i64, i64); 2], usize) {
             if hi[k] - lo[k] > 1 {
                 let mid = lo[k] + (hi[k] - lo[k]) / 2;
