@@ -110,27 +110,36 @@ impl Grid {
         (v(lo), v(hi))
     }
 
-    /// Visits every cell within the spatial box `within` (the whole grid when `None`) that the
-    /// visitor's `may_hold` does not rule out, splitting boxes of cells in eight from there down,
-    /// skipping empty boxes, best `priority` first. `may_hold` is asked again when a box is taken
-    /// from the stack, so a visitor whose region shrinks during the search prunes what it queued.
-    /// Returns the box of the cells it went over (`None`: none), for a later search to skip.
-    pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, visitor: &mut V) -> Option<(DVec3, DVec3)> {
-        let (lo, hi) = match within {
-            None => ([0, 0, 0], self.dims),
-            Some((a, b)) => {
-                let (ca, cb) = (self.cell_of(a), self.cell_of(b));
-                let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
-                let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
-                if (0..3).any(|k| lo[k] >= hi[k]) {
-                    return None;
-                }
-                (lo, hi)
-            }
-        };
-        let covered = self.box_bounds(lo, hi);
+    /// The cells of the grid that hold points within the spatial box `within` (every cell when
+    /// `None`); `None` when no cell does.
+    fn cells_within(&self, within: Option<(DVec3, DVec3)>) -> Option<Cells> {
+        let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
+        let (ca, cb) = (self.cell_of(a), self.cell_of(b));
+        let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
+        let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
+        let cells = Cells { lo, hi };
+        (!cells.is_empty()).then_some(cells)
+    }
+
+    /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
+    /// in `skip`, that the visitor's `may_hold` does not rule out, splitting boxes of cells in
+    /// eight from there down, skipping empty boxes, best `priority` first. `may_hold` is asked
+    /// again when a box is taken from the stack, so a visitor whose region shrinks during the
+    /// search prunes what it queued. Returns the cells of `within` (`None`: none), for a later
+    /// search to skip.
+    pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, skip: Option<Cells>, visitor: &mut V) -> Option<Cells> {
+        let cells = self.cells_within(within)?;
         let mut stack: Vec<([i64; 3], [i64; 3])> = Vec::with_capacity(64);
-        stack.push((lo, hi));
+        let mut roots = [(0.0f64, [0i64; 3], [0i64; 3]); 6];
+        let mut count = 0;
+        for part in cells.minus(skip) {
+            if self.count(part.lo, part.hi) > 0 {
+                let (a, b) = self.box_bounds(part.lo, part.hi);
+                roots[count] = (visitor.priority(a, b), part.lo, part.hi);
+                count += 1;
+            }
+        }
+        push_best_last(&mut roots[..count], &mut stack);
         while let Some((lo, hi)) = stack.pop() {
             let (blo, bhi) = self.box_bounds(lo, hi);
             if !visitor.may_hold(blo, bhi) {
@@ -144,7 +153,7 @@ impl Grid {
             }
             self.push_children(lo, hi, visitor, &mut stack);
         }
-        Some(covered)
+        Some(cells)
     }
 
     /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the
@@ -175,9 +184,7 @@ impl Grid {
                 }
             }
         }
-        let children = &mut children[..count];
-        children.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
-        stack.extend(children.iter().map(|&(_, a, b)| (a, b)));
+        push_best_last(&mut children[..count], stack);
     }
 
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).
@@ -258,6 +265,56 @@ impl Grid {
         for &i in items {
             visitor.visit(i);
         }
+    }
+}
+
+/// Pushes boxes (priority, lo, hi) so that the best (smallest) priority is taken first.
+fn push_best_last(boxes: &mut [(f64, [i64; 3], [i64; 3])], stack: &mut Vec<([i64; 3], [i64; 3])>) {
+    boxes.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
+    stack.extend(boxes.iter().map(|&(_, a, b)| (a, b)));
+}
+
+/// A box of grid cells, [lo, hi) in cell indices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Cells {
+    lo: [i64; 3],
+    hi: [i64; 3],
+}
+
+impl Cells {
+    fn is_empty(&self) -> bool {
+        (0..3).any(|k| self.lo[k] >= self.hi[k])
+    }
+
+    /// Up to six disjoint boxes that together are the cells of `self` outside `skip`: slabs
+    /// below and above it along x, then along y within its x range, then along z.
+    fn minus(self, skip: Option<Cells>) -> impl Iterator<Item = Cells> {
+        let inner = skip.map(|s| Cells {
+            lo: [0, 1, 2].map(|k| s.lo[k].clamp(self.lo[k], self.hi[k])),
+            hi: [0, 1, 2].map(|k| s.hi[k].clamp(self.lo[k], self.hi[k])),
+        });
+        let mut parts = [self; 6];
+        let mut count = 0;
+        match inner {
+            Some(inner) if !inner.is_empty() => {
+                let mut rest = self;
+                for k in 0..3 {
+                    let (mut below, mut above) = (rest, rest);
+                    below.hi[k] = inner.lo[k];
+                    above.lo[k] = inner.hi[k];
+                    for part in [below, above] {
+                        if !part.is_empty() {
+                            parts[count] = part;
+                            count += 1;
+                        }
+                    }
+                    rest.lo[k] = inner.lo[k];
+                    rest.hi[k] = inner.hi[k];
+                }
+            }
+            _ => count = 1,
+        }
+        parts.into_iter().take(count)
     }
 }
 

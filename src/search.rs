@@ -92,9 +92,6 @@ struct FirstTouch<'a> {
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
-    /// The cells a first search around the origin went over: a box inside them holds nothing
-    /// that search did not judge or rule out (for an arc that has only shrunk since).
-    searched: Option<(DVec3, DVec3)>,
     buf: Vec<Touch>,
 }
 
@@ -107,9 +104,6 @@ impl BoxVisitor for FirstTouch<'_> {
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
     /// best point.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
-        if self.searched.is_some_and(|done| box_within((lo, hi), done)) {
-            return false;
-        }
         let center = (lo + hi) / 2.0;
         let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
         let reaches = |frame: &EdgeFrame, until: Option<f64>| {
@@ -177,28 +171,19 @@ pub(crate) fn first_touch(
         start,
         best: None,
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
-        searched: None,
         buf: Vec::with_capacity(2),
     };
     if frame.is_far() {
-        scene.grid.search_boxes(None, &mut v);
+        scene.grid.search_boxes(None, None, &mut v);
         return v.best;
     }
     let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
-    v.searched = scene.grid.search_boxes(Some((origin - half, origin + half)), &mut v);
+    // The cells the first search went over hold nothing it did not judge or rule out, for an
+    // arc that has only shrunk since.
+    let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
     let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-    match (arc, v.searched) {
-        (Some(arc), Some(done)) if box_within(arc, done) => {}
-        _ => {
-            scene.grid.search_boxes(arc, &mut v);
-        }
-    }
+    scene.grid.search_boxes(arc, searched, &mut v);
     v.best
-}
-
-/// Whether the box `inner` (lo, hi) lies within the box `outer`.
-fn box_within(inner: (DVec3, DVec3), outer: (DVec3, DVec3)) -> bool {
-    inner.0.cmpge(outer.0).all() && inner.1.cmple(outer.1).all()
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
