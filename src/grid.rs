@@ -20,8 +20,8 @@ pub(crate) trait BoxVisitor {
     /// Whether the axis-aligned box [lo, hi] may still hold a relevant point. Must be
     /// conservative: answering false for a box that holds one loses it.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
-    /// Visiting order: boxes with a smaller value are searched first.
-    fn priority(&self, lo: DVec3, hi: DVec3) -> f64;
+    /// Visiting order: boxes nearer this point are searched first.
+    fn near(&self) -> DVec3;
     /// Called once for every item in a cell whose box passed `may_hold`.
     fn visit(&mut self, item: u32);
 }
@@ -135,7 +135,7 @@ impl Grid {
         for part in cells.minus(skip) {
             if self.count(part.lo, part.hi) > 0 {
                 let (a, b) = self.box_bounds(part.lo, part.hi);
-                roots[count] = (visitor.priority(a, b), part.lo, part.hi);
+                roots[count] = (box_distance_squared(a, b, visitor.near()), part.lo, part.hi);
                 count += 1;
             }
         }
@@ -151,40 +151,66 @@ impl Grid {
                 }
                 continue;
             }
-            self.push_children(lo, hi, visitor, &mut stack);
+            self.push_children(lo, hi, visitor.near(), &mut stack);
         }
         Some(cells)
     }
 
-    /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the
-    /// best priority last so that it is taken first.
-    fn push_children<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &V, stack: &mut Vec<([i64; 3], [i64; 3])>) {
-        let halves = |k: usize| -> ([(i64, i64); 2], usize) {
-            if hi[k] - lo[k] > 1 {
-                let mid = lo[k] + (hi[k] - lo[k]) / 2;
-                ([(lo[k], mid), (mid, hi[k])], 2)
-            } else {
-                ([(lo[k], hi[k]), (0, 0)], 1)
+    /// Pushes the non-empty halves of a box (split along every axis longer than one cell),
+    /// nearest `near` last so that it is taken first: the half on near's side of every split,
+    /// then those across one split, two, three.
+    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], near: DVec3, stack: &mut Vec<([i64; 3], [i64; 3])>) {
+        let mut cuts = [[0i64; 3]; 3];
+        let mut split = [false; 3];
+        let mut near_side = 0usize;
+        for k in 0..3 {
+            let mid = lo[k] + (hi[k] - lo[k]) / 2;
+            split[k] = hi[k] - lo[k] > 1;
+            cuts[k] = if split[k] { [lo[k], mid, hi[k]] } else { [lo[k], hi[k], hi[k]] };
+            if split[k] && near[k] >= self.min[k] + mid as f64 * self.cell {
+                near_side |= 1 << k;
             }
-        };
-        let (hx, nx) = halves(0);
-        let (hy, ny) = halves(1);
-        let (hz, nz) = halves(2);
-        let mut children = [(0.0f64, [0i64; 3], [0i64; 3]); 8];
-        let mut count = 0;
-        for &(x0, x1) in &hx[..nx] {
-            for &(y0, y1) in &hy[..ny] {
-                for &(z0, z1) in &hz[..nz] {
-                    let (clo, chi) = ([x0, y0, z0], [x1, y1, z1]);
-                    if self.count(clo, chi) > 0 {
-                        let (a, b) = self.box_bounds(clo, chi);
-                        children[count] = (visitor.priority(a, b), clo, chi);
-                        count += 1;
-                    }
+        }
+        let counts = self.octant_counts(cuts);
+        // Octants by how many splits separate them from near's, most first.
+        const FARTHEST_FIRST: [usize; 8] = [7, 6, 5, 3, 4, 2, 1, 0];
+        for away in FARTHEST_FIRST {
+            let octant = away ^ near_side;
+            if (0..3).any(|k| !split[k] && octant >> k & 1 == 1) || counts[octant] == 0 {
+                continue;
+            }
+            let side = |k: usize| octant >> k & 1;
+            let clo = [0, 1, 2].map(|k| cuts[k][side(k)]);
+            let chi = [0, 1, 2].map(|k| cuts[k][side(k) + 1]);
+            stack.push((clo, chi));
+        }
+    }
+
+    /// Items in each octant of the box cut at `cuts` (per axis: low, cut, high), indexed by
+    /// bit k set for the upper half along axis k: from the 27 corners' summed counts rather
+    /// than eight corners for each octant.
+    fn octant_counts(&self, cuts: [[i64; 3]; 3]) -> [u32; 8] {
+        let [dx, dy, _] = self.dims.map(|d| d as usize);
+        let mut corner = [[[0u32; 3]; 3]; 3];
+        for (i, &x) in cuts[0].iter().enumerate() {
+            for (j, &y) in cuts[1].iter().enumerate() {
+                for (l, &z) in cuts[2].iter().enumerate() {
+                    corner[i][j][l] = self.prefix[((z as usize) * (dy + 1) + y as usize) * (dx + 1) + x as usize];
                 }
             }
         }
-        push_best_last(&mut children[..count], stack);
+        std::array::from_fn(|octant| {
+            let [i, j, l] = [0, 1, 2].map(|k| octant >> k & 1);
+            let at = |a: usize, b: usize, c: usize| corner[i + a][j + b][l + c];
+            at(1, 1, 1)
+                .wrapping_sub(at(0, 1, 1))
+                .wrapping_sub(at(1, 0, 1))
+                .wrapping_sub(at(1, 1, 0))
+                .wrapping_add(at(0, 0, 1))
+                .wrapping_add(at(0, 1, 0))
+                .wrapping_add(at(1, 0, 0))
+                .wrapping_sub(at(0, 0, 0))
+        })
     }
 
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).
@@ -266,6 +292,10 @@ impl Grid {
             visitor.visit(i);
         }
     }
+}
+
+fn box_distance_squared(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
+    (lo - p).max(p - hi).max(DVec3::ZERO).length_squared()
 }
 
 /// Pushes boxes (priority, lo, hi) so that the best (smallest) priority is taken first.

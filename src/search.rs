@@ -95,10 +95,6 @@ struct FirstTouch<'a> {
     buf: Vec<Touch>,
 }
 
-fn box_distance(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
-    (lo - p).max(p - hi).max(DVec3::ZERO).length()
-}
-
 impl BoxVisitor for FirstTouch<'_> {
     /// Whether the box's bounding ball, grown by the largest radius (so that it holds every ball
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
@@ -117,8 +113,8 @@ impl BoxVisitor for FirstTouch<'_> {
         self.far_bound.as_ref().map_or(true, |t| t.may_reach(center, reach))
     }
 
-    fn priority(&self, lo: DVec3, hi: DVec3) -> f64 {
-        box_distance(lo, hi, self.near)
+    fn near(&self) -> DVec3 {
+        self.near
     }
 
     fn visit(&mut self, ball: u32) {
