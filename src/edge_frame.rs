@@ -167,9 +167,11 @@ impl EdgeFrame {
         self.origin + (2.0 * m / d) * self.tangent + (2.0 / d) * self.normal
     }
 
-    /// The points ahead where ball event `e` touches the edge externally. For the start ball
+    /// The points ahead where ball event `e` touches the edge externally. Those with a parameter
+    /// below `not_before` may be left out: they come after a touch the search already has, and
+    /// computing their points is most of the cost of a touch. For the start ball
     /// (`is_start`), whose cone passes through the origin, only the other root is sought.
-    pub fn touches(&self, e: DVec4, is_start: bool, out: &mut Vec<Touch>) {
+    pub fn touches(&self, e: DVec4, is_start: bool, not_before: f64, out: &mut Vec<Touch>) {
         if let Some(order) = &self.far {
             let [g0, g1, g2] = self.gates;
             if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
@@ -184,7 +186,7 @@ impl EdgeFrame {
         let b = eta(self.normal, g);
         if is_start {
             if a != 0.0 {
-                self.push_if_valid(-b / a, e, out);
+                self.push_if_valid(-b / a, e, not_before, out);
             }
             return;
         }
@@ -193,7 +195,7 @@ impl EdgeFrame {
         // C m² - 2A m + (Cκ - 2B) = 0
         let (roots, count) = crate::tangent::quadratic_roots(c, -2.0 * a, c * self.kappa - 2.0 * b, false);
         for &m in &roots[..count] {
-            self.push_if_valid(m, e, out);
+            self.push_if_valid(m, e, not_before, out);
         }
     }
 
@@ -214,8 +216,8 @@ impl EdgeFrame {
         }
     }
 
-    fn push_if_valid(&self, m: f64, e: DVec4, out: &mut Vec<Touch>) {
-        if !predicates::is_ahead(m, self.kappa) {
+    fn push_if_valid(&self, m: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
+        if m < not_before || !predicates::is_ahead(m, self.kappa) {
             return;
         }
         let point = self.point(m);
@@ -377,7 +379,7 @@ mod tests {
             }
         }
         let mut out = Vec::new();
-        frame.touches(event(&fourth), true, &mut out);
+        frame.touches(event(&fourth), true, f64::NEG_INFINITY, &mut out);
         for t in out {
             assert!(on_cones(t.point, &[gates[0], gates[1], gates[2], event(&fourth)]) < 1e-9);
         }
