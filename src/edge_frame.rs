@@ -246,10 +246,12 @@ impl EdgeFrame {
         };
         let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
         let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
+        // Each piece starts where the one before ends: one tangent per cut, not two.
+        let mut hi = m_at(0.0);
         for i in 0..pieces {
             let a = psi_end * i as f64 / pieces as f64;
             let b = psi_end * (i + 1) as f64 / pieces as f64;
-            let (hi, lo_m) = (m_at(a), if i + 1 == pieces { lo } else { m_at(b) });
+            let lo_m = if i + 1 == pieces { lo } else { m_at(b) };
             let (alpha, beta) = self.parameter_box(lo_m, hi);
             let mid = self.point(m_at((a + b) / 2.0));
             let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
@@ -258,6 +260,7 @@ impl EdgeFrame {
                 return false;
             }
             out.push((q, r));
+            hi = lo_m;
         }
         true
     }
