@@ -149,11 +149,43 @@ impl Grid {
                 for &i in self.cell_items(lo) {
                     visitor.visit(i);
                 }
-                continue;
+            } else if (0..3).all(|k| hi[k] - lo[k] <= 2) {
+                self.visit_cells(lo, hi, visitor);
+            } else {
+                self.push_children(lo, hi, visitor.near(), &mut stack);
             }
-            self.push_children(lo, hi, visitor.near(), &mut stack);
         }
         Some(cells)
+    }
+
+    /// Visits the cells of a box at most two cells along every axis that `may_hold` does not
+    /// rule out, nearest first: what pushing them as children would do, without the stack and
+    /// the summed counts.
+    fn visit_cells<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &mut V) {
+        let near = visitor.near();
+        let mut near_side = 0usize;
+        for k in 0..3 {
+            if hi[k] - lo[k] == 2 && near[k] >= self.min[k] + (lo[k] + 1) as f64 * self.cell {
+                near_side |= 1 << k;
+            }
+        }
+        for away in NEAREST_FIRST {
+            let octant = away ^ near_side;
+            let cell = [0, 1, 2].map(|k| lo[k] + (octant >> k & 1) as i64);
+            if (0..3).any(|k| cell[k] >= hi[k]) {
+                continue;
+            }
+            let items = self.cell_items(cell);
+            if items.is_empty() {
+                continue;
+            }
+            let (blo, bhi) = self.box_bounds(cell, cell.map(|c| c + 1));
+            if visitor.may_hold(blo, bhi) {
+                for &i in items {
+                    visitor.visit(i);
+                }
+            }
+        }
     }
 
     /// Pushes the non-empty halves of a box (split along every axis longer than one cell),
@@ -172,9 +204,7 @@ impl Grid {
             }
         }
         let counts = self.octant_counts(cuts);
-        // Octants by how many splits separate them from near's, most first.
-        const FARTHEST_FIRST: [usize; 8] = [7, 6, 5, 3, 4, 2, 1, 0];
-        for away in FARTHEST_FIRST {
+        for away in NEAREST_FIRST.into_iter().rev() {
             let octant = away ^ near_side;
             if (0..3).any(|k| !split[k] && octant >> k & 1 == 1) || counts[octant] == 0 {
                 continue;
@@ -293,6 +323,10 @@ impl Grid {
         }
     }
 }
+
+/// Octants (bit k: the upper half along axis k) by how many splits separate them from the
+/// octant 0, fewest first.
+const NEAREST_FIRST: [usize; 8] = [0, 1, 2, 4, 3, 5, 6, 7];
 
 fn box_distance_squared(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
     (lo - p).max(p - hi).max(DVec3::ZERO).length_squared()
