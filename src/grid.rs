@@ -129,7 +129,8 @@ impl Grid {
     /// search to skip.
     pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, skip: Option<Cells>, visitor: &mut V) -> Option<Cells> {
         let cells = self.cells_within(within)?;
-        let mut stack: Vec<([i64; 3], [i64; 3])> = Vec::with_capacity(64);
+        let mut stack = SPARE_STACK.take();
+        stack.clear();
         let mut roots = [(0.0f64, [0i64; 3], [0i64; 3]); 6];
         let mut count = 0;
         for part in cells.minus(skip) {
@@ -155,6 +156,7 @@ impl Grid {
                 self.push_children(lo, hi, visitor.near(), &mut stack);
             }
         }
+        SPARE_STACK.set(stack);
         Some(cells)
     }
 
@@ -191,7 +193,7 @@ impl Grid {
     /// Pushes the non-empty halves of a box (split along every axis longer than one cell),
     /// nearest `near` last so that it is taken first: the half on near's side of every split,
     /// then those across one split, two, three.
-    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], near: DVec3, stack: &mut Vec<([i64; 3], [i64; 3])>) {
+    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], near: DVec3, stack: &mut Vec<CellBox>) {
         let mut cuts = [[0i64; 3]; 3];
         let mut split = [false; 3];
         let mut near_side = 0usize;
@@ -324,6 +326,15 @@ impl Grid {
     }
 }
 
+type CellBox = ([i64; 3], [i64; 3]);
+
+thread_local! {
+    /// The box search's stack, kept between searches: the end-vertex search runs two for every
+    /// edge, and reusing it spares an allocation each time. (A search that finds it taken, by
+    /// a search running inside a visitor, makes its own.)
+    static SPARE_STACK: std::cell::Cell<Vec<CellBox>> = const { std::cell::Cell::new(Vec::new()) };
+}
+
 /// Octants (bit k: the upper half along axis k) by how many splits separate them from the
 /// octant 0, fewest first.
 const NEAREST_FIRST: [usize; 8] = [0, 1, 2, 4, 3, 5, 6, 7];
@@ -333,7 +344,7 @@ fn box_distance_squared(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
 }
 
 /// Pushes boxes (priority, lo, hi) so that the best (smallest) priority is taken first.
-fn push_best_last(boxes: &mut [(f64, [i64; 3], [i64; 3])], stack: &mut Vec<([i64; 3], [i64; 3])>) {
+fn push_best_last(boxes: &mut [(f64, [i64; 3], [i64; 3])], stack: &mut Vec<CellBox>) {
     boxes.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
     stack.extend(boxes.iter().map(|&(_, a, b)| (a, b)));
 }
