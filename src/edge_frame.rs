@@ -230,39 +230,39 @@ impl EdgeFrame {
     /// up to the point with parameter `until` (the whole traced part when `None`; `None` back for
     /// an unbounded part). A ball that reaches none of them cannot end the edge before `until`.
     ///
-    /// The arc is cut into `pieces` by the angle ψ = arccot m, and over each piece (α, β) stays
+    /// The arc is cut into `PIECES` by the angle ψ = arccot m, and over each piece (α, β) stays
     /// in a box whose corners bound both |p - q| (convex in α, β) and t (linear), each largest at
     /// a corner; q is the piece's middle point. Pieces keep the cover tight where the spheres
     /// grow along the arc.
-    pub fn cover(&self, until: Option<f64>, pieces: usize, out: &mut Vec<(DVec3, f64)>) -> bool {
-        out.clear();
+    pub fn cover<const PIECES: usize>(&self, until: Option<f64>) -> Option<[(DVec3, f64); PIECES]> {
         if self.far.is_some() {
-            return false;
+            return None;
         }
         let lo = match until {
             Some(m) => m,
             None if self.is_closed() => f64::NEG_INFINITY,
-            None => return false,
+            None => return None,
         };
+        let mut out = [(DVec3::ZERO, 0.0); PIECES];
         let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
         let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
         // Each piece starts where the one before ends: one tangent per cut, not two.
         let mut hi = m_at(0.0);
-        for i in 0..pieces {
-            let a = psi_end * i as f64 / pieces as f64;
-            let b = psi_end * (i + 1) as f64 / pieces as f64;
-            let lo_m = if i + 1 == pieces { lo } else { m_at(b) };
+        for i in 0..PIECES {
+            let a = psi_end * i as f64 / PIECES as f64;
+            let b = psi_end * (i + 1) as f64 / PIECES as f64;
+            let lo_m = if i + 1 == PIECES { lo } else { m_at(b) };
             let (alpha, beta) = self.parameter_box(lo_m, hi);
             let mid = self.point(m_at((a + b) / 2.0));
             let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
             let r = self.box_reach(alpha, beta, q);
             if !r.is_finite() {
-                return false;
+                return None;
             }
-            out.push((q, r));
+            out[i] = (q, r);
             hi = lo_m;
         }
-        true
+        Some(out)
     }
 
     /// max |p - q| + max t over the corners of the parameter box, with a small safety margin.

@@ -167,28 +167,32 @@ pub(crate) fn first_touch(
         start,
         best: None,
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
-        buf: Vec::with_capacity(2),
+        buf: SPARE_TOUCHES.take(),
     };
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
-        return v.best;
+    } else {
+        let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+        // The cells the first search went over hold nothing it did not judge or rule out, for
+        // an arc that has only shrunk since.
+        let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
+        let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+        scene.grid.search_boxes(arc, searched, &mut v);
     }
-    let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
-    // The cells the first search went over hold nothing it did not judge or rule out, for an
-    // arc that has only shrunk since.
-    let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
-    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-    scene.grid.search_boxes(arc, searched, &mut v);
+    SPARE_TOUCHES.set(v.buf);
     v.best
+}
+
+thread_local! {
+    /// The touches of one ball, kept between searches (one for every edge) to spare an
+    /// allocation each.
+    static SPARE_TOUCHES: std::cell::Cell<Vec<Touch>> = const { std::cell::Cell::new(Vec::new()) };
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
 /// the bounds of the arc's cover, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let mut cover = Vec::with_capacity(COVER_PIECES);
-    if !frame.cover(until, COVER_PIECES, &mut cover) {
-        return None;
-    }
+    let cover: [(DVec3, f64); COVER_PIECES] = frame.cover(until)?;
     let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
     let (lo, hi) = cover.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + max_radius)), hi.max(q + (r + max_radius))));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
