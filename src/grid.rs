@@ -123,10 +123,10 @@ impl Grid {
 
     /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
     /// in `skip`, that the visitor's `may_hold` does not rule out, splitting boxes of cells in
-    /// eight from there down, skipping empty boxes, best `priority` first. `may_hold` is asked
-    /// again when a box is taken from the stack, so a visitor whose region shrinks during the
-    /// search prunes what it queued. Returns the cells of `within` (`None`: none), for a later
-    /// search to skip.
+    /// eight from there down, skipping empty boxes, those nearest the visitor's `near` first.
+    /// `may_hold` is asked again when a box is taken from the stack, so a visitor whose region
+    /// shrinks during the search prunes what it queued. Returns the cells of `within` (`None`:
+    /// none), for a later search to skip.
     pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, skip: Option<Cells>, visitor: &mut V) -> Option<Cells> {
         let cells = self.cells_within(within)?;
         let mut stack = SPARE_STACK.take();
@@ -425,6 +425,31 @@ mod tests {
         fn visit(&mut self, item: u32) {
             self.seen.push(item);
         }
+    }
+
+    /// The parts of a box outside another are disjoint and, with the cells inside it, hold
+    /// every cell of the box once.
+    #[test]
+    fn cells_minus_a_box_tile_the_rest() {
+        let outer = Cells { lo: [0, 0, 0], hi: [6, 5, 7] };
+        for skip in [
+            Cells { lo: [2, 1, 3], hi: [4, 4, 5] },
+            Cells { lo: [-3, 2, 0], hi: [2, 9, 7] },
+            Cells { lo: [0, 0, 0], hi: [6, 5, 7] },
+            Cells { lo: [7, 0, 0], hi: [9, 5, 7] },
+        ] {
+            let parts: Vec<Cells> = outer.minus(Some(skip)).collect();
+            for x in 0..6 {
+                for y in 0..5 {
+                    for z in 0..7 {
+                        let holds = |c: &Cells| (0..3).all(|k| c.lo[k] <= [x, y, z][k] && [x, y, z][k] < c.hi[k]);
+                        let times = parts.iter().filter(|c| holds(c)).count() + usize::from(holds(&skip));
+                        assert_eq!(times, 1, "cell {x} {y} {z} with skip {skip:?}");
+                    }
+                }
+            }
+        }
+        assert_eq!(outer.minus(None).collect::<Vec<_>>(), vec![outer]);
     }
 
     #[test]
