@@ -167,9 +167,11 @@ impl EdgeFrame {
         self.origin + (2.0 * m / d) * self.tangent + (2.0 / d) * self.normal
     }
 
-    /// The points ahead where ball event `e` touches the edge externally. For the start ball
+    /// The points ahead where ball event `e` touches the edge externally. Those with a parameter
+    /// below `not_before` may be left out: they come after a touch the search already has, and
+    /// computing their points is most of the cost of a touch. For the start ball
     /// (`is_start`), whose cone passes through the origin, only the other root is sought.
-    pub fn touches(&self, e: DVec4, is_start: bool, out: &mut Vec<Touch>) {
+    pub fn touches(&self, e: DVec4, is_start: bool, not_before: f64, out: &mut Vec<Touch>) {
         if let Some(order) = &self.far {
             let [g0, g1, g2] = self.gates;
             if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
@@ -184,16 +186,20 @@ impl EdgeFrame {
         let b = eta(self.normal, g);
         if is_start {
             if a != 0.0 {
-                self.push_if_valid(-b / a, e, out);
+                self.push_if_valid(-b / a, e, not_before, out);
             }
             return;
         }
         let w = e - self.origin;
         let c = -eta(w, w) / 2.0;
         // C m² - 2A m + (Cκ - 2B) = 0
-        let (roots, count) = crate::tangent::quadratic_roots(c, -2.0 * a, c * self.kappa - 2.0 * b, false);
+        let (qa, qb, qc) = (c, -2.0 * a, c * self.kappa - 2.0 * b);
+        if roots_clearly_below(qa, qb, qc, not_before) {
+            return;
+        }
+        let (roots, count) = crate::tangent::quadratic_roots(qa, qb, qc, false);
         for &m in &roots[..count] {
-            self.push_if_valid(m, e, out);
+            self.push_if_valid(m, e, not_before, out);
         }
     }
 
@@ -214,8 +220,8 @@ impl EdgeFrame {
         }
     }
 
-    fn push_if_valid(&self, m: f64, e: DVec4, out: &mut Vec<Touch>) {
-        if !predicates::is_ahead(m, self.kappa) {
+    fn push_if_valid(&self, m: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
+        if m < not_before || !predicates::is_ahead(m, self.kappa) {
             return;
         }
         let point = self.point(m);
@@ -228,36 +234,39 @@ impl EdgeFrame {
     /// up to the point with parameter `until` (the whole traced part when `None`; `None` back for
     /// an unbounded part). A ball that reaches none of them cannot end the edge before `until`.
     ///
-    /// The arc is cut into `pieces` by the angle ψ = arccot m, and over each piece (α, β) stays
+    /// The arc is cut into `PIECES` by the angle ψ = arccot m, and over each piece (α, β) stays
     /// in a box whose corners bound both |p - q| (convex in α, β) and t (linear), each largest at
     /// a corner; q is the piece's middle point. Pieces keep the cover tight where the spheres
     /// grow along the arc.
-    pub fn cover(&self, until: Option<f64>, pieces: usize, out: &mut Vec<(DVec3, f64)>) -> bool {
-        out.clear();
+    pub fn cover<const PIECES: usize>(&self, until: Option<f64>) -> Option<[(DVec3, f64); PIECES]> {
         if self.far.is_some() {
-            return false;
+            return None;
         }
         let lo = match until {
             Some(m) => m,
             None if self.is_closed() => f64::NEG_INFINITY,
-            None => return false,
+            None => return None,
         };
+        let mut out = [(DVec3::ZERO, 0.0); PIECES];
         let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
         let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
-        for i in 0..pieces {
-            let a = psi_end * i as f64 / pieces as f64;
-            let b = psi_end * (i + 1) as f64 / pieces as f64;
-            let (hi, lo_m) = (m_at(a), if i + 1 == pieces { lo } else { m_at(b) });
+        // Each piece starts where the one before ends: one tangent per cut, not two.
+        let mut hi = m_at(0.0);
+        for i in 0..PIECES {
+            let a = psi_end * i as f64 / PIECES as f64;
+            let b = psi_end * (i + 1) as f64 / PIECES as f64;
+            let lo_m = if i + 1 == PIECES { lo } else { m_at(b) };
             let (alpha, beta) = self.parameter_box(lo_m, hi);
             let mid = self.point(m_at((a + b) / 2.0));
             let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
             let r = self.box_reach(alpha, beta, q);
             if !r.is_finite() {
-                return false;
+                return None;
             }
-            out.push((q, r));
+            out[i] = (q, r);
+            hi = lo_m;
         }
-        true
+        Some(out)
     }
 
     /// max |p - q| + max t over the corners of the parameter box, with a small safety margin.
@@ -334,6 +343,26 @@ impl EdgeFrame {
     }
 }
 
+/// How far below zero, relative to the size of its terms, a quadratic must be at a point for
+/// [`roots_clearly_below`] to trust it: far above the rounding of its evaluation (1e-16), and
+/// far below what most balls behind the best touch show.
+const BELOW_MARGIN: f64 = 1e-9;
+
+/// Whether every root of qa m² + qb m + qc, as `quadratic_roots` computes them, lies below
+/// `m0`, known without computing them (no square root, no division): the parabola opens
+/// downwards and is falling and clearly negative at m0. A root r of f then has
+/// |f'(r)| |m0 - r| or, near a double root, |qa| (m0 - r)² above the margin, so the distance to
+/// m0 is a thousand times the root's rounding error or more.
+fn roots_clearly_below(qa: f64, qb: f64, qc: f64, m0: f64) -> bool {
+    if !(m0.is_finite() && qa < 0.0) {
+        return false;
+    }
+    let slope = 2.0 * qa * m0 + qb;
+    let value = (qa * m0 + qb) * m0 + qc;
+    let size = (qa * m0 * m0).abs() + (qb * m0).abs() + qc.abs();
+    slope < 0.0 && value < -BELOW_MARGIN * size
+}
+
 /// A touch at `y`, with its height key in place of m, if it lies ahead and is external.
 fn push_by_height(order: &HeightOrder, y: DVec4, e: DVec4, out: &mut Vec<Touch>) {
     if let Some(key) = order.key(y) {
@@ -377,7 +406,7 @@ mod tests {
             }
         }
         let mut out = Vec::new();
-        frame.touches(event(&fourth), true, &mut out);
+        frame.touches(event(&fourth), true, f64::NEG_INFINITY, &mut out);
         for t in out {
             assert!(on_cones(t.point, &[gates[0], gates[1], gates[2], event(&fourth)]) < 1e-9);
         }

@@ -20,8 +20,8 @@ pub(crate) trait BoxVisitor {
     /// Whether the axis-aligned box [lo, hi] may still hold a relevant point. Must be
     /// conservative: answering false for a box that holds one loses it.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
-    /// Visiting order: boxes with a smaller value are searched first.
-    fn priority(&self, lo: DVec3, hi: DVec3) -> f64;
+    /// Visiting order: boxes nearer this point are searched first.
+    fn near(&self) -> DVec3;
     /// Called once for every item in a cell whose box passed `may_hold`.
     fn visit(&mut self, item: u32);
 }
@@ -110,27 +110,37 @@ impl Grid {
         (v(lo), v(hi))
     }
 
-    /// Visits every cell within the spatial box `within` (the whole grid when `None`) that the
-    /// visitor's `may_hold` does not rule out, splitting boxes of cells in eight from there down,
-    /// skipping empty boxes, best `priority` first. `may_hold` is asked again when a box is taken
-    /// from the stack, so a visitor whose region shrinks during the search prunes what it queued.
-    /// Returns the box of the cells it went over (`None`: none), for a later search to skip.
-    pub fn search_boxes(&self, within: Option<(DVec3, DVec3)>, visitor: &mut dyn BoxVisitor) -> Option<(DVec3, DVec3)> {
-        let (lo, hi) = match within {
-            None => ([0, 0, 0], self.dims),
-            Some((a, b)) => {
-                let (ca, cb) = (self.cell_of(a), self.cell_of(b));
-                let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
-                let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
-                if (0..3).any(|k| lo[k] >= hi[k]) {
-                    return None;
-                }
-                (lo, hi)
+    /// The cells of the grid that hold points within the spatial box `within` (every cell when
+    /// `None`); `None` when no cell does.
+    fn cells_within(&self, within: Option<(DVec3, DVec3)>) -> Option<Cells> {
+        let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
+        let (ca, cb) = (self.cell_of(a), self.cell_of(b));
+        let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
+        let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
+        let cells = Cells { lo, hi };
+        (!cells.is_empty()).then_some(cells)
+    }
+
+    /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
+    /// in `skip`, that the visitor's `may_hold` does not rule out, splitting boxes of cells in
+    /// eight from there down, skipping empty boxes, those nearest the visitor's `near` first.
+    /// `may_hold` is asked again when a box is taken from the stack, so a visitor whose region
+    /// shrinks during the search prunes what it queued. Returns the cells of `within` (`None`:
+    /// none), for a later search to skip.
+    pub fn search_boxes<V: BoxVisitor>(&self, within: Option<(DVec3, DVec3)>, skip: Option<Cells>, visitor: &mut V) -> Option<Cells> {
+        let cells = self.cells_within(within)?;
+        let mut stack = SPARE_STACK.take();
+        stack.clear();
+        let mut roots = [(0.0f64, [0i64; 3], [0i64; 3]); 6];
+        let mut count = 0;
+        for part in cells.minus(skip) {
+            if self.count(part.lo, part.hi) > 0 {
+                let (a, b) = self.box_bounds(part.lo, part.hi);
+                roots[count] = (box_distance_squared(a, b, visitor.near()), part.lo, part.hi);
+                count += 1;
             }
-        };
-        let covered = self.box_bounds(lo, hi);
-        let mut stack: Vec<([i64; 3], [i64; 3])> = Vec::with_capacity(64);
-        stack.push((lo, hi));
+        }
+        push_best_last(&mut roots[..count], &mut stack);
         while let Some((lo, hi)) = stack.pop() {
             let (blo, bhi) = self.box_bounds(lo, hi);
             if !visitor.may_hold(blo, bhi) {
@@ -140,44 +150,99 @@ impl Grid {
                 for &i in self.cell_items(lo) {
                     visitor.visit(i);
                 }
-                continue;
+            } else if (0..3).all(|k| hi[k] - lo[k] <= 2) {
+                self.visit_cells(lo, hi, visitor);
+            } else {
+                self.push_children(lo, hi, visitor.near(), &mut stack);
             }
-            self.push_children(lo, hi, visitor, &mut stack);
         }
-        Some(covered)
+        SPARE_STACK.set(stack);
+        Some(cells)
     }
 
-    /// Pushes the non-empty halves of a box (split along every axis longer than one cell), the
-    /// best priority last so that it is taken first.
-    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], visitor: &dyn BoxVisitor, stack: &mut Vec<([i64; 3], [i64; 3])>) {
-        let halves = |k: usize| -> ([(i64, i64); 2], usize) {
-            if hi[k] - lo[k] > 1 {
-                let mid = lo[k] + (hi[k] - lo[k]) / 2;
-                ([(lo[k], mid), (mid, hi[k])], 2)
-            } else {
-                ([(lo[k], hi[k]), (0, 0)], 1)
+    /// Visits the cells of a box at most two cells along every axis that `may_hold` does not
+    /// rule out, nearest first: what pushing them as children would do, without the stack and
+    /// the summed counts.
+    fn visit_cells<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &mut V) {
+        let near = visitor.near();
+        let mut near_side = 0usize;
+        for k in 0..3 {
+            if hi[k] - lo[k] == 2 && near[k] >= self.min[k] + (lo[k] + 1) as f64 * self.cell {
+                near_side |= 1 << k;
             }
-        };
-        let (hx, nx) = halves(0);
-        let (hy, ny) = halves(1);
-        let (hz, nz) = halves(2);
-        let mut children = [(0.0f64, [0i64; 3], [0i64; 3]); 8];
-        let mut count = 0;
-        for &(x0, x1) in &hx[..nx] {
-            for &(y0, y1) in &hy[..ny] {
-                for &(z0, z1) in &hz[..nz] {
-                    let (clo, chi) = ([x0, y0, z0], [x1, y1, z1]);
-                    if self.count(clo, chi) > 0 {
-                        let (a, b) = self.box_bounds(clo, chi);
-                        children[count] = (visitor.priority(a, b), clo, chi);
-                        count += 1;
-                    }
+        }
+        for away in NEAREST_FIRST {
+            let octant = away ^ near_side;
+            let cell = [0, 1, 2].map(|k| lo[k] + (octant >> k & 1) as i64);
+            if (0..3).any(|k| cell[k] >= hi[k]) {
+                continue;
+            }
+            let items = self.cell_items(cell);
+            if items.is_empty() {
+                continue;
+            }
+            let (blo, bhi) = self.box_bounds(cell, cell.map(|c| c + 1));
+            if visitor.may_hold(blo, bhi) {
+                for &i in items {
+                    visitor.visit(i);
                 }
             }
         }
-        let children = &mut children[..count];
-        children.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
-        stack.extend(children.iter().map(|&(_, a, b)| (a, b)));
+    }
+
+    /// Pushes the non-empty halves of a box (split along every axis longer than one cell),
+    /// nearest `near` last so that it is taken first: the half on near's side of every split,
+    /// then those across one split, two, three.
+    fn push_children(&self, lo: [i64; 3], hi: [i64; 3], near: DVec3, stack: &mut Vec<CellBox>) {
+        let mut cuts = [[0i64; 3]; 3];
+        let mut split = [false; 3];
+        let mut near_side = 0usize;
+        for k in 0..3 {
+            let mid = lo[k] + (hi[k] - lo[k]) / 2;
+            split[k] = hi[k] - lo[k] > 1;
+            cuts[k] = if split[k] { [lo[k], mid, hi[k]] } else { [lo[k], hi[k], hi[k]] };
+            if split[k] && near[k] >= self.min[k] + mid as f64 * self.cell {
+                near_side |= 1 << k;
+            }
+        }
+        let counts = self.octant_counts(cuts);
+        for away in NEAREST_FIRST.into_iter().rev() {
+            let octant = away ^ near_side;
+            if (0..3).any(|k| !split[k] && octant >> k & 1 == 1) || counts[octant] == 0 {
+                continue;
+            }
+            let side = |k: usize| octant >> k & 1;
+            let clo = [0, 1, 2].map(|k| cuts[k][side(k)]);
+            let chi = [0, 1, 2].map(|k| cuts[k][side(k) + 1]);
+            stack.push((clo, chi));
+        }
+    }
+
+    /// Items in each octant of the box cut at `cuts` (per axis: low, cut, high), indexed by
+    /// bit k set for the upper half along axis k: from the 27 corners' summed counts rather
+    /// than eight corners for each octant.
+    fn octant_counts(&self, cuts: [[i64; 3]; 3]) -> [u32; 8] {
+        let [dx, dy, _] = self.dims.map(|d| d as usize);
+        let mut corner = [[[0u32; 3]; 3]; 3];
+        for (i, &x) in cuts[0].iter().enumerate() {
+            for (j, &y) in cuts[1].iter().enumerate() {
+                for (l, &z) in cuts[2].iter().enumerate() {
+                    corner[i][j][l] = self.prefix[((z as usize) * (dy + 1) + y as usize) * (dx + 1) + x as usize];
+                }
+            }
+        }
+        std::array::from_fn(|octant| {
+            let [i, j, l] = [0, 1, 2].map(|k| octant >> k & 1);
+            let at = |a: usize, b: usize, c: usize| corner[i + a][j + b][l + c];
+            at(1, 1, 1)
+                .wrapping_sub(at(0, 1, 1))
+                .wrapping_sub(at(1, 0, 1))
+                .wrapping_sub(at(1, 1, 0))
+                .wrapping_add(at(0, 0, 1))
+                .wrapping_add(at(0, 1, 0))
+                .wrapping_add(at(1, 0, 0))
+                .wrapping_sub(at(0, 0, 0))
+        })
     }
 
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).
@@ -261,6 +326,73 @@ impl Grid {
     }
 }
 
+type CellBox = ([i64; 3], [i64; 3]);
+
+thread_local! {
+    /// The box search's stack, kept between searches: the end-vertex search runs two for every
+    /// edge, and reusing it spares an allocation each time. (A search that finds it taken, by
+    /// a search running inside a visitor, makes its own.)
+    static SPARE_STACK: std::cell::Cell<Vec<CellBox>> = const { std::cell::Cell::new(Vec::new()) };
+}
+
+/// Octants (bit k: the upper half along axis k) by how many splits separate them from the
+/// octant 0, fewest first.
+const NEAREST_FIRST: [usize; 8] = [0, 1, 2, 4, 3, 5, 6, 7];
+
+fn box_distance_squared(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
+    (lo - p).max(p - hi).max(DVec3::ZERO).length_squared()
+}
+
+/// Pushes boxes (priority, lo, hi) so that the best (smallest) priority is taken first.
+fn push_best_last(boxes: &mut [(f64, [i64; 3], [i64; 3])], stack: &mut Vec<CellBox>) {
+    boxes.sort_unstable_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
+    stack.extend(boxes.iter().map(|&(_, a, b)| (a, b)));
+}
+
+/// A box of grid cells, [lo, hi) in cell indices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Cells {
+    lo: [i64; 3],
+    hi: [i64; 3],
+}
+
+impl Cells {
+    fn is_empty(&self) -> bool {
+        (0..3).any(|k| self.lo[k] >= self.hi[k])
+    }
+
+    /// Up to six disjoint boxes that together are the cells of `self` outside `skip`: slabs
+    /// below and above it along x, then along y within its x range, then along z.
+    fn minus(self, skip: Option<Cells>) -> impl Iterator<Item = Cells> {
+        let inner = skip.map(|s| Cells {
+            lo: [0, 1, 2].map(|k| s.lo[k].clamp(self.lo[k], self.hi[k])),
+            hi: [0, 1, 2].map(|k| s.hi[k].clamp(self.lo[k], self.hi[k])),
+        });
+        let mut parts = [self; 6];
+        let mut count = 0;
+        match inner {
+            Some(inner) if !inner.is_empty() => {
+                let mut rest = self;
+                for k in 0..3 {
+                    let (mut below, mut above) = (rest, rest);
+                    below.hi[k] = inner.lo[k];
+                    above.lo[k] = inner.hi[k];
+                    for part in [below, above] {
+                        if !part.is_empty() {
+                            parts[count] = part;
+                            count += 1;
+                        }
+                    }
+                    rest.lo[k] = inner.lo[k];
+                    rest.hi[k] = inner.hi[k];
+                }
+            }
+            _ => count = 1,
+        }
+        parts.into_iter().take(count)
+    }
+}
+
 /// A cell edge for about two points per cell, capped so the grid has O(n) cells even when the
 /// points are flat or collinear.
 fn auto_cell(extent: DVec3, n: usize) -> f64 {
@@ -293,6 +425,31 @@ mod tests {
         fn visit(&mut self, item: u32) {
             self.seen.push(item);
         }
+    }
+
+    /// The parts of a box outside another are disjoint and, with the cells inside it, hold
+    /// every cell of the box once.
+    #[test]
+    fn cells_minus_a_box_tile_the_rest() {
+        let outer = Cells { lo: [0, 0, 0], hi: [6, 5, 7] };
+        for skip in [
+            Cells { lo: [2, 1, 3], hi: [4, 4, 5] },
+            Cells { lo: [-3, 2, 0], hi: [2, 9, 7] },
+            Cells { lo: [0, 0, 0], hi: [6, 5, 7] },
+            Cells { lo: [7, 0, 0], hi: [9, 5, 7] },
+        ] {
+            let parts: Vec<Cells> = outer.minus(Some(skip)).collect();
+            for x in 0..6 {
+                for y in 0..5 {
+                    for z in 0..7 {
+                        let holds = |c: &Cells| (0..3).all(|k| c.lo[k] <= [x, y, z][k] && [x, y, z][k] < c.hi[k]);
+                        let times = parts.iter().filter(|c| holds(c)).count() + usize::from(holds(&skip));
+                        assert_eq!(times, 1, "cell {x} {y} {z} with skip {skip:?}");
+                    }
+                }
+            }
+        }
+        assert_eq!(outer.minus(None).collect::<Vec<_>>(), vec![outer]);
     }
 
     #[test]

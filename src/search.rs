@@ -92,14 +92,7 @@ struct FirstTouch<'a> {
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
-    /// The cells a first search around the origin went over: a box inside them holds nothing
-    /// that search did not judge or rule out (for an arc that has only shrunk since).
-    searched: Option<(DVec3, DVec3)>,
     buf: Vec<Touch>,
-}
-
-fn box_distance(lo: DVec3, hi: DVec3, p: DVec3) -> f64 {
-    (lo - p).max(p - hi).max(DVec3::ZERO).length()
 }
 
 impl BoxVisitor for FirstTouch<'_> {
@@ -107,9 +100,6 @@ impl BoxVisitor for FirstTouch<'_> {
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
     /// best point.
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
-        if self.searched.is_some_and(|done| box_within((lo, hi), done)) {
-            return false;
-        }
         let center = (lo + hi) / 2.0;
         let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
         let reaches = |frame: &EdgeFrame, until: Option<f64>| {
@@ -123,8 +113,8 @@ impl BoxVisitor for FirstTouch<'_> {
         self.far_bound.as_ref().map_or(true, |t| t.may_reach(center, reach))
     }
 
-    fn priority(&self, lo: DVec3, hi: DVec3) -> f64 {
-        box_distance(lo, hi, self.near)
+    fn near(&self) -> DVec3 {
+        self.near
     }
 
     fn visit(&mut self, ball: u32) {
@@ -135,7 +125,7 @@ impl BoxVisitor for FirstTouch<'_> {
         self.buf.clear();
         match self.start {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
-            _ => self.frame.touches(e, false, &mut self.buf),
+            _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| b.touch.m), &mut self.buf),
         }
         for t in &self.buf {
             let better = match &self.best {
@@ -204,37 +194,32 @@ pub(crate) fn first_touch(
         start,
         best: None,
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
-        searched: None,
-        buf: Vec::with_capacity(2),
+        buf: SPARE_TOUCHES.take(),
     };
     if frame.is_far() {
-        scene.grid.search_boxes(None, &mut v);
-        return v.best;
+        scene.grid.search_boxes(None, None, &mut v);
+    } else {
+        let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+        // The cells the first search went over hold nothing it did not judge or rule out, for
+        // an arc that has only shrunk since.
+        let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
+        let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+        scene.grid.search_boxes(arc, searched, &mut v);
     }
-    let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
-    v.searched = scene.grid.search_boxes(Some((origin - half, origin + half)), &mut v);
-    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-    match (arc, v.searched) {
-        (Some(arc), Some(done)) if box_within(arc, done) => {}
-        _ => {
-            scene.grid.search_boxes(arc, &mut v);
-        }
-    }
+    SPARE_TOUCHES.set(v.buf);
     v.best
 }
 
-/// Whether the box `inner` (lo, hi) lies within the box `outer`.
-fn box_within(inner: (DVec3, DVec3), outer: (DVec3, DVec3)) -> bool {
-    inner.0.cmpge(outer.0).all() && inner.1.cmple(outer.1).all()
+thread_local! {
+    /// The touches of one ball, kept between searches (one for every edge) to spare an
+    /// allocation each.
+    static SPARE_TOUCHES: std::cell::Cell<Vec<Touch>> = const { std::cell::Cell::new(Vec::new()) };
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
 /// the bounds of the arc's cover, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let mut cover = Vec::with_capacity(COVER_PIECES);
-    if !frame.cover(until, COVER_PIECES, &mut cover) {
-        return None;
-    }
+    let cover: [(DVec3, f64); COVER_PIECES] = frame.cover(until)?;
     let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
     let (lo, hi) = cover.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + max_radius)), hi.max(q + (r + max_radius))));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
