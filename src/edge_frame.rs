@@ -194,7 +194,7 @@ impl EdgeFrame {
         let c = -eta(w, w) / 2.0;
         // C m² - 2A m + (Cκ - 2B) = 0
         let (qa, qb, qc) = (c, -2.0 * a, c * self.kappa - 2.0 * b);
-        if roots_clearly_below(qa, qb, qc, not_before) {
+        if predicates::roots_clearly_below(qa, qb, qc, not_before) {
             return;
         }
         let (roots, count) = crate::tangent::quadratic_roots(qa, qb, qc, false);
@@ -341,26 +341,6 @@ impl EdgeFrame {
         };
         predicates::quadratic_reaches_positive(c, a, c * self.kappa - 2.0 * b, lo)
     }
-}
-
-/// How far below zero, relative to the size of its terms, a quadratic must be at a point for
-/// [`roots_clearly_below`] to trust it: far above the rounding of its evaluation (1e-16), and
-/// far below what most balls behind the best touch show.
-const BELOW_MARGIN: f64 = 1e-9;
-
-/// Whether every root of qa m² + qb m + qc, as `quadratic_roots` computes them, lies below
-/// `m0`, known without computing them (no square root, no division): the parabola opens
-/// downwards and is falling and clearly negative at m0. A root r of f then has
-/// |f'(r)| |m0 - r| or, near a double root, |qa| (m0 - r)² above the margin, so the distance to
-/// m0 is a thousand times the root's rounding error or more.
-fn roots_clearly_below(qa: f64, qb: f64, qc: f64, m0: f64) -> bool {
-    if !(m0.is_finite() && qa < 0.0) {
-        return false;
-    }
-    let slope = 2.0 * qa * m0 + qb;
-    let value = (qa * m0 + qb) * m0 + qc;
-    let size = (qa * m0 * m0).abs() + (qb * m0).abs() + qc.abs();
-    slope < 0.0 && value < -BELOW_MARGIN * size
 }
 
 /// A touch at `y`, with its height key in place of m, if it lies ahead and is external.

@@ -4,12 +4,13 @@
 //! (`tangent.rs`), the edge frame (`edge_frame.rs`) and the ray walk (`discovery.rs`); each
 //! function below turns such numbers into a discrete answer. Keeping the answers in one module
 //! means a certified version (error bounds with an exact fallback) can replace this one without
-//! touching the tracer. One is certified so far: [`contains`] (which balls are hidden), from the
-//! input doubles, with a floating-point filter and an exact fallback (`exact.rs`).
-//! [`side_of_tangent_sphere`] is the exact emptiness test, not yet used by the tracer. The
-//! tracer's decisions are plain floating-point signs, with ties broken deterministically where
-//! noted; an undecidable tie that would corrupt the graph is caught by the tracer's consistency
-//! checks and reported as `Error::Degenerate`.
+//! touching the tracer. Certified so far: [`contains`] (which balls are hidden), from the input
+//! doubles, with a floating-point filter and an exact fallback (`exact.rs`). The exact
+//! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
+//! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
+//! bound). The other decisions are plain floating-point signs, with ties broken
+//! deterministically where noted; an undecidable tie that would corrupt the graph is caught by
+//! the tracer's consistency checks and reported as `Error::Degenerate`.
 
 use crate::ball::Ball;
 use std::cmp::Ordering;
@@ -50,9 +51,9 @@ const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 /// empty), `Equal` when it touches it from outside (five balls on one empty sphere), `Less`
 /// when it is clear of it. The balls are given in the order of [`crate::Vertex::balls`] and
 /// `sphere` is [`crate::Vertex::sphere`]. `None` when the four balls have no such sphere, or
-/// infinitely many. Not yet used by the tracer, whose decisions are still floating point: it is
-/// the certified form of the emptiness test, and costs about 20 µs a call (big integers throughout,
-/// no floating-point filter yet; 21,057 calls on the vertices of four 40-ball diagrams took 0.38 s).
+/// infinitely many. The tracer asks it only for near ties ([`first_along_edge_near_ties`]); it
+/// costs about 20 µs a call (big integers throughout, no floating-point filter; 21,057 calls on
+/// the vertices of four 40-ball diagrams took 0.38 s).
 pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u8, other: &Ball) -> Option<Ordering> {
     crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
 }
@@ -117,6 +118,26 @@ pub fn quadratic_reaches_positive(c: f64, a: f64, d: f64, lo: f64) -> bool {
     !(peak < 0.0)
 }
 
+/// How far below zero, relative to the size of its terms, a quadratic must be at a point for
+/// [`roots_clearly_below`] to trust it: far above the rounding of its evaluation (1e-16), and
+/// far below what most balls behind the best touch show.
+const BELOW_MARGIN: f64 = 1e-9;
+
+/// Whether every root of qa m² + qb m + qc, as `tangent::quadratic_roots` computes them, lies below
+/// `m0`, known without computing them (no square root, no division): the parabola opens
+/// downwards and is falling and clearly negative at m0. A root r of f then has
+/// |f'(r)| |m0 - r| or, near a double root, |qa| (m0 - r)² above the margin, so the distance to
+/// m0 is a thousand times the root's rounding error or more.
+pub fn roots_clearly_below(qa: f64, qb: f64, qc: f64, m0: f64) -> bool {
+    if !(m0.is_finite() && qa < 0.0) {
+        return false;
+    }
+    let slope = 2.0 * qa * m0 + qb;
+    let value = (qa * m0 + qb) * m0 + qc;
+    let size = (qa * m0 * m0).abs() + (qb * m0).abs() + qc.abs();
+    slope < 0.0 && value < -BELOW_MARGIN * size
+}
+
 /// Order of two points ahead on an edge by their parameters: the larger `m` comes first.
 /// Equal parameters (five balls tangent to one sphere) are ordered by ball index, so the choice
 /// is deterministic; the tracer's consistency checks catch a choice that breaks the graph.
@@ -133,6 +154,15 @@ pub fn first_along_edge(m_a: f64, ball_a: u32, m_b: f64, ball_b: u32) -> Orderin
 /// well-conditioned touch and far below the gap between touches of different vertices in
 /// molecular input. It is a filter chosen by those scales, not a proven bound on the error of m.
 const NEAR_TIE: f64 = 1e-9;
+
+/// A parameter below which no touch can come before, or tie with, a touch at `m_best`: the
+/// end-vertex search may skip computing such touches. Lowered by the band of
+/// [`first_along_edge_near_ties`], whose exact answer can put a touch with a slightly smaller
+/// parameter first.
+#[inline]
+pub fn last_contender(m_best: f64) -> f64 {
+    m_best - NEAR_TIE * m_best.abs()
+}
 
 /// [`first_along_edge`], with near ties decided exactly. Ball `a` touches first when it reaches
 /// into the tangent sphere of the gates and ball `b` at b's touch (ahead of an empty start

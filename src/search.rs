@@ -125,7 +125,7 @@ impl BoxVisitor for FirstTouch<'_> {
         self.buf.clear();
         match self.start {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
-            _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| b.touch.m), &mut self.buf),
+            _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| predicates::last_contender(b.touch.m)), &mut self.buf),
         }
         for t in &self.buf {
             let better = match &self.best {

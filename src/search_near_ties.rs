@@ -50,7 +50,7 @@ fn tied_hit(balls: &[Ball], start: DVec4) -> Option<(u32, Ordering)> {
             if hit.touch.point.truncate().length() < 1e-6 {
                 let m = |b: usize| {
                     let mut out = Vec::new();
-                    frame.touches(scene.events[b], false, &mut out);
+                    frame.touches(scene.events[b], false, f64::NEG_INFINITY, &mut out);
                     out.iter().map(|t| t.m).find(|_| true).unwrap()
                 };
                 return Some((hit.ball, predicates::first_along_edge(m(3), 3, m(4), 4)));
