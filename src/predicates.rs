@@ -168,7 +168,7 @@ pub fn last_contender(m_best: f64) -> f64 {
 /// into the tangent sphere of the gates and ball `b` at b's touch (ahead of an empty start
 /// sphere, a ball inside that sphere entered before it): `side_of_b_sphere` answers that from
 /// the input doubles, as [`side_of_tangent_sphere`] does (`Greater`: a reaches in). It is called
-/// only when the two parameters are within [`NEAR_TIE`] of each other and the balls differ;
+/// only when the two parameters are within a relative 1e-9 of each other and the balls differ;
 /// `Equal` (five balls on one sphere) falls back on the ball order, `None` on floating point.
 pub fn first_along_edge_near_ties(
     m_a: f64,
