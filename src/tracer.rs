@@ -53,14 +53,18 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
         visible,
         extent,
     };
+    // The hull triangles are all that still needs the balls themselves (the scene has their
+    // events), so they are found now and the renumbered copy goes before the tracing.
+    let hull = hull_triangles(balls, &scene.visible);
+    drop(internal);
     progress.set_visible(scene.visible.len());
     progress.stage(Stage::Tracing, 0, 0)?;
-    let mut tracer = Tracer::new(&scene, balls.len(), extent, progress);
+    let mut tracer = Tracer::new(&scene, input.len(), extent, progress);
     tracer.discover_from_lonely_balls()?;
     tracer.enter(Stage::Completing)?;
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
-    for tri in hull_triangles(balls, &scene.visible) {
+    for tri in hull {
         tracer.discover_from_infinity(tri)?;
     }
     // The stack held up to about one entry per vertex; its memory goes to the probes' lists.
@@ -73,7 +77,6 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // the scene go first.
     let traced = tracer.into_traced();
     drop(scene);
-    drop(internal);
     let traced = order.restore(traced, input);
     Ok(assemble(input, &hidden_by, traced))
 }
