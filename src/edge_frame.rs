@@ -175,7 +175,7 @@ impl EdgeFrame {
         if let Some(order) = &self.far {
             let [g0, g1, g2] = self.gates;
             if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
-                for y in solution.roots {
+                for &y in solution.roots.iter() {
                     push_by_height(order, y, e, out);
                 }
             }

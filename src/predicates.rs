@@ -112,10 +112,14 @@ pub fn quadratic_reaches_positive(c: f64, a: f64, d: f64, lo: f64) -> bool {
         // Linear: rising to +∞, or largest at lo.
         return a < 0.0 || (a == 0.0 && d >= 0.0) || (a > 0.0 && (lo == f64::NEG_INFINITY || at(lo) >= 0.0));
     }
-    // Concave: largest at the vertex a/c if that is in range, else at lo.
-    let vertex = a / c;
-    let peak = if vertex >= lo { d - a * a / c } else { at(lo) };
-    !(peak < 0.0)
+    // Concave: largest at the vertex a/c if that is in range (a/c >= lo), else at lo; there
+    // q = d - a²/c. Both conditions are multiplied through by c < 0: no division in the search's
+    // most frequent test.
+    if a <= c * lo {
+        !(a * a < c * d)
+    } else {
+        !(at(lo) < 0.0)
+    }
 }
 
 /// How far below zero, relative to the size of its terms, a quadratic must be at a point for

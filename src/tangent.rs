@@ -39,7 +39,7 @@ pub fn tangent_spheres(balls: [&Ball; 4]) -> Vec<TangentSphere> {
 /// The valid (external) tangent spheres of four events, ordered by label, with what is needed to
 /// label another point on the same solution line.
 pub(crate) struct Solution {
-    pub roots: Vec<DVec4>,
+    pub roots: Roots,
     origin: DVec4,
     direction: DVec4,
     midpoint: f64,
@@ -53,6 +53,28 @@ impl Solution {
         }
         let s = (y - self.origin).dot(self.direction) / self.direction.length_squared();
         predicates::sphere_label(s, self.midpoint)
+    }
+}
+
+/// At most two roots, in label order, kept inline: the solver runs once or twice for every
+/// traced edge, and a heap vector per call was a measurable share of the build.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Roots {
+    items: [DVec4; 2],
+    len: usize,
+}
+
+impl Roots {
+    fn push(&mut self, y: DVec4) {
+        self.items[self.len] = y;
+        self.len += 1;
+    }
+}
+
+impl std::ops::Deref for Roots {
+    type Target = [DVec4];
+    fn deref(&self) -> &[DVec4] {
+        &self.items[..self.len]
     }
 }
 
@@ -73,12 +95,13 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
     let a = eta(n, n);
     let b = 2.0 * eta(z0, n);
     let c = eta(z0, z0);
-    let (params, count) = quadratic_roots(a, b, c, touching);
-    let mut params = params[..count].to_vec();
-    params.sort_by(|x, y| x.partial_cmp(y).unwrap());
-    let mut roots = Vec::with_capacity(2);
+    let (mut params, count) = quadratic_roots(a, b, c, touching);
+    if count == 2 && params[1] < params[0] {
+        params.swap(0, 1);
+    }
+    let mut roots = Roots::default();
     let external = |y: DVec4| events.iter().all(|e| predicates::is_future(y.w - e.w));
-    for s in params {
+    for &s in &params[..count] {
         // Judge the root before polishing: Newton's steps on |p - c_i| - r_i = t would carry a
         // root of the past sheet onto the future one.
         let y = e0 + z0 + s * n;
