@@ -305,6 +305,34 @@ mod tests {
         assert_eq!(first_along_edge_near_ties(m * (1.0 + 3e-9), 4, m, 9, never), Ordering::Less);
     }
 
+    /// The largest value of q on [lo, ∞) by sampling densely around the vertex and lo: the
+    /// test agrees with it wherever that largest value is clearly away from zero.
+    #[test]
+    fn quadratic_reach_agrees_with_the_largest_value_on_the_range() {
+        let mut rng = crate::splitmix::SplitMix(17);
+        let mut decided = [0usize; 2];
+        for _ in 0..100_000 {
+            let pick = |rng: &mut crate::splitmix::SplitMix| 10f64.powf(4.0 * rng.unit() - 2.0) * (rng.unit() - 0.5).signum();
+            let (c, a, d) = (-pick(&mut rng).abs(), pick(&mut rng), pick(&mut rng));
+            let lo = if rng.next() % 5 == 0 { f64::NEG_INFINITY } else { pick(&mut rng) };
+            let q = |m: f64| c * m * m - 2.0 * a * m + d;
+            let vertex = a / c;
+            let largest = if vertex >= lo { q(vertex) } else { q(lo) };
+            let size = (a * a / c).abs() + d.abs() + if lo.is_finite() { (c * lo * lo).abs() + (a * lo).abs() } else { 0.0 };
+            if largest.abs() < 1e-9 * size {
+                continue;
+            }
+            assert_eq!(quadratic_reaches_positive(c, a, d, lo), largest > 0.0, "c {c} a {a} d {d} lo {lo}");
+            decided[usize::from(largest > 0.0)] += 1;
+        }
+        assert!(decided.iter().all(|&k| k > 10_000), "{decided:?}");
+        // Rising or flat parts reach +∞ or stay at d.
+        assert!(quadratic_reaches_positive(1.0, 0.0, -5.0, 3.0));
+        assert!(quadratic_reaches_positive(0.0, -1.0, -5.0, 3.0));
+        assert!(!quadratic_reaches_positive(0.0, 1.0, -5.0, 3.0));
+        assert!(quadratic_reaches_positive(0.0, 0.0, 0.0, 3.0));
+    }
+
     #[test]
     fn containment_includes_internal_tangency_and_duplicates() {
         let big = Ball::new([0.0, 0.0, 0.0], 2.0);
