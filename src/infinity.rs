@@ -23,6 +23,7 @@
 //! Components nested inside components inside S(β) are found the same way, one level at a time;
 //! seeds that land in an already known component merely cost one scan.
 
+use crate::spatial_order::morton_code;
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::f64::consts::TAU;
 
@@ -116,17 +117,6 @@ struct Block {
 
 const BLOCK: usize = 32;
 
-/// The bits of v (21 of them) spread to every third bit, for Morton codes.
-fn spread(v: u64) -> u64 {
-    let mut x = v & 0x1f_ffff;
-    x = (x | x << 32) & 0x001f_0000_0000_ffff;
-    x = (x | x << 16) & 0x001f_0000_ff00_00ff;
-    x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
-    x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
-    x = (x | x << 2) & 0x1249_2492_4924_9249;
-    x
-}
-
 impl BallSet {
     fn new(balls: &[Ball], visible: &[u32]) -> Self {
         let mut ids = visible.to_vec();
@@ -139,7 +129,7 @@ impl BallSet {
         let cell = (hi - lo).max(DVec3::splat(f64::MIN_POSITIVE)) / f64::from((1u32 << 21) - 1);
         let morton = |i: u32| {
             let q = ((centre(i) - lo) / cell).to_array().map(|v| v.clamp(0.0, f64::from((1u32 << 21) - 1)) as u64);
-            spread(q[0]) | spread(q[1]) << 1 | spread(q[2]) << 2
+            morton_code(q)
         };
         ids.sort_by_cached_key(|&i| (morton(i), i));
         let c: Vec<DVec3> = ids.iter().map(|&i| centre(i) - mid).collect();

@@ -42,7 +42,7 @@ impl SpatialOrder {
             .enumerate()
             .map(|(i, b)| {
                 let cell = |k: usize| (((b.center[k] - lo[k]) * scale[k]) as u64).min(cells as u64);
-                (spread(cell(0)) | spread(cell(1)) << 1 | spread(cell(2)) << 2, i as u32)
+                (morton_code([cell(0), cell(1), cell(2)]), i as u32)
             })
             .collect();
         // Balls in one cell of the curve are ordered by their numbers, so that the order
@@ -120,6 +120,11 @@ fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
 fn sorted<const N: usize>(mut a: [u32; N]) -> [u32; N] {
     a.sort_unstable();
     a
+}
+
+/// The Morton (Z-order) code of a cell with coordinates below 2^21: their bits interleaved.
+pub(crate) fn morton_code(cell: [u64; 3]) -> u64 {
+    spread(cell[0]) | spread(cell[1]) << 1 | spread(cell[2]) << 2
 }
 
 /// The bits of `v` (below 2^21) spread to every third bit.
