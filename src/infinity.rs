@@ -23,12 +23,12 @@
 //! Components nested inside components inside S(β) are found the same way, one level at a time;
 //! seeds that land in an already known component merely cost one scan.
 
-use crate::spatial_order::morton_code;
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::f64::consts::TAU;
 
 use glam::DVec3;
 
+use crate::spatial_order::morton_code;
 use crate::Ball;
 
 /// A direction where three balls tie for the largest support value c·n + r.
