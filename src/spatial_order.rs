@@ -8,8 +8,9 @@
 //! of 3·10⁵ random balls 17 % faster.)
 //!
 //! The tracer works on the renumbered balls; its records are turned back into input numbering
-//! before the output is assembled ([`SpatialOrder::restore`]), with every vertex solved again
-//! from its balls in input order, so that the output is the one the input order would give.
+//! before the output is assembled ([`SpatialOrder::restore`]), with every vertex whose balls
+//! come in another order there solved again in input order, so that the output is the one the
+//! input order would give.
 //! Balls in one cell of the curve are ordered by centre and radius, and only identical balls by
 //! input index: they keep their input order, and with it the rule that the first of a group of
 //! duplicates stays visible. So the numbering depends on the positions alone, and so do the
@@ -70,8 +71,8 @@ impl SpatialOrder {
     }
 
     /// The tracer's records in input numbering: ball indices mapped back and sorted again, and
-    /// each vertex solved again from its balls in input order, which is what sets its sphere
-    /// label and, to the last bit, its centre and radius. The slots (edges by vertex position)
+    /// each vertex whose balls are ordered differently in input numbering solved again in that
+    /// order, which is what sets its sphere label and, to the last bit, its centre and radius. The slots (edges by vertex position)
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
@@ -79,8 +80,12 @@ impl SpatialOrder {
         drop(slots);
         let mut vertices = vertices;
         for v in &mut vertices {
-            v.balls = sorted(v.balls.map(|b| self.input(b)));
-            resolve_in_input_order(v, balls);
+            let mapped = v.balls.map(|b| self.input(b));
+            v.balls = sorted(mapped);
+            // Balls in the same relative order both ways: the solver saw these very events.
+            if v.balls != mapped {
+                resolve_in_input_order(v, balls);
+            }
         }
         let mut edges = edges;
         for e in &mut edges {
