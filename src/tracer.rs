@@ -98,9 +98,6 @@ struct Tracer<'a, 'p> {
     index: VertexIndex,
     stack: Vec<(u32, u8)>,
     has_face: Vec<bool>,
-    /// Per vertex, whether its four balls have a second external tangent sphere (its twin),
-    /// so that only those vertices are solved again when an edge is traced from them.
-    has_twin: Vec<bool>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
 }
@@ -109,7 +106,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
         let (index, stack, has_face) = (VertexIndex::default(), Vec::new(), vec![false; n]);
-        Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), progress }
+        Tracer { scene, extent, traced, index, stack, has_face, progress }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -321,7 +318,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     fn trace(&mut self, v: u32, slot: u8) -> Result<(), Error> {
         let rec = self.traced.vertices[v as usize];
-        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(v));
+        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(&rec));
         let gates = omit(rec.balls, slot);
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
@@ -396,20 +393,15 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
         self.traced.vertices.push(Vertex { balls, sphere: label, center: [e.x, e.y, e.z], radius: e.w });
         self.traced.slots.push([NONE; 4]);
-        self.has_twin.push(solution.roots.len() == 2);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
     }
 
-    /// The other external tangent sphere of vertex `v`'s four balls, if there is one. It is
-    /// solved again rather than kept (32 bytes a vertex): the solver is a pure function of the
-    /// four events, so this is the very root the vertex was created beside. Only vertices that
-    /// had a twin then are solved.
-    fn twin_of(&self, v: u32) -> Option<DVec4> {
-        if !self.has_twin[v as usize] {
-            return None;
-        }
-        let v = &self.traced.vertices[v as usize];
+    /// The other external tangent sphere of a vertex's four balls, if there is one. It is solved
+    /// again rather than kept (32 bytes a vertex): the solver is a pure function of the four
+    /// events, so this is the very root the vertex was created beside, at the cost of one
+    /// small solve per traced edge.
+    fn twin_of(&self, v: &Vertex) -> Option<DVec4> {
         let events = v.balls.map(|b| self.scene.events[b as usize]);
         let solution = tangent::solve(events, true)?;
         (solution.roots.len() == 2).then(|| solution.roots[1 - v.sphere as usize])
