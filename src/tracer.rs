@@ -36,7 +36,7 @@ use index::VertexIndex;
 mod index;
 mod triangles;
 
-/// The diagram of `balls`, with the stages and the work done reported to `progress`.
+/// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
     let hidden_by = find_hidden(input, options.grid_cell);
