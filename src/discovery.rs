@@ -9,6 +9,7 @@
 
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
+use crate::far::in_plane_tangent_spheres;
 use crate::height_order::FarWalk;
 use crate::predicates;
 use crate::search::{confirmed_touch, first_touch, Scene};
@@ -46,17 +47,28 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result
     let Some(mut frame) = EdgeFrame::new(ev, y2) else { return Ok(Found::EdgelessFace([b, b1])) };
     // Both ways are searched, so which one comes first does not matter.
     frame.order_by_height_if_far(scene.extent, FarWalk::Inward);
+    let closed = trisector_is_closed(ev).unwrap_or(frame.is_closed());
     for _ in 0..2 {
         let mut exclude = gates.to_vec();
         if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y2, gates, &mut exclude, None)? {
             return Ok(Found::Vertex(quad, hit.touch.point));
         }
-        if frame.is_closed() {
+        if closed {
             return Ok(Found::VertexlessEdge(gates, true));
         }
         frame.reverse();
     }
     Ok(Found::VertexlessEdge(gates, false))
+}
+
+/// Whether the trisector of three gate events is a closed conic, judged where it crosses the
+/// plane of their centres: every branch does (`in_plane_tangent_spheres`), near the balls,
+/// where the frame keeps its digits. A walk can reach its edge point very far out (10¹⁶ on a
+/// hyperbola in one fuzz case), where κ rounds to either sign. `None` when there is no such
+/// point to judge from (collinear centres have no plane).
+fn trisector_is_closed(ev: [DVec4; 3]) -> Option<bool> {
+    let frames: Vec<EdgeFrame> = in_plane_tangent_spheres(ev).into_iter().filter_map(|y| EdgeFrame::new(ev, y)).collect();
+    (!frames.is_empty()).then(|| frames.iter().any(EdgeFrame::is_closed))
 }
 
 /// The first ball to become as close as `b` along the ray from b's centre towards its nearest

@@ -283,3 +283,18 @@ fn huge_finite_coordinates() {
     // Beyond evd::MAX_MAGNITUDE the input is refused like a non-finite one.
     assert_eq!(Diagram::build(&balls, &Options::default()).err(), Some(evd::Error::NonFinite { index: 1 }));
 }
+
+#[test]
+fn grid05_three_balls_hyperbola_recorded_as_closed() {
+    // Kind Grid05, found by the CI fuzz run of session 4 (corpus replay, EVD_FUZZ_KINDS=Grid05).
+    // checker: edge 0 [0, 1, 2] Closed: the trisector of its gates is a hyperbola branch
+    // (form -6.794e-1). The same at grid_cell 0, 1.75 and 8, and on the session-start build.
+    // The walk from a ball reached the edge 1.5e16 out, where the frame's κ came out +3.6e-33;
+    // closedness is now judged where the trisector crosses the centres' plane.
+    let balls = [
+        Ball::new([-0.5, 0.0, -3.0], 0.5),
+        Ball::new([0.5, -3.5, 0.5], 1.5),
+        Ball::new([0.0, -4.0, 3.0], 1.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
