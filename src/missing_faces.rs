@@ -10,7 +10,6 @@ use crate::face_pairs::FacePairs;
 use crate::far::{intruder_among, no_ball_reaches_into};
 use crate::flat::Flat;
 use crate::near_pairs::for_each_near_pair;
-use crate::grid::Visitor;
 use crate::search::Scene;
 use glam::DVec4;
 
@@ -76,50 +75,18 @@ fn in_grid_order(
 ) -> Vec<(u32, u32, DVec4)> {
     free.sort_unstable_by_key(|&(a, b, _)| (a, b));
     let mut out = Vec::with_capacity(free.len());
-    let mut near = Vec::new();
     for group in free.chunk_by(|p, q| p.0 == q.0) {
         let a = group[0].0;
         neighbours.of(a as usize).iter().for_each(|&k| neighbour_of[k as usize] = a);
-        unknown_pairs_near(scene, a, neighbour_of, &mut near);
-        for &b in &near {
+        // The balls within r_a + r_b + 2 r_max of a, in the grid's order; few groups get here.
+        let unknown = scene.balls_near(a).into_iter().filter(|&k| k > a && neighbour_of[k as usize] != a);
+        for b in unknown {
             if let Ok(i) = group.binary_search_by_key(&b, |p| p.1) {
                 out.push(group[i]);
             }
         }
     }
     out
-}
-
-/// Fills `out` with the visible balls b > a whose centres are within r_a + r_b + 2 r_max of
-/// a's (those that can share a face with a through a small ball between them) and that are not
-/// a's face neighbours, in the grid's order.
-fn unknown_pairs_near(scene: &Scene, a: u32, neighbour_of: &[u32], out: &mut Vec<u32>) {
-    struct Near<'a> {
-        scene: &'a Scene,
-        a: u32,
-        neighbour_of: &'a [u32],
-        limit: f64,
-        out: &'a mut Vec<u32>,
-    }
-    impl Visitor for Near<'_> {
-        fn limit(&self) -> f64 {
-            self.limit
-        }
-        fn visit(&mut self, k: u32) {
-            if k <= self.a || self.neighbour_of[k as usize] == self.a {
-                return;
-            }
-            let (ea, ek) = (self.scene.events[self.a as usize], self.scene.events[k as usize]);
-            let reach = -ea.w - ek.w + 2.0 * self.scene.max_radius;
-            if (ea.truncate() - ek.truncate()).length() <= reach {
-                self.out.push(k);
-            }
-        }
-    }
-    out.clear();
-    let ea = scene.events[a as usize];
-    let limit = -ea.w + 3.0 * scene.max_radius;
-    scene.grid.search(ea.truncate(), &mut Near { scene, a, neighbour_of, limit, out });
 }
 
 /// The event on the segment from a's centre to b's where the two distances are equal.
