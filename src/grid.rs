@@ -69,7 +69,7 @@ impl Grid {
 
     fn summed_counts(&self) -> Vec<u32> {
         let [dx, dy, dz] = self.dims.map(|d| d as usize);
-        let at = |x: usize, y: usize, z: usize| (z * (dy + 1) + y) * (dx + 1) + x;
+        let at = |x: usize, y: usize, z: usize| prefix_index(self.dims, x, y, z);
         let mut p = vec![0u32; (dx + 1) * (dy + 1) * (dz + 1)];
         for z in 1..=dz {
             for y in 1..=dy {
@@ -92,8 +92,7 @@ impl Grid {
 
     /// Items in the box of cells [lo, hi) (indices).
     fn count(&self, lo: [i64; 3], hi: [i64; 3]) -> u32 {
-        let [dx, dy, _] = self.dims.map(|d| d as usize);
-        let at = |x: i64, y: i64, z: i64| self.prefix[((z as usize) * (dy + 1) + y as usize) * (dx + 1) + x as usize];
+        let at = |x: i64, y: i64, z: i64| self.prefix[prefix_index(self.dims, x as usize, y as usize, z as usize)];
         let (a, b) = (lo, hi);
         at(b[0], b[1], b[2])
             .wrapping_sub(at(a[0], b[1], b[2]))
@@ -222,12 +221,11 @@ impl Grid {
     /// bit k set for the upper half along axis k: from the 27 corners' summed counts rather
     /// than eight corners for each octant.
     fn octant_counts(&self, cuts: [[i64; 3]; 3]) -> [u32; 8] {
-        let [dx, dy, _] = self.dims.map(|d| d as usize);
         let mut corner = [[[0u32; 3]; 3]; 3];
         for (i, &x) in cuts[0].iter().enumerate() {
             for (j, &y) in cuts[1].iter().enumerate() {
                 for (l, &z) in cuts[2].iter().enumerate() {
-                    corner[i][j][l] = self.prefix[((z as usize) * (dy + 1) + y as usize) * (dx + 1) + x as usize];
+                    corner[i][j][l] = self.prefix[prefix_index(self.dims, x as usize, y as usize, z as usize)];
                 }
             }
         }
@@ -324,6 +322,13 @@ impl Grid {
             visitor.visit(i);
         }
     }
+}
+
+/// Where the summed count of the cells below corner (x, y, z) is kept: the table has one more
+/// entry than the grid has cells along every axis.
+fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
+    let [dx, dy, _] = dims.map(|d| d as usize);
+    (z * (dy + 1) + y) * (dx + 1) + x
 }
 
 type CellBox = ([i64; 3], [i64; 3]);
