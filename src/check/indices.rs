@@ -1,0 +1,156 @@
+//! Stage 1 of the check: every index in range, ball lists strictly ascending, edge kinds
+//! matching their ends, list ranges inside their arrays, `hidden_by` naming another ball.
+//!
+//! It runs first and alone: past an index out of range nothing else can be looked at, so the
+//! later stages may index freely.
+
+use super::report::{fail, idx, Report};
+use crate::diagram::{Diagram, EdgeKind, NONE};
+
+/// Stage 1 (see the module docs). Returns false when an index is out of range (or `ball_info`
+/// has the wrong length): the check must stop there.
+pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
+    let n = d.balls.len();
+    let nv = d.vertices.len();
+    let ne = d.edges.len();
+    let nf = d.faces.len();
+
+    let mut fatal = false;
+    if d.ball_info.len() != n {
+        fail!(
+            r,
+            "ball_info has {} entries for {} balls",
+            d.ball_info.len(),
+            n
+        );
+        return false;
+    }
+    for (k, v) in d.vertices.iter().enumerate() {
+        if v.balls.iter().any(|&b| b as usize >= n) {
+            fail!(
+                r,
+                "vertex {k}: ball index out of range in {:?} (n = {n})",
+                v.balls
+            );
+            fatal = true;
+        }
+        if !(v.balls[0] < v.balls[1] && v.balls[1] < v.balls[2] && v.balls[2] < v.balls[3]) {
+            fail!(r, "vertex {k}: balls {:?} not strictly ascending", v.balls);
+        }
+        if v.sphere > 1 {
+            fail!(
+                r,
+                "vertex {k}: sphere index {} is neither 0 nor 1",
+                v.sphere
+            );
+        }
+        if !(v.center.iter().all(|x| x.is_finite()) && v.radius.is_finite()) {
+            fail!(
+                r,
+                "vertex {k}: centre {:?} or radius {} not finite",
+                v.center,
+                v.radius
+            );
+        }
+    }
+    for (k, e) in d.edges.iter().enumerate() {
+        if e.gates.iter().any(|&b| b as usize >= n) {
+            fail!(
+                r,
+                "edge {k}: gate index out of range in {:?} (n = {n})",
+                e.gates
+            );
+            fatal = true;
+        }
+        if !(e.gates[0] < e.gates[1] && e.gates[1] < e.gates[2]) {
+            fail!(r, "edge {k}: gates {:?} not strictly ascending", e.gates);
+        }
+        for (what, x) in [("start", e.start), ("end", e.end)] {
+            if x != NONE && x as usize >= nv {
+                fail!(
+                    r,
+                    "edge {k}: {what} vertex {x} out of range ({nv} vertices)"
+                );
+                fatal = true;
+            }
+        }
+        let ok = match e.kind {
+            EdgeKind::Segment => e.start != NONE && e.end != NONE,
+            EdgeKind::Ray => e.start != NONE && e.end == NONE,
+            EdgeKind::Line | EdgeKind::Closed => e.start == NONE && e.end == NONE,
+        };
+        if !ok {
+            fail!(
+                r,
+                "edge {k}: kind {:?} inconsistent with start {} end {}",
+                e.kind,
+                idx(e.start),
+                idx(e.end)
+            );
+        }
+    }
+    for (k, f) in d.faces.iter().enumerate() {
+        if f.balls.iter().any(|&b| b as usize >= n) {
+            fail!(
+                r,
+                "face {k}: ball index out of range in {:?} (n = {n})",
+                f.balls
+            );
+            fatal = true;
+        }
+        if f.balls[0] >= f.balls[1] {
+            fail!(r, "face {k}: balls {:?} not strictly ascending", f.balls);
+        }
+        let end = f.edges_offset as u64 + f.edges_count as u64;
+        if end > d.face_edge_list.len() as u64 {
+            fail!(
+                r,
+                "face {k}: edge range {}+{} beyond face_edge_list ({})",
+                f.edges_offset,
+                f.edges_count,
+                d.face_edge_list.len()
+            );
+            fatal = true;
+        } else {
+            for &e in &d.face_edge_list[f.edges_offset as usize..end as usize] {
+                if e as usize >= ne {
+                    fail!(r, "face {k}: edge index {e} out of range ({ne} edges)");
+                    fatal = true;
+                }
+            }
+        }
+    }
+    for (i, b) in d.ball_info.iter().enumerate() {
+        let end = b.faces_offset as u64 + b.faces_count as u64;
+        if end > d.ball_face_list.len() as u64 {
+            fail!(
+                r,
+                "ball {i}: face range {}+{} beyond ball_face_list ({})",
+                b.faces_offset,
+                b.faces_count,
+                d.ball_face_list.len()
+            );
+            fatal = true;
+        } else {
+            for &f in &d.ball_face_list[b.faces_offset as usize..end as usize] {
+                if f as usize >= nf {
+                    fail!(r, "ball {i}: face index {f} out of range ({nf} faces)");
+                    fatal = true;
+                }
+            }
+        }
+        if b.hidden {
+            if b.hidden_by as usize >= n || b.hidden_by as usize == i {
+                fail!(
+                    r,
+                    "ball {i}: hidden but hidden_by = {} is not another ball",
+                    idx(b.hidden_by)
+                );
+                fatal = true;
+            }
+        } else if b.hidden_by != NONE {
+            fail!(r, "ball {i}: not hidden but hidden_by = {}", b.hidden_by);
+        }
+    }
+    !fatal
+}

@@ -1,0 +1,48 @@
+//! The test every sampled point of an edge or edge-less face goes through (stages 8 and 9): the
+//! deepest ball closer to the point than its distance `t`, beyond the vertex tolerance.
+//!
+//! Samples are many per piece, so the grid takes over from brute force at
+//! [`SAMPLE_BRUTE_LIMIT`] balls already.
+
+use super::grid::Candidates;
+use super::vec3::{norm, sub};
+use super::{Context, SAMPLE_BRUTE_LIMIT, VERTEX_TOL};
+
+/// Finds the balls that intrude on sampled points.
+pub(super) struct Intruders<'a> {
+    ctx: &'a Context<'a>,
+    near: Candidates,
+}
+
+impl<'a> Intruders<'a> {
+    pub(super) fn new(ctx: &'a Context<'a>) -> Self {
+        Intruders {
+            ctx,
+            near: ctx.candidates(ctx.brute_limit.min(SAMPLE_BRUTE_LIMIT)),
+        }
+    }
+
+    /// The visible ball not in `exclude` that is closest to `p` by more than the tolerance
+    /// below `t`, with its (negative) slack; `None` when there is none.
+    pub(super) fn worst(&self, p: [f64; 3], t: f64, exclude: &[u32]) -> Option<(usize, f64)> {
+        let ctx = self.ctx;
+        let (balls, hidden, scale, rmax) = (ctx.balls, &ctx.hidden, ctx.scale, ctx.rmax);
+        let tol = VERTEX_TOL * (scale + t.abs());
+        let reach = t + rmax + tol;
+        if !(reach > 0.0) {
+            return None;
+        }
+        let mut w: Option<(usize, f64)> = None;
+        let mut examine = |j: usize| {
+            if hidden[j] || exclude.contains(&(j as u32)) {
+                return;
+            }
+            let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
+            if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
+                w = Some((j, slack));
+            }
+        };
+        self.near.for_each_near(p, reach, &mut examine);
+        w
+    }
+}
