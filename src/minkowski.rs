@@ -26,6 +26,17 @@ pub(crate) fn lower(v: DVec4) -> DVec4 {
     DVec4::new(v.x, v.y, v.z, -v.w)
 }
 
+/// Whether two events `gap` apart, with `span` the distance to the other events of a
+/// construction, are near duplicates (balls within a millionth of the construction's size of
+/// each other). Their difference should then be taken from the two events directly, where
+/// close doubles subtract exactly: as the difference of two long differences it would keep
+/// only the digits those share. The threshold only picks a formulation; no decision uses it.
+pub(crate) fn near_duplicates(gap: DVec4, span: DVec4) -> bool {
+    gap.length_squared() < NEAR_DUPLICATE_SQUARED * span.length_squared()
+}
+
+const NEAR_DUPLICATE_SQUARED: f64 = 1e-12;
+
 /// The generalised cross product: the vector n with `n.dot(x) == det[a; b; c; x]` for all x,
 /// hence Euclidean-orthogonal to a, b and c, and zero exactly when they are dependent.
 pub(crate) fn cross4(a: DVec4, b: DVec4, c: DVec4) -> DVec4 {

@@ -10,7 +10,7 @@
 //! on a 2-plane: infinitely many or no spheres) is degenerate.
 
 use crate::ball::Ball;
-use crate::minkowski::{cross4, eta, event, lower};
+use crate::minkowski::{cross4, eta, event, lower, near_duplicates};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 
@@ -83,11 +83,13 @@ impl std::ops::Deref for Roots {
 pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
     let e0 = events[0];
     let d = [events[1] - e0, events[2] - e0, events[3] - e0];
-    let rows = d.map(lower);
-    let rhs = d.map(|v| eta(v, v) / 2.0);
+    let (rows, rhs) = linear_system(&events, d);
     let n = cross4(rows[0], rows[1], rows[2]);
-    let scale = rows.iter().map(|r| r.length()).fold(0.0, f64::max);
-    if !(n.length() > 1e-14 * scale * scale * scale) {
+    // |n| is at most the product of the row lengths, with equality for orthogonal rows: their
+    // ratio measures how far the rows are from dependent, whatever their lengths. (A bound by
+    // the longest row cubed refused near-duplicate balls, whose row is 1e-12 long.)
+    let volume_bound: f64 = rows.iter().map(|r| r.length()).product();
+    if !(n.length() > 1e-14 * volume_bound) {
         return None;
     }
     let n = n / n.length();
@@ -111,6 +113,29 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
     }
     let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
     Some(Solution { roots, origin: e0 + z0, direction: n, midpoint })
+}
+
+/// The three linear equations eta(z, D) = rhs in z = y - E_0, one per event but the first.
+/// Row i is normally the difference D_i = E_i - E_0, with rhs eta(D_i, D_i)/2. When E_i is far
+/// nearer an earlier event E_j (j >= 1) than E_0 (near-duplicate balls), the row is the
+/// difference E_i - E_j instead, taken from the events themselves: close doubles subtract
+/// exactly, while (E_i - E_0) - (E_j - E_0) would keep only the digits the two long vectors
+/// share. Its rhs, eta(D, D_i + D_j)/2, is the same equation's (the difference of the tangency
+/// conditions of i and j).
+fn linear_system(events: &[DVec4; 4], d: [DVec4; 3]) -> ([DVec4; 3], [f64; 3]) {
+    let mut rows = d.map(lower);
+    let mut rhs = d.map(|v| eta(v, v) / 2.0);
+    for i in 1..3 {
+        let near = (0..i)
+            .map(|j| (j, events[i + 1] - events[j + 1]))
+            .filter(|&(_, diff)| near_duplicates(diff, d[i]))
+            .min_by(|p, q| p.1.length_squared().total_cmp(&q.1.length_squared()));
+        if let Some((j, diff)) = near {
+            rows[i] = lower(diff);
+            rhs[i] = eta(diff, d[i] + d[j]) / 2.0;
+        }
+    }
+    (rows, rhs)
 }
 
 /// A solution of rows·z = rhs: drop the coordinate where the null vector is largest (the best
@@ -281,6 +306,23 @@ mod tests {
         assert!((s[0].radius - s[1].radius).abs() < 1e-9);
         for t in &s {
             assert!(residual(t, &balls) < 1e-10);
+        }
+    }
+
+    #[test]
+    fn near_duplicate_balls_away_from_the_first_keep_their_digits() {
+        // Balls 2 and 3 are 3e-12 and 1e-12 apart (a fuzz input): differenced through ball 0,
+        // their row kept about 4 digits and the spheres missed tangency by 2.7e-6.
+        let balls = [
+            Ball::new([-2.215636731290105, 4.59629846421862, -2.3537124966209744], 1.4288335428266328),
+            Ball::new([-0.2155013258711067, -0.3535804049896685, -4.457311240796331], 1.5525489823451388),
+            Ball::new([2.525353110121499, 1.4584875501675745, -0.7958196856215771], 1.4849233962573056),
+            Ball::new([2.525353110118499, 1.4584875501675745, -0.7958196856205771], 1.4849233962543056),
+        ];
+        let s = tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]]);
+        assert!(!s.is_empty());
+        for t in &s {
+            assert!(residual(t, &balls) < 1e-12 * t.radius.abs().max(1.0), "residual {:e}", residual(t, &balls));
         }
     }
 
