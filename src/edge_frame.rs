@@ -53,7 +53,11 @@ impl EdgeFrame {
     /// `None` when the conic degenerates at `origin` (dependent events, a null tangent).
     pub fn new(gates: [DVec4; 3], origin: DVec4) -> Option<EdgeFrame> {
         let w = gates.map(|g| g - origin);
-        let tangent = cross4(lower(w[0]), lower(w[1]), lower(w[2]));
+        // The gates' differences are taken from the gates themselves: near-duplicate balls
+        // subtract exactly, while w[1] - w[0] would keep only the digits the two long vectors
+        // share. The cross product is multilinear, so this is the same tangent.
+        let (g10, g20) = (gates[1] - gates[0], gates[2] - gates[0]);
+        let tangent = cross4(lower(w[0]), lower(g10), lower(g20));
         // Only exact (or non-finite) degeneracy is refused here. Far vertices of nearly flat
         // hull quadruples make these quantities small relative to their inputs without being
         // degenerate; the decisions made from them are signs, and the tracer checks the graph.
@@ -64,7 +68,7 @@ impl EdgeFrame {
         if a == 0.0 || !a.is_finite() {
             return None;
         }
-        let n0 = cross4(lower(w[1] - w[0]), lower(w[2] - w[0]), tangent);
+        let n0 = cross4(lower(g10), lower(g20), tangent);
         let n1 = n0 - (eta(tangent, n0) / a) * tangent;
         let ell = eta(n1, w[0]);
         if ell == 0.0 || !ell.is_finite() {

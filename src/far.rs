@@ -5,6 +5,7 @@
 //! reach unbounded edges with no vertex and components that no walk from a ball found.
 
 use crate::grid::Visitor;
+use crate::minkowski::near_duplicates;
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
 
@@ -65,6 +66,10 @@ fn tangent_sphere_of_radius(ev: [DVec4; 3], t: f64, normal: DVec3) -> Option<DVe
 /// planar Apollonius problem): every branch of their trisector crosses that plane, by mirror
 /// symmetry, so these are probe points for whether the trisector carries an edge.
 pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
+    // Near-duplicate balls 1 and 2 far from ball 0: work from ball 1 so that the short
+    // difference is taken between the two directly (exactly) and the Gram determinant keeps it.
+    let nearer_each_other = near_duplicates(ev[2] - ev[1], ev[1] - ev[0]) && near_duplicates(ev[2] - ev[1], ev[2] - ev[0]);
+    let ev = if nearer_each_other { [ev[1], ev[0], ev[2]] } else { ev };
     let (c0, r0) = (ev[0].truncate(), -ev[0].w);
     let d = [ev[1].truncate() - c0, ev[2].truncate() - c0];
     let r = [-ev[1].w, -ev[2].w];

@@ -101,12 +101,13 @@ fn near_duplicate_shifted_2e_minus_12() {
 }
 
 #[test]
-#[ignore = "near-internal tangency (x and r both +1e-12): edge-less face [2,3] that ball 0 reaches into (checker)"]
 fn near_duplicate_nearly_internally_tangent_edgeless_face() {
     // crash-31bedeb7. Ball 3 is ball 2 moved by 1e-12 in x with a radius 1e-12 larger: internally
     // tangent up to rounding, and neither is hidden.
     // checker: face 3 [2, 3]: edge-less, so the whole bisector sheet, but ball 0 is closer at its
-    // point [-36.54, 2.61, 1.91] (distance 38.8, by 7.36).
+    // point [-36.54, 2.61, 1.91] (distance 38.8, by 7.36). Passes since near-duplicate events
+    // are differenced directly (session 5), in the solver, the edge frame and the in-plane
+    // tangent spheres.
     let balls = [
         Ball::new([-4.518905614310221, 1.2316588929604722, 0.659933094492696], 0.6521634296747449),
         Ball::new([-2.931654368767378, 3.5601800371822794, -4.491568661838732], 0.2919481918549427),
@@ -117,11 +118,11 @@ fn near_duplicate_nearly_internally_tangent_edgeless_face() {
 }
 
 #[test]
-#[ignore = "near-internal tangency (x and r both +3e-12) and a 1e-12 shift: a Line edge [1,2,3] on a trisector that is an ellipse (checker)"]
 fn near_duplicate_line_on_an_ellipse() {
     // crash-23d03f54. Ball 2 is ball 1 moved by 3e-12 in x with radius +3e-12; ball 3 is ball 0
     // moved by -1e-12 in y.
     // checker: edge 1 [1, 2, 3] Line: the trisector of its gates is an ellipse (form 5.040e-3).
+    // Passes since near-duplicate events are differenced directly (session 5).
     let balls = [
         Ball::new([4.614272378636427, 4.177281439646205, 4.4348177929834804], 0.36008342682898253),
         Ball::new([4.961122924743247, -2.0428023620931954, 0.3638884222705716], 0.16953763838613978),
@@ -159,6 +160,66 @@ fn near_duplicate_triple_line_edge() {
         Ball::new([1.7600747167631035, 4.82915103620679, 1.3411526157107465], 1.0508228857537856),
     ];
     builds_valid_or_degenerate(&balls, 8.0);
+}
+
+// The four cases below come from a 150 s NearDuplicates run in session 5, minimized on the
+// build before near-duplicate events were differenced directly (in the solver, the edge frame
+// and the in-plane tangent spheres); each failed the checker there.
+
+#[test]
+fn near_duplicate_pair_line_edge_that_a_fourth_ball_reaches() {
+    // Balls 0 and 1 differ by 1e-12 in z. checker: edge 0 [0, 1, 3] Line: vertex-less, so the
+    // whole trisector, but ball 2 is closer at its point [-1.63, 0.0044, -0.80] (by 2.39e-1).
+    let balls = [
+        Ball::new([2.3579028060031018, 1.6646216342176379, -0.8045418108541016], 1.0796158749789089),
+        Ball::new([2.3579028060031018, 1.6646216342176379, -0.8045418108531016], 1.0796158749789089),
+        Ball::new([-2.5431432424582665, -4.171391369490683, 0.23297096928295868], 1.3969825829640234),
+        Ball::new([1.7148924427464962, 1.396981430948384, -3.6855545636291245], 1.3888024342056686),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+fn near_duplicate_pair_hyperbola_recorded_as_closed() {
+    // Equal balls 0 and 1, 1e-12 apart in x: their bisector is a plane, which cuts the sheet
+    // of (0, 2) in a hyperbola. checker: edge 0 [0, 1, 2] Closed: the trisector of its gates
+    // is a hyperbola branch (form -5.173e-2).
+    let balls = [
+        Ball::new([2.0189620032040576, 3.148633044460862, 4.575048782677827], 1.948530059366524),
+        Ball::new([2.0189620032050577, 3.148633044460862, 4.575048782677827], 1.948530059366524),
+        Ball::new([4.950508110679943, 1.741807923154818, 4.826960775773017], 0.556782318521492),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "near-duplicate pair (3.6e-12 apart, radius +3e-12): face [0,1] taken as edge-less, but ball 2 reaches it (checker)"]
+fn near_duplicate_pair_edgeless_face_that_a_third_ball_reaches() {
+    // Ball 1 is ball 0 moved by 3e-12 in x and -2e-12 in z, radius +3e-12. checker: face 0
+    // [0, 1]: edge-less, so the whole bisector sheet, but ball 2 is closer at its point
+    // [-82.3, -37.6, 18.1] (by 1.17e-1). Ball 0's region is a cone of half-angle 34° with its
+    // apex 1e-12 from its centre, the face its boundary; the walks reach the face at the apex,
+    // where no walk curve finds ball 2 (or ball 3). The balls have no vertex (checked with
+    // 60-digit arithmetic: both tangent spheres have radius < -r_2).
+    let balls = [
+        Ball::new([-3.4899183477756224, 3.0775710811839723, 0.775464364021136], 1.555730396193895),
+        Ball::new([-3.4899183477726226, 3.0775710811839723, 0.7754643640191361], 1.5557303961968951),
+        Ball::new([-3.1220584050730915, -1.8403832857794091, -3.783905671443102], 0.9012087595330456),
+        Ball::new([1.575983240567444, 1.4652824110648952, -3.2684654232354173], 1.6176383173718119),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+fn near_duplicate_pair_apart_from_the_first_ball_hyperbola_recorded_as_closed() {
+    // Balls 0 and 2 differ by 3e-12 in y and 1e-12 in r; ball 1 is the other one. checker:
+    // edge 0 [0, 1, 2] Closed: the trisector of its gates is a hyperbola branch (form -4.907e-2).
+    let balls = [
+        Ball::new([-1.9275432243261026, -0.15143879982992353, -3.0402435426521923], 1.5845504934010204),
+        Ball::new([-1.348209363841729, 3.4619016928122246, -1.0487295538935126], 0.8884212971343419),
+        Ball::new([-1.9275432243261026, -0.15143879982692354, -3.0402435426521923], 1.5845504934020205),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
 }
 
 // ------------------------------------------------------------------------------------------
