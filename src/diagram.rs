@@ -12,14 +12,18 @@ use crate::progress::{Flow, Progress, Reporter};
 pub const NONE: u32 = u32::MAX;
 
 /// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
+///
+/// `#[repr(C)]`, like [`Edge`] and [`Face`]: the C API hands out these arrays themselves, so
+/// their layout is that of `evd_vertex` (checked at compile time in `ffi/layout.rs`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Vertex {
     /// The four balls, ascending input indices.
     pub balls: [u32; 4],
     /// Which tangent sphere of these four balls this is: 0 or 1. Four balls can have two empty
     /// tangent spheres; then both are vertices and this tells them apart (0 = the root with the
     /// smaller parameter along the solver's canonical null direction, see [`crate::tangent_spheres`]).
-    pub sphere: u8,
+    pub sphere: u32,
     /// Centre of the tangent sphere.
     pub center: [f64; 3],
     /// Signed radius of the tangent sphere: the distance from `center` to each of the four balls.
@@ -29,7 +33,7 @@ pub struct Vertex {
 
 /// The shape of an edge's point set between its ends.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(u8)]
+#[repr(u32)]
 pub enum EdgeKind {
     /// From `start` to `end`, both vertices.
     Segment = 0,
@@ -43,6 +47,7 @@ pub enum EdgeKind {
 
 /// A Voronoi edge: points equidistant from three gate balls.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Edge {
     /// The three gate balls, ascending input indices.
     pub gates: [u32; 3],
@@ -56,6 +61,7 @@ pub struct Edge {
 /// A Voronoi face: the part of the bisector sheet of two balls that is closer to them than to
 /// any other ball.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Face {
     /// The two balls, ascending input indices.
     pub balls: [u32; 2],

@@ -163,7 +163,7 @@ fn sign_with_root(alpha: &Dyadic, beta: &Dyadic, disc: &Dyadic) -> Ordering {
 /// [`crate::Vertex::balls`]; labels as [`crate::Vertex::sphere`]): `Greater` when it reaches
 /// into the sphere, `Equal` when it touches it from outside, `Less` when it is clear of it.
 /// `None` when the four balls have no such sphere or infinitely many.
-pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u8, other: &Ball) -> Option<Ordering> {
+pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball) -> Option<Ordering> {
     let line = Line::new(balls)?;
     let own: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
     let root = *line.labelled_roots(&own).get(label as usize)?;

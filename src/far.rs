@@ -1,6 +1,6 @@
 //! Starting points at infinity. Far along an unbounded edge of gates (a, b, c), the empty
 //! tangent spheres tend to the half-space beyond a plane tangent to the three balls with every
-//! other ball behind it: a hull triangle (`infinity.rs`). A large empty sphere on that side,
+//! other ball behind it: a hull triangle (`infinity/`). A large empty sphere on that side,
 //! tangent to the three, is a point of the edge from which it can be traced inward — the way to
 //! reach unbounded edges with no vertex and components that no walk from a ball found.
 

@@ -54,7 +54,7 @@ const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 /// infinitely many. The tracer asks it only for near ties ([`first_along_edge_near_ties`]); it
 /// costs about 20 µs a call (big integers throughout, no floating-point filter; 21,057 calls on
 /// the vertices of four 40-ball diagrams took 0.38 s).
-pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u8, other: &Ball) -> Option<Ordering> {
+pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u32, other: &Ball) -> Option<Ordering> {
     crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
 }
 
@@ -209,8 +209,8 @@ pub fn is_closed_conic(kappa: f64) -> bool {
 /// Which of the two tangent spheres of four balls a point is, from its parameter `s` along the
 /// solver's null direction and the midpoint of the two roots: 0 below the midpoint, 1 above.
 #[inline]
-pub fn sphere_label(s: f64, midpoint: f64) -> u8 {
-    u8::from(s > midpoint)
+pub fn sphere_label(s: f64, midpoint: f64) -> u32 {
+    u32::from(s > midpoint)
 }
 
 /// Order of two hits along a ray from a ball's centre: the smaller distance first, ties by index.

@@ -117,7 +117,7 @@ fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
     if solution.roots.len() == 1 && v.sphere == 1 {
         return; // the twin of a sphere this order does not separate: keep the tracer's
     }
-    v.sphere = label as u8;
+    v.sphere = label as u32;
     v.center = [root.x, root.y, root.z];
     v.radius = root.w;
 }

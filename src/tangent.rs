@@ -47,7 +47,7 @@ pub(crate) struct Solution {
 
 impl Solution {
     /// The label of the valid root nearest to `y`: 0 or 1.
-    pub fn label_of(&self, y: DVec4) -> u8 {
+    pub fn label_of(&self, y: DVec4) -> u32 {
         if self.roots.len() < 2 {
             return 0;
         }

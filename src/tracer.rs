@@ -7,7 +7,7 @@
 //!
 //! The paper starts from one vertex and assumes one connected edge graph. Here every part is
 //! sought: walks (`discovery.rs`) from balls that have no face yet; the ends at infinity of
-//! unbounded edges (hull triangles, `infinity.rs`), traced inward from far spheres (`far.rs`);
+//! unbounded edges (hull triangles, `infinity/`), traced inward from far spheres (`far.rs`);
 //! and the trisectors of neighbour triples without a traced edge, probed where they cross the
 //! plane of their centres (closed conics, lines).
 

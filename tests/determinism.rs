@@ -59,7 +59,7 @@ fn serialize(d: &Diagram) -> Vec<u8> {
     }
     for v in d.vertices() {
         u32s(&mut out, &v.balls);
-        out.push(v.sphere);
+        u32s(&mut out, &[v.sphere]);
         f64s(&mut out, &v.center);
         f64s(&mut out, &[v.radius]);
     }

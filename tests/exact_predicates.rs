@@ -30,7 +30,7 @@ fn agrees_with_floating_point_where_it_is_clear() {
         for (label, s) in float.iter().enumerate() {
             spheres += 1;
             let gap = float_gap(s.center, s.radius, &b[4]);
-            let exact = side_of_tangent_sphere(four, label as u8, &b[4]).expect("a sphere the solver found");
+            let exact = side_of_tangent_sphere(four, label as u32, &b[4]).expect("a sphere the solver found");
             if gap.abs() > 1e-9 * (1.0 + s.radius.abs()) {
                 compared += 1;
                 let expected = if gap < 0.0 { Ordering::Greater } else { Ordering::Less };
@@ -38,7 +38,7 @@ fn agrees_with_floating_point_where_it_is_clear() {
             }
         }
         // No more labelled spheres than the solver found.
-        assert!(side_of_tangent_sphere(four, float.len() as u8, &b[4]).is_none());
+        assert!(side_of_tangent_sphere(four, float.len() as u32, &b[4]).is_none());
     }
     assert!(compared > 200 && spheres >= compared, "{compared} of {spheres}");
 }
@@ -79,7 +79,7 @@ fn five_balls_on_one_sphere_touch_exactly() {
     let label = tangent_spheres(four)
         .iter()
         .position(|s| s.center.iter().all(|c| c.abs() < 1e-9) && (s.radius - 1.5).abs() < 1e-9)
-        .expect("the sphere about the origin") as u8;
+        .expect("the sphere about the origin") as u32;
     assert_eq!(side_of_tangent_sphere(four, label, &b[3]), Some(Ordering::Equal));
     assert_eq!(side_of_tangent_sphere(four, label, &b[5]), Some(Ordering::Equal));
     // One unit in the last place in, out, or larger.
@@ -103,7 +103,7 @@ fn a_ball_inside_a_negative_sphere_is_clear_of_it() {
     let label = tangent_spheres(four)
         .iter()
         .position(|s| s.center.iter().all(|c| c.abs() < 1e-9) && (s.radius - (3f64.sqrt() - 2.0)).abs() < 1e-9)
-        .expect("the sphere about the origin") as u8;
+        .expect("the sphere about the origin") as u32;
     assert_eq!(side_of_tangent_sphere(four, label, &Ball::new([0.0; 3], 0.1)), Some(Ordering::Less));
     // A ball reaching past the sphere's (negative) radius does reach in: distance -0.3 < -0.27.
     assert_eq!(side_of_tangent_sphere(four, label, &Ball::new([0.0; 3], 0.3)), Some(Ordering::Greater));

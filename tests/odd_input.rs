@@ -201,7 +201,7 @@ fn assert_scales(balls: &[Ball], s: f64) {
     }
     let l = scene_scale(balls);
     let key = |d: &Diagram, f: f64| {
-        let mut v: Vec<([u32; 4], u8, [f64; 3], f64)> =
+        let mut v: Vec<([u32; 4], u32, [f64; 3], f64)> =
             d.vertices().iter().map(|v| (v.balls, v.sphere, v.center.map(|c| c * f), v.radius * f)).collect();
         v.sort_by(|a, b| a.partial_cmp(b).unwrap());
         v

@@ -55,7 +55,7 @@ pub(super) fn check_vertices(ctx: &Context, r: &mut Report) -> VertexStats {
     }
     let double_quadruples;
     {
-        let mut seen: HashMap<([u32; 4], u8), usize> = HashMap::with_capacity(nv);
+        let mut seen: HashMap<([u32; 4], u32), usize> = HashMap::with_capacity(nv);
         let mut per_quad: HashMap<[u32; 4], u32> = HashMap::with_capacity(nv);
         for (k, v) in d.vertices.iter().enumerate() {
             if let Some(&other) = seen.get(&(v.balls, v.sphere)) {

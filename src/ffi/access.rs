@@ -7,6 +7,7 @@
 //! nothing is written.
 
 use super::build::evd_diagram;
+use super::layout::{c_edges, c_faces, c_vertices};
 use super::guard::{guard, Failure};
 use super::status::evd_status;
 use super::types::{evd_ball_info, evd_counts, evd_edge, evd_face, evd_vertex};
@@ -59,7 +60,7 @@ pub unsafe extern "C" fn evd_diagram_vertices(
     data: *mut *const evd_vertex,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_vertices", d, data, len, |d| &d.vertices) }
+    unsafe { borrow_array("evd_diagram_vertices", d, data, len, |d| c_vertices(d.core.vertices())) }
 }
 
 /// The edges of `d` (`evd_counts.edges` of them), borrowed from `d` until it is freed.
@@ -72,7 +73,7 @@ pub unsafe extern "C" fn evd_diagram_edges(
     data: *mut *const evd_edge,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_edges", d, data, len, |d| &d.edges) }
+    unsafe { borrow_array("evd_diagram_edges", d, data, len, |d| c_edges(d.core.edges())) }
 }
 
 /// The faces of `d` (`evd_counts.faces` of them), borrowed from `d` until it is freed.
@@ -85,7 +86,7 @@ pub unsafe extern "C" fn evd_diagram_faces(
     data: *mut *const evd_face,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_faces", d, data, len, |d| &d.faces) }
+    unsafe { borrow_array("evd_diagram_faces", d, data, len, |d| c_faces(d.core.faces())) }
 }
 
 /// The flat face-edge list of `d`: edge indices; face `f` owns entries
@@ -99,7 +100,7 @@ pub unsafe extern "C" fn evd_diagram_face_edges(
     data: *mut *const u32,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_face_edges", d, data, len, |d| &d.face_edges) }
+    unsafe { borrow_array("evd_diagram_face_edges", d, data, len, |d| d.core.face_edge_list()) }
 }
 
 /// Per-ball information of `d`, one entry per input ball in input order (`evd_counts.balls`).
@@ -128,7 +129,7 @@ pub unsafe extern "C" fn evd_diagram_ball_faces(
     data: *mut *const u32,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_ball_faces", d, data, len, |d| &d.ball_faces) }
+    unsafe { borrow_array("evd_diagram_ball_faces", d, data, len, |d| d.core.ball_face_list()) }
 }
 
 /// Writes the sizes of `d` into `*out` (caller-owned; written only on success, no pointer kept).

@@ -5,10 +5,7 @@ use std::os::raw::{c_int, c_void};
 
 use super::guard::{guard, guard_value, Failure};
 use super::status::evd_status;
-use super::types::{
-    evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_progress,
-    evd_vertex,
-};
+use super::types::{evd_ball, evd_ball_info, evd_counts, evd_options, evd_progress};
 use crate::{Ball, Diagram, Flow, Options, Progress};
 
 /// A built diagram, opaque to C. Created by `evd_build`, owned by the caller from then on, and
@@ -16,14 +13,11 @@ use crate::{Ball, Diagram, Flow, Options, Progress};
 /// `evd_diagram_*` accessors live inside it and are valid until it is freed. It is never
 /// modified after `evd_build`, so several threads may read one diagram at the same time.
 pub struct evd_diagram {
-    pub(crate) vertices: Vec<evd_vertex>,
-    pub(crate) edges: Vec<evd_edge>,
-    pub(crate) faces: Vec<evd_face>,
-    pub(crate) face_edges: Vec<u32>,
+    /// The per-ball records in their C form (flags instead of two booleans).
     pub(crate) balls: Vec<evd_ball_info>,
-    pub(crate) ball_faces: Vec<u32>,
     pub(crate) counts: evd_counts,
-    /// The core diagram, for the geometry computed on demand (`evd_diagram_edge_*`).
+    /// The core diagram: its vertex, edge, face and list arrays are lent to C as they are
+    /// (`layout.rs`), and the geometry is computed from it on demand (`evd_diagram_edge_*`).
     pub(crate) core: Diagram,
 }
 
@@ -42,7 +36,7 @@ pub(crate) fn try_map<T, U>(src: &[T], what: &str, f: impl Fn(&T) -> U) -> Resul
 }
 
 impl evd_diagram {
-    /// Copies the core diagram into C arrays, and keeps it.
+    /// Keeps the core diagram, with its per-ball records in C form.
     pub(crate) fn from_core(d: Diagram) -> Result<evd_diagram, Failure> {
         let counts = evd_counts {
             balls: d.balls().len(),
@@ -53,12 +47,7 @@ impl evd_diagram {
             components: d.components() as usize,
         };
         Ok(evd_diagram {
-            vertices: try_map(d.vertices(), "vertices", |v| evd_vertex::from(v))?,
-            edges: try_map(d.edges(), "edges", |e| evd_edge::from(e))?,
-            faces: try_map(d.faces(), "faces", |f| evd_face::from(f))?,
-            face_edges: try_map(d.face_edge_list(), "face-edge entries", |&e| e)?,
             balls: try_map(d.ball_info(), "ball infos", |b| evd_ball_info::from(b))?,
-            ball_faces: try_map(d.ball_face_list(), "ball-face entries", |&f| f)?,
             counts,
             core: d,
         })

@@ -24,6 +24,7 @@ mod build;
 mod contacts;
 mod edge_geometry;
 mod guard;
+mod layout;
 mod last_error;
 mod mesh;
 mod status;

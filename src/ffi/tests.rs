@@ -165,71 +165,41 @@ fn accessors_reject_null() {
 }
 
 /// A small hand-made diagram (not a geometric one) that exercises the accessors without the
-/// tracer: two vertices, one segment, one ray, two faces, a hidden ball. It is assembled from
-/// the C types directly, so it depends on no private field of the core; the core-to-C
-/// conversions are tested in `types.rs`, and `from_core` by the real builds below.
+/// tracer: two vertices, one segment, one ray, two faces, a hidden ball. The core diagram is
+/// assembled field by field and handed to `from_core`, as `evd_build` does with a traced one.
 fn fixture() -> *mut evd_diagram {
-    let v = |sphere| evd_vertex {
-        balls: [0, 1, 2, 3],
-        sphere,
-        center: [1.0, 2.0, 3.0],
-        radius: 0.5,
-    };
-    let info = |flags, hidden_by, faces_offset, faces_count| evd_ball_info {
-        flags,
+    use crate::{BallInfo, Edge, EdgeKind, Face, Vertex};
+    let v = |sphere| Vertex { balls: [0, 1, 2, 3], sphere, center: [1.0, 2.0, 3.0], radius: 0.5 };
+    let info = |hidden, hidden_by, faces_offset, faces_count| BallInfo {
+        hidden,
         hidden_by,
+        bounded: false,
         faces_offset,
         faces_count,
     };
-    let d = evd_diagram {
+    let core = crate::Diagram {
+        balls: (0..5).map(|k| crate::Ball::new([k as f64, 0.0, 0.0], 0.5)).collect(),
         vertices: vec![v(0), v(1)],
         edges: vec![
-            evd_edge {
-                gates: [0, 1, 2],
-                start: 0,
-                end: 1,
-                kind: EVD_EDGE_SEGMENT,
-            },
-            evd_edge {
-                gates: [0, 1, 3],
-                start: 1,
-                end: EVD_NONE,
-                kind: EVD_EDGE_RAY,
-            },
+            Edge { gates: [0, 1, 2], start: 0, end: 1, kind: EdgeKind::Segment },
+            Edge { gates: [0, 1, 3], start: 1, end: EVD_NONE, kind: EdgeKind::Ray },
         ],
         faces: vec![
-            evd_face {
-                balls: [0, 1],
-                edges_offset: 0,
-                edges_count: 2,
-            },
-            evd_face {
-                balls: [1, 2],
-                edges_offset: 2,
-                edges_count: 1,
-            },
+            Face { balls: [0, 1], edges_offset: 0, edges_count: 2 },
+            Face { balls: [1, 2], edges_offset: 2, edges_count: 1 },
         ],
-        face_edges: vec![0, 1, 0],
-        balls: vec![
-            info(0, EVD_NONE, 0, 1),
-            info(0, EVD_NONE, 1, 2),
-            info(0, EVD_NONE, 3, 1),
-            info(0, EVD_NONE, 4, 0),
-            info(EVD_BALL_HIDDEN, 0, 4, 0),
+        face_edge_list: vec![0, 1, 0],
+        ball_info: vec![
+            info(false, EVD_NONE, 0, 1),
+            info(false, EVD_NONE, 1, 2),
+            info(false, EVD_NONE, 3, 1),
+            info(false, EVD_NONE, 4, 0),
+            info(true, 0, 4, 0),
         ],
-        ball_faces: vec![0, 0, 1, 1],
-        counts: evd_counts {
-            balls: 5,
-            hidden: 1,
-            vertices: 2,
-            edges: 2,
-            faces: 2,
-            components: 1,
-        },
-        // An empty core: this fixture is not geometric, so its edges have no geometry.
-        core: crate::Diagram::build(&[], &crate::Options::default()).unwrap(),
+        ball_face_list: vec![0, 0, 1, 1],
+        components: 1,
     };
-    Box::into_raw(Box::new(d))
+    Box::into_raw(Box::new(evd_diagram::from_core(core).expect("a small diagram")))
 }
 
 unsafe fn array<T: Copy>(
@@ -248,7 +218,7 @@ unsafe fn array<T: Copy>(
 }
 
 #[test]
-fn accessors_return_the_copied_model() {
+fn accessors_lend_the_core_model() {
     let d = fixture();
     unsafe {
         let vs = array(d, evd_diagram_vertices);

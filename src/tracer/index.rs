@@ -27,7 +27,7 @@ pub(super) struct VertexIndex {
 impl VertexIndex {
     /// The id of the vertex with these balls and label, or else records `new_id` for it (the
     /// caller then pushes that vertex, so that `vertices[new_id]` has this key).
-    pub fn find_or_insert(&mut self, balls: [u32; 4], label: u8, vertices: &[Vertex], new_id: u32) -> Option<u32> {
+    pub fn find_or_insert(&mut self, balls: [u32; 4], label: u32, vertices: &[Vertex], new_id: u32) -> Option<u32> {
         // Grow before probing, so the slot found is the one the new id goes to. Linear probing
         // stays short up to a load of 3/4.
         if 4 * (self.len + 1) > 3 * self.slots.len() {
@@ -76,10 +76,10 @@ impl VertexIndex {
 
 /// A multiplicative (Fx-style) hash of the key, folded so that the low bits used for the slot
 /// depend on every word.
-fn hash(balls: [u32; 4], label: u8) -> usize {
+fn hash(balls: [u32; 4], label: u32) -> usize {
     const K: u64 = 0x517c_c1b7_2722_0a95;
     let mut h = 0u64;
-    for w in balls.into_iter().chain([label as u32]) {
+    for w in balls.into_iter().chain([label]) {
         h = (h.rotate_left(5) ^ w as u64).wrapping_mul(K);
     }
     (h ^ (h >> 29) ^ (h >> 47)) as usize
@@ -95,7 +95,7 @@ fn tag_of(h: usize) -> u8 {
 mod tests {
     use super::*;
 
-    fn vertex(balls: [u32; 4], sphere: u8) -> Vertex {
+    fn vertex(balls: [u32; 4], sphere: u32) -> Vertex {
         Vertex { balls, sphere, center: [0.0; 3], radius: 0.0 }
     }
 
@@ -105,7 +105,7 @@ mod tests {
         let mut vertices = Vec::new();
         for k in 0..5000u32 {
             let key = [k / 7, k / 7 + 1, k % 7 + 1000, 5000 + k / 2];
-            let label = (k % 2) as u8;
+            let label = k % 2;
             assert_eq!(index.find_or_insert(key, label, &vertices, k), None);
             vertices.push(vertex(key, label));
         }

@@ -745,7 +745,7 @@ pub fn compare_with_brute_force(
         }
     }
     let ties: std::collections::BTreeSet<[u32; 4]> = bf.ties.iter().copied().collect();
-    let mut got: BTreeMap<[u32; 4], Vec<([f64; 3], f64, u8)>> = BTreeMap::new();
+    let mut got: BTreeMap<[u32; 4], Vec<([f64; 3], f64, u32)>> = BTreeMap::new();
     for v in d.vertices() {
         let k = canonical_quad(v.balls, &bf.rep);
         if ties.contains(&k) {
@@ -776,7 +776,7 @@ pub fn compare_with_brute_force(
             continue;
         }
         // Pair them (1 or 2): try both orders for 2.
-        let err_of = |gc: &([f64; 3], f64, u8), wc: &([f64; 3], f64)| {
+        let err_of = |gc: &([f64; 3], f64, u32), wc: &([f64; 3], f64)| {
             let s = scale + wc.1.abs();
             (dist(gc.0, wc.0) / s, (gc.1 - wc.1).abs() / s)
         };
