@@ -39,6 +39,10 @@ pub(crate) struct EdgeFrame {
 /// asymptote they are on.
 const FAR_ORIGIN_EXTENTS: f64 = 4.0;
 
+/// How much [`EdgeFrame::support_box`] grows its bounds, relative to the size of their terms: far
+/// above the rounding of their evaluation (about 1e-15), far below the size of a grid cell.
+const SUPPORT_MARGIN: f64 = 1e-9;
+
 /// Where a ball touches the traced part of an edge: its parameter m (for a far frame, its height
 /// key; either way the larger comes first) and the touching event.
 #[derive(Clone, Copy, Debug)]
@@ -104,7 +108,7 @@ impl EdgeFrame {
     /// and orders them by height over the gates' plane (`height_order.rs`) instead of by m.
     /// The direction is decided again from `walk` near the balls, where it is well conditioned;
     /// when that fails, the frame's own direction is kept. Such frames bound no arc themselves
-    /// ([`EdgeFrame::cover`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
+    /// ([`EdgeFrame::support_box`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
     /// arc's affine hull (`arc_hull.rs`).
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
@@ -230,15 +234,15 @@ impl EdgeFrame {
         }
     }
 
-    /// Balls (centre, radius) that together hold every tangent sphere of the edge from the origin
-    /// up to the point with parameter `until` (the whole traced part when `None`; `None` back for
-    /// an unbounded part). A ball that reaches none of them cannot end the edge before `until`.
+    /// The bounds of the union of the tangent spheres of the edge from the origin up to the point
+    /// with parameter `until` (the whole traced part when `None`; `None` back for an unbounded
+    /// part): a ball that reaches none of them is centred less than its radius beyond them.
     ///
-    /// The arc is cut into `PIECES` by the angle ψ = arccot m, and over each piece (α, β) stays
-    /// in a box whose corners bound both |p - q| (convex in α, β) and t (linear), each largest at
-    /// a corner; q is the piece's middle point. Pieces keep the cover tight where the spheres
-    /// grow along the arc.
-    pub fn cover<const PIECES: usize>(&self, until: Option<f64>) -> Option<[(DVec3, f64); PIECES]> {
+    /// Along axis k, the sphere at m reaches up to p_k + t and down to p_k - t, each a linear
+    /// function L of the event y(m) = V + αT + βN; so L(y(m)) - L(V) = (2m L(T) + 2 L(N))/(m² + κ),
+    /// largest on [until, +∞) at an end (0 at +∞) or where its derivative vanishes:
+    /// L(T) m² + 2 L(N) m - κ L(T) = 0. Exact but for rounding, which a relative margin covers.
+    pub fn support_box(&self, until: Option<f64>) -> Option<(DVec3, DVec3)> {
         if self.far.is_some() {
             return None;
         }
@@ -247,71 +251,24 @@ impl EdgeFrame {
             None if self.is_closed() => f64::NEG_INFINITY,
             None => return None,
         };
-        let mut out = [(DVec3::ZERO, 0.0); PIECES];
-        let psi_end = if lo.is_finite() { std::f64::consts::FRAC_PI_2 - lo.atan() } else { std::f64::consts::PI };
-        let m_at = |psi: f64| if psi <= 0.0 { f64::INFINITY } else { 1.0 / psi.tan() };
-        // Each piece starts where the one before ends: one tangent per cut, not two.
-        let mut hi = m_at(0.0);
-        for i in 0..PIECES {
-            let a = psi_end * i as f64 / PIECES as f64;
-            let b = psi_end * (i + 1) as f64 / PIECES as f64;
-            let lo_m = if i + 1 == PIECES { lo } else { m_at(b) };
-            let (alpha, beta) = self.parameter_box(lo_m, hi);
-            let mid = self.point(m_at((a + b) / 2.0));
-            let q = if mid.is_finite() { mid.truncate() } else { self.origin.truncate() };
-            let r = self.box_reach(alpha, beta, q);
-            if !r.is_finite() {
-                return None;
-            }
-            out[i] = (q, r);
-            hi = lo_m;
-        }
-        Some(out)
-    }
-
-    /// max |p - q| + max t over the corners of the parameter box, with a small safety margin.
-    fn box_reach(&self, alpha: [f64; 2], beta: [f64; 2], q: DVec3) -> f64 {
-        let offset = self.origin.truncate() - q;
-        let (t_p, n_p) = (self.tangent.truncate(), self.normal.truncate());
-        let mut spatial = 0.0f64;
-        let mut time = f64::NEG_INFINITY;
-        for a in alpha {
-            for b in beta {
-                spatial = spatial.max((offset + a * t_p + b * n_p).length());
-                time = time.max(self.origin.w + a * self.tangent.w + b * self.normal.w);
+        let (o, t, n) = (self.origin.to_array(), self.tangent.to_array(), self.normal.to_array());
+        let mut bounds = [[0.0f64; 3]; 2];
+        for k in 0..3 {
+            for (side, sign) in [(0usize, -1.0f64), (1, 1.0)] {
+                // L(v) = sign v_k + v_w: how far the sphere of event v reaches on this side.
+                let rise = Rise {
+                    a: sign * t[k] + t[3],
+                    b: sign * n[k] + n[3],
+                    size_a: t[k].abs() + t[3].abs(),
+                    size_b: n[k].abs() + n[3].abs(),
+                };
+                let (value, size) = rise.largest(self.kappa, lo)?;
+                let base = sign * o[k] + o[3];
+                let margin = SUPPORT_MARGIN * (o[k].abs() + o[3].abs() + size) + 1e-12 * (1.0 + o[k].abs());
+                bounds[side][k] = sign * (base + value + margin);
             }
         }
-        let r = spatial + time;
-        r * (1.0 + 1e-9) + 1e-12 * (1.0 + q.length() + spatial.abs())
-    }
-
-    /// The ranges of α = 2m/(m² + κ) and β = 2/(m² + κ) for m in [lo, hi] on the traced part
-    /// (hi may be +∞, where both vanish): their values at the ends and, on an ellipse, the
-    /// interior extremes α = ±1/√κ at m = ±√κ and β = 2/κ at m = 0.
-    fn parameter_box(&self, lo: f64, hi: f64) -> ([f64; 2], [f64; 2]) {
-        let k = self.kappa;
-        let (mut alpha, mut beta) = ([f64::INFINITY, f64::NEG_INFINITY], [f64::INFINITY, f64::NEG_INFINITY]);
-        let mut include = |a: f64, b: f64| {
-            alpha = [alpha[0].min(a), alpha[1].max(a)];
-            beta = [beta[0].min(b), beta[1].max(b)];
-        };
-        for m in [lo, hi] {
-            if m.is_finite() {
-                let d = m * m + k;
-                include(2.0 * m / d, 2.0 / d);
-            } else {
-                include(0.0, 0.0);
-            }
-        }
-        if self.is_closed() {
-            let r = k.sqrt();
-            for (m, a, b) in [(r, 1.0 / r, 2.0 / (2.0 * k)), (-r, -1.0 / r, 2.0 / (2.0 * k)), (0.0, 0.0, 2.0 / k)] {
-                if lo <= m && m <= hi {
-                    include(a, b);
-                }
-            }
-        }
-        (alpha, beta)
+        Some((DVec3::from_array(bounds[0]), DVec3::from_array(bounds[1])))
     }
 
     /// Whether a ball (centre, radius) may reach into one of the tangent spheres of the traced
@@ -340,6 +297,45 @@ impl EdgeFrame {
             None => (-self.kappa).max(0.0).sqrt(),
         };
         predicates::quadratic_reaches_positive(c, a, c * self.kappa - 2.0 * b, lo)
+    }
+}
+
+/// f(m) = (2am + 2b)/(m² + κ): how far the spheres of an edge reach beyond the origin's along
+/// one axis ([`EdgeFrame::support_box`]); `size_a` and `size_b` bound the terms a and b were
+/// computed from, for the rounding margin.
+struct Rise {
+    a: f64,
+    b: f64,
+    size_a: f64,
+    size_b: f64,
+}
+
+impl Rise {
+    /// The largest value of f on [lo, +∞) (0 at +∞), and a bound on the rounding of f there in
+    /// units of the relative precision: that of the numerator, enlarged by the cancellation in
+    /// m² + κ near an asymptote. `None` if not finite.
+    fn largest(&self, kappa: f64, lo: f64) -> Option<(f64, f64)> {
+        let at = |m: f64| {
+            let d = m * m + kappa;
+            let cancellation = 1.0 + (m * m + kappa.abs()) / d.abs();
+            let size = (2.0 * self.size_a * m.abs() + 2.0 * self.size_b) / d.abs() * cancellation;
+            ((2.0 * self.a * m + 2.0 * self.b) / d, size)
+        };
+        let (mut value, mut size) = (0.0f64, 0.0f64);
+        let mut consider = |(v, s): (f64, f64)| {
+            value = value.max(v);
+            size = size.max(s);
+        };
+        if lo.is_finite() {
+            consider(at(lo));
+        }
+        let (roots, count) = crate::tangent::quadratic_roots(self.a, 2.0 * self.b, -kappa * self.a, false);
+        for &m in &roots[..count] {
+            if m >= lo && m * m + kappa > 0.0 {
+                consider(at(m));
+            }
+        }
+        (value.is_finite() && size.is_finite()).then_some((value, size))
     }
 }
 

@@ -10,7 +10,7 @@
 //!
 //! The search runs in two phases: the cells around the start sphere, where the end usually is;
 //! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
-//! the arc's cover ([`EdgeFrame::cover`]), skipping those already gone over. Boxes are opened
+//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. Boxes are opened
 //! nearest the start first, and each is judged again when taken from the stack, against the arc
 //! up to the best point found so far.
 //!
@@ -29,9 +29,6 @@ use std::cmp::Ordering;
 /// it reaches the arc: far above the rounding of that test (about 1e-16 relative), far below
 /// anything that would let many more boxes through.
 const REACH_MARGIN: f64 = 1e-9;
-
-/// Pieces of the arc's cover, whose bounds limit the second search.
-const COVER_PIECES: usize = 6;
 
 /// The balls of a build as the tracer sees them: every ball's event (hidden ones too, by input
 /// index) and a grid over the visible ones.
@@ -217,11 +214,10 @@ thread_local! {
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
-/// the bounds of the arc's cover, grown by the largest radius.
+/// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let cover: [(DVec3, f64); COVER_PIECES] = frame.cover(until)?;
-    let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-    let (lo, hi) = cover.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + max_radius)), hi.max(q + (r + max_radius))));
+    let (lo, hi) = frame.support_box(until)?;
+    let (lo, hi) = (lo - DVec3::splat(max_radius), hi + DVec3::splat(max_radius));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
