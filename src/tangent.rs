@@ -118,7 +118,8 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
 fn particular_solution(rows: [DVec4; 3], rhs: [f64; 3], n: DVec4) -> Option<DVec4> {
     let na = n.abs().to_array();
     let drop = (0..4).max_by(|&i, &j| na[i].partial_cmp(&na[j]).unwrap()).unwrap();
-    let keep: Vec<usize> = (0..4).filter(|&k| k != drop).collect();
+    // The other three coordinates, in order (an array: this runs for every solve).
+    let keep: [usize; 3] = std::array::from_fn(|i| i + usize::from(i >= drop));
     let m: [DVec3; 3] = rows.map(|r| {
         let a = r.to_array();
         DVec3::new(a[keep[0]], a[keep[1]], a[keep[2]])
