@@ -159,6 +159,46 @@ impl Grid {
         Some(cells)
     }
 
+    /// Visits every item in the cells of the spatial box `within`, with no box tests, when that
+    /// is at most `ROW_SPAN` cells along y and z (`None` otherwise, having visited nothing): row
+    /// by row along x, which are runs of the items array, rows nearer the visitor's `near`
+    /// first. For a small box whose cells nearly all pass `may_hold`, testing them costs more
+    /// than it saves. Returns the cells, for a later search to skip.
+    pub fn visit_small_box<V: BoxVisitor>(&self, within: (DVec3, DVec3), visitor: &mut V) -> Option<Option<Cells>> {
+        let Some(cells) = self.cells_within(Some(within)) else { return Some(None) };
+        let (ny, nz) = ((cells.hi[1] - cells.lo[1]) as usize, (cells.hi[2] - cells.lo[2]) as usize);
+        if ny > ROW_SPAN || nz > ROW_SPAN {
+            return None;
+        }
+        let near = visitor.near();
+        let gap = |k: usize, c: i64| {
+            let lo = self.min[k] + c as f64 * self.cell;
+            (lo - near[k]).max(near[k] - (lo + self.cell)).max(0.0)
+        };
+        let mut rows = [(0.0f64, 0i64, 0i64); ROW_SPAN * ROW_SPAN];
+        for (j, y) in (cells.lo[1]..cells.hi[1]).enumerate() {
+            for (l, z) in (cells.lo[2]..cells.hi[2]).enumerate() {
+                rows[j * nz + l] = (gap(1, y).powi(2) + gap(2, z).powi(2), y, z);
+            }
+        }
+        let rows = &mut rows[..ny * nz];
+        // Insertion sort: a handful of rows, and a stable order for equal distances.
+        for i in 1..rows.len() {
+            let mut j = i;
+            while j > 0 && rows[j - 1].0 > rows[j].0 {
+                rows.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
+        for &(_, y, z) in rows.iter() {
+            for &i in &self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)] {
+                visitor.visit(i);
+            }
+        }
+        Some(Some(cells))
+    }
+
     /// Visits the cells of a box at most two cells along every axis that `may_hold` does not
     /// rule out, nearest first: what pushing them as children would do, without the stack and
     /// the summed counts.
@@ -332,6 +372,9 @@ fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
 }
 
 type CellBox = ([i64; 3], [i64; 3]);
+
+/// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
+const ROW_SPAN: usize = 6;
 
 thread_local! {
     /// The box search's stack, kept between searches: the end-vertex search runs two for every

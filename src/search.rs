@@ -199,7 +199,11 @@ pub(crate) fn first_touch(
         let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
         // The cells the first search went over hold nothing it did not judge or rule out, for
         // an arc that has only shrunk since.
-        let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
+        let within = (origin - half, origin + half);
+        let searched = match scene.grid.visit_small_box(within, &mut v) {
+            Some(cells) => cells,
+            None => scene.grid.search_boxes(Some(within), None, &mut v),
+        };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
         scene.grid.search_boxes(arc, searched, &mut v);
     }
