@@ -175,15 +175,12 @@ impl EdgeFrame {
     /// below `not_before` may be left out: they come after a touch the search already has, and
     /// computing their points is most of the cost of a touch. For the start ball
     /// (`is_start`), whose cone passes through the origin, only the other root is sought.
+    // Inlined into the end-vertex search, which calls it for every ball it visits: most calls
+    // end at the cheap test below.
+    #[inline]
     pub fn touches(&self, e: DVec4, is_start: bool, not_before: f64, out: &mut Vec<Touch>) {
         if let Some(order) = &self.far {
-            let [g0, g1, g2] = self.gates;
-            if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
-                for &y in solution.roots.iter() {
-                    push_by_height(order, y, e, out);
-                }
-            }
-            return;
+            return far_touches(order, self.gates, e, out);
         }
         let g = self.gates[0] - e;
         let a = eta(self.tangent, g);
@@ -201,6 +198,11 @@ impl EdgeFrame {
         if predicates::roots_clearly_below(qa, qb, qc, not_before) {
             return;
         }
+        self.push_roots(qa, qb, qc, e, not_before, out);
+    }
+
+    #[inline(never)]
+    fn push_roots(&self, qa: f64, qb: f64, qc: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
         let (roots, count) = crate::tangent::quadratic_roots(qa, qb, qc, false);
         for &m in &roots[..count] {
             self.push_if_valid(m, e, not_before, out);
@@ -336,6 +338,16 @@ impl Rise {
             }
         }
         (value.is_finite() && size.is_finite()).then_some((value, size))
+    }
+}
+
+/// The touches of ball event `e` on a far frame's edge, from the four-ball solver.
+#[inline(never)]
+fn far_touches(order: &HeightOrder, [g0, g1, g2]: [DVec4; 3], e: DVec4, out: &mut Vec<Touch>) {
+    if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
+        for &y in solution.roots.iter() {
+            push_by_height(order, y, e, out);
+        }
     }
 }
 

@@ -114,6 +114,9 @@ impl BoxVisitor for FirstTouch<'_> {
         self.near
     }
 
+    // Inlined into the grid's loops: most balls end at the exclusion or at the cheap test of
+    // `touches`, and the rest goes out of line.
+    #[inline]
     fn visit(&mut self, ball: u32) {
         if self.exclude.contains(&ball) {
             return;
@@ -124,6 +127,16 @@ impl BoxVisitor for FirstTouch<'_> {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
             _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| predicates::last_contender(b.touch.m)), &mut self.buf),
         }
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+}
+
+impl FirstTouch<'_> {
+    /// Takes the touches of `ball` in the buffer that come before the best so far.
+    #[inline(never)]
+    fn consider_touches(&mut self, ball: u32) {
         for t in &self.buf {
             let better = match &self.best {
                 None => true,
@@ -143,9 +156,7 @@ impl BoxVisitor for FirstTouch<'_> {
             }
         }
     }
-}
 
-impl FirstTouch<'_> {
     /// The gate balls, when the frame's gates are balls (a walk on a face uses a virtual third).
     fn gate_balls(&self) -> Option<[u32; 3]> {
         let gates: [u32; 3] = self.exclude.get(..3)?.try_into().ok()?;
