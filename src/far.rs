@@ -106,7 +106,7 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 /// Only balls within t + r_max of its centre can, which bounds the grid search.
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
     let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
-    scene.grid.search(y.truncate(), &mut probe);
+    scene.grid.search_rows(y.truncate(), &mut probe);
     !probe.found
 }
 

@@ -329,6 +329,55 @@ impl Grid {
         }
     }
 
+    /// Visits the items of every cell that comes within `visitor.limit()` of `p`, as `search`
+    /// does, but in no particular order: row by row along x, each row's cells within the limit
+    /// being one run of the items array. For a visitor that needs every item within a fixed
+    /// limit rather than the nearest first; it stops once the limit falls below zero.
+    pub fn search_rows<V: Visitor>(&self, p: DVec3, visitor: &mut V) {
+        let limit = visitor.limit();
+        if !(limit >= 0.0) {
+            return;
+        }
+        // Squared distances rounded otherwise than `search`'s may drop a cell at the limit:
+        // a slightly larger one keeps every cell it visits.
+        let reach = limit * (1.0 + 1e-12);
+        let (lo, hi) = (self.cell_of(p - DVec3::splat(reach)), self.cell_of(p + DVec3::splat(reach)));
+        let clamp = |k: usize, c: i64| c.clamp(0, self.dims[k] - 1);
+        let gap2 = |k: usize, c: i64| {
+            let a = self.min[k] + c as f64 * self.cell;
+            let d = (a - p[k]).max(p[k] - (a + self.cell)).max(0.0);
+            d * d
+        };
+        let (x0, x1) = (clamp(0, lo[0]), clamp(0, hi[0]));
+        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
+        for z in clamp(2, lo[2])..=clamp(2, hi[2]) {
+            let dz2 = gap2(2, z);
+            for y in clamp(1, lo[1])..=clamp(1, hi[1]) {
+                let room = reach * reach - dz2 - gap2(1, y);
+                if room < 0.0 {
+                    continue;
+                }
+                // The cells of the row within the limit are a run: the gap along x falls, then rises.
+                let (mut a, mut b) = (x0, x1);
+                while a <= b && gap2(0, a) > room {
+                    a += 1;
+                }
+                while b > a && gap2(0, b) > room {
+                    b -= 1;
+                }
+                if a > b {
+                    continue;
+                }
+                for &i in &self.items[row_start(a, y, z)..row_start(b + 1, y, z)] {
+                    visitor.visit(i);
+                }
+                if !(visitor.limit() >= 0.0) {
+                    return;
+                }
+            }
+        }
+    }
+
     fn visit_ring(&self, p: DVec3, c: [i64; 3], k: i64, visitor: &mut dyn Visitor) {
         let range = |a: usize| (c[a] - k).max(0)..=(c[a] + k).min(self.dims[a] - 1);
         for x in range(0) {
@@ -498,6 +547,28 @@ mod tests {
             }
         }
         assert_eq!(outer.minus(None).collect::<Vec<_>>(), vec![outer]);
+    }
+
+    /// The row search visits what the ring search does (every cell within the limit), once.
+    #[test]
+    fn row_search_visits_the_cells_of_the_ring_search() {
+        let mut rng = crate::splitmix::SplitMix(3);
+        let pts: Vec<(u32, DVec3)> =
+            (0..3000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), 0.3 * rng.unit()) * 80.0)).collect();
+        let grid = Grid::new(&pts, 0.0);
+        for q in [DVec3::new(40.0, 40.0, 12.0), DVec3::new(-30.0, 10.0, 120.0), DVec3::new(79.0, 0.5, 3.0)] {
+            for limit in [0.0, 0.5, 4.0, 35.0, 500.0] {
+                let (mut rings, mut rows) = (Collect { limit, seen: Vec::new() }, Collect { limit, seen: Vec::new() });
+                grid.search(q, &mut rings);
+                grid.search_rows(q, &mut rows);
+                rings.seen.sort();
+                let count = rows.seen.len();
+                rows.seen.sort();
+                rows.seen.dedup();
+                assert_eq!(rows.seen.len(), count, "a point was visited twice");
+                assert_eq!(rows.seen, rings.seen, "at {q} within {limit}");
+            }
+        }
     }
 
     #[test]
