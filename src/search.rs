@@ -122,6 +122,11 @@ impl BoxVisitor for FirstTouch<'_> {
             return;
         }
         let e = self.scene.events[ball as usize];
+        // On a far frame every touch costs a four-ball solve; the ball itself, tighter than the
+        // box that held it, may be shown not to reach the arc's hull.
+        if self.far_bound.as_ref().is_some_and(|hull| !hull.may_reach(e.truncate(), -e.w)) {
+            return;
+        }
         self.buf.clear();
         match self.start {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
