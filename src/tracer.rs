@@ -98,6 +98,9 @@ struct Tracer<'a, 'p> {
     index: VertexIndex,
     stack: Vec<(u32, u8)>,
     has_face: Vec<bool>,
+    /// One bit per vertex: whether its four balls have a second external tangent sphere (about
+    /// 5 % of vertices on random balls), so that only those are solved again for their twin.
+    has_twin: Vec<u64>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
 }
@@ -106,7 +109,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
         let (index, stack, has_face) = (VertexIndex::default(), Vec::new(), vec![false; n]);
-        Tracer { scene, extent, traced, index, stack, has_face, progress }
+        Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), progress }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -318,7 +321,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     fn trace(&mut self, v: u32, slot: u8) -> Result<(), Error> {
         let rec = self.traced.vertices[v as usize];
-        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(&rec));
+        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(v, &rec));
         let gates = omit(rec.balls, slot);
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
@@ -391,17 +394,24 @@ impl<'a, 'p> Tracer<'a, 'p> {
             return (known, false);
         }
         let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
+        if id % 64 == 0 {
+            self.has_twin.push(0);
+        }
+        self.has_twin[id as usize / 64] |= u64::from(solution.roots.len() == 2) << (id % 64);
         self.traced.vertices.push(Vertex { balls, sphere: label, center: [e.x, e.y, e.z], radius: e.w });
         self.traced.slots.push([NONE; 4]);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
     }
 
-    /// The other external tangent sphere of a vertex's four balls, if there is one. It is solved
-    /// again rather than kept (32 bytes a vertex): the solver is a pure function of the four
-    /// events, so this is the very root the vertex was created beside, at the cost of one
-    /// small solve per traced edge.
-    fn twin_of(&self, v: &Vertex) -> Option<DVec4> {
+    /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
+    /// solved again rather than kept (32 bytes a vertex): the solver is a pure function of the
+    /// four events, so this is the very root the vertex was created beside. Only vertices
+    /// whose creating solve found two roots are solved.
+    fn twin_of(&self, id: u32, v: &Vertex) -> Option<DVec4> {
+        if self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0 {
+            return None;
+        }
         let events = v.balls.map(|b| self.scene.events[b as usize]);
         let solution = tangent::solve(events, true)?;
         (solution.roots.len() == 2).then(|| solution.roots[1 - v.sphere as usize])
