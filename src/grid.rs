@@ -167,7 +167,7 @@ impl Grid {
     pub fn visit_small_box<V: BoxVisitor>(&self, within: (DVec3, DVec3), visitor: &mut V) -> Option<Option<Cells>> {
         let Some(cells) = self.cells_within(Some(within)) else { return Some(None) };
         let (ny, nz) = ((cells.hi[1] - cells.lo[1]) as usize, (cells.hi[2] - cells.lo[2]) as usize);
-        if ny > ROW_SPAN || nz > ROW_SPAN {
+        if ny > ROW_SPAN || nz > ROW_SPAN || (cells.hi[0] - cells.lo[0]) as usize > ROW_SPAN {
             return None;
         }
         let near = visitor.near();
@@ -197,6 +197,27 @@ impl Grid {
             }
         }
         Some(Some(cells))
+    }
+
+    /// Visits every item in the cells of the spatial box `within` outside `skip`, with no box
+    /// tests, row by row, when `within` is at most `ROW_SPAN` cells along y and z; false
+    /// (having visited nothing) otherwise.
+    pub fn visit_small_rest<V: BoxVisitor>(&self, within: (DVec3, DVec3), skip: Option<Cells>, visitor: &mut V) -> bool {
+        let Some(cells) = self.cells_within(Some(within)) else { return true };
+        if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > ROW_SPAN) {
+            return false;
+        }
+        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
+        for part in cells.minus(skip) {
+            for z in part.lo[2]..part.hi[2] {
+                for y in part.lo[1]..part.hi[1] {
+                    for &i in &self.items[row_start(part.lo[0], y, z)..row_start(part.hi[0], y, z)] {
+                        visitor.visit(i);
+                    }
+                }
+            }
+        }
+        true
     }
 
     /// Visits the cells of a box at most two cells along every axis that `may_hold` does not

@@ -10,9 +10,10 @@
 //!
 //! The search runs in two phases: the cells around the start sphere, where the end usually is;
 //! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
-//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. Boxes are opened
-//! nearest the start first, and each is judged again when taken from the stack, against the arc
-//! up to the best point found so far.
+//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. A region a
+//! few cells wide is gone over whole, every ball's own touch test being about as cheap as a box
+//! test; in a larger one, boxes are opened nearest the start first, and each is judged again
+//! when taken from the stack, against the arc up to the best point found so far.
 //!
 //! A frame from a far origin cannot bound its own arc (its parameters keep too few digits near
 //! the balls), so there the arc is bounded by an affine hull (`arc_hull.rs`): the cone of the
@@ -221,7 +222,14 @@ pub(crate) fn first_touch(
             None => scene.grid.search_boxes(Some(within), None, &mut v),
         };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-        scene.grid.search_boxes(arc, searched, &mut v);
+        // A second region of a few cells is gone over whole too (most of its cells would pass
+        // the box test); a larger one, or the whole grid, box by box.
+        match arc {
+            Some(arc) if scene.grid.visit_small_rest(arc, searched, &mut v) => {}
+            _ => {
+                scene.grid.search_boxes(arc, searched, &mut v);
+            }
+        }
     }
     SPARE_TOUCHES.set(v.buf);
     v.best
