@@ -10,9 +10,10 @@
 //!
 //! The search runs in two phases: the cells around the start sphere, where the end usually is;
 //! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
-//! the arc's cover ([`EdgeFrame::cover`]), skipping those already gone over. Boxes are opened
-//! nearest the start first, and each is judged again when taken from the stack, against the arc
-//! up to the best point found so far.
+//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. A region a
+//! few cells wide is gone over whole, every ball's own touch test being about as cheap as a box
+//! test; in a larger one, boxes are opened nearest the start first, and each is judged again
+//! when taken from the stack, against the arc up to the best point found so far.
 //!
 //! A frame from a far origin cannot bound its own arc (its parameters keep too few digits near
 //! the balls), so there the arc is bounded by an affine hull (`arc_hull.rs`): the cone of the
@@ -29,9 +30,6 @@ use std::cmp::Ordering;
 /// it reaches the arc: far above the rounding of that test (about 1e-16 relative), far below
 /// anything that would let many more boxes through.
 const REACH_MARGIN: f64 = 1e-9;
-
-/// Pieces of the arc's cover, whose bounds limit the second search.
-const COVER_PIECES: usize = 6;
 
 /// The balls of a build as the tracer sees them: every ball's event (hidden ones too, by input
 /// index) and a grid over the visible ones.
@@ -117,16 +115,34 @@ impl BoxVisitor for FirstTouch<'_> {
         self.near
     }
 
+    // Inlined into the grid's loops: most balls end at the exclusion or at the cheap test of
+    // `touches`, and the rest goes out of line.
+    #[inline]
     fn visit(&mut self, ball: u32) {
         if self.exclude.contains(&ball) {
             return;
         }
         let e = self.scene.events[ball as usize];
+        // On a far frame every touch costs a four-ball solve; the ball itself, tighter than the
+        // box that held it, may be shown not to reach the arc's hull.
+        if self.far_bound.as_ref().is_some_and(|hull| !hull.may_reach(e.truncate(), -e.w)) {
+            return;
+        }
         self.buf.clear();
         match self.start {
             Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
             _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| predicates::last_contender(b.touch.m)), &mut self.buf),
         }
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+}
+
+impl FirstTouch<'_> {
+    /// Takes the touches of `ball` in the buffer that come before the best so far.
+    #[inline(never)]
+    fn consider_touches(&mut self, ball: u32) {
         for t in &self.buf {
             let better = match &self.best {
                 None => true,
@@ -146,9 +162,7 @@ impl BoxVisitor for FirstTouch<'_> {
             }
         }
     }
-}
 
-impl FirstTouch<'_> {
     /// The gate balls, when the frame's gates are balls (a walk on a face uses a virtual third).
     fn gate_balls(&self) -> Option<[u32; 3]> {
         let gates: [u32; 3] = self.exclude.get(..3)?.try_into().ok()?;
@@ -202,9 +216,20 @@ pub(crate) fn first_touch(
         let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
         // The cells the first search went over hold nothing it did not judge or rule out, for
         // an arc that has only shrunk since.
-        let searched = scene.grid.search_boxes(Some((origin - half, origin + half)), None, &mut v);
+        let within = (origin - half, origin + half);
+        let searched = match scene.grid.visit_small_box(within, &mut v) {
+            Some(cells) => cells,
+            None => scene.grid.search_boxes(Some(within), None, &mut v),
+        };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-        scene.grid.search_boxes(arc, searched, &mut v);
+        // A second region of a few cells is gone over whole too (most of its cells would pass
+        // the box test); a larger one, or the whole grid, box by box.
+        match arc {
+            Some(arc) if scene.grid.visit_small_rest(arc, searched, &mut v) => {}
+            _ => {
+                scene.grid.search_boxes(arc, searched, &mut v);
+            }
+        }
     }
     SPARE_TOUCHES.set(v.buf);
     v.best
@@ -217,11 +242,10 @@ thread_local! {
 }
 
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
-/// the bounds of the arc's cover, grown by the largest radius.
+/// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let cover: [(DVec3, f64); COVER_PIECES] = frame.cover(until)?;
-    let init = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-    let (lo, hi) = cover.iter().fold(init, |(lo, hi), &(q, r)| (lo.min(q - (r + max_radius)), hi.max(q + (r + max_radius))));
+    let (lo, hi) = frame.support_box(until)?;
+    let (lo, hi) = (lo - DVec3::splat(max_radius), hi + DVec3::splat(max_radius));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
