@@ -112,7 +112,7 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
     let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
     scene.grid.search_rows(y.truncate(), &mut probe);
-    !probe.found
+    !probe.found && !scene.near.reaches_into(&scene.events, own, y)
 }
 
 /// One of the visible balls `hints` that reaches into the sphere `y` as

@@ -40,6 +40,7 @@ mod hidden;
 mod infinity;
 mod minkowski;
 mod missing_faces;
+mod near_duplicates;
 mod near_pairs;
 #[cfg(feature = "molecule")]
 pub mod molecule;

@@ -32,10 +32,11 @@ pub(crate) fn lower(v: DVec4) -> DVec4 {
 /// close doubles subtract exactly: as the difference of two long differences it would keep
 /// only the digits those share. The threshold only picks a formulation; no decision uses it.
 pub(crate) fn near_duplicates(gap: DVec4, span: DVec4) -> bool {
-    gap.length_squared() < NEAR_DUPLICATE_SQUARED * span.length_squared()
+    gap.length_squared() < NEAR_DUPLICATE * NEAR_DUPLICATE * span.length_squared()
 }
 
-const NEAR_DUPLICATE_SQUARED: f64 = 1e-12;
+/// Near duplicates are within this fraction of the size of what they are part of.
+pub(crate) const NEAR_DUPLICATE: f64 = 1e-6;
 
 /// The generalised cross product: the vector n with `n.dot(x) == det[a; b; c; x]` for all x,
 /// hence Euclidean-orthogonal to a, b and c, and zero exactly when they are dependent.

@@ -206,6 +206,27 @@ pub fn is_closed_conic(kappa: f64) -> bool {
     kappa > 0.0
 }
 
+/// Whether a ball is in front of its near duplicate at a hull triangle's normal n, from the
+/// difference `delta` = (c_k − c_j)·n + r_k − r_j of their support values taken from the input
+/// doubles, and the length `gap` of (c_k − c_j, r_k − r_j). The differences of close doubles are
+/// exact; what is left is the rounding of the dot product and the error of the computed normal
+/// (about 1e-15), both relative to `gap`: within 1e-12 of it the two tie (the normal is
+/// perpendicular to the pair's offset, as on their bisector plane), and neither shadows.
+#[inline]
+pub fn support_exceeds(delta: f64, gap: f64) -> bool {
+    delta > 1e-12 * gap
+}
+
+/// Whether a near duplicate reaches into a sphere tangent to its twin, from `gap`, how much
+/// farther it is from the sphere's centre than the twin (additively weighted), computed from
+/// their exact offset (`near_duplicates.rs`), and `offset`, the length of that offset (centre
+/// and radius). The rounding of `gap` is a few units in the last place of `offset`; within
+/// 1e-12 of it the two tie (five balls on one sphere), which is no intrusion.
+#[inline]
+pub fn twin_reaches_in(gap: f64, offset: f64) -> bool {
+    gap < -1e-12 * offset
+}
+
 /// Which of the two tangent spheres of four balls a point is, from its parameter `s` along the
 /// solver's null direction and the midpoint of the two roots: 0 below the midpoint, 1 above.
 #[inline]

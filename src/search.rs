@@ -22,6 +22,7 @@
 use crate::arc_hull::ArcHull;
 use crate::edge_frame::{EdgeFrame, Touch};
 use crate::grid::{BoxVisitor, Grid};
+use crate::near_duplicates::NearDuplicates;
 use crate::predicates;
 use glam::{DVec3, DVec4};
 use std::cmp::Ordering;
@@ -41,6 +42,8 @@ pub(crate) struct Scene {
     /// An upper bound on the spread of the visible centres: the scale of tolerances, and what
     /// makes an edge frame's origin far (`EdgeFrame::order_by_height_if_far`).
     pub extent: f64,
+    /// The visible balls' near duplicates, for the emptiness checks (`far.rs`).
+    pub near: NearDuplicates,
 }
 
 impl Scene {

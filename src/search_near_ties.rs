@@ -27,6 +27,7 @@ fn scene_of(balls: &[Ball]) -> Scene {
         max_radius: balls.iter().map(|b| b.radius).fold(0.0, f64::max),
         visible: (0..balls.len() as u32).collect(),
         extent: 20.0,
+        near: Default::default(),
     }
 }
 

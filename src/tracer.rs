@@ -25,6 +25,7 @@ use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
 use crate::minkowski::event;
 use crate::missing_faces::free_unknown_pairs;
+use crate::near_duplicates::NearDuplicates;
 use crate::options::Options;
 use crate::progress::{Reporter, Stage};
 use crate::search::{confirmed_touch, Scene};
@@ -46,16 +47,13 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let balls = &internal[..];
     let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[order.input(i) as usize].is_none()).collect();
     let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
-    let scene = Scene {
-        events: balls.iter().map(event).collect(),
-        grid,
-        max_radius: visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max),
-        visible,
-        extent,
-    };
+    let events: Vec<DVec4> = balls.iter().map(event).collect();
+    let max_radius = visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max);
+    let near = NearDuplicates::find(&events, &visible, extent.max(max_radius));
+    let scene = Scene { events, grid, max_radius, visible, extent, near };
     // The hull triangles are all that still needs the balls themselves (the scene has their
     // events), so they are found now and the renumbered copy goes before the tracing.
-    let hull = hull_triangles(balls, &scene.visible);
+    let hull = scene.near.without_shadowed(&scene.events, hull_triangles(balls, &scene.visible));
     drop(internal);
     progress.set_visible(scene.visible.len());
     progress.stage(Stage::Tracing, 0, 0)?;

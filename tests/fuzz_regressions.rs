@@ -148,11 +148,11 @@ fn near_duplicate_triple_closed_edge() {
 }
 
 #[test]
-#[ignore = "three near-copies of one ball (1e-12 apart) and one other ball, grid_cell 8: a vertex-less Line edge [0,1,2] that ball 3 reaches into (checker)"]
 fn near_duplicate_triple_line_edge() {
     // crash-41f5522e, minimized to 4 balls, grid_cell 8.
     // checker: edge 0 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer
-    // at its point [2.47, -2.41, 2.00] (distance 8.84, by 2.59).
+    // at its point [2.47, -2.41, 2.00] (distance 8.84, by 2.59). Since session 5's near-duplicate
+    // changes the build returns Degenerate instead (an edge frame far out, balls [0, 1, 2]).
     let balls = [
         Ball::new([-1.0242418984110149, 4.581368154866977, -4.987605646356111], 1.6436828511514239),
         Ball::new([-1.0242418984110149, 4.5813681548689775, -4.987605646354111], 1.6436828511514239),
@@ -220,6 +220,51 @@ fn near_duplicate_pair_apart_from_the_first_ball_hyperbola_recorded_as_closed() 
         Ball::new([-1.9275432243261026, -0.15143879982692354, -3.0402435426521923], 1.5845504934020205),
     ];
     builds_valid_or_degenerate(&balls, 0.0);
+}
+
+/// Builds (no `Degenerate`), passes the checker, and has exactly the vertices `expected` (their
+/// quadruples, found with 60-digit arithmetic over all quadruples: the valid tangent spheres
+/// that no fifth ball reaches into).
+fn builds_with_vertices(balls: &[Ball], expected: &[[u32; 4]]) {
+    let d = Diagram::build(balls, &Options::default()).unwrap_or_else(|e| panic!("build failed: {e}"));
+    if let Err(m) = evd::check::check(&d) {
+        panic!("checker: {} violation(s):\n  {}", m.len(), m.join("\n  "));
+    }
+    let mut got: Vec<[u32; 4]> = d.vertices().iter().map(|v| v.balls).collect();
+    got.sort_unstable();
+    assert_eq!(got, expected);
+}
+
+#[test]
+fn near_duplicate_pair_gives_twin_hull_triangles() {
+    // Balls 2 and 3 are one ball moved by 3e-12 in x. The hull wrap, blind below 1e-9 of the
+    // input's size, found both (1, 2, 0) and (1, 3, 0) near one normal, and both (1, 2, 4) and
+    // (1, 3, 4) near another; the shadowed one of each pair was traced inward to a vertex that
+    // is none, and the build stopped: Degenerate (an edge that ends at an already traced edge).
+    let balls = [
+        Ball::new([-2.5732779695469166, 1.3824689346192196, -2.2536631017766195], 1.7514182097146003),
+        Ball::new([-2.016704162801485, -0.38802689421063885, -4.83700761914492], 0.870226971028889),
+        Ball::new([-2.39507786457817, 2.768635380308041, -4.460273539896974], 0.8466525904757576),
+        Ball::new([-2.3950778645751702, 2.768635380308041, -4.460273539896974], 0.8466525904757576),
+        Ball::new([1.79633035330943, -1.312858694492396, 1.7205435456344915], 0.6770034894620782),
+    ];
+    builds_with_vertices(&balls, &[[0, 1, 2, 3], [0, 1, 3, 4]]);
+}
+
+#[test]
+fn near_duplicate_pair_reaching_a_probed_sphere_by_2e_minus_14() {
+    // Balls 2 and 4 are one ball moved by 3e-12 in x. The probe of the untraced triple (0, 1, 2)
+    // found its in-plane sphere empty within the tolerance of the scene, though ball 4 reaches
+    // into it by 2e-14, and traced it to (0, 1, 2, 3), no vertex: Degenerate (an edge that
+    // ends at an already traced edge). Twins are now compared with each other directly.
+    let balls = [
+        Ball::new([-2.5732779695469166, 1.3824689346192196, -2.2536631017766195], 1.7514182097146003),
+        Ball::new([-2.016704162801485, -0.38802689421063885, -4.83700761914492], 0.870226971028889),
+        Ball::new([-2.39507786457817, 2.768635380308041, -4.460273539896974], 0.8466525904757576),
+        Ball::new([-3.2938457486488124, 0.03200764117708221, -2.90967904427347], 1.5996667996499936),
+        Ball::new([-2.3950778645751702, 2.768635380308041, -4.460273539896974], 0.8466525904757576),
+    ];
+    builds_with_vertices(&balls, &[[0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
 
 // ------------------------------------------------------------------------------------------

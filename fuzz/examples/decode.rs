@@ -6,13 +6,19 @@
 //! With `--stats DIR...` it runs every file of the directories instead and prints the
 //! per-kind counts only. With `--minimize FILE...` it removes balls one at a time as long as the
 //! input still gives a finding, and prints the smallest such set (any finding, not necessarily
-//! the same message). Set `EVD_FUZZ_KINDS` as for the run that made the files: it changes
-//! how the bytes decode.
-use evd_fuzz::{decode_among, kinds_from_env, run, rust_literal, Stats};
+//! the same message). With `--degenerate DIR...` it counts the inputs that the core build
+//! refuses as degenerate, by the reason it gives (the balls left out): where robustness work
+//! pays most. Set `EVD_FUZZ_KINDS` as for the run that made the files: it changes how the
+//! bytes decode.
+use evd_fuzz::{decode_among, kinds_from_env, run, rust_literal, Kind, Stats};
 
 fn main() {
     let kinds = kinds_from_env();
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--degenerate") {
+        degenerate_reasons(&args[1..], &kinds);
+        return;
+    }
     if args.first().map(String::as_str) == Some("--stats") {
         let stats = Stats::new();
         let mut findings = 0;
@@ -87,5 +93,31 @@ fn main() {
             Ok(o) => println!("// outcome: {o:?}"),
             Err(e) => println!("/* finding:\n{e}\n*/"),
         }
+    }
+}
+
+/// Counts the inputs of the directories `dirs` that `Diagram::build` refuses as degenerate, by
+/// reason, most frequent first.
+fn degenerate_reasons(dirs: &[String], kinds: &[Kind]) {
+    let mut tally: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
+    let mut runs = 0;
+    for dir in dirs {
+        for entry in std::fs::read_dir(dir).expect("readable directory") {
+            let data = std::fs::read(entry.expect("directory entry").path()).expect("readable file");
+            let input = decode_among(&data, kinds);
+            let balls: Vec<evd::Ball> = input.balls.iter().map(|b| evd::Ball::new([b.x, b.y, b.z], b.r)).collect();
+            runs += 1;
+            let options = evd::Options { grid_cell: input.options.grid_cell };
+            if let Err(evd::Error::Degenerate { detail }) = evd::Diagram::build(&balls, &options) {
+                let reason = detail.split(" (balls").next().unwrap_or(&detail).to_string();
+                *tally.entry(reason).or_default() += 1;
+            }
+        }
+    }
+    let mut rows: Vec<(String, usize)> = tally.into_iter().collect();
+    rows.sort_by(|p, q| q.1.cmp(&p.1).then_with(|| p.0.cmp(&q.0)));
+    println!("{runs} inputs, {} degenerate", rows.iter().map(|r| r.1).sum::<usize>());
+    for (reason, count) in rows {
+        println!("{count:8}  {reason}");
     }
 }

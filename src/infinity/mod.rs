@@ -53,7 +53,8 @@ pub(crate) struct HullTriangle {
 /// balls first). Sorted by balls, then by normal.
 ///
 /// Every triangle returned is a genuine tie with no visible ball more than 1e-9 of the input's
-/// size in front of its plane (checked). Degenerate input, four or more balls tangent to one
+/// size in front of its plane (checked); a near duplicate of one of its balls can be in front
+/// of it by less (`NearDuplicates::without_shadowed` removes those). Degenerate input, four or more balls tangent to one
 /// supporting plane, yields several triangles with that plane's normal (triples of those balls
 /// the wrap happens to meet; a cube of equal balls gives 4 per face), and there completeness is
 /// not guaranteed. The work is capped at 8·n + 64 steps (triangle expansions plus seeds); past

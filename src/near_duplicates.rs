@@ -1,0 +1,180 @@
+//! Near-duplicate balls: twins a millionth of the scene's size apart or closer (copies moved
+//! by 1e-12, as symmetry expansion or rounding makes them), and the two decisions they upset.
+//!
+//! Twins differ in their distance to any point, and in their support value in any direction,
+//! by about their offset: far below the tolerances of the emptiness checks (`far.rs`) and of
+//! the hull wrap (`infinity/`), which are made for rounding in the coordinates of the whole
+//! scene. A sphere tangent to one twin then passes as empty while the other reaches in by
+//! 10⁻¹⁴, and the wrap finds a hull triangle twice, once with each twin, though only the twin
+//! in front is on the hull; the tracer builds on the vertex or the unbounded edge that is none.
+//! Here a twin is compared with the other directly, by a difference in which only their offset
+//! appears: close doubles subtract exactly, so the comparison keeps its digits.
+
+use std::collections::HashMap;
+
+use glam::{DVec3, DVec4};
+
+use crate::infinity::HullTriangle;
+use crate::minkowski::NEAR_DUPLICATE;
+use crate::predicates;
+
+/// The twins of every visible ball that has any (usually none), by internal ball number.
+#[derive(Default)]
+pub(crate) struct NearDuplicates {
+    partners: HashMap<u32, Vec<u32>>,
+}
+
+impl NearDuplicates {
+    /// The twins among the `visible` events, for a scene of size `scale`: a sweep over the
+    /// balls sorted by x, comparing each with the few that follow within reach.
+    pub fn find(events: &[DVec4], visible: &[u32], scale: f64) -> NearDuplicates {
+        let reach = NEAR_DUPLICATE * scale;
+        let mut by_x: Vec<(f64, u32)> = visible.iter().map(|&k| (events[k as usize].x, k)).collect();
+        by_x.sort_unstable_by(|p, q| p.0.total_cmp(&q.0));
+        let mut partners: HashMap<u32, Vec<u32>> = HashMap::new();
+        for (i, &(x, a)) in by_x.iter().enumerate() {
+            for &(_, b) in by_x[i + 1..].iter().take_while(|(xb, _)| xb - x <= reach) {
+                if (events[b as usize] - events[a as usize]).length_squared() < reach * reach {
+                    partners.entry(a).or_default().push(b);
+                    partners.entry(b).or_default().push(a);
+                }
+            }
+        }
+        NearDuplicates { partners }
+    }
+
+    /// Whether a twin of one of the `own` balls (the balls the sphere `y` is tangent to), itself
+    /// not one of them, is closer to y's centre than that ball: then it reaches into the sphere.
+    #[inline]
+    pub fn reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4) -> bool {
+        !self.partners.is_empty() && self.twin_reaches_into(events, own, y)
+    }
+
+    /// Out of line: every emptiness check passes here, and almost no scene has a near duplicate.
+    #[inline(never)]
+    fn twin_reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4) -> bool {
+        own.iter().any(|&j| {
+            self.twins(j).iter().any(|&k| !own.contains(&k) && closer_than_twin(events[k as usize], events[j as usize], y))
+        })
+    }
+
+    /// `tris` without the hull triangles that a twin of one of their balls is in front of, and
+    /// with the triangle of that twin in their place where the wrap did not find it. The normal
+    /// stays: the two tie directions differ by about the twins' offset, and the far point of
+    /// the unbounded edge is found from it.
+    pub fn without_shadowed(&self, events: &[DVec4], tris: Vec<HullTriangle>) -> Vec<HullTriangle> {
+        if self.partners.is_empty() {
+            return tris;
+        }
+        let mut kept: Vec<HullTriangle> = Vec::with_capacity(tris.len());
+        let mut pending = tris;
+        // A twin's triangle can itself be shadowed by a third copy: a few rounds settle a cluster.
+        for _ in 0..4 {
+            let mut replacements: Vec<HullTriangle> = Vec::new();
+            for t in pending {
+                match self.shadowing(events, &t) {
+                    None => kept.push(t),
+                    Some((j, k)) => replacements.push(with_ball_replaced(t, j, k)),
+                }
+            }
+            replacements.retain(|t| !kept.iter().any(|o| o.balls == t.balls));
+            replacements.sort_by(|p, q| p.balls.cmp(&q.balls));
+            replacements.dedup_by(|p, q| p.balls == q.balls);
+            if replacements.is_empty() {
+                break;
+            }
+            pending = replacements;
+        }
+        kept
+    }
+
+    fn twins(&self, j: u32) -> &[u32] {
+        self.partners.get(&j).map_or(&[], Vec::as_slice)
+    }
+
+    /// A ball j of the triangle and a twin k of it, not in the triangle, in front of j at the
+    /// triangle's normal.
+    fn shadowing(&self, events: &[DVec4], t: &HullTriangle) -> Option<(u32, u32)> {
+        t.balls.iter().find_map(|&j| {
+            let in_front = |&&k: &&u32| !t.balls.contains(&k) && ahead_of_twin(events[k as usize], events[j as usize], t.normal);
+            self.twins(j).iter().find(in_front).map(|&k| (j, k))
+        })
+    }
+}
+
+/// Whether ball event `k` is closer to the centre of `y` than its twin `j`:
+/// (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
+/// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k.
+fn closer_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
+    let p = y.truncate();
+    let (ck, cj) = (k.truncate(), j.truncate());
+    let delta = cj - ck;
+    let gap = (2.0 * delta.dot(p - cj) + delta.dot(delta)) / ((p - ck).length() + (p - cj).length()) + (k.w - j.w);
+    predicates::twin_reaches_in(gap, (j - k).length())
+}
+
+/// Whether ball event `k` has the larger support value c·n + r at the hull normal `n` than its
+/// twin `j`: (c_k − c_j)·n + r_k − r_j, from the exact offset.
+fn ahead_of_twin(k: DVec4, j: DVec4, n: DVec3) -> bool {
+    let offset = k - j;
+    predicates::support_exceeds(offset.truncate().dot(n) - offset.w, offset.length())
+}
+
+/// The triangle with ball j replaced by its twin k.
+fn with_ball_replaced(t: HullTriangle, j: u32, k: u32) -> HullTriangle {
+    let mut balls = t.balls.map(|b| if b == j { k } else { b });
+    balls.sort_unstable();
+    HullTriangle { balls, normal: t.normal }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_twin_moved_towards_the_sphere_reaches_in_and_one_moved_away_does_not() {
+        // Ball j touches the sphere of radius 1 at the origin from outside (centre at x = 2,
+        // radius 1); its twins are moved by 1e-12 towards and away from the sphere.
+        let j = DVec4::new(2.0, 0.0, 0.0, -1.0);
+        let (towards, away) = (DVec4::new(2.0 - 1e-12, 0.0, 0.0, -1.0), DVec4::new(2.0 + 1e-12, 0.0, 0.0, -1.0));
+        let events = [j, towards, away];
+        let near = NearDuplicates::find(&events, &[0, 1, 2], 10.0);
+        let y = DVec4::new(0.0, 0.0, 0.0, 1.0);
+        assert!(near.reaches_into(&events, &[0], y));
+        assert!(!near.reaches_into(&events, &[1], y));
+        assert!(!closer_than_twin(away, j, y));
+        // Sideways (perpendicular to the direction of the sphere's centre) the two tie.
+        assert!(!closer_than_twin(DVec4::new(2.0, 1e-12, 0.0, -1.0), j, y));
+    }
+
+    #[test]
+    fn the_shadowed_one_of_two_twin_hull_triangles_goes() {
+        // Balls 2 and 3 are one ball moved by 3e-12 in x. At a normal with n_x < 0 ball 2 is
+        // in front of 3, so (0, 1, 3) is shadowed; with n_x > 0 it is the other way round.
+        let events = [
+            DVec4::new(0.0, 5.0, 0.0, -1.0),
+            DVec4::new(0.0, -5.0, 0.0, -1.0),
+            DVec4::new(2.0, 0.0, 3.0, -1.0),
+            DVec4::new(2.0 + 3e-12, 0.0, 3.0, -1.0),
+        ];
+        let near = NearDuplicates::find(&events, &[0, 1, 2, 3], 10.0);
+        let tri = |balls: [u32; 3], normal: DVec3| HullTriangle { balls, normal };
+        let n = DVec3::new(-0.6, 0.0, 0.8);
+        assert_eq!(near.without_shadowed(&events, vec![tri([0, 1, 2], n), tri([0, 1, 3], n)]), vec![tri([0, 1, 2], n)]);
+        let m = DVec3::new(0.6, 0.0, 0.8);
+        assert_eq!(near.without_shadowed(&events, vec![tri([0, 1, 2], m), tri([0, 1, 3], m)]), vec![tri([0, 1, 3], m)]);
+        // Only the shadowed one found: the twin's takes its place.
+        assert_eq!(near.without_shadowed(&events, vec![tri([0, 1, 2], m)]), vec![tri([0, 1, 3], m)]);
+        // At a normal perpendicular to their offset the twins tie, and both triangles stay.
+        let z = DVec3::new(0.0, 0.6, 0.8);
+        assert_eq!(near.without_shadowed(&events, vec![tri([0, 1, 2], z), tri([0, 1, 3], z)]).len(), 2);
+    }
+
+    #[test]
+    fn balls_apart_have_no_near_duplicates() {
+        let events = [DVec4::new(0.0, 0.0, 0.0, -1.0), DVec4::new(1e-3, 0.0, 0.0, -1.0)];
+        let near = NearDuplicates::find(&events, &[0, 1], 10.0);
+        assert!(near.partners.is_empty());
+        assert!(!near.reaches_into(&events, &[0], DVec4::new(5.0, 0.0, 0.0, 3.0)));
+    }
+}
