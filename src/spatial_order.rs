@@ -104,7 +104,9 @@ impl SpatialOrder {
 /// Solves the vertex's four balls (input indices, ascending) again and takes the root nearest
 /// its traced sphere: the label and the numbers a build in input order would have given. When
 /// the solver in this order finds fewer roots than it found in the tracer's (a rounding-level
-/// difference on nearly dependent balls), the traced values stay.
+/// difference on nearly dependent balls), the traced values stay; when it finds two equal ones
+/// (a double root, whose twins the tracer's order told apart and this one cannot), the traced
+/// label stays.
 fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
     let traced = DVec4::new(v.center[0], v.center[1], v.center[2], v.radius);
     let Some(solution) = tangent::solve(v.balls.map(|b| event(&balls[b as usize])), true) else { return };
@@ -117,7 +119,10 @@ fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
     if solution.roots.len() == 1 && v.sphere == 1 {
         return; // the twin of a sphere this order does not separate: keep the tracer's
     }
-    v.sphere = label as u32;
+    let double_root = solution.roots.len() == 2 && solution.roots[0] == solution.roots[1];
+    if !double_root {
+        v.sphere = label as u32;
+    }
     v.center = [root.x, root.y, root.z];
     v.radius = root.w;
 }

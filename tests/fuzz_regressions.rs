@@ -391,6 +391,22 @@ fn huge_finite_coordinates() {
 }
 
 #[test]
+fn grid05_double_root_twins_keep_their_labels() {
+    // Kind Grid05, 42 balls (random input r00561 of session 5), minimized to 4. The four balls
+    // have one tangent sphere, a double root (discriminant exactly 0). The tracer, in its own
+    // ball order, made it two vertices labelled 0 and 1; mapped back to input order, both were
+    // solved again and both took the first of the two equal roots: checker, duplicate vertex:
+    // 1 and 0 both have balls [0, 1, 2, 3] sphere 0.
+    let balls = [
+        Ball::new([2.5, -2.0, -2.0], 1.0),
+        Ball::new([3.0, -1.0, -1.0], 2.0),
+        Ball::new([2.5, -1.0, -2.5], 1.5),
+        Ball::new([2.0, -2.0, -2.5], 1.5),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
 fn grid05_three_balls_hyperbola_recorded_as_closed() {
     // Kind Grid05, found by the CI fuzz run of session 4 (corpus replay, EVD_FUZZ_KINDS=Grid05).
     // checker: edge 0 [0, 1, 2] Closed: the trisector of its gates is a hyperbola branch
