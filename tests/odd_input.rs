@@ -595,7 +595,7 @@ fn inside(p: [i64; 3], lo: i64, hi: i64) -> bool {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 1, 36])"]
+#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 1, 2])"]
 fn simple_cubic_6x6x6_equal_radii_has_cube_cells() {
     // Voronoi cell of the simple cubic lattice: a cube, 6 neighbours at distance 1.
     let pos = lattice(5, |_| true);
@@ -605,7 +605,7 @@ fn simple_cubic_6x6x6_equal_radii_has_cube_cells() {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (an edge that ends at an already traced edge is degenerate, balls [0, 1, 6, 36])"]
+#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (an edge that ends at an already traced edge is degenerate, balls [0, 1, 2, 54])"]
 fn grid_6x6x6_radii_1_and_1_5_is_valid() {
     // No lattice answer with mixed radii: the answer is a valid diagram (the checker is the
     // oracle), every ball visible (no ball of radius 1.5 contains one at distance >= 1) and
@@ -630,7 +630,7 @@ fn grid_6x6x6_radii_1_and_1_5_is_valid() {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (an edge that ends at an already traced edge is degenerate, balls [3, 8, 44, 48])"]
+#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (a traced vertex that is not empty, balls [1, 3, 5, 6])"]
 fn fcc_4x4x4_cells_has_rhombic_dodecahedra() {
     // FCC: integer points with an even coordinate sum, cube side 2 per cell; the Voronoi cell is
     // the rhombic dodecahedron, 12 neighbours at distance sqrt(2).
@@ -642,7 +642,7 @@ fn fcc_4x4x4_cells_has_rhombic_dodecahedra() {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 1, 5]); the jittered lattice below passes"]
+#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 3, 5]); the jittered lattice below passes"]
 fn bcc_4x4x4_cells_has_truncated_octahedra() {
     // BCC: integer points with all coordinates even or all odd; the Voronoi cell is the truncated
     // octahedron: 8 hexagons (neighbours at sqrt(3)) and 6 squares (at 2).
@@ -654,7 +654,7 @@ fn bcc_4x4x4_cells_has_truncated_octahedra() {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (a traced vertex that is not empty (lost precision far out) is degenerate, balls [0, 1, 7, 13])"]
+#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (a traced vertex that is not empty, balls [0, 1, 5, 19])"]
 fn rock_salt_two_radii() {
     // Rock salt: a simple cubic arrangement (spacing 2) with alternating radii; Na (small, even
     // coordinate-index sum) and Cl (large). With r_Cl > r_Na every Na region lies inside its
