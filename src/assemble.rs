@@ -53,7 +53,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden_by: &[Option<u32>], traced: Traced
     edges.shrink_to_fit();
     let components = count_components(vertices.len(), &edges);
     let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
-    let (ball_info, ball_face_list) = regions(balls, hidden_by, &faces, &face_edge_list, &edges);
+    let (ball_info, ball_face_list) = regions(balls, hidden_by, &faces, &edges);
     Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
 }
 
@@ -134,17 +134,18 @@ fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
 }
 
 /// Per ball: what the diagram says of it, and its faces ascending in one flat list.
-fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], fel: &[u32], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
+fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
     let n = balls.len();
     let Flat { start, items: list } =
         Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));
+    let ends = region_ends(n, faces, edges);
     let ball_info = (0..n)
         .map(|b| {
             let mine = &list[start[b] as usize..start[b + 1] as usize];
             BallInfo {
                 hidden: hidden_by[b].is_some(),
                 hidden_by: hidden_by[b].unwrap_or(NONE),
-                bounded: region_is_bounded(b, mine, faces, fel, edges, balls),
+                bounded: region_is_bounded(b, mine, ends[b], faces, balls),
                 faces_offset: start[b],
                 faces_count: mine.len() as u32,
             }
@@ -153,31 +154,40 @@ fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], fel: &[u32
     (ball_info, list)
 }
 
+/// What a region's edges say of its extent, per ball: some edge runs to infinity or some face
+/// has no edge (`OPEN`), some edge ends at a vertex (`CLOSED_BY_VERTEX`). The edges of a ball's
+/// faces are the edges it is a gate of, so one pass over the edges in their order finds both,
+/// without looking the edges up face by face.
+fn region_ends(n: usize, faces: &[Face], edges: &[Edge]) -> Vec<u8> {
+    let mut ends = vec![0u8; n];
+    for e in edges {
+        let mark = match e.kind {
+            EdgeKind::Ray | EdgeKind::Line => OPEN,
+            EdgeKind::Segment => CLOSED_BY_VERTEX,
+            EdgeKind::Closed => 0,
+        };
+        e.gates.iter().for_each(|&g| ends[g as usize] |= mark);
+    }
+    for f in faces.iter().filter(|f| f.edges_count == 0) {
+        f.balls.iter().for_each(|&b| ends[b as usize] |= OPEN);
+    }
+    ends
+}
+
+const OPEN: u8 = 1;
+const CLOSED_BY_VERTEX: u8 = 2;
+
 /// A region is bounded when it has faces, none of its edges runs to infinity and none of its
-/// faces lacks edges. A region whose only edges are closed conics (the paper's "big brothers")
-/// says nothing by its edges; it is unbounded exactly when its ball is extreme in some direction
-/// d among its neighbours (c_b·d + r_b above every neighbour's), tested on a fixed set of
-/// directions — exact for the configurations such regions come from, not proven in general.
-fn region_is_bounded(b: usize, faces_of_b: &[u32], faces: &[Face], fel: &[u32], edges: &[Edge], balls: &[Ball]) -> bool {
-    if faces_of_b.is_empty() {
+/// faces lacks edges (`ends`, from [`region_ends`]). A region whose only edges are closed conics
+/// (the paper's "big brothers") says nothing by its edges; it is unbounded exactly when its
+/// ball is extreme in some direction d among its neighbours (c_b·d + r_b above every
+/// neighbour's), tested on a fixed set of directions — exact for the configurations such
+/// regions come from, not proven in general.
+fn region_is_bounded(b: usize, faces_of_b: &[u32], ends: u8, faces: &[Face], balls: &[Ball]) -> bool {
+    if faces_of_b.is_empty() || ends & OPEN != 0 {
         return false;
     }
-    let mut any_vertex = false;
-    for &f in faces_of_b {
-        let face = &faces[f as usize];
-        let list = &fel[face.edges_offset as usize..(face.edges_offset + face.edges_count) as usize];
-        if list.is_empty() {
-            return false;
-        }
-        for &e in list {
-            match edges[e as usize].kind {
-                EdgeKind::Ray | EdgeKind::Line => return false,
-                EdgeKind::Segment => any_vertex = true,
-                EdgeKind::Closed => {}
-            }
-        }
-    }
-    if any_vertex {
+    if ends & CLOSED_BY_VERTEX != 0 {
         return true;
     }
     let neighbours: Vec<usize> = faces_of_b
