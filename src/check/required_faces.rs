@@ -8,6 +8,9 @@ use super::report::{fail, Report};
 use super::vec3::{norm, sub};
 use super::{Context, PAIR_ALL_LIMIT, SAMPLE_BRUTE_LIMIT, VERTEX_TOL};
 
+// The pair test takes the candidates' grid for granted past PAIR_ALL_LIMIT visible balls.
+const _: () = assert!(SAMPLE_BRUTE_LIMIT < PAIR_ALL_LIMIT);
+
 /// Stage 10 (see the module docs).
 pub(super) fn check_required_faces(ctx: &Context, r: &mut Report) {
     let d = ctx.d;
@@ -67,7 +70,9 @@ pub(super) fn check_required_faces(ctx: &Context, r: &mut Report) {
             }
         }
     } else {
-        let g = near.grid().unwrap();
+        // More than PAIR_ALL_LIMIT visible balls are more than SAMPLE_BRUTE_LIMIT balls, and
+        // above that `candidates` builds the grid (asserted below).
+        let g = near.grid().expect("a grid above SAMPLE_BRUTE_LIMIT balls");
         for &i in &vis {
             let mut near = Vec::new();
             let range = if rmax > 0.0 { 4.0 * rmax } else { 2.0 * g.h };
