@@ -137,7 +137,7 @@ impl Line {
     }
 }
 
-fn times(a: Ordering, b: Ordering) -> Ordering {
+pub(crate) fn times(a: Ordering, b: Ordering) -> Ordering {
     match a {
         Ordering::Greater => b,
         Ordering::Equal => Ordering::Equal,
@@ -146,7 +146,7 @@ fn times(a: Ordering, b: Ordering) -> Ordering {
 }
 
 /// The sign of α + β √Δ for Δ >= 0.
-fn sign_with_root(alpha: &Dyadic, beta: &Dyadic, disc: &Dyadic) -> Ordering {
+pub(crate) fn sign_with_root(alpha: &Dyadic, beta: &Dyadic, disc: &Dyadic) -> Ordering {
     let root_sign = if disc.sign() == Ordering::Equal { Ordering::Equal } else { beta.sign() };
     match (alpha.sign(), root_sign) {
         (s, Ordering::Equal) | (Ordering::Equal, s) => s,

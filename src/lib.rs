@@ -30,6 +30,7 @@ mod discovery;
 mod error;
 mod exact;
 mod exact_sphere;
+mod exact_trisector;
 mod face_pairs;
 mod far;
 mod flat;

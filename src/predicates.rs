@@ -8,7 +8,11 @@
 //! doubles, with a floating-point filter and an exact fallback (`exact.rs`). The exact
 //! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
-//! bound). The other decisions are plain floating-point signs, with ties broken
+//! bound). Exact too: whether a vertex-less edge exists and is closed
+//! ([`vertexless_trisector`], big integers, asked only when one is about to be recorded).
+//! Near duplicates are compared with their twins through differences that keep their digits
+//! ([`twin_reaches_in`], [`support_exceeds`]: floating point with a bound relative to the
+//! twins' offset). The other decisions are plain floating-point signs, with ties broken
 //! deterministically where noted; an undecidable tie that would corrupt the graph is caught by
 //! the tracer's consistency checks and reported as `Error::Degenerate`.
 
@@ -215,6 +219,17 @@ pub fn is_closed_conic(kappa: f64) -> bool {
 #[inline]
 pub fn support_exceeds(delta: f64, gap: f64) -> bool {
     delta > 1e-12 * gap
+}
+
+/// Whether three balls' trisector has a vertex-less edge's worth of points, and whether it is
+/// closed, decided exactly on the input doubles (`exact_trisector.rs`): `Some((exists,
+/// closed))` where the centres span a plane, which every branch of a trisector crosses. It
+/// exists when a point of it there is valid (t + r_i >= 0 for the three balls), and it is
+/// closed when it is an ellipse (an ellipse lies on one nappe, so those points decide it
+/// whole). `None` for collinear centres.
+pub fn vertexless_trisector(balls: [&Ball; 3]) -> Option<(bool, bool)> {
+    let crossing = crate::exact_trisector::plane_crossing(balls)?;
+    Some((crossing.crosses, crossing.form == Ordering::Greater))
 }
 
 /// Whether a near duplicate reaches into a sphere tangent to its twin, from `gap`, how much

@@ -27,6 +27,7 @@ use crate::minkowski::event;
 use crate::missing_faces::free_unknown_pairs;
 use crate::near_duplicates::NearDuplicates;
 use crate::options::Options;
+use crate::predicates;
 use crate::progress::{Reporter, Stage};
 use crate::search::{confirmed_touch, Scene};
 use crate::spatial_order::SpatialOrder;
@@ -248,10 +249,30 @@ impl<'a, 'p> Tracer<'a, 'p> {
     }
 
     /// Records a vertex-less edge (once per gate triple) and marks its gates as having faces.
+    ///
+    /// Whether the edge exists and is closed is decided exactly where the centres span a plane
+    /// (`exact_trisector.rs`): every branch of a trisector crosses that plane, so one without a
+    /// valid point there is no edge, however the floating-point walk came upon it (nearly
+    /// internally tangent copies of one ball do that); the form's sign says closed or not.
     fn record_vertexless(&mut self, gates: [u32; 3], closed: bool) {
+        let closed = match self.exact_shape(gates) {
+            Some((false, _)) => return,
+            Some((true, exactly_closed)) => exactly_closed,
+            None => closed,
+        };
         if self.traced.vertexless.insert(gates, closed).is_none() {
             gates.iter().for_each(|&g| self.has_face[g as usize] = true);
         }
+    }
+
+    /// Whether the trisector of `gates` exists as a vertex-less edge, and is closed
+    /// ([`predicates::vertexless_trisector`]).
+    fn exact_shape(&self, gates: [u32; 3]) -> Option<(bool, bool)> {
+        let balls = gates.map(|g| {
+            let e = self.scene.events[g as usize];
+            Ball::new([e.x, e.y, e.z], -e.w)
+        });
+        predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]])
     }
 
     /// Walks from the free bisector points of nearby pairs that share no traced face

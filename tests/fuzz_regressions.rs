@@ -267,6 +267,23 @@ fn near_duplicate_pair_reaching_a_probed_sphere_by_2e_minus_14() {
     builds_with_vertices(&balls, &[[0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
 
+#[test]
+fn nearly_internally_tangent_copies_have_no_closed_edge() {
+    // Three copies of one ball within 3e-12, each nearly inside another (the corpus of
+    // session 5). checker: edge 0 [0, 1, 2] Closed: the trisector of its gates does not cross
+    // their centre plane (no such edge). 80-digit arithmetic agrees with the checker; the
+    // tracer now asks exact arithmetic (exact_trisector.rs) before it records a vertex-less
+    // edge, and records none.
+    let balls = [
+        Ball::new([-4.999999976716934, -2e-12, 4.999999999999966], 1.1184306342253754),
+        Ball::new([-4.999999976716934, 0.0, 5.000000000001966], 1.1184306342253754),
+        Ball::new([-4.999999976716934, 0.0, 4.999999999999966], 1.1184306342273753),
+    ];
+    builds_with_vertices(&balls, &[]);
+    let d = Diagram::build(&balls, &Options::default()).unwrap();
+    assert!(d.edges().is_empty(), "{:?}", d.edges());
+}
+
 // ------------------------------------------------------------------------------------------
 // Exact grids: kind Grid05 (centres and radii on multiples of 0.5).
 // ------------------------------------------------------------------------------------------
