@@ -17,10 +17,10 @@
 #   EVD_FUZZ_TARGET_DIR  cargo target directory (default fuzz/target)
 #
 # Every run starts from the committed seeds (fuzz/corpus/, read only); new entries go to a fresh
-# fuzz/target/corpus-run. The core fails the checker on some inputs of every kind today (even
-# kind Random: about one input in 400; see tests/fuzz_regressions.rs, the #[ignore]d cases), and
-# libFuzzer runs are not repeatable, so a strict run finds a failure within a few thousand
-# executions; scripts/test.sh runs with EVD_FUZZ_CHECKER=count. A crash is saved in
+# fuzz/target/corpus-run. The core still fails the checker on some NearDuplicates inputs (0.6 %
+# of 4,000 random ones in session 5; none of the other kinds), and libFuzzer runs are not
+# repeatable, so a strict run finds a failure within a few thousand executions;
+# scripts/test.sh runs with EVD_FUZZ_CHECKER=count. A crash is saved in
 # fuzz/artifacts/build_check/ and fails the script; to turn it into a regression test:
 #   EVD_FUZZ_KINDS=... cargo run --release --manifest-path fuzz/Cargo.toml --example decode -- --minimize FILE
 set -Eeuo pipefail

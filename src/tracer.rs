@@ -185,8 +185,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
     }
 
     /// Probes the trisectors of `b` with every pair of candidate neighbours: those met by rays
-    /// from its centre along the 26 grid directions, `known`, and the balls within reach of it
-    /// (centres closer than both radii plus twice the largest). True when one carried an edge.
+    /// from its centre along the 26 grid directions, `known`, the balls within reach of it
+    /// (centres closer than both radii plus twice the largest), and the balls that share a
+    /// traced edge with b or `known`. True when one carried an edge.
+    ///
+    /// The last matter for near duplicates: when `known` is b's twin, every ray but those in
+    /// b's thin cone meets the twin, and the balls that cut the face may be far off; the
+    /// twin's own neighbours are where the face's edges are.
     fn probe_around(&mut self, b: u32, known: u32) -> Result<bool, Error> {
         let mut met = vec![known];
         for dx in -1..=1 {
@@ -203,6 +208,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
             }
         }
         met.extend(self.scene.balls_near(b));
+        met.extend(self.traced_neighbours([b, known]));
+        met.retain(|&k| k != b);
         met.sort_unstable();
         met.dedup();
         let before = (self.traced.edges.len(), self.traced.vertexless.len());
@@ -212,6 +219,15 @@ impl<'a, 'p> Tracer<'a, 'p> {
             }
         }
         Ok((self.traced.edges.len(), self.traced.vertexless.len()) != before)
+    }
+
+    /// The balls that share a traced edge (with or without vertices) with one of `balls`. A
+    /// scan of every edge, made only for faces about to be called edge-less, which are rare.
+    fn traced_neighbours(&self, balls: [u32; 2]) -> Vec<u32> {
+        let with_vertices = self.traced.edges.iter().map(|e| e.gates);
+        let vertexless = self.traced.vertexless.keys().copied();
+        let sharing = with_vertices.chain(vertexless).filter(|g| g.iter().any(|x| balls.contains(x)));
+        sharing.flatten().filter(|k| !balls.contains(k)).collect()
     }
 
     fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {

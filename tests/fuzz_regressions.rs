@@ -193,14 +193,16 @@ fn near_duplicate_pair_hyperbola_recorded_as_closed() {
 }
 
 #[test]
-#[ignore = "near-duplicate pair (3.6e-12 apart, radius +3e-12): face [0,1] taken as edge-less, but ball 2 reaches it (checker)"]
 fn near_duplicate_pair_edgeless_face_that_a_third_ball_reaches() {
     // Ball 1 is ball 0 moved by 3e-12 in x and -2e-12 in z, radius +3e-12. checker: face 0
     // [0, 1]: edge-less, so the whole bisector sheet, but ball 2 is closer at its point
     // [-82.3, -37.6, 18.1] (by 1.17e-1). Ball 0's region is a cone of half-angle 34° with its
     // apex 1e-12 from its centre, the face its boundary; the walks reach the face at the apex,
     // where no walk curve finds ball 2 (or ball 3). The balls have no vertex (checked with
-    // 60-digit arithmetic: both tangent spheres have radius < -r_2).
+    // 60-digit arithmetic: both tangent spheres have radius < -r_2). Passes since the probe
+    // before calling a face edge-less also tries the balls that share a traced edge with
+    // either ball: here every ray from ball 0 met its twin or nothing, and balls 2 and 3 are
+    // beyond the reach of balls_near.
     let balls = [
         Ball::new([-3.4899183477756224, 3.0775710811839723, 0.775464364021136], 1.555730396193895),
         Ball::new([-3.4899183477726226, 3.0775710811839723, 0.7754643640191361], 1.5557303961968951),
