@@ -186,27 +186,38 @@ impl EdgeFrame {
         if let Some(order) = &self.far {
             return far_touches(order, self.gates, e, out);
         }
-        let g = self.gates[0] - e;
-        let a = eta(self.tangent, g);
-        let b = eta(self.normal, g);
         if is_start {
+            let g = self.gates[0] - e;
+            let (a, b) = (eta(self.tangent, g), eta(self.normal, g));
             if a != 0.0 {
                 self.push_if_valid(-b / a, e, not_before, out);
             }
             return;
         }
-        let w = e - self.origin;
-        let c = -eta(w, w) / 2.0;
-        // C m² - 2A m + (Cκ - 2B) = 0
-        let (qa, qb, qc) = (c, -2.0 * a, c * self.kappa - 2.0 * b);
+        let [qa, qb, qc] = self.touch_quadratic(e);
         if predicates::roots_clearly_below(qa, qb, qc, not_before) {
             return;
         }
         self.push_roots(qa, qb, qc, e, not_before, out);
     }
 
+    /// The coefficients of the quadratic in m whose roots are where ball event `e` meets the
+    /// (not far) frame's conic: C m² - 2A m + (Cκ - 2B), with A and B the rates of the ball's
+    /// cone along T and N and C minus half the squared separation from the origin.
+    #[inline]
+    pub fn touch_quadratic(&self, e: DVec4) -> [f64; 3] {
+        let g = self.gates[0] - e;
+        let a = eta(self.tangent, g);
+        let b = eta(self.normal, g);
+        let w = e - self.origin;
+        let c = -eta(w, w) / 2.0;
+        [c, -2.0 * a, c * self.kappa - 2.0 * b]
+    }
+
+    /// The touches of ball event `e` from its quadratic ([`EdgeFrame::touch_quadratic`]) that
+    /// are ahead and not below `not_before`, as [`EdgeFrame::touches`] gives them.
     #[inline(never)]
-    fn push_roots(&self, qa: f64, qb: f64, qc: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
+    pub fn push_roots(&self, qa: f64, qb: f64, qc: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
         let (roots, count) = crate::tangent::quadratic_roots(qa, qb, qc, false);
         for &m in &roots[..count] {
             self.push_if_valid(m, e, not_before, out);

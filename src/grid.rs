@@ -24,6 +24,13 @@ pub(crate) trait BoxVisitor {
     fn near(&self) -> DVec3;
     /// Called once for every item in a cell whose box passed `may_hold`.
     fn visit(&mut self, item: u32);
+    /// [`BoxVisitor::visit`] for each of a run of items (a cell, or a row of cells): a visitor
+    /// may hoist what every item needs out of its loop.
+    fn visit_all(&mut self, items: &[u32]) {
+        for &i in items {
+            self.visit(i);
+        }
+    }
 }
 
 /// What a grid search asks of its caller.
@@ -146,9 +153,7 @@ impl Grid {
                 continue;
             }
             if (0..3).all(|k| hi[k] - lo[k] == 1) {
-                for &i in self.cell_items(lo) {
-                    visitor.visit(i);
-                }
+                visitor.visit_all(self.cell_items(lo));
             } else if (0..3).all(|k| hi[k] - lo[k] <= 2) {
                 self.visit_cells(lo, hi, visitor);
             } else {
@@ -192,9 +197,7 @@ impl Grid {
         }
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
         for &(_, y, z) in rows.iter() {
-            for &i in &self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)] {
-                visitor.visit(i);
-            }
+            visitor.visit_all(&self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)]);
         }
         Some(Some(cells))
     }
@@ -211,9 +214,7 @@ impl Grid {
         for part in cells.minus(skip) {
             for z in part.lo[2]..part.hi[2] {
                 for y in part.lo[1]..part.hi[1] {
-                    for &i in &self.items[row_start(part.lo[0], y, z)..row_start(part.hi[0], y, z)] {
-                        visitor.visit(i);
-                    }
+                    visitor.visit_all(&self.items[row_start(part.lo[0], y, z)..row_start(part.hi[0], y, z)]);
                 }
             }
         }
@@ -243,9 +244,7 @@ impl Grid {
             }
             let (blo, bhi) = self.box_bounds(cell, cell.map(|c| c + 1));
             if visitor.may_hold(blo, bhi) {
-                for &i in items {
-                    visitor.visit(i);
-                }
+                visitor.visit_all(items);
             }
         }
     }

@@ -85,8 +85,16 @@ struct FirstTouch<'a> {
     /// Boxes nearer this point are opened first.
     near: DVec3,
     exclude: &'a [u32],
+    /// The first four excluded balls, padded with repeats (or with `NO_BALL`), and the rest:
+    /// four comparisons decide nearly every exclusion.
+    exclude4: [u32; 4],
+    exclude_rest: &'a [u32],
     start: Option<(u32, DVec4)>,
+    /// The start ball, or `NO_BALL`.
+    start_ball: u32,
     best: Option<Hit>,
+    /// Touches below this come after the best one (`predicates::last_contender`).
+    not_before: f64,
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
@@ -115,11 +123,8 @@ impl BoxVisitor for FirstTouch<'_> {
         self.near
     }
 
-    // Inlined into the grid's loops: most balls end at the exclusion or at the cheap test of
-    // `touches`, and the rest goes out of line.
-    #[inline]
     fn visit(&mut self, ball: u32) {
-        if self.exclude.contains(&ball) {
+        if self.is_excluded(ball) {
             return;
         }
         let e = self.scene.events[ball as usize];
@@ -128,18 +133,72 @@ impl BoxVisitor for FirstTouch<'_> {
         if self.far_bound.as_ref().is_some_and(|hull| !hull.may_reach(e.truncate(), -e.w)) {
             return;
         }
-        self.buf.clear();
-        match self.start {
-            Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
-            _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| predicates::last_contender(b.touch.m)), &mut self.buf),
+        if ball == self.start_ball {
+            return self.visit_start(ball, e);
         }
+        self.buf.clear();
+        self.frame.touches(e, false, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
             self.consider_touches(ball);
         }
     }
+
+    /// What `visit` does for each item, with the frame's cheap test inlined: most balls end at
+    /// the exclusion or at that test, and the rest goes out of line.
+    fn visit_all(&mut self, items: &[u32]) {
+        if self.frame.is_far() {
+            items.iter().for_each(|&i| self.visit(i));
+            return;
+        }
+        let (frame, events) = (self.frame, &self.scene.events[..]);
+        for &ball in items {
+            if self.is_excluded(ball) {
+                continue;
+            }
+            let e = events[ball as usize];
+            if ball == self.start_ball {
+                self.visit_start(ball, e);
+                continue;
+            }
+            let [qa, qb, qc] = frame.touch_quadratic(e);
+            if !predicates::roots_clearly_below(qa, qb, qc, self.not_before) {
+                self.visit_roots(ball, e, [qa, qb, qc]);
+            }
+        }
+    }
 }
 
+/// No ball: what pads the excluded balls and stands for a missing start ball.
+const NO_BALL: u32 = u32::MAX;
+
 impl FirstTouch<'_> {
+    #[inline]
+    fn is_excluded(&self, ball: u32) -> bool {
+        let x = self.exclude4;
+        (ball == x[0]) | (ball == x[1]) | (ball == x[2]) | (ball == x[3]) || self.exclude_rest.contains(&ball)
+    }
+
+    /// The start ball can end the edge only at its twin sphere.
+    #[inline(never)]
+    fn visit_start(&mut self, ball: u32, e: DVec4) {
+        let Some((_, twin)) = self.start else { return };
+        self.buf.clear();
+        self.frame.touch_at(twin, e, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
+    /// The touches of a ball whose quadratic the cheap test did not rule out.
+    #[inline(never)]
+    fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
+        self.buf.clear();
+        self.frame.push_roots(qa, qb, qc, e, self.not_before, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
     /// Takes the touches of `ball` in the buffer that come before the best so far.
     #[inline(never)]
     fn consider_touches(&mut self, ball: u32) {
@@ -153,6 +212,7 @@ impl FirstTouch<'_> {
             };
             if better {
                 self.best = Some(Hit { ball, touch: *t });
+                self.not_before = predicates::last_contender(t.m);
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
@@ -205,8 +265,12 @@ pub(crate) fn first_touch(
         frame,
         near,
         exclude,
+        exclude4: std::array::from_fn(|k| exclude.get(k).or(exclude.first()).copied().unwrap_or(NO_BALL)),
+        exclude_rest: exclude.get(4..).unwrap_or(&[]),
         start,
+        start_ball: start.map_or(NO_BALL, |(s, _)| s),
         best: None,
+        not_before: f64::NEG_INFINITY,
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
     };
