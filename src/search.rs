@@ -175,7 +175,8 @@ impl FirstTouch<'_> {
     #[inline]
     fn is_excluded(&self, ball: u32) -> bool {
         let x = self.exclude4;
-        (ball == x[0]) | (ball == x[1]) | (ball == x[2]) | (ball == x[3]) || self.exclude_rest.contains(&ball)
+        let rest = self.exclude_rest;
+        (ball == x[0]) | (ball == x[1]) | (ball == x[2]) | (ball == x[3]) || (!rest.is_empty() && rest.contains(&ball))
     }
 
     /// The start ball can end the edge only at its twin sphere.
