@@ -147,8 +147,10 @@ impl Intruder<'_> {
         (distance, distance + e.w - self.y.w)
     }
 
+    /// The ball's own gap is looked at first: it rules out nearly every ball, its own ones
+    /// (which touch the sphere) included, so the list of those is seldom searched.
     fn reaches_in(&self, k: u32) -> bool {
-        !self.own.contains(&k) && self.distance_and_gap(k).1 < -self.tolerance
+        self.distance_and_gap(k).1 < -self.tolerance && !self.own.contains(&k)
     }
 
     /// Whether ball k reaches in and its centre is within the limit, so that the grid search
@@ -156,8 +158,11 @@ impl Intruder<'_> {
     /// margin covers the rounding of the cells' bounds (about 1e-16 of the coordinates).
     fn within_limit_and_reaches_in(&self, k: u32) -> bool {
         let (distance, gap) = self.distance_and_gap(k);
+        if !(gap < -self.tolerance) {
+            return false;
+        }
         let margin = HINT_MARGIN * (self.limit + self.y.truncate().abs().max_element());
-        !self.own.contains(&k) && distance <= self.limit - margin && gap < -self.tolerance
+        distance <= self.limit - margin && !self.own.contains(&k)
     }
 }
 
