@@ -121,8 +121,9 @@ impl Grid {
     fn cells_within(&self, within: Option<(DVec3, DVec3)>) -> Option<Cells> {
         let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
         let (ca, cb) = (self.cell_of(a), self.cell_of(b));
-        let lo = [0, 1, 2].map(|k| ca[k].clamp(0, self.dims[k]));
-        let hi = [0, 1, 2].map(|k| (cb[k] + 1).clamp(0, self.dims[k]));
+        let d = self.dims;
+        let lo = [ca[0].clamp(0, d[0]), ca[1].clamp(0, d[1]), ca[2].clamp(0, d[2])];
+        let hi = [(cb[0] + 1).clamp(0, d[0]), (cb[1] + 1).clamp(0, d[1]), (cb[2] + 1).clamp(0, d[2])];
         let cells = Cells { lo, hi };
         (!cells.is_empty()).then_some(cells)
     }
@@ -234,7 +235,7 @@ impl Grid {
         }
         for away in NEAREST_FIRST {
             let octant = away ^ near_side;
-            let cell = [0, 1, 2].map(|k| lo[k] + (octant >> k & 1) as i64);
+            let cell = [lo[0] + (octant & 1) as i64, lo[1] + (octant >> 1 & 1) as i64, lo[2] + (octant >> 2 & 1) as i64];
             if (0..3).any(|k| cell[k] >= hi[k]) {
                 continue;
             }
@@ -271,8 +272,8 @@ impl Grid {
                 continue;
             }
             let side = |k: usize| octant >> k & 1;
-            let clo = [0, 1, 2].map(|k| cuts[k][side(k)]);
-            let chi = [0, 1, 2].map(|k| cuts[k][side(k) + 1]);
+            let clo = [cuts[0][side(0)], cuts[1][side(1)], cuts[2][side(2)]];
+            let chi = [cuts[0][side(0) + 1], cuts[1][side(1) + 1], cuts[2][side(2) + 1]];
             stack.push((clo, chi));
         }
     }
@@ -304,17 +305,22 @@ impl Grid {
     }
 
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).
+    // Written out per axis: `[0, 1, 2].map` left a call per use, and these run for every box
+    // and cell the searches look at.
     fn cell_of(&self, p: DVec3) -> [i64; 3] {
         let q = (p - self.min) / self.cell;
-        let clamp = |v: f64| v.floor().clamp(-(1i64 << 40) as f64, (1i64 << 40) as f64) as i64;
-        let c = [clamp(q.x), clamp(q.y), clamp(q.z)];
         // Points on the far boundary belong to the last cell.
-        [0, 1, 2].map(|k| if c[k] == self.dims[k] && q[k] <= self.dims[k] as f64 { c[k] - 1 } else { c[k] })
+        let axis = |v: f64, dim: i64| {
+            let c = floor_clamped(v);
+            if c == dim && v <= dim as f64 { c - 1 } else { c }
+        };
+        [axis(q.x, self.dims[0]), axis(q.y, self.dims[1]), axis(q.z, self.dims[2])]
     }
 
     fn flat(&self, c: [i64; 3]) -> usize {
-        let c = [0, 1, 2].map(|k| c[k].clamp(0, self.dims[k] - 1));
-        ((c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]) as usize
+        let d = self.dims;
+        let (x, y, z) = (c[0].clamp(0, d[0] - 1), c[1].clamp(0, d[1] - 1), c[2].clamp(0, d[2] - 1));
+        ((z * d[1] + y) * d[0] + x) as usize
     }
 
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
@@ -433,6 +439,24 @@ impl Grid {
     }
 }
 
+/// `v.floor().clamp(-2⁴⁰, 2⁴⁰) as i64` (NaN gives 0), without a call to `floor`, which the
+/// baseline x86-64 target has no instruction for.
+#[inline]
+fn floor_clamped(v: f64) -> i64 {
+    const LIMIT: f64 = (1i64 << 40) as f64;
+    if v >= -LIMIT && v <= LIMIT {
+        // Truncation rounds toward zero: one too high for a negative non-integer.
+        let t = v as i64;
+        t - i64::from((t as f64) > v)
+    } else if v > LIMIT {
+        1 << 40
+    } else if v < -LIMIT {
+        -(1 << 40)
+    } else {
+        0
+    }
+}
+
 /// Where the summed count of the cells below corner (x, y, z) is kept: the table has one more
 /// entry than the grid has cells along every axis.
 fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
@@ -481,10 +505,11 @@ impl Cells {
     /// Up to six disjoint boxes that together are the cells of `self` outside `skip`: slabs
     /// below and above it along x, then along y within its x range, then along z.
     fn minus(self, skip: Option<Cells>) -> impl Iterator<Item = Cells> {
-        let inner = skip.map(|s| Cells {
-            lo: [0, 1, 2].map(|k| s.lo[k].clamp(self.lo[k], self.hi[k])),
-            hi: [0, 1, 2].map(|k| s.hi[k].clamp(self.lo[k], self.hi[k])),
-        });
+        let clamp = |c: [i64; 3]| {
+            let axis = |k: usize| c[k].clamp(self.lo[k], self.hi[k]);
+            [axis(0), axis(1), axis(2)]
+        };
+        let inner = skip.map(|s| Cells { lo: clamp(s.lo), hi: clamp(s.hi) });
         let mut parts = [self; 6];
         let mut count = 0;
         match inner {
@@ -541,6 +566,19 @@ mod tests {
         }
         fn visit(&mut self, item: u32) {
             self.seen.push(item);
+        }
+    }
+
+    #[test]
+    fn floor_clamped_is_floor_then_clamp() {
+        let limit = (1i64 << 40) as f64;
+        for v in [0.0, -0.0, 0.5, -0.5, -1.0, 1.0, 2.999, -2.999, -3.0, 1e-300, -1e-300, limit, -limit, limit + 1.0, -limit - 1.0, 1e300, -1e300, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 4503599627370495.5] {
+            assert_eq!(floor_clamped(v), v.floor().clamp(-limit, limit) as i64, "{v}");
+        }
+        let mut rng = crate::splitmix::SplitMix(9);
+        for _ in 0..100_000 {
+            let v = (rng.unit() - 0.5) * 10f64.powf(14.0 * rng.unit() - 2.0);
+            assert_eq!(floor_clamped(v), v.floor().clamp(-limit, limit) as i64, "{v}");
         }
     }
 
