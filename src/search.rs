@@ -326,13 +326,42 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
+    let found = confirmed_end(scene, frame, origin, gates, exclude, start, |_| None)?;
+    Ok(found.map(|(hit, quad, end)| match end {
+        EndVertex::Solved(solution) => (hit, quad, solution),
+        EndVertex::Known(_) => unreachable!("no vertex is known here"),
+    }))
+}
+
+/// How the end of an edge was confirmed: by the solver, or as a known vertex whose quadruple
+/// the solver has confirmed before, with one sphere only (so the label is 0 and the solve,
+/// a pure function of the same four events, would answer as it did then).
+pub(crate) enum EndVertex {
+    Solved(crate::tangent::Solution),
+    Known(u32),
+}
+
+/// [`confirmed_touch`], with `known` giving the vertex of a quadruple (sorted) that is already
+/// traced with a single tangent sphere, whose solve is then skipped.
+pub(crate) fn confirmed_end(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec4,
+    gates: [u32; 3],
+    exclude: &mut Vec<u32>,
+    start: Option<(u32, DVec4)>,
+    known: impl Fn([u32; 4]) -> Option<u32>,
+) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
     for _ in 0..8 {
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
+        if let Some(id) = known(quad) {
+            return Ok(Some((hit, quad, EndVertex::Known(id))));
+        }
         let events = quad.map(|b| scene.events[b as usize]);
         match crate::tangent::solve(events, true) {
-            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, solution))),
+            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, EndVertex::Solved(solution)))),
             _ => exclude.push(hit.ball),
         }
     }

@@ -27,7 +27,7 @@ use crate::minkowski::event;
 use crate::missing_faces::free_unknown_pairs;
 use crate::options::Options;
 use crate::progress::{Reporter, Stage};
-use crate::search::{confirmed_touch, Scene};
+use crate::search::{confirmed_end, confirmed_touch, EndVertex, Scene};
 use crate::spatial_order::SpatialOrder;
 use crate::tangent;
 use glam::{DVec3, DVec4};
@@ -340,12 +340,16 @@ impl<'a, 'p> Tracer<'a, 'p> {
             }
         };
         let edge_id = self.traced.edges.len() as u32;
-        let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, event, gates, &mut exclude, start_ball)? else {
+        let known = |quad| self.known_single(quad);
+        let Some((hit, quad, end)) = confirmed_end(self.scene, &frame, event, gates, &mut exclude, start_ball, known)? else {
             self.traced.slots[v as usize][slot as usize] = edge_id;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
-        let (w, created) = self.vertex_from(quad, hit.touch.point, solution)?;
+        let (w, created) = match end {
+            EndVertex::Known(w) => (w, false),
+            EndVertex::Solved(solution) => self.vertex_from(quad, hit.touch.point, solution)?,
+        };
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
         let arrival = self.traced.slots[w as usize][w_slot as usize];
         if (w == v && w_slot == slot) || arrival != NONE {
@@ -402,6 +406,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
         self.traced.slots.push([NONE; 4]);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
+    }
+
+    /// The vertex of these (sorted) balls if it is traced and they have one external tangent
+    /// sphere only: then any point on it has label 0, and solving them again is not needed.
+    fn known_single(&self, balls: [u32; 4]) -> Option<u32> {
+        let id = self.index.find(balls, 0, &self.traced.vertices)?;
+        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then_some(id)
     }
 
     /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is

@@ -56,6 +56,29 @@ impl VertexIndex {
         }
     }
 
+    /// The id of the vertex with these balls and label, if there is one.
+    pub fn find(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Option<u32> {
+        if self.slots.is_empty() {
+            return None;
+        }
+        let mask = self.slots.len() - 1;
+        let h = hash(balls, label);
+        let (mut i, tag) = (h & mask, tag_of(h));
+        loop {
+            match self.slots[i] {
+                EMPTY => return None,
+                id if self.tags[i] == tag => {
+                    let v = &vertices[id as usize];
+                    if v.balls == balls && v.sphere == label {
+                        return Some(id);
+                    }
+                }
+                _ => {}
+            }
+            i = (i + 1) & mask;
+        }
+    }
+
     fn grow(&mut self, vertices: &[Vertex]) {
         let size = (2 * self.slots.len()).max(MIN_SLOTS);
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
@@ -113,6 +136,10 @@ mod tests {
             assert_eq!(index.find_or_insert(v.balls, v.sphere, &vertices, NEW), Some(k as u32));
         }
         assert_eq!(index.len, vertices.len());
+        for (k, v) in vertices.iter().enumerate() {
+            assert_eq!(index.find(v.balls, v.sphere, &vertices), Some(k as u32));
+            assert_eq!(index.find(v.balls, v.sphere + 2, &vertices), None);
+        }
     }
 
     const NEW: u32 = 999_999;
