@@ -241,6 +241,7 @@ impl EdgeFrame {
         }
     }
 
+    #[inline]
     fn push_if_valid(&self, m: f64, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
         if m < not_before || !predicates::is_ahead(m, self.kappa) {
             return;
@@ -298,6 +299,7 @@ impl EdgeFrame {
     /// eta(y(m) - E, y(m) - E) = -2 q(m) / (m² + κ) is negative, q being the quadratic whose
     /// roots are the touches (see [`EdgeFrame::touches`]); m² + κ > 0 on the traced part, so the
     /// question is whether q is positive somewhere on [until, +∞).
+    #[inline]
     pub fn may_reach(&self, center: DVec3, radius: f64, until: Option<f64>) -> bool {
         if self.far.is_some() {
             return true;
