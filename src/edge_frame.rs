@@ -169,6 +169,12 @@ impl EdgeFrame {
         self.origin.w
     }
 
+    /// Where the traced part begins in m, open conics only: a point is ahead there only if
+    /// m > sqrt(-κ) (m > 0 on a parabola); -∞ on a closed conic, where every m is ahead.
+    pub fn first_ahead(&self) -> f64 {
+        if self.is_closed() { f64::NEG_INFINITY } else { (-self.kappa).max(0.0).sqrt() }
+    }
+
     /// The event at parameter m.
     pub fn point(&self, m: f64) -> DVec4 {
         let d = m * m + self.kappa;
@@ -313,7 +319,7 @@ impl EdgeFrame {
         let lo = match until {
             Some(m) => m,
             None if self.is_closed() => f64::NEG_INFINITY,
-            None => (-self.kappa).max(0.0).sqrt(),
+            None => self.first_ahead(),
         };
         predicates::quadratic_reaches_positive(c, a, c * self.kappa - 2.0 * b, lo)
     }

@@ -95,6 +95,10 @@ struct FirstTouch<'a> {
     best: Option<Hit>,
     /// Touches below this come after the best one (`predicates::last_contender`).
     not_before: f64,
+    /// Roots all clearly below this need not be computed: the larger of `not_before` and the
+    /// first parameter ahead on an open conic ([`EdgeFrame::first_ahead`]), below which a
+    /// computed root is not ahead.
+    clearly_after: f64,
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
@@ -161,7 +165,7 @@ impl BoxVisitor for FirstTouch<'_> {
                 continue;
             }
             let [qa, qb, qc] = frame.touch_quadratic(e);
-            if !predicates::roots_clearly_below(qa, qb, qc, self.not_before) {
+            if !predicates::roots_clearly_below(qa, qb, qc, self.clearly_after) {
                 self.visit_roots(ball, e, [qa, qb, qc]);
             }
         }
@@ -214,6 +218,7 @@ impl FirstTouch<'_> {
             if better {
                 self.best = Some(Hit { ball, touch: *t });
                 self.not_before = predicates::last_contender(t.m);
+                self.clearly_after = self.not_before.max(self.frame.first_ahead());
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
@@ -272,6 +277,7 @@ pub(crate) fn first_touch(
         start_ball: start.map_or(NO_BALL, |(s, _)| s),
         best: None,
         not_before: f64::NEG_INFINITY,
+        clearly_after: frame.first_ahead(),
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
     };
