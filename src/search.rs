@@ -72,6 +72,9 @@ impl Scene {
     }
 }
 
+/// No ball: what pads the excluded balls and stands for a missing start ball.
+const NO_BALL: u32 = u32::MAX;
+
 /// The first ball to touch an edge ahead of the frame's origin, and where.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Hit {
@@ -103,6 +106,9 @@ struct FirstTouch<'a> {
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
     buf: Vec<Touch>,
+    /// Where the centre of a ball that can still matter lies, once the search knows it (the
+    /// second phase's bounds): balls of the cells that stick out of it are passed over.
+    centres_within: Option<(DVec3, DVec3)>,
 }
 
 impl BoxVisitor for FirstTouch<'_> {
@@ -152,8 +158,19 @@ impl BoxVisitor for FirstTouch<'_> {
     fn visit_all(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
-            return;
+        } else if let Some(bounds) = self.centres_within {
+            self.visit_run::<true>(items, bounds);
+        } else {
+            self.visit_run::<false>(items, (DVec3::ZERO, DVec3::ZERO));
         }
+    }
+}
+
+impl FirstTouch<'_> {
+    /// `visit_all` on a frame that is not far; with `BOUNDED`, balls centred outside `bounds`
+    /// are passed over first.
+    #[inline(always)]
+    fn visit_run<const BOUNDED: bool>(&mut self, items: &[u32], (lo, hi): (DVec3, DVec3)) {
         let (frame, events) = (self.frame, &self.scene.events[..]);
         for &ball in items {
             if self.is_excluded(ball) {
@@ -164,18 +181,16 @@ impl BoxVisitor for FirstTouch<'_> {
                 self.visit_start(ball, e);
                 continue;
             }
+            let c = e.truncate();
+            if BOUNDED && !(c.cmpge(lo).all() && c.cmple(hi).all()) {
+                continue;
+            }
             let [qa, qb, qc] = frame.touch_quadratic(e);
             if !predicates::roots_clearly_below(qa, qb, qc, self.clearly_after) {
                 self.visit_roots(ball, e, [qa, qb, qc]);
             }
         }
     }
-}
-
-/// No ball: what pads the excluded balls and stands for a missing start ball.
-const NO_BALL: u32 = u32::MAX;
-
-impl FirstTouch<'_> {
     #[inline]
     fn is_excluded(&self, ball: u32) -> bool {
         let x = self.exclude4;
@@ -280,6 +295,7 @@ pub(crate) fn first_touch(
         clearly_after: frame.first_ahead(),
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
+        centres_within: None,
     };
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
@@ -293,6 +309,8 @@ pub(crate) fn first_touch(
             None => scene.grid.search_boxes(Some(within), None, &mut v),
         };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+        // The arc only shrinks from here, so these bounds hold every ball that can still end it.
+        v.centres_within = arc;
         // A second region of a few cells is gone over whole too (most of its cells would pass
         // the box test); a larger one, or the whole grid, box by box.
         match arc {
