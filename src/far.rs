@@ -170,6 +170,7 @@ impl Visitor for Intruder<'_> {
     fn limit(&self) -> f64 {
         if self.found { -1.0 } else { self.limit }
     }
+    #[inline]
     fn visit(&mut self, k: u32) {
         if !self.found {
             self.found = self.reaches_in(k);

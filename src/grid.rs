@@ -359,6 +359,9 @@ impl Grid {
     /// does, but in no particular order: row by row along x, each row's cells within the limit
     /// being one run of the items array. For a visitor that needs every item within a fixed
     /// limit rather than the nearest first; it stops once the limit falls below zero.
+    // Inlined into its few callers, each with its own visitor: the per-item call was a
+    // measurable part of the emptiness checks.
+    #[inline]
     pub fn search_rows<V: Visitor>(&self, p: DVec3, visitor: &mut V) {
         let limit = visitor.limit();
         if !(limit >= 0.0) {

@@ -331,7 +331,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
-        let mut exclude = vec![gates[0], gates[1], gates[2]];
+        // Room for the start ball and a refuted touch or two, without growing.
+        let mut exclude = Vec::with_capacity(6);
+        exclude.extend_from_slice(&gates);
         let start_ball = match twin {
             Some(twin) => Some((start, twin)),
             None => {
