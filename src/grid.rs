@@ -307,6 +307,7 @@ impl Grid {
     /// The cell containing `p`, unclamped (points outside the grid get indices outside it).
     // Written out per axis: `[0, 1, 2].map` left a call per use, and these run for every box
     // and cell the searches look at.
+    #[inline]
     fn cell_of(&self, p: DVec3) -> [i64; 3] {
         let q = (p - self.min) / self.cell;
         // Points on the far boundary belong to the last cell.
@@ -317,12 +318,14 @@ impl Grid {
         [axis(q.x, self.dims[0]), axis(q.y, self.dims[1]), axis(q.z, self.dims[2])]
     }
 
+    #[inline]
     fn flat(&self, c: [i64; 3]) -> usize {
         let d = self.dims;
         let (x, y, z) = (c[0].clamp(0, d[0] - 1), c[1].clamp(0, d[1] - 1), c[2].clamp(0, d[2] - 1));
         ((z * d[1] + y) * d[0] + x) as usize
     }
 
+    #[inline]
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
         let f = self.flat(c);
         &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
