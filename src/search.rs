@@ -75,6 +75,9 @@ impl Scene {
     }
 }
 
+/// No ball: what pads the excluded balls and stands for a missing start ball.
+const NO_BALL: u32 = u32::MAX;
+
 /// The first ball to touch an edge ahead of the frame's origin, and where.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Hit {
@@ -88,12 +91,27 @@ struct FirstTouch<'a> {
     /// Boxes nearer this point are opened first.
     near: DVec3,
     exclude: &'a [u32],
+    /// The first four excluded balls, padded with repeats (or with `NO_BALL`), and the rest:
+    /// four comparisons decide nearly every exclusion.
+    exclude4: [u32; 4],
+    exclude_rest: &'a [u32],
     start: Option<(u32, DVec4)>,
+    /// The start ball, or `NO_BALL`.
+    start_ball: u32,
     best: Option<Hit>,
+    /// Touches below this come after the best one (`predicates::last_contender`).
+    not_before: f64,
+    /// Roots all clearly below this need not be computed: the larger of `not_before` and the
+    /// first parameter ahead on an open conic ([`EdgeFrame::first_ahead`]), below which a
+    /// computed root is not ahead.
+    clearly_after: f64,
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
     buf: Vec<Touch>,
+    /// Where the centre of a ball that can still matter lies, once the search knows it (the
+    /// second phase's bounds): balls of the cells that stick out of it are passed over.
+    centres_within: Option<(DVec3, DVec3)>,
 }
 
 impl BoxVisitor for FirstTouch<'_> {
@@ -118,11 +136,8 @@ impl BoxVisitor for FirstTouch<'_> {
         self.near
     }
 
-    // Inlined into the grid's loops: most balls end at the exclusion or at the cheap test of
-    // `touches`, and the rest goes out of line.
-    #[inline]
     fn visit(&mut self, ball: u32) {
-        if self.exclude.contains(&ball) {
+        if self.is_excluded(ball) {
             return;
         }
         let e = self.scene.events[ball as usize];
@@ -131,18 +146,82 @@ impl BoxVisitor for FirstTouch<'_> {
         if self.far_bound.as_ref().is_some_and(|hull| !hull.may_reach(e.truncate(), -e.w)) {
             return;
         }
-        self.buf.clear();
-        match self.start {
-            Some((s, twin)) if s == ball => self.frame.touch_at(twin, e, &mut self.buf),
-            _ => self.frame.touches(e, false, self.best.map_or(f64::NEG_INFINITY, |b| predicates::last_contender(b.touch.m)), &mut self.buf),
+        if ball == self.start_ball {
+            return self.visit_start(ball, e);
         }
+        self.buf.clear();
+        self.frame.touches(e, false, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
             self.consider_touches(ball);
+        }
+    }
+
+    /// What `visit` does for each item, with the frame's cheap test inlined: most balls end at
+    /// the exclusion or at that test, and the rest goes out of line.
+    fn visit_all(&mut self, items: &[u32]) {
+        if self.frame.is_far() {
+            items.iter().for_each(|&i| self.visit(i));
+        } else if let Some(bounds) = self.centres_within {
+            self.visit_run::<true>(items, bounds);
+        } else {
+            self.visit_run::<false>(items, (DVec3::ZERO, DVec3::ZERO));
         }
     }
 }
 
 impl FirstTouch<'_> {
+    /// `visit_all` on a frame that is not far; with `BOUNDED`, balls centred outside `bounds`
+    /// are passed over first.
+    #[inline(always)]
+    fn visit_run<const BOUNDED: bool>(&mut self, items: &[u32], (lo, hi): (DVec3, DVec3)) {
+        let (frame, events) = (self.frame, &self.scene.events[..]);
+        for &ball in items {
+            if self.is_excluded(ball) {
+                continue;
+            }
+            let e = events[ball as usize];
+            if ball == self.start_ball {
+                self.visit_start(ball, e);
+                continue;
+            }
+            let c = e.truncate();
+            if BOUNDED && !(c.cmpge(lo).all() && c.cmple(hi).all()) {
+                continue;
+            }
+            let [qa, qb, qc] = frame.touch_quadratic(e);
+            if !predicates::roots_clearly_below(qa, qb, qc, self.clearly_after) {
+                self.visit_roots(ball, e, [qa, qb, qc]);
+            }
+        }
+    }
+    #[inline]
+    fn is_excluded(&self, ball: u32) -> bool {
+        let x = self.exclude4;
+        let rest = self.exclude_rest;
+        (ball == x[0]) | (ball == x[1]) | (ball == x[2]) | (ball == x[3]) || (!rest.is_empty() && rest.contains(&ball))
+    }
+
+    /// The start ball can end the edge only at its twin sphere.
+    #[inline(never)]
+    fn visit_start(&mut self, ball: u32, e: DVec4) {
+        let Some((_, twin)) = self.start else { return };
+        self.buf.clear();
+        self.frame.touch_at(twin, e, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
+    /// The touches of a ball whose quadratic the cheap test did not rule out.
+    #[inline(never)]
+    fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
+        self.buf.clear();
+        self.frame.push_roots(qa, qb, qc, e, self.not_before, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
     /// Takes the touches of `ball` in the buffer that come before the best so far.
     #[inline(never)]
     fn consider_touches(&mut self, ball: u32) {
@@ -156,6 +235,8 @@ impl FirstTouch<'_> {
             };
             if better {
                 self.best = Some(Hit { ball, touch: *t });
+                self.not_before = predicates::last_contender(t.m);
+                self.clearly_after = self.not_before.max(self.frame.first_ahead());
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
@@ -208,10 +289,16 @@ pub(crate) fn first_touch(
         frame,
         near,
         exclude,
+        exclude4: std::array::from_fn(|k| exclude.get(k).or(exclude.first()).copied().unwrap_or(NO_BALL)),
+        exclude_rest: exclude.get(4..).unwrap_or(&[]),
         start,
+        start_ball: start.map_or(NO_BALL, |(s, _)| s),
         best: None,
+        not_before: f64::NEG_INFINITY,
+        clearly_after: frame.first_ahead(),
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
+        centres_within: None,
     };
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
@@ -225,6 +312,8 @@ pub(crate) fn first_touch(
             None => scene.grid.search_boxes(Some(within), None, &mut v),
         };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+        // The arc only shrinks from here, so these bounds hold every ball that can still end it.
+        v.centres_within = arc;
         // A second region of a few cells is gone over whole too (most of its cells would pass
         // the box test); a larger one, or the whole grid, box by box.
         match arc {
@@ -264,13 +353,42 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
+    let found = confirmed_end(scene, frame, origin, gates, exclude, start, |_| None)?;
+    Ok(found.map(|(hit, quad, end)| match end {
+        EndVertex::Solved(solution) => (hit, quad, solution),
+        EndVertex::Known(_) => unreachable!("no vertex is known here"),
+    }))
+}
+
+/// How the end of an edge was confirmed: by the solver, or as a known vertex whose quadruple
+/// the solver has confirmed before, with one sphere only (so the label is 0 and the solve,
+/// a pure function of the same four events, would answer as it did then).
+pub(crate) enum EndVertex {
+    Solved(crate::tangent::Solution),
+    Known(u32),
+}
+
+/// [`confirmed_touch`], with `known` giving the vertex of a quadruple (sorted) that is already
+/// traced with a single tangent sphere, whose solve is then skipped.
+pub(crate) fn confirmed_end(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec4,
+    gates: [u32; 3],
+    exclude: &mut Vec<u32>,
+    start: Option<(u32, DVec4)>,
+    known: impl Fn([u32; 4]) -> Option<u32>,
+) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
     for _ in 0..8 {
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
+        if let Some(id) = known(quad) {
+            return Ok(Some((hit, quad, EndVertex::Known(id))));
+        }
         let events = quad.map(|b| scene.events[b as usize]);
         match crate::tangent::solve(events, true) {
-            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, solution))),
+            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, EndVertex::Solved(solution)))),
             _ => exclude.push(hit.ball),
         }
     }

@@ -29,7 +29,7 @@ use crate::near_duplicates::NearDuplicates;
 use crate::options::Options;
 use crate::predicates;
 use crate::progress::{Reporter, Stage};
-use crate::search::{confirmed_touch, Scene};
+use crate::search::{confirmed_end, confirmed_touch, EndVertex, Scene};
 use crate::spatial_order::SpatialOrder;
 use crate::tangent;
 use glam::{DVec3, DVec4};
@@ -366,7 +366,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
         // The start ball can end this edge only at the other tangent sphere of the same four
         // balls (its twin), taken from the solver: the frame's own second root of the start
         // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
-        let mut exclude = vec![gates[0], gates[1], gates[2]];
+        // Room for the start ball and a refuted touch or two, without growing.
+        let mut exclude = Vec::with_capacity(6);
+        exclude.extend_from_slice(&gates);
         let start_ball = match twin {
             Some(twin) => Some((start, twin)),
             None => {
@@ -375,12 +377,16 @@ impl<'a, 'p> Tracer<'a, 'p> {
             }
         };
         let edge_id = self.traced.edges.len() as u32;
-        let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, event, gates, &mut exclude, start_ball)? else {
+        let known = |quad| self.known_single(quad);
+        let Some((hit, quad, end)) = confirmed_end(self.scene, &frame, event, gates, &mut exclude, start_ball, known)? else {
             self.traced.slots[v as usize][slot as usize] = edge_id;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
-        let (w, created) = self.vertex_from(quad, hit.touch.point, solution)?;
+        let (w, created) = match end {
+            EndVertex::Known(w) => (w, false),
+            EndVertex::Solved(solution) => self.vertex_from(quad, hit.touch.point, solution)?,
+        };
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
         let arrival = self.traced.slots[w as usize][w_slot as usize];
         if (w == v && w_slot == slot) || arrival != NONE {
@@ -437,6 +443,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
         self.traced.slots.push([NONE; 4]);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
+    }
+
+    /// The vertex of these (sorted) balls if it is traced and they have one external tangent
+    /// sphere only: then any point on it has label 0, and solving them again is not needed.
+    fn known_single(&self, balls: [u32; 4]) -> Option<u32> {
+        let id = self.index.find(balls, 0, &self.traced.vertices)?;
+        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then_some(id)
     }
 
     /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
