@@ -33,26 +33,14 @@ impl VertexIndex {
         if 4 * (self.len + 1) > 3 * self.slots.len() {
             self.grow(vertices);
         }
-        let mask = self.slots.len() - 1;
-        let h = hash(balls, label);
-        let (mut i, tag) = (h & mask, tag_of(h));
-        loop {
-            match self.slots[i] {
-                EMPTY => {
-                    self.slots[i] = new_id;
-                    self.tags[i] = tag;
-                    self.len += 1;
-                    return None;
-                }
-                id if self.tags[i] == tag => {
-                    let v = &vertices[id as usize];
-                    if v.balls == balls && v.sphere == label {
-                        return Some(id);
-                    }
-                }
-                _ => {}
+        match self.probe(balls, label, vertices) {
+            Ok(id) => Some(id),
+            Err((i, tag)) => {
+                self.slots[i] = new_id;
+                self.tags[i] = tag;
+                self.len += 1;
+                None
             }
-            i = (i + 1) & mask;
         }
     }
 
@@ -61,16 +49,23 @@ impl VertexIndex {
         if self.slots.is_empty() {
             return None;
         }
+        self.probe(balls, label, vertices).ok()
+    }
+
+    /// Linear probing for the key: the id found, or the empty slot where the probe ended with
+    /// the key's tag. The table must not be empty.
+    #[inline]
+    fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Result<u32, (usize, u8)> {
         let mask = self.slots.len() - 1;
         let h = hash(balls, label);
         let (mut i, tag) = (h & mask, tag_of(h));
         loop {
             match self.slots[i] {
-                EMPTY => return None,
+                EMPTY => return Err((i, tag)),
                 id if self.tags[i] == tag => {
                     let v = &vertices[id as usize];
                     if v.balls == balls && v.sphere == label {
-                        return Some(id);
+                        return Ok(id);
                     }
                 }
                 _ => {}
