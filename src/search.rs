@@ -47,6 +47,13 @@ pub(crate) struct Scene {
 }
 
 impl Scene {
+    /// Ball k as given (its event holds centre and minus the radius exactly), for the exact
+    /// predicates, which work on balls.
+    pub fn ball(&self, k: u32) -> crate::ball::Ball {
+        let e = self.events[k as usize];
+        crate::ball::Ball::new([e.x, e.y, e.z], -e.w)
+    }
+
     /// The visible balls but `b` whose centres are within r_b + r_k + 2 r_max of b's: those
     /// that can share a face with b through a small ball between them.
     pub fn balls_near(&self, b: u32) -> Vec<u32> {
@@ -261,12 +268,9 @@ impl FirstTouch<'_> {
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
         let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
-        let as_ball = |b: u32| {
-            let e = self.scene.events[b as usize];
-            crate::ball::Ball::new([e.x, e.y, e.z], -e.w)
-        };
-        let four = quad.map(as_ball);
-        predicates::side_of_tangent_sphere([&four[0], &four[1], &four[2], &four[3]], solution.label_of(hit.touch.point), &as_ball(ball))
+        let four = quad.map(|b| self.scene.ball(b));
+        let other = self.scene.ball(ball);
+        predicates::side_of_tangent_sphere([&four[0], &four[1], &four[2], &four[3]], solution.label_of(hit.touch.point), &other)
     }
 }
 

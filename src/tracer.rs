@@ -284,10 +284,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// Whether the trisector of `gates` exists as a vertex-less edge, and is closed
     /// ([`predicates::vertexless_trisector`]).
     fn exact_shape(&self, gates: [u32; 3]) -> Option<(bool, bool)> {
-        let balls = gates.map(|g| {
-            let e = self.scene.events[g as usize];
-            Ball::new([e.x, e.y, e.z], -e.w)
-        });
+        let balls = gates.map(|g| self.scene.ball(g));
         predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]])
     }
 
