@@ -12,8 +12,10 @@ use std::collections::{BTreeMap, BTreeSet};
 pub(crate) struct Traced {
     /// The vertices, already in their output form (the event is centre and radius).
     pub vertices: Vec<Vertex>,
-    /// Per vertex, the edge in each slot (slot k: the edge whose gates omit the k-th ball).
-    pub slots: Vec<[u32; 4]>,
+    /// Per vertex, bit k set once the edge in its slot k (the edge whose gates omit the k-th
+    /// ball) is traced. Only whether a slot is traced is ever asked, so a byte does what four
+    /// edge ids (16 bytes a vertex, a tenth of the tracing's memory) did.
+    pub slots: Vec<u8>,
     pub edges: Vec<Edge>,
     /// Vertex-less edges by their sorted gates, with whether the conic is closed.
     pub vertexless: BTreeMap<[u32; 3], bool>,

@@ -1,9 +1,10 @@
 //! The edge tracer: from a vertex, follow each of its four edges to the vertex that ends it.
 //!
-//! A stack holds (vertex, slot) pairs: slot k of a vertex is its edge whose gates are the
-//! vertex's balls without the k-th. Popping one, the tracer searches for the first ball ahead
-//! (`search.rs`); the end vertex is looked up by its four balls and sphere label in a hash map
-//! (the paper's VIDIC), created if new — and then its three other edges are pushed.
+//! Slot k of a vertex is its edge whose gates are the vertex's balls without the k-th. A stack
+//! holds vertices with slots still to trace; the tracer takes the highest untraced slot of the
+//! top vertex and searches for the first ball ahead (`search.rs`); the end vertex is looked up
+//! by its four balls and sphere label in a hash map (the paper's VIDIC), created if new — and
+//! then pushed, for its three other edges.
 //!
 //! The paper starts from one vertex and assumes one connected edge graph. Here every part is
 //! sought: walks (`discovery.rs`) from balls that have no face yet; the ends at infinity of
@@ -95,7 +96,10 @@ struct Tracer<'a, 'p> {
     extent: f64,
     traced: Traced,
     index: VertexIndex,
-    stack: Vec<(u32, u8)>,
+    /// Vertices that may have untraced slots. One entry per vertex rather than one per
+    /// (vertex, slot): the stack grows to about a vertex in ten, and 4 bytes an entry instead of
+    /// three entries of 8 is most of its memory saved, in the same order of work (see `run`).
+    stack: Vec<u32>,
     has_face: Vec<bool>,
     /// One bit per vertex: whether its four balls have a second external tangent sphere (about
     /// 5 % of vertices on random balls), so that only those are solved again for their twin.
@@ -258,7 +262,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
         let (id, created) = self.vertex_from(quad, y, solution)?;
         if created {
-            self.stack.extend((0..4).map(|s| (id, s)));
+            self.stack.push(id);
             self.run()?;
         }
         Ok(())
@@ -315,7 +319,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         match found {
             Found::Vertex(balls, y) => {
                 let (id, _) = self.vertex_at(balls, y)?;
-                self.stack.extend((0..4).map(|s| (id, s)));
+                self.stack.push(id);
                 self.run()
             }
             Found::VertexlessEdge(gates, closed) => {
@@ -340,11 +344,19 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     /// Traces edges until the stack is empty. Terminates: each (vertex, slot) is traced once and
     /// there are finitely many vertices (at most two per quadruple of balls).
+    ///
+    /// The top vertex stays on the stack until its last slot is traced, the highest untraced
+    /// slot first: the order in which a stack of (vertex, slot) entries, pushed in ascending
+    /// slot order and skipped when traced, would give them, since slots only ever become traced
+    /// and what a trace pushes is worked off before the vertex below it is looked at again.
     fn run(&mut self) -> Result<(), Error> {
-        while let Some((v, slot)) = self.stack.pop() {
-            if self.traced.slots[v as usize][slot as usize] != NONE {
+        while let Some(&v) = self.stack.last() {
+            let untraced = !self.traced.slots[v as usize] & 0xf;
+            if untraced == 0 {
+                self.stack.pop();
                 continue;
             }
+            let slot = 7 - untraced.leading_zeros() as u8;
             self.trace(v, slot)?;
             self.tick()?;
         }
@@ -373,10 +385,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 None
             }
         };
-        let edge_id = self.traced.edges.len() as u32;
         let known = |quad| self.known_single(quad);
         let Some((hit, quad, end)) = confirmed_end(self.scene, &frame, event, gates, &mut exclude, start_ball, known)? else {
-            self.traced.slots[v as usize][slot as usize] = edge_id;
+            self.traced.slots[v as usize] |= 1 << slot;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
         };
@@ -385,15 +396,15 @@ impl<'a, 'p> Tracer<'a, 'p> {
             EndVertex::Solved(solution) => self.vertex_from(quad, hit.touch.point, solution)?,
         };
         let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
-        let arrival = self.traced.slots[w as usize][w_slot as usize];
-        if (w == v && w_slot == slot) || arrival != NONE {
+        let arrival_traced = self.traced.slots[w as usize] >> w_slot & 1 != 0;
+        if (w == v && w_slot == slot) || arrival_traced {
             return Err(degenerate("an edge that ends at an already traced edge", &quad));
         }
-        self.traced.slots[w as usize][w_slot as usize] = edge_id;
-        self.traced.slots[v as usize][slot as usize] = edge_id;
+        self.traced.slots[w as usize] |= 1 << w_slot;
+        self.traced.slots[v as usize] |= 1 << slot;
         self.traced.edges.push(Edge { gates, start: v, end: w, kind: EdgeKind::Segment });
         if created {
-            self.stack.extend((0..4u8).filter(|&s| s != w_slot).map(|s| (w, s)));
+            self.stack.push(w);
         }
         Ok(())
     }
@@ -437,7 +448,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         }
         self.has_twin[id as usize / 64] |= u64::from(solution.roots.len() == 2) << (id % 64);
         self.traced.vertices.push(Vertex { balls, sphere: label, center: [e.x, e.y, e.z], radius: e.w });
-        self.traced.slots.push([NONE; 4]);
+        self.traced.slots.push(0);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
     }
