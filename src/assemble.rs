@@ -27,7 +27,7 @@ pub(crate) struct Traced {
 /// vertices and twice as many edges per ball. Growing by doubling instead copies each array
 /// and leaves the old copies' pages resident (a sixth of the peak); reserved pages that are
 /// never written cost no memory, and the arrays are shrunk to their length at the end.
-const VERTICES_PER_BALL: usize = 7;
+pub(crate) const VERTICES_PER_BALL: usize = 7;
 const EDGES_PER_BALL: usize = 14;
 
 impl Traced {

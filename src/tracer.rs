@@ -12,7 +12,7 @@
 //! and the trisectors of neighbour triples without a traced edge, probed where they cross the
 //! plane of their centres (closed conics, lines).
 
-use crate::assemble::{assemble, Traced};
+use crate::assemble::{assemble, Traced, VERTICES_PER_BALL};
 use crate::ball::Ball;
 use crate::diagram::{Diagram, Edge, EdgeKind, Vertex, NONE};
 use crate::discovery::{first_along, walk, walk_from_face, Found};
@@ -111,7 +111,8 @@ struct Tracer<'a, 'p> {
 impl<'a, 'p> Tracer<'a, 'p> {
     fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
-        let (index, stack, has_face) = (VertexIndex::default(), Vec::new(), vec![false; n]);
+        let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len());
+        let (stack, has_face) = (Vec::new(), vec![false; n]);
         Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), progress }
     }
 

@@ -8,16 +8,21 @@
 //! Beside each slot, one byte of its key's hash: a probe reads the vertex array (tens of MB,
 //! one cache and TLB miss per read) only when that byte matches, instead of at every occupied
 //! slot it passes (about three times per lookup at 1e5 balls).
+//!
+//! The table is made at the size the expected vertex count needs and grows only beyond it; its
+//! length need not be a power of two (the slot is the hash's high bits scaled to the length).
+//! Doubling from a small table ended, at 6.5 million vertices (1e6 balls), one step past the
+//! 3/4 load, at 16.8 million slots: 84 of the build's 1,240 bytes per ball.
 
 use crate::diagram::Vertex;
 
 const EMPTY: u32 = u32::MAX;
-/// Smallest table, in slots (a power of two).
+/// Smallest table, in slots.
 const MIN_SLOTS: usize = 64;
 
 #[derive(Default)]
 pub(super) struct VertexIndex {
-    /// Vertex ids, or EMPTY; the length is zero or a power of two.
+    /// Vertex ids, or EMPTY.
     slots: Vec<u32>,
     /// Per slot, the tag (top hash byte) of its vertex's key.
     tags: Vec<u8>,
@@ -25,13 +30,20 @@ pub(super) struct VertexIndex {
 }
 
 impl VertexIndex {
+    /// An index that holds `vertices` vertices without growing.
+    pub fn with_capacity(vertices: usize) -> VertexIndex {
+        let mut index = VertexIndex::default();
+        index.resize(slots_for(vertices), &[]);
+        index
+    }
+
     /// The id of the vertex with these balls and label, or else records `new_id` for it (the
     /// caller then pushes that vertex, so that `vertices[new_id]` has this key).
     pub fn find_or_insert(&mut self, balls: [u32; 4], label: u32, vertices: &[Vertex], new_id: u32) -> Option<u32> {
         // Grow before probing, so the slot found is the one the new id goes to. Linear probing
         // stays short up to a load of 3/4.
         if 4 * (self.len + 1) > 3 * self.slots.len() {
-            self.grow(vertices);
+            self.resize((2 * self.slots.len()).max(MIN_SLOTS), vertices);
         }
         match self.probe(balls, label, vertices) {
             Ok(id) => Some(id),
@@ -56,9 +68,8 @@ impl VertexIndex {
     /// the key's tag. The table must not be empty.
     #[inline]
     fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Result<u32, (usize, u8)> {
-        let mask = self.slots.len() - 1;
         let h = hash(balls, label);
-        let (mut i, tag) = (h & mask, tag_of(h));
+        let (mut i, tag) = (slot_of(h, self.slots.len()), tag_of(h));
         loop {
             match self.slots[i] {
                 EMPTY => return Err((i, tag)),
@@ -70,21 +81,21 @@ impl VertexIndex {
                 }
                 _ => {}
             }
-            i = (i + 1) & mask;
+            i = next(i, self.slots.len());
         }
     }
 
-    fn grow(&mut self, vertices: &[Vertex]) {
-        let size = (2 * self.slots.len()).max(MIN_SLOTS);
+    /// Moves the entries to a table of `size` slots (the old one is freed first: its ids are
+    /// all that is needed, and the keys are in `vertices`).
+    fn resize(&mut self, size: usize, vertices: &[Vertex]) {
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
         self.tags = vec![0; size];
-        let mask = size - 1;
         for id in old.into_iter().filter(|&id| id != EMPTY) {
             let v = &vertices[id as usize];
             let h = hash(v.balls, v.sphere);
-            let mut i = h & mask;
+            let mut i = slot_of(h, size);
             while self.slots[i] != EMPTY {
-                i = (i + 1) & mask;
+                i = next(i, size);
             }
             self.slots[i] = id;
             self.tags[i] = tag_of(h);
@@ -103,10 +114,32 @@ fn hash(balls: [u32; 4], label: u32) -> usize {
     (h ^ (h >> 29) ^ (h >> 47)) as usize
 }
 
-/// The byte of a hash kept beside its slot: the top one, which the slot index (low bits) does
-/// not use.
+/// Slots that hold `vertices` entries at no more than the 3/4 load the probes stay short at.
+fn slots_for(vertices: usize) -> usize {
+    (vertices + vertices / 3 + 1).max(MIN_SLOTS)
+}
+
+/// The slot where the probe for hash `h` starts, in a table of `len` slots: the high bits of
+/// the hash scaled to the length (Lemire's multiply-shift), which needs no power of two.
+#[inline]
+fn slot_of(h: usize, len: usize) -> usize {
+    ((h as u64 as u128 * len as u128) >> 64) as usize
+}
+
+/// The slot after `i`, wrapping around.
+#[inline]
+fn next(i: usize, len: usize) -> usize {
+    if i + 1 == len {
+        0
+    } else {
+        i + 1
+    }
+}
+
+/// The byte of a hash kept beside its slot: the lowest one, which the slot index (from the
+/// high bits) barely depends on.
 fn tag_of(h: usize) -> u8 {
-    (h as u64 >> 56) as u8
+    h as u8
 }
 
 #[cfg(test)]
