@@ -25,9 +25,8 @@ use glam::DVec4;
 /// by the grid's own search around a, which decides which pairs count.
 pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, u32, DVec4)> {
     let n = scene.events.len();
-    let mut visible = vec![false; n];
-    scene.visible.iter().for_each(|&k| visible[k as usize] = true);
-    let neighbours = known.neighbours(n, |k| visible[k as usize]);
+    let neighbours = known.neighbours();
+    debug_assert!(neighbours.items.iter().all(|&k| scene.visible.binary_search(&k).is_ok()));
     // neighbour_of[k] == a while the pairs of a are looked at and k is a face neighbour of a.
     let mut neighbour_of = vec![u32::MAX; n];
     let mut stamped = u32::MAX;
@@ -43,11 +42,11 @@ pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, 
             return;
         }
         let (a, b) = (a.min(b), a.max(b));
-        if let Some(y) = free_bisector_point(scene, a, b, &neighbours, &mut last) {
+        if let Some(y) = free_bisector_point(scene, a, b, neighbours, &mut last) {
             free.push((a, b, y));
         }
     });
-    in_grid_order(scene, free, &neighbours, &mut neighbour_of)
+    in_grid_order(scene, free, neighbours, &mut neighbour_of)
 }
 
 /// The bisector point of a < b, if no third ball reaches into its sphere. The balls most likely

@@ -62,6 +62,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let mut tracer = Tracer::new(&scene, input.len(), extent, progress);
     tracer.discover_from_lonely_balls()?;
     tracer.enter(Stage::Completing)?;
+
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
     for tri in hull {
@@ -69,10 +70,11 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     }
     // The stack held up to about one entry per vertex; its memory goes to the probes' lists.
     tracer.stack = Vec::new();
-    tracer.probe_untraced_triangles()?;
-    tracer.discover_missing_faces()?;
+    let face_pairs = tracer.probe_untraced_triangles()?;
+    tracer.discover_missing_faces(face_pairs)?;
     tracer.discover_from_lonely_balls()?;
     tracer.enter(Stage::Assembling)?;
+
     // Only what the output needs stays alive while it is assembled: the index, the stack and
     // the scene go first.
     let traced = tracer.into_traced();
@@ -182,11 +184,17 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// Three balls that are pairwise neighbours but share no traced edge may still carry a
     /// vertex-less edge (a closed conic around a small ball, or a line), or an untraced component:
     /// their trisector is probed where it crosses the plane of their centres.
-    fn probe_untraced_triangles(&mut self) -> Result<(), Error> {
-        for gates in triangles::untraced_triangles(self.has_face.len(), &self.traced) {
+    ///
+    /// Returns the face pairs known then, for the missing-faces pass: made from the larger
+    /// neighbours that the search for the triangles lists anyway, and the probes' finds.
+    fn probe_untraced_triangles(&mut self) -> Result<FacePairs, Error> {
+        let n = self.has_face.len();
+        let (candidates, larger) = triangles::untraced_triangles(n, &self.traced);
+        let edges_listed = self.traced.edges.len();
+        for gates in candidates {
             self.probe_trisector(gates)?;
         }
-        Ok(())
+        Ok(FacePairs::new(n, larger, edges_listed, &self.traced))
     }
 
     /// Probes the trisectors of `b` with every pair of candidate neighbours: those met by rays
@@ -295,10 +303,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     /// Walks from the free bisector points of nearby pairs that share no traced face
     /// (`missing_faces.rs`), e.g. the two balls of a face bounded by one closed edge alone.
-    fn discover_missing_faces(&mut self) -> Result<(), Error> {
-        let mut known = FacePairs::default();
-        known.note(&self.traced);
-        for (a, b, y) in free_unknown_pairs(self.scene, &known) {
+    fn discover_missing_faces(&mut self, mut known: FacePairs) -> Result<(), Error> {
+        let free = free_unknown_pairs(self.scene, &known);
+        for (a, b, y) in free {
             // An earlier walk of this loop may have traced this face already.
             known.note(&self.traced);
             if !known.contains(a, b) {

@@ -12,8 +12,9 @@ use crate::diagram::Edge;
 use crate::flat::Flat;
 
 /// The triples [a, b, c] (a < b < c) of pairwise neighbours with neither a traced nor a
-/// vertex-less edge, ascending: a first, then b, then c.
-pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> Vec<[u32; 3]> {
+/// vertex-less edge, ascending: a first, then b, then c; and each ball's larger neighbours,
+/// ascending, which the missing-faces pass takes over (`face_pairs.rs`).
+pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> (Vec<[u32; 3]>, Flat) {
     let by_low = edges_by_lower_gates(n, &traced.edges);
     let up = larger_neighbours(n, traced, &by_low);
     let mut candidates = Vec::new();
@@ -37,7 +38,7 @@ pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> Vec<[u32; 3]> {
             }
         }
     }
-    candidates
+    (candidates, up)
 }
 
 /// Each edge's id under its smallest and its middle gate (gates ascend), ascending per ball.
@@ -45,7 +46,8 @@ fn edges_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
     Flat::file(n, || edges.iter().enumerate().flat_map(|(id, e)| [e.gates[0], e.gates[1]].map(|g| (g, id as u32))))
 }
 
-/// Each ball's neighbours larger than itself, ascending, without repeats.
+/// Each ball's neighbours larger than itself, ascending, without repeats (the vertex-less
+/// edges are not counted: the triangles of their gates are not candidates anyway).
 fn larger_neighbours(n: usize, traced: &Traced, by_low: &Flat) -> Flat {
     let mut start = Vec::with_capacity(n + 1);
     let mut items = Vec::new();
