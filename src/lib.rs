@@ -34,6 +34,7 @@ mod exact_trisector;
 mod face_pairs;
 mod far;
 mod flat;
+mod free_memory;
 pub mod geometry;
 mod grid;
 mod height_order;

@@ -57,6 +57,8 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // events), so they are found now and the renumbered copy goes before the tracing.
     let hull = scene.near.without_shadowed(&scene.events, hull_triangles(balls, &scene.visible));
     drop(internal);
+    // The preparation's temporaries are freed; their pages would stay resident to the end.
+    crate::free_memory::release();
     progress.set_visible(scene.visible.len());
     progress.stage(Stage::Tracing, 0, 0)?;
     let mut tracer = Tracer::new(&scene, input.len(), extent, progress);
@@ -80,6 +82,10 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let traced = tracer.into_traced();
     drop(scene);
     let traced = order.restore(traced, input);
+    drop(order);
+    // The scene and the tracer's index and lists are freed: what is resident from here on is
+    // the records, and the output as it is made.
+    crate::free_memory::release();
     Ok(assemble(input, &hidden_by, traced))
 }
 
