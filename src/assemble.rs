@@ -41,9 +41,10 @@ impl Traced {
     }
 }
 
-/// The output model from the tracer's records. Each step frees what the next does not need,
-/// so that the peak stays near the size of the diagram itself.
-pub(crate) fn assemble(balls: &[Ball], hidden_by: &[Option<u32>], traced: Traced) -> Diagram {
+/// The output model from the tracer's records (`hidden`: the hidden balls, ascending, with a
+/// ball that contains each). Each step frees what the next does not need, so that the peak
+/// stays near the size of the diagram itself.
+pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) -> Diagram {
     let Traced { mut vertices, slots, mut edges, vertexless, edgeless_faces } = traced;
     drop(slots);
     edges.reserve_exact(vertexless.len());
@@ -55,7 +56,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden_by: &[Option<u32>], traced: Traced
     edges.shrink_to_fit();
     let components = count_components(vertices.len(), &edges);
     let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
-    let (ball_info, ball_face_list) = regions(balls, hidden_by, &faces, &edges);
+    let (ball_info, ball_face_list) = regions(balls, hidden, &faces, &edges);
     Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
 }
 
@@ -135,18 +136,21 @@ fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
     })
 }
 
-/// Per ball: what the diagram says of it, and its faces ascending in one flat list.
-fn regions(balls: &[Ball], hidden_by: &[Option<u32>], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
+/// Per ball: what the diagram says of it, and its faces ascending in one flat list (`hidden`:
+/// the hidden balls, ascending, with a ball that contains each).
+fn regions(balls: &[Ball], hidden: &[(u32, u32)], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
     let n = balls.len();
     let Flat { start, items: list } =
         Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));
     let ends = region_ends(n, faces, edges);
+    let mut hidden = hidden.iter().peekable();
     let ball_info = (0..n)
         .map(|b| {
             let mine = &list[start[b] as usize..start[b + 1] as usize];
+            let hidden_by = hidden.next_if(|&&(h, _)| h as usize == b).map(|&(_, by)| by);
             BallInfo {
-                hidden: hidden_by[b].is_some(),
-                hidden_by: hidden_by[b].unwrap_or(NONE),
+                hidden: hidden_by.is_some(),
+                hidden_by: hidden_by.unwrap_or(NONE),
                 bounded: region_is_bounded(b, mine, ends[b], faces, balls),
                 faces_offset: start[b],
                 faces_count: mine.len() as u32,

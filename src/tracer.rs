@@ -48,6 +48,9 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let internal = order.balls(input);
     let balls = &internal[..];
     let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[order.input(i) as usize].is_none()).collect();
+    // Only the few hidden balls are kept to the end, not an Option<u32> (8 bytes) for every ball.
+    let hidden: Vec<(u32, u32)> = (0..input.len() as u32).filter_map(|b| Some((b, hidden_by[b as usize]?))).collect();
+    drop(hidden_by);
     let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
     let events: Vec<DVec4> = balls.iter().map(event).collect();
     let max_radius = visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max);
@@ -86,7 +89,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // The scene and the tracer's index and lists are freed: what is resident from here on is
     // the records, and the output as it is made.
     crate::free_memory::release();
-    Ok(assemble(input, &hidden_by, traced))
+    Ok(assemble(input, &hidden, traced))
 }
 
 /// The grid over the visible centres, and the scale of tolerances (twice the largest distance
