@@ -58,6 +58,9 @@ pub(crate) fn assemble(balls: &[Ball], hidden: Vec<(u32, u32)>, traced: Traced) 
     let components = count_components(vertices.len(), &edges);
     let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
     drop(edgeless_faces);
+    // The components' union-find array and the filing's counts were freed; the copy of the
+    // balls, the last allocation, is the build's peak.
+    crate::free_memory::release();
     // The per-ball regions are made when first asked for (`Diagram::regions`).
     let regions = OnceLock::new();
     Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, hidden, regions, components }
