@@ -4,8 +4,8 @@
 //! Each ball's face neighbours are one sorted row of a flat (CSR) array, made from the larger
 //! neighbours the untraced-triangle pass has already listed (`tracer/triangles.rs`), and a pair
 //! is looked up by binary search in its row: 4 bytes per pair and direction. A hash set of the
-//! pairs (9 bytes a slot at 3/4 load), with the neighbour lists copied out of it, was the
-//! largest structure of the completing stage. Only the pairs noted after the rows were made go
+//! pairs (9 bytes a slot: 94 bytes per ball at 1e5 random balls), with the neighbour lists
+//! copied out of it (64), was the largest structure of the completing stage. Only the pairs noted after the rows were made go
 //! to a hash set; they are few.
 //!
 //! Every ball in a traced pair is visible: the tracer's searches see no other balls.

@@ -7,7 +7,7 @@
 //! grid's points, the sort keys: about 97 of 156 bytes per ball resident at the start of
 //! tracing at 1e6 balls) and later the scene stayed in the resident set for the whole build
 //! while the large arrays went to new mappings. `malloc_trim` returns the free pages of every
-//! arena; it takes a fraction of a millisecond at 1e5 balls.
+//! arena; it took under a millisecond at 1e5 balls.
 
 /// Returns the allocator's free memory to the system where the allocator is glibc's; elsewhere
 /// does nothing.

@@ -73,7 +73,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     for tri in hull {
         tracer.discover_from_infinity(tri)?;
     }
-    // The stack held up to about one entry per vertex; its memory goes to the probes' lists.
+    // The stack held up to nearly one entry per vertex; its memory goes to the probes' lists.
     tracer.stack = Vec::new();
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
@@ -108,8 +108,9 @@ struct Tracer<'a, 'p> {
     traced: Traced,
     index: VertexIndex,
     /// Vertices that may have untraced slots. One entry per vertex rather than one per
-    /// (vertex, slot): the stack grows to about a vertex in ten, and 4 bytes an entry instead of
-    /// three entries of 8 is most of its memory saved, in the same order of work (see `run`).
+    /// (vertex, slot), in the same order of work (see `run`): the stack grows to nearly as
+    /// many entries as there are vertices (87 % on 1e5 random balls), and 4 bytes an entry
+    /// instead of three entries of 8 is a sixth of the memory.
     stack: Vec<u32>,
     has_face: Vec<bool>,
     /// One bit per vertex: whether its four balls have a second external tangent sphere (about
