@@ -1,12 +1,11 @@
-//! From the tracer's records to the output model: faces from the edges' gate pairs, and
-//! connected components; and, when a diagram is first asked for them, the per-ball regions.
+//! From the tracer's records to the output model: faces from the edges' gate pairs, per-ball
+//! regions, and connected components.
 
 use crate::ball::Ball;
 use crate::diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
 use crate::flat::Flat;
 use glam::DVec3;
 use std::collections::{BTreeMap, BTreeSet};
-use std::sync::OnceLock;
 
 /// Everything the tracer found.
 #[derive(Default)]
@@ -45,7 +44,7 @@ impl Traced {
 /// The output model from the tracer's records (`hidden`: the hidden balls, ascending, with a
 /// ball that contains each). Each step frees what the next does not need, so that the peak
 /// stays near the size of the diagram itself.
-pub(crate) fn assemble(balls: &[Ball], hidden: Vec<(u32, u32)>, traced: Traced) -> Diagram {
+pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) -> Diagram {
     let Traced { mut vertices, slots, mut edges, vertexless, edgeless_faces } = traced;
     drop(slots);
     edges.reserve_exact(vertexless.len());
@@ -58,12 +57,11 @@ pub(crate) fn assemble(balls: &[Ball], hidden: Vec<(u32, u32)>, traced: Traced) 
     let components = count_components(vertices.len(), &edges);
     let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
     drop(edgeless_faces);
+    let (ball_info, ball_face_list) = regions(balls, hidden, &faces, &edges);
     // The components' union-find array and the filing's counts were freed; the copy of the
     // balls, the last allocation, is the build's peak.
     crate::free_memory::release();
-    // The per-ball regions are made when first asked for (`Diagram::regions`).
-    let regions = OnceLock::new();
-    Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, hidden, regions, components }
+    Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
 }
 
 /// The faces, one per ball pair (a, b) that shares an edge or is an edge-less face, ascending
@@ -144,7 +142,7 @@ fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
 
 /// Per ball: what the diagram says of it, and its faces ascending in one flat list (`hidden`:
 /// the hidden balls, ascending, with a ball that contains each).
-pub(crate) fn regions(balls: &[Ball], hidden: &[(u32, u32)], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
+fn regions(balls: &[Ball], hidden: &[(u32, u32)], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
     let n = balls.len();
     let Flat { start, items: list } =
         Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));

@@ -7,7 +7,6 @@ use crate::ball::Ball;
 use crate::error::Error;
 use crate::options::Options;
 use crate::progress::{Flow, Progress, Reporter};
-use std::sync::OnceLock;
 
 /// Marks an absent index.
 pub const NONE: u32 = u32::MAX;
@@ -87,12 +86,6 @@ pub struct BallInfo {
 }
 
 /// A complete Euclidean Voronoi diagram of a set of balls.
-///
-/// The per-ball records ([`Diagram::ball_info`]) and the ball-face list are derived from the
-/// faces and edges when first asked for, not by the build: they are 76 of the about 1,070
-/// bytes per ball of a diagram of molecular density, and a build that made them had its peak
-/// there, above a kilobyte per ball. Whoever needs them pays for them then, once (threads that
-/// ask at the same time wait for one of them to make them).
 #[derive(Clone, Debug)]
 pub struct Diagram {
     pub(crate) balls: Vec<Ball>,
@@ -100,18 +93,9 @@ pub struct Diagram {
     pub(crate) edges: Vec<Edge>,
     pub(crate) faces: Vec<Face>,
     pub(crate) face_edge_list: Vec<u32>,
-    /// The hidden balls, ascending, each with a ball that contains it.
-    pub(crate) hidden: Vec<(u32, u32)>,
-    /// Made from the fields above on first use.
-    pub(crate) regions: OnceLock<Regions>,
+    pub(crate) ball_info: Vec<BallInfo>,
+    pub(crate) ball_face_list: Vec<u32>,
     pub(crate) components: u32,
-}
-
-/// What the diagram says of each ball, and the flat list of each ball's faces.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct Regions {
-    pub info: Vec<BallInfo>,
-    pub list: Vec<u32>,
 }
 
 impl Diagram {
@@ -150,10 +134,9 @@ impl Diagram {
     pub fn faces(&self) -> &[Face] {
         &self.faces
     }
-    /// One entry per input ball. Made on the first call (of this or of the ball-face accessors),
-    /// about 16 bytes per ball and 8 per face.
+    /// One entry per input ball.
     pub fn ball_info(&self) -> &[BallInfo] {
-        &self.regions().info
+        &self.ball_info
     }
     /// Flat list of edge indices; each face owns a range of it.
     pub fn face_edge_list(&self) -> &[u32] {
@@ -161,7 +144,7 @@ impl Diagram {
     }
     /// Flat list of face indices; each ball owns a range of it.
     pub fn ball_face_list(&self) -> &[u32] {
-        &self.regions().list
+        &self.ball_face_list
     }
     /// The edges bounding face `f`.
     pub fn face_edges(&self, f: usize) -> &[u32] {
@@ -171,51 +154,17 @@ impl Diagram {
     }
     /// The faces of ball `b`'s region.
     pub fn ball_faces(&self, b: usize) -> &[u32] {
-        let Regions { info, list } = self.regions();
-        let start = info[b].faces_offset as usize;
-        &list[start..start + info[b].faces_count as usize]
+        let info = &self.ball_info[b];
+        let start = info.faces_offset as usize;
+        &self.ball_face_list[start..start + info.faces_count as usize]
     }
     /// Number of hidden balls.
     pub fn hidden_count(&self) -> usize {
-        self.hidden.len()
+        self.ball_info.iter().filter(|b| b.hidden).count()
     }
     /// Connected components of the edge graph (vertices joined by edges; a vertex-less edge is a
     /// component of its own). Faces without any edge are not counted.
     pub fn components(&self) -> u32 {
         self.components
-    }
-
-    /// The per-ball records and ball-face list, made now if they are not yet.
-    pub(crate) fn regions(&self) -> &Regions {
-        self.regions.get_or_init(|| {
-            let (info, list) = crate::assemble::regions(&self.balls, &self.hidden, &self.faces, &self.edges);
-            Regions { info, list }
-        })
-    }
-
-    /// [`Diagram::regions`], to be changed (by tests that break a diagram on purpose).
-    #[cfg(test)]
-    pub(crate) fn regions_mut(&mut self) -> &mut Regions {
-        self.regions();
-        self.regions.get_mut().expect("made just now")
-    }
-
-    /// A diagram from all its parts, the per-ball ones included (hand-made diagrams of tests);
-    /// the hidden balls are those `ball_info` marks.
-    #[cfg(test)]
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn from_parts(
-        balls: Vec<Ball>,
-        vertices: Vec<Vertex>,
-        edges: Vec<Edge>,
-        faces: Vec<Face>,
-        face_edge_list: Vec<u32>,
-        ball_info: Vec<BallInfo>,
-        ball_face_list: Vec<u32>,
-        components: u32,
-    ) -> Diagram {
-        let hidden = (0..ball_info.len() as u32).filter(|&b| ball_info[b as usize].hidden).map(|b| (b, ball_info[b as usize].hidden_by)).collect();
-        let regions = OnceLock::from(Regions { info: ball_info, list: ball_face_list });
-        Diagram { balls, vertices, edges, faces, face_edge_list, hidden, regions, components }
     }
 }

@@ -89,7 +89,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // The scene and the tracer's index and lists are freed: what is resident from here on is
     // the records, and the output as it is made.
     crate::free_memory::release();
-    Ok(assemble(input, hidden, traced))
+    Ok(assemble(input, &hidden, traced))
 }
 
 /// The grid over the visible centres, and the scale of tolerances (twice the largest distance

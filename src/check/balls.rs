@@ -24,7 +24,7 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
             - balls[outer].radius
     };
     for i in 0..n {
-        let info = &d.ball_info()[i];
+        let info = &d.ball_info[i];
         if !info.hidden {
             continue;
         }
@@ -36,7 +36,7 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
         let mut k = i;
         let mut steps = 0;
         while hidden[k] && steps <= n {
-            k = d.ball_info()[k].hidden_by as usize;
+            k = d.ball_info[k].hidden_by as usize;
             steps += 1;
         }
         if hidden[k] {
@@ -97,7 +97,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
     let mut bounded = 0usize;
     let mut list: Vec<u32> = Vec::new();
     for i in 0..n {
-        let info = &d.ball_info()[i];
+        let info = &d.ball_info[i];
         if info.bounded {
             bounded += 1;
         }
@@ -143,11 +143,11 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
             }
         }
     }
-    if d.ball_face_list().len() < 2 * nf {
+    if d.ball_face_list.len() < 2 * nf {
         fail!(
             r,
             "counts: ball_face_list has {} entries, expected at least 2 x {nf}",
-            d.ball_face_list().len()
+            d.ball_face_list.len()
         );
     }
     bounded
@@ -163,18 +163,18 @@ mod tests {
     fn ball_violations_fire() {
         // Ball face list missing a face.
         let mut d = tetra();
-        d.regions_mut().info[0].faces_count -= 1;
+        d.ball_info[0].faces_count -= 1;
         expect_violation(&d, "ball_faces lists 2 faces");
 
         // Ball face list naming a foreign face.
         let mut d = tetra();
-        let off = d.regions_mut().info[3].faces_offset as usize;
-        d.regions_mut().list[off] = 0; // face (0,1)
+        let off = d.ball_info[3].faces_offset as usize;
+        d.ball_face_list[off] = 0; // face (0,1)
         expect_violation(&d, "which is not its");
 
         // Bounded flag on an unbounded region.
         let mut d = tetra();
-        d.regions_mut().info[2].bounded = true;
+        d.ball_info[2].bounded = true;
         expect_violation(&d, "marked bounded");
 
         // A hidden ball that is not contained.
@@ -192,25 +192,25 @@ mod tests {
         // Two duplicates hiding each other.
         let d = tetra_with(vec![Ball::new([1.0, 1.0, 1.0], 0.5)], vec![0]);
         let mut d2 = d.clone();
-        d2.regions_mut().info[0].hidden = true;
-        d2.regions_mut().info[0].hidden_by = 4;
+        d2.ball_info[0].hidden = true;
+        d2.ball_info[0].hidden_by = 4;
         expect_violation(&d2, "never reaches");
         expect_violation(&d2, "uses hidden ball 0");
 
         // A hidden ball with hidden_by = NONE or itself.
         let mut d3 = d.clone();
-        d3.regions_mut().info[4].hidden_by = NONE;
+        d3.ball_info[4].hidden_by = NONE;
         expect_violation(&d3, "is not another ball");
         let mut d3 = d.clone();
-        d3.regions_mut().info[4].hidden_by = 4;
+        d3.ball_info[4].hidden_by = 4;
         expect_violation(&d3, "is not another ball");
         let mut d3 = d.clone();
-        d3.regions_mut().info[4].hidden = false;
+        d3.ball_info[4].hidden = false;
         expect_violation(&d3, "not hidden but hidden_by");
 
         // ball_info of the wrong length.
         let mut d = tetra();
-        d.regions_mut().info.pop();
+        d.ball_info.pop();
         expect_violation(&d, "ball_info has 3 entries");
 
         // Only visible ball marked bounded.

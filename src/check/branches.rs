@@ -103,12 +103,11 @@ mod tests {
     fn with_intruder(d: &Diagram, b: Ball) -> Diagram {
         let mut bad = d.clone();
         bad.balls.push(b);
-        let regions = bad.regions_mut();
-        regions.info.push(BallInfo {
+        bad.ball_info.push(BallInfo {
             hidden: false,
             hidden_by: NONE,
             bounded: false,
-            faces_offset: regions.list.len() as u32,
+            faces_offset: bad.ball_face_list.len() as u32,
             faces_count: 0,
         });
         bad

@@ -153,7 +153,7 @@ mod tests {
         expect_violation(&d, "components");
         let mut d = big_brothers();
         d.edges[0].kind = EdgeKind::Line;
-        d.regions_mut().info[2].bounded = true;
+        d.ball_info[2].bounded = true;
         expect_violation(&d, "marked bounded");
     }
 }

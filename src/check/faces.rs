@@ -207,10 +207,10 @@ mod tests {
         );
         expect_violation(&two, "edge-less");
         two.faces.pop();
-        two.regions_mut().info[0].faces_count = 1;
-        two.regions_mut().info[1].faces_offset = 1;
-        two.regions_mut().info[1].faces_count = 1;
-        two.regions_mut().list = vec![0, 0];
+        two.ball_info[0].faces_count = 1;
+        two.ball_info[1].faces_offset = 1;
+        two.ball_info[1].faces_count = 1;
+        two.ball_face_list = vec![0, 0];
         expect_ok(&two);
     }
 }

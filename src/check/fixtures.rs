@@ -45,7 +45,16 @@ pub(super) fn assemble(
             faces_count: ball_face_list.len() as u32 - off,
         });
     }
-    Diagram::from_parts(balls, vertices, edges, fs, face_edge_list, ball_info, ball_face_list, components)
+    Diagram {
+        balls,
+        vertices,
+        edges,
+        faces: fs,
+        face_edge_list,
+        ball_info,
+        ball_face_list,
+        components,
+    }
 }
 
 const PAIRS: [[u32; 2]; 6] = [[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]];

@@ -16,11 +16,11 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
     let nf = d.faces.len();
 
     let mut fatal = false;
-    if d.ball_info().len() != n {
+    if d.ball_info.len() != n {
         fail!(
             r,
             "ball_info has {} entries for {} balls",
-            d.ball_info().len(),
+            d.ball_info.len(),
             n
         );
         return false;
@@ -120,19 +120,19 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
             }
         }
     }
-    for (i, b) in d.ball_info().iter().enumerate() {
+    for (i, b) in d.ball_info.iter().enumerate() {
         let end = b.faces_offset as u64 + b.faces_count as u64;
-        if end > d.ball_face_list().len() as u64 {
+        if end > d.ball_face_list.len() as u64 {
             fail!(
                 r,
                 "ball {i}: face range {}+{} beyond ball_face_list ({})",
                 b.faces_offset,
                 b.faces_count,
-                d.ball_face_list().len()
+                d.ball_face_list.len()
             );
             fatal = true;
         } else {
-            for &f in &d.ball_face_list()[b.faces_offset as usize..end as usize] {
+            for &f in &d.ball_face_list[b.faces_offset as usize..end as usize] {
                 if f as usize >= nf {
                     fail!(r, "ball {i}: face index {f} out of range ({nf} faces)");
                     fatal = true;

@@ -147,7 +147,7 @@ mod tests {
 
         // A fifth ball close to the vertex.
         let mut d = tetra_with(vec![Ball::new([0.1, 0.0, 0.0], 0.3)], vec![NONE]);
-        d.regions_mut().info[4].bounded = false;
+        d.ball_info[4].bounded = false;
         expect_violation(&d, "ball 4 is closer");
 
         // A fifth ball inside the vertex's sphere by far less than the tolerance: only the
@@ -155,7 +155,7 @@ mod tests {
         let root3 = 3f64.sqrt();
         for (centre, inside) in [(root3 * (1.0 - 1e-12), true), (root3 * (1.0 + 1e-12), false)] {
             let mut d = tetra_with(vec![Ball::new([centre, 0.0, 0.0], 0.5)], vec![NONE]);
-            d.regions_mut().info[4].bounded = false;
+            d.ball_info[4].bounded = false;
             let needle = "reaches into the exact sphere";
             if inside {
                 expect_violation(&d, needle);

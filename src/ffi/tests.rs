@@ -177,28 +177,28 @@ fn fixture() -> *mut evd_diagram {
         faces_offset,
         faces_count,
     };
-    let core = crate::Diagram::from_parts(
-        (0..5).map(|k| crate::Ball::new([k as f64, 0.0, 0.0], 0.5)).collect(),
-        vec![v(0), v(1)],
-        vec![
+    let core = crate::Diagram {
+        balls: (0..5).map(|k| crate::Ball::new([k as f64, 0.0, 0.0], 0.5)).collect(),
+        vertices: vec![v(0), v(1)],
+        edges: vec![
             Edge { gates: [0, 1, 2], start: 0, end: 1, kind: EdgeKind::Segment },
             Edge { gates: [0, 1, 3], start: 1, end: EVD_NONE, kind: EdgeKind::Ray },
         ],
-        vec![
+        faces: vec![
             Face { balls: [0, 1], edges_offset: 0, edges_count: 2 },
             Face { balls: [1, 2], edges_offset: 2, edges_count: 1 },
         ],
-        vec![0, 1, 0],
-        vec![
+        face_edge_list: vec![0, 1, 0],
+        ball_info: vec![
             info(false, EVD_NONE, 0, 1),
             info(false, EVD_NONE, 1, 2),
             info(false, EVD_NONE, 3, 1),
             info(false, EVD_NONE, 4, 0),
             info(true, 0, 4, 0),
         ],
-        vec![0, 0, 1, 1],
-        1,
-    );
+        ball_face_list: vec![0, 0, 1, 1],
+        components: 1,
+    };
     Box::into_raw(Box::new(evd_diagram::from_core(core).expect("a small diagram")))
 }
 
