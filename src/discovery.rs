@@ -42,8 +42,13 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result
     };
     let gates = [b, b1, b2];
     let ev = gates.map(|g| scene.events[g as usize]);
-    // A walk point where the edge's frame degenerates was reached by rounding far out on a
-    // straight, vertex-less edge (collinear equal balls): the face is taken as edge-less.
+    // A walk point where the edge's frame degenerates, or of three collinear equal balls, was
+    // reached by rounding far out where the face runs straight to infinity: there is no such
+    // edge, and the face is taken as edge-less.
+    let balls = gates.map(|g| scene.ball(g));
+    if predicates::three_events_are_collinear([&balls[0], &balls[1], &balls[2]]) == Some(true) {
+        return Ok(Found::EdgelessFace([b, b1]));
+    }
     let Some(mut frame) = EdgeFrame::new(ev, y2) else { return Ok(Found::EdgelessFace([b, b1])) };
     // Both ways are searched, so which one comes first does not matter.
     frame.order_by_height_if_far(scene.extent, FarWalk::Inward);
@@ -143,7 +148,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
         if let Some(mut frame) = EdgeFrame::new([ea, eb, mirror], y) {
             any_frame = true;
             for _ in 0..2 {
-                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None) {
+                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, &[]) {
                     return Ok(Some((hit.ball, hit.touch.point)));
                 }
                 frame.reverse();
@@ -156,7 +161,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
         let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };
         any_frame = true;
         for _ in 0..2 {
-            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None) {
+            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, &[]) {
                 return Ok(Some((hit.ball, hit.touch.point)));
             }
             frame.reverse();

@@ -159,24 +159,94 @@ pub(crate) fn sign_with_root(alpha: &Dyadic, beta: &Dyadic, disc: &Dyadic) -> Or
     }
 }
 
+/// One tangent sphere of four balls, held exactly: the line of tangent-sphere events, which root
+/// of it the sphere is, and the four balls' events.
+pub(crate) struct ExactSphere {
+    line: Line,
+    root: Root,
+    own: [Event; 4],
+}
+
+impl ExactSphere {
+    /// Tangent sphere `label` of `balls` (in the order of [`crate::Vertex::balls`], labels as
+    /// [`crate::Vertex::sphere`]); `None` when the four balls have no such sphere, or
+    /// infinitely many.
+    pub fn new(balls: [&Ball; 4], label: u32) -> Option<ExactSphere> {
+        let line = Line::new(balls)?;
+        let own: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+        let root = *line.labelled_roots(&own).get(label as usize)?;
+        Some(ExactSphere { line, root, own: own.try_into().ok()? })
+    }
+
+    /// Where `other` is relative to the sphere, as [`side_of_tangent_sphere`] says.
+    pub fn side(&self, other: &Ball) -> Option<Ordering> {
+        let (line, root) = (&self.line, self.root);
+        let e = event(other)?;
+        let g = sub(&line.e0, &e);
+        // eta(w, w) for w = y - E = g + z, with eta(z, z) = 0 at a root: eta(g, g) + 2 eta(g, z).
+        let two = |d: Dyadic| d.add(&d);
+        let p = line.delta.mul(&eta(&g, &g)).add(&two(eta(&g, &line.z)));
+        let separation = times(line.delta.sign(), line.sign_at(&p, &two(eta(&g, &line.n)), root));
+        let time = line.time_gap(&e, root);
+        Some(match (separation, time) {
+            (Ordering::Less, Ordering::Greater) => Ordering::Greater,
+            (Ordering::Equal, Ordering::Greater | Ordering::Equal) => Ordering::Equal,
+            _ => Ordering::Less,
+        })
+    }
+
+    /// The sign of det[E_k - y] over the sphere's own four events with the one in `slot`
+    /// replaced by `other`'s (`None`: none replaced), y being the sphere's event. Dividing by
+    /// the positive time gaps turns the rows into (u_k, -1) with u_k the unit vector from the
+    /// sphere's centre to ball k's, so ratios of these signs are the signs of the affine
+    /// coordinates of u_other in the tetrahedron of the four u_k (Cramer's rule).
+    pub fn replaced_determinant_sign(&self, slot: Option<usize>, other: &Ball) -> Option<Ordering> {
+        let mut rows = self.own.clone();
+        if let Some(k) = slot {
+            rows[k] = event(other)?;
+        }
+        Some(self.determinant_sign(&rows))
+    }
+
+    /// det[F_i - y] = det[F_0 - y; F_1 - F_0; F_2 - F_0; F_3 - F_0] = -N.(F_0 - y) with N the
+    /// generalised cross product of the last three rows, and δ (F_0 - y) = δ (F_0 - E_0) - Z - σ n.
+    fn determinant_sign(&self, rows: &[Event; 4]) -> Ordering {
+        let line = &self.line;
+        let d: [Event; 3] = std::array::from_fn(|i| sub(&rows[i + 1], &rows[0]));
+        let normal = cross4(&d);
+        let p = line.delta.mul(&dot(&normal, &sub(&rows[0], &line.e0))).sub(&dot(&normal, &line.z));
+        let q = dot(&normal, &line.n).neg();
+        times(line.delta.sign(), line.sign_at(&p, &q, self.root)).reverse()
+    }
+}
+
+/// Whether four balls' events are dependent (the line of their tangent-sphere events is not
+/// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
+pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
+    let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+    let d: [Event; 3] = std::array::from_fn(|i| sub(&e[i + 1], &e[0]));
+    Some(cross4(&d).iter().all(|x| x.sign() == Ordering::Equal))
+}
+
+/// Whether three balls' events lie on one line (equal balls with collinear centres, say),
+/// decided exactly: then no point is equidistant from all three, or a whole plane's worth.
+/// `None` for non-finite input.
+pub(crate) fn three_events_are_collinear(balls: [&Ball; 3]) -> Option<bool> {
+    let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+    let (u, v) = (sub(&e[1], &e[0]), sub(&e[2], &e[0]));
+    let minor = |i: usize, j: usize| u[i].mul(&v[j]).sub(&u[j].mul(&v[i]));
+    Some((0..4).all(|i| (i + 1..4).all(|j| minor(i, j).sign() == Ordering::Equal)))
+}
+
+/// The Euclidean product of two events' coordinates.
+fn dot(a: &Event, b: &Event) -> Dyadic {
+    (1..4).fold(a[0].mul(&b[0]), |s, k| s.add(&a[k].mul(&b[k])))
+}
+
 /// Where `other` is relative to tangent sphere `label` of `balls` (in the order of
 /// [`crate::Vertex::balls`]; labels as [`crate::Vertex::sphere`]): `Greater` when it reaches
 /// into the sphere, `Equal` when it touches it from outside, `Less` when it is clear of it.
 /// `None` when the four balls have no such sphere or infinitely many.
 pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball) -> Option<Ordering> {
-    let line = Line::new(balls)?;
-    let own: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
-    let root = *line.labelled_roots(&own).get(label as usize)?;
-    let e = event(other)?;
-    let g = sub(&line.e0, &e);
-    // eta(w, w) for w = y - E = g + z, with eta(z, z) = 0 at a root: eta(g, g) + 2 eta(g, z).
-    let two = |d: Dyadic| d.add(&d);
-    let p = line.delta.mul(&eta(&g, &g)).add(&two(eta(&g, &line.z)));
-    let separation = times(line.delta.sign(), line.sign_at(&p, &two(eta(&g, &line.n)), root));
-    let time = line.time_gap(&e, root);
-    Some(match (separation, time) {
-        (Ordering::Less, Ordering::Greater) => Ordering::Greater,
-        (Ordering::Equal, Ordering::Greater | Ordering::Equal) => Ordering::Equal,
-        _ => Ordering::Less,
-    })
+    ExactSphere::new(balls, label)?.side(other)
 }

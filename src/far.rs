@@ -110,9 +110,19 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 /// Whether no visible ball outside `own` reaches into the sphere `y` by more than `tolerance`.
 /// Only balls within t + r_max of its centre can, which bounds the grid search.
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
-    let mut probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    let mut probe = Intruder::<false>::new(scene, own, y, tolerance);
     scene.grid.search_rows(y.truncate(), &mut probe);
     !probe.found && !scene.near.reaches_into(&scene.events, own, y)
+}
+
+/// [`no_ball_reaches_into`], and the visible balls outside `own` that stay within `tolerance` of
+/// the sphere either way: those that may touch it exactly, for the exact test of ties. The list
+/// is complete only when the answer is true (the search stops at the first intruder).
+pub(crate) fn emptiness_and_near_touches(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> (bool, Vec<u32>) {
+    let mut probe = Intruder::<true>::new(scene, own, y, tolerance);
+    scene.grid.search_rows(y.truncate(), &mut probe);
+    let empty = !probe.found && !scene.near.reaches_into(&scene.events, own, y);
+    (empty, probe.near_touches)
 }
 
 /// One of the visible balls `hints` that reaches into the sphere `y` as
@@ -125,32 +135,34 @@ pub(crate) fn intruder_among(
     tolerance: f64,
     hints: impl IntoIterator<Item = u32>,
 ) -> Option<u32> {
-    let probe = Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false };
+    let probe = Intruder::<false>::new(scene, own, y, tolerance);
     hints.into_iter().find(|&k| probe.within_limit_and_reaches_in(k))
 }
 
-struct Intruder<'a> {
+/// The search for a ball that reaches into a sphere; with `NEAR`, also keeping the balls
+/// within the tolerance of it.
+struct Intruder<'a, const NEAR: bool> {
     scene: &'a Scene,
     own: &'a [u32],
     y: DVec4,
     tolerance: f64,
     limit: f64,
     found: bool,
+    /// With `NEAR`, the balls within the tolerance of the sphere, outside it or in.
+    near_touches: Vec<u32>,
 }
 
-impl Intruder<'_> {
+impl<'a, const NEAR: bool> Intruder<'a, NEAR> {
+    fn new(scene: &'a Scene, own: &'a [u32], y: DVec4, tolerance: f64) -> Intruder<'a, NEAR> {
+        Intruder { scene, own, y, tolerance, limit: y.w + scene.max_radius, found: false, near_touches: Vec::new() }
+    }
+
     /// The distance from the sphere's centre to ball k's, and how far outside the sphere the
     /// ball stays (negative: it reaches in).
     fn distance_and_gap(&self, k: u32) -> (f64, f64) {
         let e = self.scene.events[k as usize];
         let distance = (self.y.truncate() - e.truncate()).length();
         (distance, distance + e.w - self.y.w)
-    }
-
-    /// The ball's own gap is looked at first: it rules out nearly every ball, its own ones
-    /// (which touch the sphere) included, so the list of those is seldom searched.
-    fn reaches_in(&self, k: u32) -> bool {
-        self.distance_and_gap(k).1 < -self.tolerance && !self.own.contains(&k)
     }
 
     /// Whether ball k reaches in and its centre is within the limit, so that the grid search
@@ -166,14 +178,22 @@ impl Intruder<'_> {
     }
 }
 
-impl Visitor for Intruder<'_> {
+impl<const NEAR: bool> Visitor for Intruder<'_, NEAR> {
     fn limit(&self) -> f64 {
         if self.found { -1.0 } else { self.limit }
     }
     #[inline]
     fn visit(&mut self, k: u32) {
-        if !self.found {
-            self.found = self.reaches_in(k);
+        if self.found {
+            return;
+        }
+        // The ball's own gap is looked at first: it rules out nearly every ball, its own ones
+        // (which touch the sphere) included, so the list of those is seldom searched.
+        let gap = self.distance_and_gap(k).1;
+        if gap < -self.tolerance {
+            self.found = !self.own.contains(&k);
+        } else if NEAR && gap <= self.tolerance && !self.own.contains(&k) {
+            self.near_touches.push(k);
         }
     }
 }

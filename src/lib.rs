@@ -46,6 +46,7 @@ mod near_pairs;
 #[cfg(feature = "molecule")]
 pub mod molecule;
 mod options;
+mod perturbation;
 pub mod predicates;
 mod progress;
 mod search;

@@ -124,7 +124,7 @@ fn ahead_of_twin(k: DVec4, j: DVec4, n: DVec3) -> bool {
 fn with_ball_replaced(t: HullTriangle, j: u32, k: u32) -> HullTriangle {
     let mut balls = t.balls.map(|b| if b == j { k } else { b });
     balls.sort_unstable();
-    HullTriangle { balls, normal: t.normal }
+    HullTriangle { balls, normal: t.normal, tied: t.tied }
 }
 
 #[cfg(test)]
@@ -158,7 +158,7 @@ mod tests {
             DVec4::new(2.0 + 3e-12, 0.0, 3.0, -1.0),
         ];
         let near = NearDuplicates::find(&events, &[0, 1, 2, 3], 10.0);
-        let tri = |balls: [u32; 3], normal: DVec3| HullTriangle { balls, normal };
+        let tri = |balls: [u32; 3], normal: DVec3| HullTriangle { balls, normal, tied: false };
         let n = DVec3::new(-0.6, 0.0, 0.8);
         assert_eq!(near.without_shadowed(&events, vec![tri([0, 1, 2], n), tri([0, 1, 3], n)]), vec![tri([0, 1, 2], n)]);
         let m = DVec3::new(0.6, 0.0, 0.8);

@@ -8,7 +8,10 @@
 //! doubles, with a floating-point filter and an exact fallback (`exact.rs`). The exact
 //! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
-//! bound). Exact too: whether a vertex-less edge exists and is closed
+//! bound), and exact ties (five balls on one sphere) are broken by a symbolic perturbation of
+//! the radii ([`perturbed_side_of_tangent_sphere`], [`tied_ball_ahead`], `perturbation.rs`),
+//! so that a tie gives several vertices at one point that fit together. Exact too: whether a
+//! vertex-less edge exists and is closed
 //! ([`vertexless_trisector`], big integers, asked only when one is about to be recorded).
 //! Near duplicates are compared with their twins through differences that keep their digits
 //! ([`twin_reaches_in`], [`support_exceeds`]: floating point with a bound relative to the
@@ -60,6 +63,48 @@ const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 /// the vertices of four 40-ball diagrams took 0.38 s).
 pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u32, other: &Ball) -> Option<Ordering> {
     crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
+}
+
+/// [`side_of_tangent_sphere`] with exact ties broken by the symbolic perturbation of the radii
+/// (`perturbation.rs`): `Greater` or `Less`, never `Equal`. This is the emptiness the tracer
+/// builds the diagram for: five balls on one empty sphere give distinct vertices at one point.
+pub fn perturbed_side_of_tangent_sphere(balls: [&Ball; 4], sphere: u32, other: &Ball) -> Option<Ordering> {
+    crate::perturbation::perturbed_side(balls, sphere, other)
+}
+
+/// Under the same perturbation, which way a ball that touches a vertex's sphere exactly lies on
+/// the edge of the vertex's balls but the one in slot `start`, traced away from that ball:
+/// `Greater` just ahead (the edge ends there, at a vertex at the same point), `Less` just
+/// behind, `Equal` when first order does not tell (its touching direction is coplanar with the
+/// gates'). `None` when the four balls have no such sphere or infinitely many.
+pub fn tied_ball_ahead(balls: [&Ball; 4], sphere: u32, start: usize, other: &Ball) -> Option<Ordering> {
+    crate::perturbation::tied_ball_ahead(balls, sphere, start, other)
+}
+
+/// Whether the events of four balls are dependent, decided exactly: their tangent spheres are
+/// none or infinitely many (four equal balls with coplanar centres, whose trisectors coincide).
+pub fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
+    crate::exact_sphere::events_are_dependent(balls)
+}
+
+/// Whether the events of three balls lie on one line, decided exactly: equal balls with
+/// collinear centres, whose trisector is empty (the frame of a walk that reached one far out
+/// by rounding is no edge).
+pub fn three_events_are_collinear(balls: [&Ball; 3]) -> Option<bool> {
+    crate::exact_sphere::three_events_are_collinear(balls)
+}
+
+/// Whether a tangent sphere of four balls can be the touch the end-vertex search found, from
+/// the distance between their events, how far out the touch is, and `near`, the size of the
+/// sphere and the scene (their lengths added). A touch at infinity (a conic's asymptote, where
+/// four balls have a common tangent plane and their quadratic a root at infinity) is put 10¹⁶
+/// out by rounding, while the one finite sphere is near the balls: refuted when the touch is a
+/// million times farther out than that size and a thousandth of its distance away from the
+/// sphere. Anything else is confirmed as before: elsewhere the search's touch points are less
+/// precise than the solver's (near duplicates), and they agree to far better than that.
+#[inline]
+pub fn sphere_confirms_touch(distance: f64, touch: f64, near: f64) -> bool {
+    !(touch > 1e6 * near && distance > 1e-3 * touch)
 }
 
 /// Whether ball `j` hides ball `i`: `j` contains `i`, and for identical balls only the one with
@@ -175,9 +220,10 @@ pub fn last_contender(m_best: f64) -> f64 {
 /// [`first_along_edge`], with near ties decided exactly. Ball `a` touches first when it reaches
 /// into the tangent sphere of the gates and ball `b` at b's touch (ahead of an empty start
 /// sphere, a ball inside that sphere entered before it): `side_of_b_sphere` answers that from
-/// the input doubles, as [`side_of_tangent_sphere`] does (`Greater`: a reaches in). It is called
-/// only when the two parameters are within a relative 1e-9 of each other and the balls differ;
-/// `Equal` (five balls on one sphere) falls back on the ball order, `None` on floating point.
+/// the input doubles, as [`perturbed_side_of_tangent_sphere`] does (`Greater`: a reaches in;
+/// exact ties broken by the perturbation). It is called only when the two parameters are within
+/// a relative 1e-9 of each other and the balls differ; `Equal` falls back on the ball order,
+/// `None` on floating point.
 pub fn first_along_edge_near_ties(
     m_a: f64,
     ball_a: u32,

@@ -219,6 +219,16 @@ impl FirstTouch<'_> {
         }
     }
 
+    /// A ball that touches the origin's sphere exactly and was passed there: its cone goes
+    /// through the origin, as the start ball's does, so only its other touch is sought.
+    fn visit_passed(&mut self, ball: u32) {
+        self.buf.clear();
+        self.frame.touches(self.scene.events[ball as usize], true, self.not_before, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
     /// The touches of a ball whose quadratic the cheap test did not rule out.
     #[inline(never)]
     fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
@@ -262,7 +272,8 @@ impl FirstTouch<'_> {
     }
 
     /// Where `ball` is relative to the tangent sphere of the gates and `hit`'s ball at its touch,
-    /// decided exactly ([`predicates::side_of_tangent_sphere`]); `None` without gate balls.
+    /// decided exactly, exact ties by the perturbation
+    /// ([`predicates::perturbed_side_of_tangent_sphere`]); `None` without gate balls.
     fn side_of_sphere(&self, hit: &Hit, ball: u32) -> Option<Ordering> {
         let gates = self.gate_balls()?;
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
@@ -270,21 +281,25 @@ impl FirstTouch<'_> {
         let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
         let four = quad.map(|b| self.scene.ball(b));
         let other = self.scene.ball(ball);
-        predicates::side_of_tangent_sphere([&four[0], &four[1], &four[2], &four[3]], solution.label_of(hit.touch.point), &other)
+        let four = [&four[0], &four[1], &four[2], &four[3]];
+        predicates::perturbed_side_of_tangent_sphere(four, solution.label_of(hit.touch.point), &other)
     }
 }
 
 /// Searches the grid for the ball that touches the edge first ahead of the frame's origin, whose
 /// sphere centre is `origin`. `exclude` holds the gate balls; `start`, when given, is the fourth
 /// ball of the start vertex with its other touching point (the start vertex's twin sphere),
-/// a candidate too. `None`: no ball touches
-/// the traced part, so it runs to infinity (or, on a closed conic, around without a vertex).
+/// a candidate too. `passed` are balls that touch the origin's sphere exactly but were passed
+/// there (`tracer/ties.rs`): only their other touch counts; they must be in `exclude` too.
+/// `None`: no ball touches the traced part, so it runs to infinity (or, on a closed conic,
+/// around without a vertex).
 pub(crate) fn first_touch(
     scene: &Scene,
     frame: &EdgeFrame,
     origin: DVec3,
     exclude: &[u32],
     start: Option<(u32, DVec4)>,
+    passed: &[u32],
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates.
     let near = if frame.is_far() { frame.gate_centroid() } else { origin };
@@ -304,6 +319,9 @@ pub(crate) fn first_touch(
         buf: SPARE_TOUCHES.take(),
         centres_within: None,
     };
+    for &ball in passed {
+        v.visit_passed(ball);
+    }
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
     } else {
@@ -357,7 +375,7 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
-    let found = confirmed_end(scene, frame, origin, gates, exclude, start, |_| None)?;
+    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, &[]), |_| None)?;
     Ok(found.map(|(hit, quad, end)| match end {
         EndVertex::Solved(solution) => (hit, quad, solution),
         EndVertex::Known(_) => unreachable!("no vertex is known here"),
@@ -372,28 +390,54 @@ pub(crate) enum EndVertex {
     Known(u32),
 }
 
-/// [`confirmed_touch`], with `known` giving the vertex of a quadruple (sorted) that is already
-/// traced with a single tangent sphere, whose solve is then skipped.
+/// [`confirmed_touch`], with the balls passed at the origin (as [`first_touch`] takes them) and
+/// `known` giving the vertex (and its event) of a quadruple (sorted) that is already traced
+/// with a single tangent sphere, whose solve is then skipped.
+///
+/// A touch is confirmed by a tangent sphere of the four balls at its point. One that has none
+/// there is refuted: four dependent events, or four balls with a common tangent plane, whose
+/// quadratic has a root at infinity — met at the conic's asymptote, where rounding puts the
+/// touch a hair ahead, 10¹⁶ out, while the one finite sphere the solver finds is elsewhere.
 pub(crate) fn confirmed_end(
     scene: &Scene,
     frame: &EdgeFrame,
     origin: DVec4,
     gates: [u32; 3],
     exclude: &mut Vec<u32>,
-    start: Option<(u32, DVec4)>,
-    known: impl Fn([u32; 4]) -> Option<u32>,
+    (start, passed): (Option<(u32, DVec4)>, &[u32]),
+    known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
-    for _ in 0..8 {
-        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start) else { return Ok(None) };
+    let mut refuted = 0;
+    while refuted < 8 {
+        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, passed) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
-        if let Some(id) = known(quad) {
-            return Ok(Some((hit, quad, EndVertex::Known(id))));
+        let confirms = |root: DVec4| {
+            let (touch, near) = (hit.touch.point, root.length() + scene.extent);
+            predicates::sphere_confirms_touch((touch - root).length(), touch.length(), near)
+        };
+        if let Some((id, at)) = known(quad) {
+            if confirms(at) {
+                return Ok(Some((hit, quad, EndVertex::Known(id))));
+            }
+            exclude.push(hit.ball);
+            refuted += 1;
+            continue;
         }
         let events = quad.map(|b| scene.events[b as usize]);
         match crate::tangent::solve(events, true) {
-            Some(solution) if !solution.roots.is_empty() => return Ok(Some((hit, quad, EndVertex::Solved(solution)))),
-            _ => exclude.push(hit.ball),
+            Some(solution) if solution.roots.iter().any(|&r| confirms(r)) => {
+                return Ok(Some((hit, quad, EndVertex::Solved(solution))));
+            }
+            _ => {
+                exclude.push(hit.ball);
+                // A ball whose event is exactly dependent with the gates' (equal balls with
+                // coplanar centres) can end no edge of theirs; a plane of a lattice holds many,
+                // met one by one far out where rounding lets them touch. Each is excluded for
+                // good, so they do not count against the budget of other refutations.
+                let balls = quad.map(|b| scene.ball(b));
+                refuted += usize::from(predicates::events_are_dependent([&balls[0], &balls[1], &balls[2], &balls[3]]) != Some(true));
+            }
         }
     }
     Err(crate::error::Error::Degenerate {

@@ -47,7 +47,7 @@ fn tied_hit(balls: &[Ball], start: DVec4) -> Option<(u32, Ordering)> {
     let scene = scene_of(balls);
     let mut frame = EdgeFrame::new([0, 1, 2].map(|i| scene.events[i]), start)?;
     for _ in 0..2 {
-        if let Some(hit) = first_touch(&scene, &frame, start.truncate(), &[0, 1, 2], None) {
+        if let Some(hit) = first_touch(&scene, &frame, start.truncate(), &[0, 1, 2], None, &[]) {
             if hit.touch.point.truncate().length() < 1e-6 {
                 let m = |b: usize| {
                     let mut out = Vec::new();
@@ -67,7 +67,13 @@ fn a_ball_one_ulp_inside_the_tied_sphere_is_found_first() {
     let exact = cospherical();
     let start = start_on_edge(&exact);
     let (tie, _) = tied_hit(&exact, start).expect("the search reaches the tied sphere");
-    assert_eq!(tie, 3, "an exact tie goes to the lower ball number");
+    // An exact tie goes as the perturbation of the radii says: ball 4 first exactly when it
+    // reaches into the sphere of the gates and ball 3 about the origin.
+    let gates_and_3 = [&exact[0], &exact[1], &exact[2], &exact[3]];
+    let spheres = crate::tangent::tangent_spheres(gates_and_3);
+    let label = spheres.iter().position(|s| DVec3::from_array(s.center).length() < 1e-9).expect("the tied sphere") as u32;
+    let four_first = predicates::perturbed_side_of_tangent_sphere(gates_and_3, label, &exact[4]) == Some(Ordering::Greater);
+    assert_eq!(tie, if four_first { 4 } else { 3 }, "an exact tie goes as the perturbation says");
     let mut float_wrong = 0;
     for (grown, ulps) in [(3usize, 1i64), (4, 1), (3, -1), (4, -1), (3, 2), (4, 2)] {
         let mut balls = cospherical();

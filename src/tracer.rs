@@ -19,7 +19,7 @@ use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
-use crate::far::{far_point, in_plane_tangent_spheres, is_empty, no_ball_reaches_into};
+use crate::far::{emptiness_and_near_touches, far_point, in_plane_tangent_spheres, is_empty};
 use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
@@ -29,13 +29,17 @@ use crate::near_duplicates::NearDuplicates;
 use crate::options::Options;
 use crate::predicates;
 use crate::progress::{Reporter, Stage};
-use crate::search::{confirmed_end, confirmed_touch, EndVertex, Scene};
+use crate::edge_frame::Touch;
+use crate::search::{confirmed_end, confirmed_touch, EndVertex, Hit, Scene};
 use crate::spatial_order::SpatialOrder;
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
+use std::collections::HashMap;
+use ties::TieExit;
 
 mod index;
+mod ties;
 mod triangles;
 
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
@@ -100,6 +104,8 @@ struct Tracer<'a, 'p> {
     /// One bit per vertex: whether its four balls have a second external tangent sphere (about
     /// 5 % of vertices on random balls), so that only those are solved again for their twin.
     has_twin: Vec<u64>,
+    /// The vertices whose sphere other balls touch exactly, with those balls (`ties.rs`).
+    ties: HashMap<u32, Box<[u32]>>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
 }
@@ -108,7 +114,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
         let (index, stack, has_face) = (VertexIndex::default(), Vec::new(), vec![false; n]);
-        Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), progress }
+        Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties: HashMap::new(), progress }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -159,7 +165,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
         frame.order_by_height_if_far(self.extent, FarWalk::Inward);
         let mut exclude = gates.to_vec();
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
+            Some((hit, quad, solution)) if tri.tied => self.try_component_at(quad, hit.touch.point, solution)?,
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
+            // The triangle of a tied plane is the wrap's choice among the tied balls; an edge
+            // of those three need not exist at all, so finding nothing says nothing.
+            None if tri.tied => {}
             None => {
                 // Nothing touches the whole branch: a vertex-less edge, and then every point of
                 // it is empty, the points where it crosses the centres' plane included. A far
@@ -253,10 +263,22 @@ impl<'a, 'p> Tracer<'a, 'p> {
         Ok(())
     }
 
+    /// [`Tracer::trace_component_at`] for a vertex found from a tied hull triangle: where every
+    /// tied ball is nearly tangent to the far spheres, the inward search can stop at a sphere
+    /// that is not empty, and then this way in is given up (the component is entered
+    /// elsewhere: from its balls' walks, or from another triangle).
+    fn try_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
+        let at = solution.roots[(solution.label_of(y) as usize).min(solution.roots.len() - 1)];
+        if !vertex_emptiness(self.scene, &quad, at, self.extent).0 {
+            return Ok(());
+        }
+        self.trace_component_at(quad, y, solution)
+    }
+
     /// Traces the component of a vertex found by a probe or from infinity, if it is new (a known
     /// vertex means its component, this edge included, is traced already).
     fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
-        let (id, created) = self.vertex_from(quad, y, solution)?;
+        let (id, created) = self.entry_vertex(quad, y, solution)?;
         if created {
             self.stack.extend((0..4).map(|s| (id, s)));
             self.run()?;
@@ -374,8 +396,21 @@ impl<'a, 'p> Tracer<'a, 'p> {
             }
         };
         let edge_id = self.traced.edges.len() as u32;
-        let known = |quad| self.known_single(quad);
-        let Some((hit, quad, end)) = confirmed_end(self.scene, &frame, event, gates, &mut exclude, start_ball, known)? else {
+        let found = match self.leave_tie(v, slot)? {
+            Some(TieExit::EndsAt(ball)) => Some(self.end_within_tie(gates, ball, event)?),
+            tie => {
+                let passed = match tie {
+                    Some(TieExit::Leaves { passed, along }) => {
+                        exclude.extend(passed.iter().chain(&along));
+                        passed
+                    }
+                    _ => Vec::new(),
+                };
+                let known = |quad| self.known_single(quad);
+                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed), known)?
+            }
+        };
+        let Some((hit, quad, end)) = found else {
             self.traced.slots[v as usize][slot as usize] = edge_id;
             self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
             return Ok(());
@@ -398,6 +433,17 @@ impl<'a, 'p> Tracer<'a, 'p> {
         Ok(())
     }
 
+    /// The end of an edge that ends within the tie at its start `y`, at tied ball `ball`
+    /// ([`TieExit::EndsAt`]): the vertex of the gates and that ball at the same point.
+    fn end_within_tie(&self, gates: [u32; 3], ball: u32, y: DVec4) -> Result<(Hit, [u32; 4], EndVertex), Error> {
+        let quad = sorted4([gates[0], gates[1], gates[2], ball]);
+        let solution = tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)
+            .filter(|s| !s.roots.is_empty())
+            .ok_or_else(|| degenerate("a vertex within a tie", &quad))?;
+        let touch = Touch { m: f64::INFINITY, point: y };
+        Ok((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
+    }
+
     /// The vertex of these four balls nearest to `y`: found in the index, or created at the
     /// solver's root (so that a vertex's position does not depend on which edge reached it).
     fn vertex_at(&mut self, balls: [u32; 4], y: DVec4) -> Result<(u32, bool), Error> {
@@ -407,7 +453,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         if solution.roots.is_empty() {
             return Err(degenerate("a vertex the solver does not find", &balls));
         }
-        self.vertex_from(balls, y, solution)
+        self.entry_vertex(balls, y, solution)
     }
 
     /// The vertex for a confirmed touch: found in the index, or created — after checking that no
@@ -418,8 +464,12 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let (id, created) = self.vertex_entry(balls, y, solution);
         if created {
             let event = event_of(&self.traced.vertices[id as usize]);
-            if !vertex_is_empty(self.scene, &balls, event, self.extent) {
+            let (empty, near) = vertex_emptiness(self.scene, &balls, event, self.extent);
+            if !empty {
                 return Err(degenerate("a traced vertex that is not empty (lost precision far out)", &balls));
+            }
+            if !near.is_empty() {
+                self.note_ties(id, &near)?;
             }
         }
         Ok((id, created))
@@ -443,10 +493,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
     }
 
     /// The vertex of these (sorted) balls if it is traced and they have one external tangent
-    /// sphere only: then any point on it has label 0, and solving them again is not needed.
-    fn known_single(&self, balls: [u32; 4]) -> Option<u32> {
+    /// sphere only, with its event: then any point on it has label 0, and solving them again is
+    /// not needed.
+    fn known_single(&self, balls: [u32; 4]) -> Option<(u32, DVec4)> {
         let id = self.index.find(balls, 0, &self.traced.vertices)?;
-        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then_some(id)
+        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then(|| (id, event_of(&self.traced.vertices[id as usize])))
     }
 
     /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
@@ -470,8 +521,10 @@ fn event_of(v: &Vertex) -> DVec4 {
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
 /// (1e-8 of the scene extent plus the radius).
-fn vertex_is_empty(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> bool {
-    no_ball_reaches_into(scene, own, y, 1e-8 * (extent + y.w.abs()))
+/// Whether no ball reaches into a vertex's sphere beyond rounding, and the balls within that
+/// tolerance of it, which may touch it exactly.
+fn vertex_emptiness(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
+    emptiness_and_near_touches(scene, own, y, 1e-8 * (extent + y.w.abs()))
 }
 
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {

@@ -117,7 +117,11 @@ const NO: usize = usize::MAX;
 /// `reference` (built from the original order): each vertex of `d` is matched to the vertex of
 /// `reference` with the same original quadruple and a centre within `tol`.
 fn relabel(d: &Diagram, perm: &[usize], reference: &Diagram, tol: f64) -> Result<Relabelled, String> {
-    let orig = |i: u32| perm[i as usize] as u32;
+    // Of identical balls the build keeps the one with the lowest index, which a permutation
+    // changes: each ball stands for the first of its copies in the original order, and the
+    // hidden copies take the group's other places.
+    let copies = copy_groups(reference.balls());
+    let orig = |i: u32| copies[perm[i as usize]][0] as u32;
     let mut by_quad: BTreeMap<[u32; 4], Vec<usize>> = BTreeMap::new();
     for (k, v) in reference.vertices().iter().enumerate() {
         by_quad.entry(v.balls).or_default().push(k);
@@ -162,6 +166,7 @@ fn relabel(d: &Diagram, perm: &[usize], reference: &Diagram, tol: f64) -> Result
         })
         .collect();
     let mut balls = vec![(false, false, Vec::new()); d.balls().len()];
+    let mut taken = vec![false; d.balls().len()];
     for (i, info) in d.ball_info().iter().enumerate() {
         let mut partners: Vec<u32> = d
             .ball_faces(i)
@@ -172,9 +177,27 @@ fn relabel(d: &Diagram, perm: &[usize], reference: &Diagram, tol: f64) -> Result
             })
             .collect();
         partners.sort_unstable();
-        balls[perm[i]] = (info.hidden, info.bounded, partners);
+        let group = &copies[perm[i]];
+        let place = if group.len() == 1 || !info.hidden {
+            Some(group[0])
+        } else {
+            group[1..].iter().copied().find(|&k| !taken[k])
+        };
+        let place = place.filter(|&k| !taken[k]).ok_or_else(|| format!("ball {i}: more visible copies than one"))?;
+        taken[place] = true;
+        balls[place] = (info.hidden, info.bounded, partners);
     }
     Ok(Relabelled { vertices, edges, faces, balls, components: d.components() })
+}
+
+/// For each ball, the indices of the balls identical to it (itself included), ascending.
+fn copy_groups(balls: &[Ball]) -> Vec<Vec<usize>> {
+    let key = |b: &Ball| [b.center[0], b.center[1], b.center[2], b.radius].map(f64::to_bits);
+    let mut by_key: BTreeMap<[u64; 4], Vec<usize>> = BTreeMap::new();
+    for (i, b) in balls.iter().enumerate() {
+        by_key.entry(key(b)).or_default().push(i);
+    }
+    balls.iter().map(|b| by_key[&key(b)].clone()).collect()
 }
 
 fn identity(n: usize) -> Vec<usize> {
@@ -268,10 +291,38 @@ fn relabel_detects_a_changed_diagram() {
     assert!(kinds.contains(&(EdgeKind::Segment as u8)));
 }
 
-/// Balls snapped to a coarse grid meet ties (five balls on one sphere, four around one edge)
-/// that the tracer breaks by ball number, and some builds fail as degenerate. The tracer numbers
-/// balls by position, not input order, so a permutation changes neither the outcome nor, when
-/// it builds, the diagram.
+/// Exact lattices are all ties: eight balls on one sphere at every cube centre of a simple cubic
+/// block, and four around every edge. The perturbation that breaks them orders balls by their
+/// values, so a permutation of the input gives the same vertices, edges and faces, relabelled.
+#[test]
+fn permuted_lattices_give_the_same_diagram() {
+    let mut rng = Rng::new(77);
+    let cubic: Vec<Ball> = (0..64).map(|k| Ball::new([(k % 4) as f64, (k / 4 % 4) as f64, (k / 16) as f64], 0.3)).collect();
+    let fcc: Vec<Ball> = (0..125)
+        .filter(|k| (k % 5 + k / 5 % 5 + k / 25) % 2 == 0)
+        .map(|k| Ball::new([(k % 5) as f64, (k / 5 % 5) as f64, (k / 25) as f64], 0.5))
+        .collect();
+    for (name, balls) in [("simple cubic 4x4x4", cubic), ("FCC", fcc)] {
+        let reference = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let me = relabel(&reference, &identity(balls.len()), &reference, 0.0).unwrap();
+        for round in 0..3 {
+            let mut perm = identity(balls.len());
+            for i in (1..perm.len()).rev() {
+                perm.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+            }
+            let permuted: Vec<Ball> = perm.iter().map(|&p| balls[p]).collect();
+            let d = Diagram::build(&permuted, &Options::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let again = relabel(&d, &perm, &reference, 1e-9).unwrap_or_else(|e| panic!("{name} {round}: {e}"));
+            assert_same(&format!("{name}, permutation {round}"), "lattice", &me, &again);
+        }
+        assert!(reference.vertices().len() > 4 * reference.faces().len() / 10, "{name}: few vertices");
+    }
+}
+
+/// Balls snapped to a coarse grid meet ties (five balls on one sphere, four around one edge),
+/// which the perturbation of the radii breaks by the balls' values, and some builds fail as
+/// degenerate. The tracer numbers balls by position, not input order, so a permutation changes
+/// neither the outcome nor, when it builds, the diagram.
 #[test]
 fn permuted_input_gives_the_same_outcome_where_ties_are_broken() {
     let (mut built, mut failed) = (0, 0);

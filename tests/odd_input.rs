@@ -506,11 +506,43 @@ fn nonzero_area_partners(d: &Diagram, b: usize, scale: f64) -> BTreeSet<u32> {
 /// Builds the lattice and checks it; then for every ball of `interior`, its non-zero-area face
 /// partners must be exactly `expected(i)` and its region bounded.
 fn check_lattice(name: &str, balls: &[Ball], interior: impl Fn(usize) -> bool, expected: impl Fn(usize) -> BTreeSet<u32>) {
-    let d = match Diagram::build(balls, &Options::default()) {
+    let d = build_lattice(name, balls);
+    check_lattice_diagram(name, &d, balls, interior, expected);
+}
+
+fn build_lattice(name: &str, balls: &[Ball]) -> Diagram {
+    match Diagram::build(balls, &Options::default()) {
         Ok(d) => d,
         Err(e) => panic!("{name}: build failed: {e}"),
-    };
-    if let Err(m) = evd::check::check(&d) {
+    }
+}
+
+/// [`check_lattice`], and every interior region's volume is `volume` within 1e-9 relative
+/// (the README's measured accuracy of region volumes for equal radii, whose faces are planar).
+fn check_lattice_with_volume(
+    name: &str,
+    balls: &[Ball],
+    interior: impl Fn(usize) -> bool,
+    expected: impl Fn(usize) -> BTreeSet<u32>,
+    volume: f64,
+) {
+    let d = build_lattice(name, balls);
+    check_lattice_diagram(name, &d, balls, &interior, expected);
+    let res = evd::Resolution { max_edge_length: 0.5, bound: evd::Bound { center: [0.0; 3], radius: 1e3 } };
+    for i in (0..balls.len()).filter(|&i| interior(i)) {
+        let m = d.region_measure(i, &res);
+        assert!(!m.clipped && (m.volume - volume).abs() < 1e-9 * volume, "{name}: ball {i}: volume {} vs {volume}", m.volume);
+    }
+}
+
+fn check_lattice_diagram(
+    name: &str,
+    d: &Diagram,
+    balls: &[Ball],
+    interior: impl Fn(usize) -> bool,
+    expected: impl Fn(usize) -> BTreeSet<u32>,
+) {
+    if let Err(m) = evd::check::check(d) {
         panic!("{name}: checker: {} violation(s):\n  {}", m.len(), m.iter().take(10).cloned().collect::<Vec<_>>().join("\n  "));
     }
     let scale = scene_scale(balls);
@@ -521,7 +553,7 @@ fn check_lattice(name: &str, balls: &[Ball], interior: impl Fn(usize) -> bool, e
             continue;
         }
         checked += 1;
-        let got = nonzero_area_partners(&d, i, scale);
+        let got = nonzero_area_partners(d, i, scale);
         let want = expected(i);
         *counts.entry(got.len()).or_default() += 1;
         assert_eq!(got, want, "{name}: ball {i} at {:?}: non-zero-area neighbours", balls[i].center);
@@ -595,17 +627,16 @@ fn inside(p: [i64; 3], lo: i64, hi: i64) -> bool {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 1, 2])"]
 fn simple_cubic_6x6x6_equal_radii_has_cube_cells() {
     // Voronoi cell of the simple cubic lattice: a cube, 6 neighbours at distance 1.
     let pos = lattice(5, |_| true);
     let balls = to_balls(&pos, |_| 0.3);
     let six = offsets(|o| norm2(o) == 1);
-    check_lattice("simple cubic 6x6x6", &balls, |i| inside(pos[i], 1, 4), |i| neighbours(&pos, i, &six));
+    // Cube side 1: volume 1.
+    check_lattice_with_volume("simple cubic 6x6x6", &balls, |i| inside(pos[i], 1, 4), |i| neighbours(&pos, i, &six), 1.0);
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (an edge that ends at an already traced edge is degenerate, balls [0, 1, 2, 54])"]
 fn grid_6x6x6_radii_1_and_1_5_is_valid() {
     // No lattice answer with mixed radii: the answer is a valid diagram (the checker is the
     // oracle), every ball visible (no ball of radius 1.5 contains one at distance >= 1) and
@@ -630,7 +661,6 @@ fn grid_6x6x6_radii_1_and_1_5_is_valid() {
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (a traced vertex that is not empty, balls [1, 3, 5, 6])"]
 fn fcc_4x4x4_cells_has_rhombic_dodecahedra() {
     // FCC: integer points with an even coordinate sum, cube side 2 per cell; the Voronoi cell is
     // the rhombic dodecahedron, 12 neighbours at distance sqrt(2).
@@ -638,11 +668,11 @@ fn fcc_4x4x4_cells_has_rhombic_dodecahedra() {
     let balls = to_balls(&pos, |_| 0.5);
     let twelve = offsets(|o| norm2(o) == 2);
     assert_eq!(twelve.len(), 12);
-    check_lattice("FCC 4x4x4", &balls, |i| inside(pos[i], 2, 6), |i| neighbours(&pos, i, &twelve));
+    // Four balls per cube of side 2: volume 2³/4.
+    check_lattice_with_volume("FCC 4x4x4", &balls, |i| inside(pos[i], 2, 6), |i| neighbours(&pos, i, &twelve), 2.0);
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (the solver refutes every ball touching the edge of balls [0, 3, 5]); the jittered lattice below passes"]
 fn bcc_4x4x4_cells_has_truncated_octahedra() {
     // BCC: integer points with all coordinates even or all odd; the Voronoi cell is the truncated
     // octahedron: 8 hexagons (neighbours at sqrt(3)) and 6 squares (at 2).
@@ -650,11 +680,11 @@ fn bcc_4x4x4_cells_has_truncated_octahedra() {
     let balls = to_balls(&pos, |_| 0.6);
     let fourteen = offsets(|o| norm2(o) == 3 || (norm2(o) == 4 && o.iter().any(|c| c.abs() == 2)));
     assert_eq!(fourteen.len(), 14);
-    check_lattice("BCC 4x4x4", &balls, |i| inside(pos[i], 2, 6), |i| neighbours(&pos, i, &fourteen));
+    // Two balls per cube of side 2: volume 2³/2.
+    check_lattice_with_volume("BCC 4x4x4", &balls, |i| inside(pos[i], 2, 6), |i| neighbours(&pos, i, &fourteen), 4.0);
 }
 
 #[test]
-#[ignore = "exact degeneracy: Diagram::build returns Error::Degenerate (a traced vertex that is not empty, balls [0, 1, 5, 19])"]
 fn rock_salt_two_radii() {
     // Rock salt: a simple cubic arrangement (spacing 2) with alternating radii; Na (small, even
     // coordinate-index sum) and Cl (large). With r_Cl > r_Na every Na region lies inside its
@@ -674,6 +704,39 @@ fn rock_salt_two_radii() {
         |i| inside(pos[i], 1, 4),
         |i| if is_na(pos[i]) { neighbours(&pos, i, &six) } else { neighbours(&pos, i, &eighteen) },
     );
+}
+
+/// Eight equal balls at the corners of a cube: one tied sphere about the centre. Under the tie
+/// rule (README, "Exact ties") it is a triangulation of the cube: 6 tetrahedra, so 6 vertices
+/// at the centre joined by 6 edges of length zero, 12 rays (two per side of the cube), and a
+/// face for each of the 12 sides and of the 7 diagonals the triangulation uses, the diagonals'
+/// of zero area.
+#[test]
+fn cube_corners_are_one_tied_sphere_split_into_six_vertices() {
+    let balls: Vec<Ball> = (0..8).map(|k| Ball::new([(k & 1) as f64, (k >> 1 & 1) as f64, (k >> 2) as f64], 0.25)).collect();
+    let d = build(&balls);
+    assert_eq!(d.vertices().len(), 6);
+    for v in d.vertices() {
+        assert!(v.center.iter().all(|&c| (c - 0.5).abs() < 1e-15), "{v:?}");
+        assert!((v.radius - (0.75f64.sqrt() - 0.25)).abs() < 1e-15, "{v:?}");
+    }
+    let count = |kind: EdgeKind| d.edges().iter().filter(|e| e.kind == kind).count();
+    assert_eq!((count(EdgeKind::Segment), count(EdgeKind::Ray), d.edges().len()), (6, 12, 18));
+    assert_eq!(d.faces().len(), 19);
+    // Clipped at a sphere of radius 10 about the centre, a side's face is a quarter disk less
+    // the cube's share; a diagonal's has no area at all.
+    let res = evd::Resolution { max_edge_length: 0.25, bound: evd::Bound { center: [0.5; 3], radius: 10.0 } };
+    let mut areas: Vec<(f64, usize)> = Vec::new();
+    for (f, face) in d.faces().iter().enumerate() {
+        let [a, b] = face.balls.map(|i| balls[i as usize].center);
+        let apart = (0..3).filter(|&k| a[k] != b[k]).count();
+        areas.push((d.face_area(f, &res).value, apart));
+    }
+    let sides: Vec<f64> = areas.iter().filter(|a| a.1 == 1).map(|a| a.0).collect();
+    let diagonals: Vec<f64> = areas.iter().filter(|a| a.1 > 1).map(|a| a.0).collect();
+    assert_eq!((sides.len(), diagonals.len()), (12, 7));
+    assert!(sides.iter().all(|&a| a > 50.0), "{sides:?}");
+    assert!(diagonals.iter().all(|&a| a.abs() < 1e-9), "{diagonals:?}");
 }
 
 /// Moves every centre by up to `amount` in each coordinate (deterministic).

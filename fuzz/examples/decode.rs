@@ -109,6 +109,10 @@ fn degenerate_reasons(dirs: &[String], kinds: &[Kind]) {
             runs += 1;
             let options = evd::Options { grid_cell: input.options.grid_cell };
             if let Err(evd::Error::Degenerate { detail }) = evd::Diagram::build(&balls, &options) {
+                if let Ok(out) = std::env::var("EVD_DUMP_DIR") {
+                    let text: String = balls.iter().map(|b| format!("{:e} {:e} {:e} {:e}\n", b.center[0], b.center[1], b.center[2], b.radius)).collect();
+                    std::fs::write(format!("{out}/{runs}.xyzr"), text).expect("writable dump");
+                }
                 let reason = detail.split(" (balls").next().unwrap_or(&detail).to_string();
                 *tally.entry(reason).or_default() += 1;
             }

@@ -144,6 +144,7 @@ fn closed_boundary(
     let mut polylines: Vec<Polyline> = boundary
         .loops
         .iter()
+        .filter(|l| !encloses_nothing(l))
         .map(|l| Polyline {
             points: l.clone(),
             closed: true,
@@ -160,7 +161,10 @@ fn closed_boundary(
             rim: false,
         }));
         if let Some(rim) = rim {
-            polylines.extend(rim.closing_arcs(&boundary.chains, h, &margin));
+            match rim.closing_arcs(&boundary.chains, h, &margin) {
+                Some(arcs) => polylines.extend(arcs),
+                None => return (Vec::new(), true),
+            }
         }
         return (polylines, true);
     }
@@ -174,6 +178,26 @@ fn closed_boundary(
         polylines.push(rim.whole(h));
     }
     (polylines, unbounded)
+}
+
+/// Whether a boundary loop encloses no area up to rounding: its signed area is below 1e-12 of
+/// its bounding box's squared diagonal. Ties of the input make such faces (two balls of five
+/// on one sphere, or of four around a line, meet in a face of zero area bounded by edges that
+/// run along one another); their samples coincide only up to rounding, and the sliver between
+/// them would confuse the even-odd fill.
+fn encloses_nothing(points: &[Point2]) -> bool {
+    let n = points.len();
+    let cross = |k: usize| {
+        let (p, q) = (points[k], points[(k + 1) % n]);
+        p[0] * q[1] - p[1] * q[0]
+    };
+    let twice_area: f64 = (0..n).map(cross).sum();
+    let widen = |(lo, hi): ([f64; 2], [f64; 2]), p: &Point2| {
+        ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
+    };
+    let (lo, hi) = points.iter().fold(([f64::MAX; 2], [f64::MIN; 2]), widen);
+    let diagonal2 = (hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2);
+    n < 3 || (twice_area / 2.0).abs() <= 1e-12 * diagonal2
 }
 
 /// The largest distance of a boundary point from the canonical axis.

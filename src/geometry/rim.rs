@@ -145,12 +145,14 @@ impl<'a> Rim<'a> {
     }
 
     /// The rim arcs that, with the open `chains`, close the face's boundary inside the bound.
+    /// `None` when no arc between the chains' ends lies in the face: a face of zero area (its
+    /// chains run along one another, as between two balls of a tie), which has nothing inside.
     pub fn closing_arcs(
         &self,
         chains: &[Vec<Point2>],
         spacing: f64,
         margin: impl Fn(Point2) -> f64,
-    ) -> Vec<Polyline> {
+    ) -> Option<Vec<Polyline>> {
         let mut ends: Vec<RimEnd> = chains
             .iter()
             .flat_map(|c| [c.first(), c.last()])
@@ -168,8 +170,11 @@ impl<'a> Rim<'a> {
         let margins: Vec<f64> = (0..ends.len())
             .map(|j| margin(self.point_at(mid_angle(ends[j].angle, ends[(j + 1) % ends.len()].angle))))
             .collect();
+        if !margins.iter().any(|&m| m > 0.0) {
+            return None;
+        }
         let keep = select_alternating(&margins);
-        arcs.into_iter().zip(keep).filter_map(|(a, k)| k.then_some(a)).collect()
+        Some(arcs.into_iter().zip(keep).filter_map(|(a, k)| k.then_some(a)).collect())
     }
 
     /// The rim from `from` counterclockwise to `to`, through the samples between them.

@@ -87,7 +87,22 @@ impl BoundaryGraph {
                 }
             }
         }
+        graph.cancel_pairs();
         graph
+    }
+
+    /// Removes segments that the boundary runs along an even number of times: under the
+    /// even-odd rule they bound nothing. Two edges of a face can coincide (a face of zero
+    /// area between two balls of a tie, bounded by two edges along one line), and kept once,
+    /// such a segment would be a lone constraint the fill flips across.
+    fn cancel_pairs(&mut self) {
+        let mut times: HashMap<(usize, usize), usize> = HashMap::new();
+        for &[a, b] in &self.segments {
+            *times.entry(undirected(a, b)).or_default() += 1;
+        }
+        let mut kept = HashSet::new();
+        self.segments.retain(|&[a, b]| times[&undirected(a, b)] % 2 == 1 && kept.insert(undirected(a, b)));
+        self.rim.retain(|pair| kept.contains(pair));
     }
 }
 
@@ -319,6 +334,16 @@ mod tests {
         let mesh = triangulate(&[outer, hole], 0.3);
         assert!((area(&mesh) - (16.0 - 2.25)).abs() < 1e-12, "{}", area(&mesh));
         assert!(mesh.triangles.len() > 100);
+    }
+
+    #[test]
+    fn a_boundary_run_both_ways_encloses_nothing() {
+        // A square, and a slit into it traced out and back: the slit bounds no area.
+        let square = closed(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]);
+        let slit = closed(&[[1.0, 1.0], [3.0, 3.0]]);
+        let mesh = triangulate(&[square.clone(), slit.clone()], 0.3);
+        assert!((area(&mesh) - 16.0).abs() < 1e-12, "{}", area(&mesh));
+        assert!(triangulate(&[slit], 0.3).triangles.is_empty());
     }
 
     #[test]

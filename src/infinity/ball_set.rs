@@ -124,6 +124,15 @@ impl BallSet {
         self.blocks.iter().any(|b| b.c.dot(n) + b.top > level && (b.start..b.end).any(|k| self.h(k, n) > level))
     }
 
+    /// Whether a ball other than `own`, and not a near duplicate of one of them (within a
+    /// thousand tolerances, as `minkowski::near_duplicates` counts them), has a support value at
+    /// n of at least `level`.
+    pub(super) fn any_other_at_least(&self, n: DVec3, level: f64, own: [usize; 3]) -> bool {
+        let twin = |k: usize, o: usize| (self.c(k) - self.c(o)).length() + (self.r[k] - self.r[o]).abs() <= 1e3 * self.tol;
+        let at_least = |k: usize| self.h(k, n) >= level && !own.iter().any(|&o| o == k || twin(k, o));
+        self.blocks.iter().any(|b| b.c.dot(n) + b.top >= level && (b.start..b.end).any(at_least))
+    }
+
     /// The (up to two) directions where sorted balls a < b < c tie, as [minus, plus] along
     /// m = (c_b − c_a) × (c_c − c_a): the two solutions lie on either side of the centres' plane.
     pub(super) fn triple_normals(&self, [a, b, c]: [usize; 3]) -> Option<[DVec3; 2]> {

@@ -46,6 +46,9 @@ pub(crate) struct HullTriangle {
     pub balls: [u32; 3],
     /// Unit normal of the plane tangent to the three balls with every visible ball behind it.
     pub normal: DVec3,
+    /// Whether another ball touches that plane too, within the wrap's tolerance: degenerate
+    /// input, where the three are one choice among the tied balls that need not end any edge.
+    pub tied: bool,
 }
 
 /// All hull triangles of the visible balls (`visible`: indices into `balls` of the balls that take
@@ -72,7 +75,8 @@ pub(crate) fn hull_triangles(balls: &[Ball], visible: &[u32]) -> Vec<HullTriangl
         .map(|t| {
             let mut balls = t.balls.map(|k| set.ids[k]);
             balls.sort_unstable(); // local order is spatial, not the caller's
-            HullTriangle { balls, normal: t.normal }
+            let level = set.h(t.balls[0], t.normal) - set.tol;
+            HullTriangle { balls, normal: t.normal, tied: set.any_other_at_least(t.normal, level, t.balls) }
         })
         .collect();
     out.sort_by(|p, q| {

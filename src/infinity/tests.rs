@@ -64,7 +64,7 @@ fn brute_force(balls: &[Ball], visible: &[u32]) -> Vec<HullTriangle> {
                     let n = p0 + sgn * rest.sqrt() * m;
                     let top = h(a, n);
                     if ids.iter().all(|&k| k == a || k == b || k == cc || h(k, n) < top - 1e-9 * scale) {
-                        out.push(HullTriangle { balls: [a, b, cc], normal: n });
+                        out.push(HullTriangle { balls: [a, b, cc], normal: n, tied: false });
                     }
                 }
             }

@@ -1,0 +1,174 @@
+//! Vertices whose sphere touches more balls than their own four exactly (five or more balls on
+//! one empty sphere), and how an edge leaves one.
+//!
+//! Under the symbolic perturbation of the radii (`perturbation.rs`) such a sphere stands for
+//! several vertices at one point, joined by edges of length zero. The tracer finds them as it
+//! finds any vertex: each edge from one of them either ends at another within the tie or leaves
+//! it, and the perturbation says which. The floating-point search cannot: every tied ball touches
+//! the edge at its start, where rounding puts its touch just ahead or just behind at random.
+
+use super::{degenerate, omit, Tracer};
+use crate::ball::Ball;
+use crate::error::Error;
+use crate::tangent::Solution;
+use crate::predicates;
+use glam::DVec4;
+use std::cmp::Ordering;
+
+/// How the edge of a tied vertex's balls but one leaves the vertex.
+pub(super) enum TieExit {
+    /// The edge ends within the tie, at the vertex of the gates and this ball.
+    EndsAt(u32),
+    /// It leaves the tie. The tied balls in `passed` lie just behind it, so only their other
+    /// touch can end it; those in `along` touch the whole edge (their events and the gates' are
+    /// dependent: equal balls on a circle around it), so that under the perturbation they stay
+    /// clear of all of it. Both are kept out of the search's own touches.
+    Leaves { passed: Vec<u32>, along: Vec<u32> },
+}
+
+impl Tracer<'_, '_> {
+    /// Records which of `near` (balls within the emptiness check's tolerance of new vertex
+    /// `id`'s sphere) touch it exactly, and refuses the vertex if one of them reaches into it
+    /// under the perturbation: the tie-breaking elsewhere should have chosen another vertex, and
+    /// this one would make the graph inconsistent.
+    pub(super) fn note_ties(&mut self, id: u32, near: &[u32]) -> Result<(), Error> {
+        let v = self.traced.vertices[id as usize];
+        let own = v.balls.map(|b| self.scene.ball(b));
+        let own = [&own[0], &own[1], &own[2], &own[3]];
+        let mut tied = Vec::new();
+        for &x in near {
+            let ball = self.scene.ball(x);
+            if predicates::side_of_tangent_sphere(own, v.sphere, &ball) != Some(Ordering::Equal) {
+                continue;
+            }
+            if predicates::perturbed_side_of_tangent_sphere(own, v.sphere, &ball) != Some(Ordering::Less) {
+                return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
+            }
+            tied.push(x);
+        }
+        if !tied.is_empty() {
+            self.ties.insert(id, tied.into_boxed_slice());
+        }
+        Ok(())
+    }
+
+    /// The vertex a walk, a probe or a far sphere came upon, where tracing a component starts:
+    /// when other balls touch its sphere exactly, a vertex of the tie under the perturbation
+    /// (the search that found this one broke the tie by floating point, and any vertex of the
+    /// component will do to start from).
+    pub(super) fn entry_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: Solution) -> Result<(u32, bool), Error> {
+        let at = solution.roots[(solution.label_of(y) as usize).min(solution.roots.len() - 1)];
+        let (empty, near) = super::vertex_emptiness(self.scene, &balls, at, self.extent);
+        if !empty || near.is_empty() {
+            return self.vertex_from(balls, y, solution);
+        }
+        let own = balls.map(|b| self.scene.ball(b));
+        let label = solution.label_of(y);
+        let tied = |x: &u32| {
+            let own = [&own[0], &own[1], &own[2], &own[3]];
+            predicates::side_of_tangent_sphere(own, label, &self.scene.ball(*x)) == Some(Ordering::Equal)
+        };
+        let mut tie: Vec<u32> = near.iter().copied().filter(tied).chain(balls).collect();
+        tie.sort_unstable();
+        match self.vertex_of_tie(&tie, at) {
+            Some((quad, solution)) => self.vertex_from(quad, at, solution),
+            None => Err(degenerate("a tie with no vertex under the perturbation", &balls)),
+        }
+    }
+
+    /// The first quadruple of `tie` (balls all touching one sphere at `at` exactly) whose sphere
+    /// there no other ball of the tie reaches into under the perturbation. A scan of all
+    /// quadruples, made only where tracing starts.
+    fn vertex_of_tie(&self, tie: &[u32], at: DVec4) -> Option<([u32; 4], Solution)> {
+        let balls: Vec<Ball> = tie.iter().map(|&b| self.scene.ball(b)).collect();
+        let n = tie.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    for l in k + 1..n {
+                        let pick = [i, j, k, l];
+                        if let Some(found) = self.tie_vertex(tie, &balls, pick, at) {
+                            return Some(found);
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Whether the quadruple `pick` of the tie is a vertex there under the perturbation.
+    fn tie_vertex(&self, tie: &[u32], balls: &[Ball], pick: [usize; 4], at: DVec4) -> Option<([u32; 4], Solution)> {
+        let four = pick.map(|i| &balls[i]);
+        if predicates::events_are_dependent(four) != Some(false) {
+            return None;
+        }
+        let quad = pick.map(|i| tie[i]);
+        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        if solution.roots.is_empty() {
+            return None;
+        }
+        let label = solution.label_of(at);
+        let others = (0..balls.len()).filter(|i| !pick.contains(i));
+        let clear = |i: usize| {
+            predicates::side_of_tangent_sphere(four, label, &balls[i]) == Some(Ordering::Equal)
+                && predicates::perturbed_side_of_tangent_sphere(four, label, &balls[i]) == Some(Ordering::Less)
+        };
+        others.into_iter().all(clear).then_some((quad, solution))
+    }
+
+    /// How the edge in `slot` of vertex `v` leaves it, when v is tied; `None` when it is not.
+    pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
+        // Most inputs have no tie at all: then no hashing for every edge.
+        if self.ties.is_empty() {
+            return Ok(None);
+        }
+        let Some(tied) = self.ties.get(&v) else { return Ok(None) };
+        let rec = self.traced.vertices[v as usize];
+        let own = rec.balls.map(|b| self.scene.ball(b));
+        let own = [&own[0], &own[1], &own[2], &own[3]];
+        let gates = omit(rec.balls, slot).map(|b| self.scene.ball(b));
+        let (mut ahead, mut passed, mut along) = (Vec::new(), Vec::new(), Vec::new());
+        for &x in tied.iter() {
+            let ball = self.scene.ball(x);
+            if predicates::events_are_dependent([&gates[0], &gates[1], &gates[2], &ball]) == Some(true) {
+                along.push(x);
+                continue;
+            }
+            match predicates::tied_ball_ahead(own, rec.sphere, slot as usize, &ball) {
+                Some(Ordering::Greater) => ahead.push(x),
+                Some(Ordering::Less) => passed.push(x),
+                _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),
+            }
+        }
+        if ahead.is_empty() {
+            return Ok(Some(TieExit::Leaves { passed, along }));
+        }
+        let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
+        let mut first = ahead[0];
+        for &x in &ahead[1..] {
+            if self.enters_first(gates, first, x, at)? {
+                first = x;
+            }
+        }
+        Ok(Some(TieExit::EndsAt(first)))
+    }
+
+    /// Whether tied ball `x` is met before tied ball `best` along the edge of `gates`: whether it
+    /// reaches into the sphere of the gates and `best` at the tied point `at` under the
+    /// perturbation.
+    fn enters_first(&self, gates: [u32; 3], best: u32, x: u32, at: DVec4) -> Result<bool, Error> {
+        let mut quad = [gates[0], gates[1], gates[2], best];
+        quad.sort_unstable();
+        let events = quad.map(|b| self.scene.events[b as usize]);
+        let refused = || degenerate("the sphere of a tied vertex", &quad);
+        let solution = crate::tangent::solve(events, true).ok_or_else(refused)?;
+        if solution.roots.is_empty() {
+            return Err(refused());
+        }
+        let label = solution.label_of(at);
+        let balls = quad.map(|b| self.scene.ball(b));
+        let side = predicates::perturbed_side_of_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]], label, &self.scene.ball(x));
+        Ok(side.ok_or_else(refused)? == Ordering::Greater)
+    }
+}
