@@ -43,6 +43,13 @@ const FAR_ORIGIN_EXTENTS: f64 = 4.0;
 /// above the rounding of their evaluation (about 1e-15), far below the size of a grid cell.
 const SUPPORT_MARGIN: f64 = 1e-9;
 
+/// The exact sign of the form of the gates' trisector (`Greater`: an ellipse), from the balls
+/// their events hold exactly; `None` for collinear centres.
+fn exact_form(gates: [DVec4; 3]) -> Option<std::cmp::Ordering> {
+    let balls = gates.map(|e| crate::ball::Ball::new([e.x, e.y, e.z], -e.w));
+    crate::exact_trisector::plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
+}
+
 /// Where a ball touches the traced part of an edge: its parameter m (for a far frame, its height
 /// key; either way the larger comes first) and the touching event.
 #[derive(Clone, Copy, Debug)]
@@ -82,6 +89,7 @@ impl EdgeFrame {
         let tangent = tangent / a.abs().sqrt();
         let normal = n1 * (s / ell);
         let kappa = s * eta(normal, normal);
+        let kappa = predicates::certified_kappa(kappa, || exact_form(gates));
         kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None })
     }
 
@@ -239,8 +247,17 @@ impl EdgeFrame {
         }
         let u = y - self.origin;
         let alpha = eta(u, self.tangent) * eta(self.tangent, self.tangent);
-        let nn = eta(self.normal, self.normal);
-        let beta = if nn != 0.0 { eta(u, self.normal) / nn } else { alpha * alpha / 2.0 };
+        // u - αT = βN. The Minkowski projection η(u, N)/η(N, N) divides by about 1e-16 on a
+        // near parabola (κ ≈ 0: the plane of the edge is tangent to the light cone and N nearly
+        // null) and returned a point elsewhere on the conic; there a Euclidean projection takes
+        // its place. Elsewhere the Minkowski one is kept, as before (on the ill-conditioned
+        // frames of three near duplicates, κ ~ 1e15, neither is right, and the tracer's checks
+        // are tuned to what the Minkowski one gives).
+        let beta = if predicates::is_near_parabola(self.kappa) {
+            (u - alpha * self.tangent).dot(self.normal) / self.normal.length_squared()
+        } else {
+            eta(u, self.normal) / eta(self.normal, self.normal)
+        };
         let m = alpha / beta;
         if predicates::is_ahead(m, self.kappa) && predicates::is_future(y.w - e.w) {
             out.push(Touch { m, point: y });

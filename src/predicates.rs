@@ -250,6 +250,36 @@ pub fn tangent_leaves_start(rate: f64) -> bool {
     rate > 0.0
 }
 
+/// How close to zero κ of an edge frame must be for [`certified_kappa`] to ask the exact form:
+/// far above its rounding (a few units of 1e-16 on well-conditioned frames), far below the κ
+/// of any conic that is not nearly a parabola.
+const NEAR_PARABOLA: f64 = 1e-9;
+
+/// Whether an edge frame's conic is a parabola or nearly one (|κ| below 1e-9): its plane is
+/// nearly tangent to the light cone, and η-projections onto its nearly null normal lose their
+/// digits.
+#[inline]
+pub fn is_near_parabola(kappa: f64) -> bool {
+    kappa.abs() < NEAR_PARABOLA
+}
+
+/// κ of an edge frame (α² + κβ² = 2β) with its sign made exact where rounding could have set
+/// it: within 1e-9 of zero, `exact_form` (the sign of the form of the gates' trisector, exact on
+/// the input doubles: `Greater` for an ellipse) decides, an exact parabola getting κ = 0 and a
+/// wrong sign the smallest κ of the right one. Whether the edge closes or runs to infinity
+/// hangs on that sign: a near parabola read as an ellipse walked on through infinity.
+pub fn certified_kappa(kappa: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
+    if !is_near_parabola(kappa) {
+        return kappa;
+    }
+    match exact_form() {
+        Some(Ordering::Equal) => 0.0,
+        Some(Ordering::Greater) if kappa <= 0.0 => f64::MIN_POSITIVE,
+        Some(Ordering::Less) if kappa >= 0.0 => -f64::MIN_POSITIVE,
+        _ => kappa,
+    }
+}
+
 /// Whether a conic in the edge frame is closed (an ellipse or circle): κ > 0.
 #[inline]
 pub fn is_closed_conic(kappa: f64) -> bool {
