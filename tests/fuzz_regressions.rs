@@ -30,6 +30,18 @@ fn builds_valid_or_degenerate(balls: &[Ball], grid_cell: f64) {
     }
 }
 
+/// Builds and must succeed: for cases that were refused as degenerate before a fix.
+fn builds_valid(balls: &[Ball]) {
+    match Diagram::build(balls, &Options::default()) {
+        Ok(d) => {
+            if let Err(m) = evd::check::check(&d) {
+                panic!("checker: {} violation(s):\n  {}\nballs: {}", m.len(), m.join("\n  "), format_balls(balls));
+            }
+        }
+        Err(e) => panic!("build failed: {e}\nballs: {}", format_balls(balls)),
+    }
+}
+
 fn scaled(balls: &[Ball], s: f64) -> Vec<Ball> {
     balls.iter().map(|b| Ball::new(b.center.map(|c| c * s), b.radius * s)).collect()
 }
@@ -438,4 +450,97 @@ fn grid05_three_balls_hyperbola_recorded_as_closed() {
         Ball::new([0.0, -4.0, 3.0], 1.0),
     ];
     builds_valid_or_degenerate(&balls, 0.0);
+}
+
+
+#[test]
+fn grid05_touch_at_an_asymptote_is_no_vertex() {
+    // Kind Grid05, random input 1038 of session 6 (33 balls). Edges met a ball at their conic's
+    // asymptote: the ball and the gates have a common tangent plane, so their quadratic has a
+    // root at infinity, rounded a hair ahead to 8e16 out, and the one finite sphere the solver
+    // then gave was elsewhere, with six balls reaching into it: Degenerate, "a traced vertex
+    // that is not empty". Such a touch is now refuted (predicates::sphere_confirms_touch).
+    let balls = [
+        Ball::new([3.0, -4.0, -3.0], 0.5),
+        Ball::new([4.0, -1.5, 0.5], 0.0),
+        Ball::new([4.0, -4.0, 1.5], 0.5),
+        Ball::new([0.0, -1.0, 0.0], 2.0),
+        Ball::new([1.0, -2.5, 0.0], 2.0),
+        Ball::new([-4.0, -1.5, 1.0], 1.0),
+        Ball::new([1.5, -3.5, -4.0], 0.5),
+        Ball::new([-4.0, 2.0, 2.0], 1.0),
+        Ball::new([-1.5, 3.0, -3.5], 1.0),
+        Ball::new([0.5, 1.0, 0.5], 1.5),
+        Ball::new([1.0, 2.0, 2.0], 1.5),
+        Ball::new([0.5, 0.5, 0.0], 0.5),
+        Ball::new([3.0, 2.5, -3.5], 1.0),
+        Ball::new([-1.0, 4.0, 2.0], 0.0),
+        Ball::new([0.5, -2.5, -0.5], 1.0),
+        Ball::new([0.0, 4.0, 4.0], 2.0),
+        Ball::new([0.0, -1.5, -4.0], 2.0),
+        Ball::new([1.5, -3.0, 2.0], 0.0),
+        Ball::new([-3.0, -2.0, 0.0], 2.0),
+        Ball::new([0.0, 0.0, -0.5], 0.0),
+        Ball::new([1.5, -2.0, 0.0], 0.5),
+        Ball::new([-3.0, 0.5, -2.0], 0.5),
+        Ball::new([3.0, 3.0, 3.5], 0.0),
+        Ball::new([-4.0, -3.5, 1.0], 1.0),
+        Ball::new([2.5, -3.5, -1.0], 1.0),
+        Ball::new([-3.5, 0.0, -0.5], 1.0),
+        Ball::new([1.0, -1.0, -2.0], 2.0),
+        Ball::new([0.0, -2.5, 4.0], 0.0),
+        Ball::new([1.0, -2.0, 0.0], 0.0),
+        Ball::new([3.5, 0.5, 3.5], 1.5),
+        Ball::new([0.0, 2.5, 3.0], 1.5),
+        Ball::new([2.5, -1.5, 1.0], 1.0),
+        Ball::new([-4.0, -3.0, -0.5], 1.5),
+    ];
+    builds_valid(&balls);
+}
+
+#[test]
+fn grid05_twin_on_a_near_parabola() {
+    // Kind Grid05, random input 3912 of session 6 (14 balls). The start ball's twin sphere was
+    // given the parameter of another point of the edge: kappa was 2e-16 and eta(N, N) the
+    // divisor. Degenerate, "a traced vertex that is not empty"; near parabolas now project
+    // Euclidean-wise (EdgeFrame::touch_at).
+    let balls = [
+        Ball::new([2.5, 2.0, 0.0], 1.5),
+        Ball::new([-1.0, -0.5, -3.0], 1.0),
+        Ball::new([2.0, -0.5, -3.5], 2.0),
+        Ball::new([-3.5, 4.0, -3.0], 0.5),
+        Ball::new([1.5, -0.5, -3.0], 1.0),
+        Ball::new([4.0, -3.5, -2.0], 1.0),
+        Ball::new([-3.5, 0.0, -0.5], 1.0),
+        Ball::new([3.5, -3.0, 3.0], 1.5),
+        Ball::new([-1.5, -2.5, 3.0], 1.5),
+        Ball::new([-1.5, 2.0, -3.0], 0.5),
+        Ball::new([2.5, -2.5, -0.5], 2.0),
+        Ball::new([0.5, 2.5, 3.0], 2.0),
+        Ball::new([-2.0, 0.5, -3.5], 2.0),
+    ];
+    builds_valid(&balls);
+}
+
+#[test]
+fn grid05_exact_parabola_is_not_closed() {
+    // Kind Grid05, random input 1433 of session 6 (12 balls). An exact parabola came out as an
+    // ellipse (kappa +2e-16), and the search walked on through infinity to a sphere two balls
+    // reach into: Degenerate. kappa near zero now takes its sign from the exact form
+    // (predicates::certified_kappa).
+    let balls = [
+        Ball::new([-2.5, -2.5, 3.5], 0.0),
+        Ball::new([-1.5, 3.0, 0.0], 2.0),
+        Ball::new([2.0, -3.0, -0.5], 0.0),
+        Ball::new([3.0, 1.0, -3.5], 2.0),
+        Ball::new([-4.0, -3.5, -2.0], 1.0),
+        Ball::new([-2.0, 1.0, -1.5], 0.0),
+        Ball::new([-0.5, 0.5, -1.5], 1.0),
+        Ball::new([-4.0, 3.5, 2.0], 0.0),
+        Ball::new([2.5, 3.5, 2.5], 2.0),
+        Ball::new([-4.0, -2.0, -0.5], 0.5),
+        Ball::new([4.0, -1.0, 1.0], 1.5),
+        Ball::new([-1.0, -3.0, 3.0], 1.5),
+    ];
+    builds_valid(&balls);
 }
