@@ -238,6 +238,29 @@ pub(crate) fn three_events_are_collinear(balls: [&Ball; 3]) -> Option<bool> {
     Some((0..4).all(|i| (i + 1..4).all(|j| minor(i, j).sign() == Ordering::Equal)))
 }
 
+/// The signs of λ in E_other = Σ λ_k E_k, Σ λ_k = 1, over three balls' events, when other's
+/// event lies in their affine plane; `None` when it does not, when the three are collinear, or
+/// for non-finite input. With D_k = E_k - E_0 and X = E_other - E_0, X = λ_1 D_1 + λ_2 D_2 is
+/// solved by Cramer's rule on two coordinates whose 2x2 minor is not zero.
+pub(crate) fn affine_coordinate_signs(balls: [&Ball; 3], other: &Ball) -> Option<[Ordering; 3]> {
+    let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+    let x = sub(&event(other)?, &e[0]);
+    let (d1, d2) = (sub(&e[1], &e[0]), sub(&e[2], &e[0]));
+    let minor = |u: &Event, v: &Event, i: usize, j: usize| u[i].mul(&v[j]).sub(&u[j].mul(&v[i]));
+    // Dependent: every 3x3 minor of [D_1; D_2; X] is zero.
+    let rows = [d1.clone(), d2.clone(), x.clone()];
+    if (0..4).any(|k| det3(without(&rows, k)).sign() != Ordering::Equal) {
+        return None;
+    }
+    let (i, j) = (0..4).flat_map(|i| (i + 1..4).map(move |j| (i, j))).find(|&(i, j)| minor(&d1, &d2, i, j).sign() != Ordering::Equal)?;
+    let det = minor(&d1, &d2, i, j);
+    let l1 = minor(&x, &d2, i, j);
+    let l2 = minor(&d1, &x, i, j);
+    let l0 = det.sub(&l1).sub(&l2);
+    let s = det.sign();
+    Some([times(l0.sign(), s), times(l1.sign(), s), times(l2.sign(), s)])
+}
+
 /// The Euclidean product of two events' coordinates.
 fn dot(a: &Event, b: &Event) -> Dyadic {
     (1..4).fold(a[0].mul(&b[0]), |s, k| s.add(&a[k].mul(&b[k])))

@@ -87,6 +87,29 @@ pub(crate) fn tied_ball_ahead(balls: [&Ball; 4], label: u32, start: usize, other
     Some(crate::exact_sphere::times(sphere.replaced_determinant_sign(Some(start), other)?, own).reverse())
 }
 
+/// [`perturbed_side`] for a ball tied with three gates along their whole edge: its event an
+/// affine combination E_x = Σ λ_k E_k of theirs (Σ λ_k = 1; equal balls with cocircular
+/// centres). Then E_x - y = Σ λ_k (E_k - y) at every sphere y of the edge, so the directions
+/// obey [u_x, 1] = Σ λ'_k [u_k, 1] with λ'_k positive multiples of λ_k, and the perturbed gap
+/// has the sign of -w_x + Σ λ_k w_k everywhere on the edge: `Greater` when the ball reaches into
+/// the edge's spheres (the edge does not exist), `Less` when it is clear. `None` when the
+/// events are not so dependent, or the gates' own are.
+pub(crate) fn perturbed_side_along(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
+    let signs = crate::exact_sphere::affine_coordinate_signs(gates, other)?;
+    let mut order: Vec<Option<usize>> = (0..3).map(Some).chain([None]).collect();
+    let ball_of = |k: Option<usize>| k.map_or(other, |k| gates[k]);
+    order.sort_by(|&a, &b| priority(ball_of(a), ball_of(b)));
+    for slot in order {
+        let Some(k) = slot else { return Some(Ordering::Greater) };
+        match signs[k] {
+            Ordering::Greater => return Some(Ordering::Less),
+            Ordering::Less => return Some(Ordering::Greater),
+            Ordering::Equal => {}
+        }
+    }
+    unreachable!("the order holds `other` itself")
+}
+
 #[cfg(test)]
 #[path = "perturbation_tests.rs"]
 mod tests;

@@ -81,6 +81,14 @@ pub fn tied_ball_ahead(balls: [&Ball; 4], sphere: u32, start: usize, other: &Bal
     crate::perturbation::tied_ball_ahead(balls, sphere, start, other)
 }
 
+/// Under the perturbation, whether a ball tied with three gates along their whole edge (its
+/// event in the affine plane of theirs: equal balls with cocircular centres) reaches into the
+/// edge's spheres (`Greater`: there is no such edge) or stays clear (`Less`). `None` when the
+/// ball is not tied so.
+pub fn perturbed_side_along(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
+    crate::perturbation::perturbed_side_along(gates, other)
+}
+
 /// Whether the events of four balls are dependent, decided exactly: their tangent spheres are
 /// none or infinitely many (four equal balls with coplanar centres, whose trisectors coincide).
 pub fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {

@@ -316,7 +316,26 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// (`exact_trisector.rs`): every branch of a trisector crosses that plane, so one without a
     /// valid point there is no edge, however the floating-point walk came upon it (nearly
     /// internally tangent copies of one ball do that); the form's sign says closed or not.
+    /// Equal balls around one line tie along all of it: under the perturbation some of their
+    /// triples keep an edge there (`ties.rs`), and all of those are recorded at once.
     fn record_vertexless(&mut self, gates: [u32; 3], closed: bool) {
+        if let Some((false, _)) = self.exact_shape(gates) {
+            return;
+        }
+        let along = self.tied_along(gates);
+        if !along.is_empty() {
+            let mut tie: Vec<u32> = along.into_iter().chain(gates).collect();
+            tie.sort_unstable();
+            for triple in self.edges_of_line_tie(&tie) {
+                self.record_one_vertexless(triple, false);
+            }
+            return;
+        }
+        self.record_one_vertexless(gates, closed);
+    }
+
+    /// [`Tracer::record_vertexless`] for gates no other ball is tied with along their edge.
+    fn record_one_vertexless(&mut self, gates: [u32; 3], closed: bool) {
         let closed = match self.exact_shape(gates) {
             Some((false, _)) => return,
             Some((true, exactly_closed)) => exactly_closed,
@@ -553,7 +572,7 @@ fn event_of(v: &Vertex) -> DVec4 {
 /// (1e-8 of the scene extent plus the radius).
 /// Whether no ball reaches into a vertex's sphere beyond rounding, and the balls within that
 /// tolerance of it, which may touch it exactly.
-fn vertex_emptiness(scene: &Scene, own: &[u32; 4], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
+fn vertex_emptiness(scene: &Scene, own: &[u32], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
     emptiness_and_near_touches(scene, own, y, 1e-8 * (extent + y.w.abs()))
 }
 

@@ -739,6 +739,32 @@ fn cube_corners_are_one_tied_sphere_split_into_six_vertices() {
     assert!(diagonals.iter().all(|&a| a.abs() < 1e-9), "{diagonals:?}");
 }
 
+/// Equal balls with centres on one circle in a plane (integer points at distance 5 from the
+/// origin): all tie along the circle's axis. Under the tie rule the axis carries one Line edge
+/// per triangle of a triangulation of the polygon (n - 2), and the faces are its sides and
+/// diagonals (2n - 3), whichever order the balls come in.
+#[test]
+fn equal_balls_on_a_circle_give_a_triangulation_of_lines() {
+    let points = [[5.0, 0.0], [4.0, 3.0], [0.0, 5.0], [-3.0, 4.0], [-5.0, 0.0], [0.0, -5.0], [3.0, -4.0]];
+    for n in 4..=points.len() {
+        let balls: Vec<Ball> = points[..n].iter().map(|p| Ball::new([p[0], p[1], 0.0], 1.0)).collect();
+        let d = build(&balls);
+        assert_eq!(d.vertices().len(), 0, "{n} balls");
+        assert!(d.edges().iter().all(|e| e.kind == EdgeKind::Line), "{n} balls");
+        assert_eq!((d.edges().len(), d.faces().len()), (n - 2, 2 * n - 3), "{n} balls");
+        let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+        let r = build(&reversed);
+        let relabel = |g: [u32; 3]| {
+            let mut g = g.map(|i| (n - 1) as u32 - i);
+            g.sort_unstable();
+            g
+        };
+        let a: BTreeSet<[u32; 3]> = d.edges().iter().map(|e| e.gates).collect();
+        let b: BTreeSet<[u32; 3]> = r.edges().iter().map(|e| relabel(e.gates)).collect();
+        assert_eq!(a, b, "{n} balls: the reversed input gives other edges");
+    }
+}
+
 /// Moves every centre by up to `amount` in each coordinate (deterministic).
 fn jitter(balls: &mut [Ball], seed: u64, amount: f64) {
     let mut rng = Rng::new(seed);

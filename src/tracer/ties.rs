@@ -10,6 +10,7 @@
 use super::{degenerate, omit, Tracer};
 use crate::ball::Ball;
 use crate::error::Error;
+use crate::far::in_plane_tangent_spheres;
 use crate::tangent::Solution;
 use crate::predicates;
 use glam::DVec4;
@@ -115,6 +116,45 @@ impl Tracer<'_, '_> {
                 && predicates::perturbed_side_of_tangent_sphere(four, label, &balls[i]) == Some(Ordering::Less)
         };
         others.into_iter().all(clear).then_some((quad, solution))
+    }
+
+    /// The balls tied with `gates` along their whole edge (their events in the affine plane of
+    /// the gates': equal balls around one line), ascending. They touch the sphere where the
+    /// trisector crosses the centres' plane; those within the emptiness tolerance are asked.
+    pub(super) fn tied_along(&self, gates: [u32; 3]) -> Vec<u32> {
+        let ev = gates.map(|g| self.scene.events[g as usize]);
+        let balls = gates.map(|g| self.scene.ball(g));
+        let gates_balls = [&balls[0], &balls[1], &balls[2]];
+        let mut along: Vec<u32> = Vec::new();
+        for y in in_plane_tangent_spheres(ev) {
+            let (_, near) = super::vertex_emptiness(self.scene, &gates, y, self.extent);
+            along.extend(near.into_iter().filter(|&x| predicates::perturbed_side_along(gates_balls, &self.scene.ball(x)).is_some()));
+        }
+        along.sort_unstable();
+        along.dedup();
+        along
+    }
+
+    /// The triples of `tie` (balls all tied along one edge) that keep an edge there under the
+    /// perturbation: every other ball of the tie clear of it. For equal balls around a line,
+    /// the triangles of a triangulation of the polygon of their centres.
+    pub(super) fn edges_of_line_tie(&self, tie: &[u32]) -> Vec<[u32; 3]> {
+        let balls: Vec<Ball> = tie.iter().map(|&b| self.scene.ball(b)).collect();
+        let n = tie.len();
+        let mut out = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    let three = [&balls[i], &balls[j], &balls[k]];
+                    let others = (0..n).filter(|&l| l != i && l != j && l != k);
+                    let clear = |l: usize| predicates::perturbed_side_along(three, &balls[l]) == Some(Ordering::Less);
+                    if others.into_iter().all(clear) {
+                        out.push([tie[i], tie[j], tie[k]]);
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// How the edge in `slot` of vertex `v` leaves it, when v is tied; `None` when it is not.
