@@ -148,7 +148,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
         if let Some(mut frame) = EdgeFrame::new([ea, eb, mirror], y) {
             any_frame = true;
             for _ in 0..2 {
-                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, &[]) {
+                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
                     return Ok(Some((hit.ball, hit.touch.point)));
                 }
                 frame.reverse();
@@ -161,7 +161,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
         let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };
         any_frame = true;
         for _ in 0..2 {
-            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, &[]) {
+            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
                 return Ok(Some((hit.ball, hit.touch.point)));
             }
             frame.reverse();

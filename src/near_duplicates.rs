@@ -88,6 +88,11 @@ impl NearDuplicates {
         kept
     }
 
+    /// Whether any of `balls` has a twin among them.
+    pub fn any_twins_among(&self, balls: &[u32]) -> bool {
+        !self.partners.is_empty() && balls.iter().any(|&j| self.twins(j).iter().any(|k| balls.contains(k)))
+    }
+
     fn twins(&self, j: u32) -> &[u32] {
         self.partners.get(&j).map_or(&[], Vec::as_slice)
     }

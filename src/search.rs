@@ -82,6 +82,18 @@ impl Scene {
     }
 }
 
+/// Touches the search passes over besides those of excluded balls.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct PassOver<'a> {
+    /// Balls that touch the origin's sphere exactly but were passed there (`tracer/ties.rs`):
+    /// only their other touch counts. They must be excluded too.
+    pub passed: &'a [u32],
+    /// Touches the solver refuted, by ball and parameter (the same computation gives the same
+    /// parameter again): a touch at a conic's asymptote, where the ball's other touch may
+    /// still end the edge.
+    pub touches: &'a [(u32, f64)],
+}
+
 /// No ball: what pads the excluded balls and stands for a missing start ball.
 const NO_BALL: u32 = u32::MAX;
 
@@ -103,6 +115,8 @@ struct FirstTouch<'a> {
     exclude4: [u32; 4],
     exclude_rest: &'a [u32],
     start: Option<(u32, DVec4)>,
+    /// Refuted touches, passed over.
+    refuted: &'a [(u32, f64)],
     /// The start ball, or `NO_BALL`.
     start_ball: u32,
     best: Option<Hit>,
@@ -243,6 +257,9 @@ impl FirstTouch<'_> {
     #[inline(never)]
     fn consider_touches(&mut self, ball: u32) {
         for t in &self.buf {
+            if !self.refuted.is_empty() && self.refuted.contains(&(ball, t.m)) {
+                continue;
+            }
             let better = match &self.best {
                 None => true,
                 Some(b) => {
@@ -289,17 +306,15 @@ impl FirstTouch<'_> {
 /// Searches the grid for the ball that touches the edge first ahead of the frame's origin, whose
 /// sphere centre is `origin`. `exclude` holds the gate balls; `start`, when given, is the fourth
 /// ball of the start vertex with its other touching point (the start vertex's twin sphere),
-/// a candidate too. `passed` are balls that touch the origin's sphere exactly but were passed
-/// there (`tracer/ties.rs`): only their other touch counts; they must be in `exclude` too.
-/// `None`: no ball touches the traced part, so it runs to infinity (or, on a closed conic,
-/// around without a vertex).
+/// a candidate too; `pass_over` what else is passed over. `None`: no ball touches the traced
+/// part, so it runs to infinity (or, on a closed conic, around without a vertex).
 pub(crate) fn first_touch(
     scene: &Scene,
     frame: &EdgeFrame,
     origin: DVec3,
     exclude: &[u32],
     start: Option<(u32, DVec4)>,
-    passed: &[u32],
+    pass_over: PassOver,
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates.
     let near = if frame.is_far() { frame.gate_centroid() } else { origin };
@@ -311,6 +326,7 @@ pub(crate) fn first_touch(
         exclude4: std::array::from_fn(|k| exclude.get(k).or(exclude.first()).copied().unwrap_or(NO_BALL)),
         exclude_rest: exclude.get(4..).unwrap_or(&[]),
         start,
+        refuted: pass_over.touches,
         start_ball: start.map_or(NO_BALL, |(s, _)| s),
         best: None,
         not_before: f64::NEG_INFINITY,
@@ -319,7 +335,7 @@ pub(crate) fn first_touch(
         buf: SPARE_TOUCHES.take(),
         centres_within: None,
     };
-    for &ball in passed {
+    for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
     if frame.is_far() {
@@ -395,9 +411,10 @@ pub(crate) enum EndVertex {
 /// with a single tangent sphere, whose solve is then skipped.
 ///
 /// A touch is confirmed by a tangent sphere of the four balls at its point. One that has none
-/// there is refuted: four dependent events, or four balls with a common tangent plane, whose
-/// quadratic has a root at infinity — met at the conic's asymptote, where rounding puts the
-/// touch a hair ahead, 10¹⁶ out, while the one finite sphere the solver finds is elsewhere.
+/// there is refuted: four dependent events (the ball is excluded), or four balls with a common
+/// tangent plane, whose quadratic has a root at infinity — met at the conic's asymptote, where
+/// rounding puts the touch a hair ahead, 10¹⁶ out, while the one finite sphere the solver
+/// finds is elsewhere (that touch is passed over; the ball's other one may end the edge).
 pub(crate) fn confirmed_end(
     scene: &Scene,
     frame: &EdgeFrame,
@@ -407,9 +424,14 @@ pub(crate) fn confirmed_end(
     (start, passed): (Option<(u32, DVec4)>, &[u32]),
     known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
-    let mut refuted = 0;
+    let (mut refuted, mut refuted_touches) = (0, Vec::new());
     while refuted < 8 {
-        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, passed) else { return Ok(None) };
+        let pass_over = PassOver { passed, touches: &refuted_touches };
+        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else {
+            if std::env::var("EVD_DEBUG").is_ok() { eprintln!("  confirmed_end {:?}: no touch, exclude {:?} refuted {:?}", gates.map(|g| scene.ball(g)), exclude, refuted_touches); }
+            return Ok(None)
+        };
+        if std::env::var("EVD_DEBUG").is_ok() { eprintln!("  confirmed_end {:?}: hit {:?} at {:?} m {}", gates.map(|g| scene.ball(g)), scene.ball(hit.ball), hit.touch.point, hit.touch.m); }
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
         let confirms = |root: DVec4| {
@@ -420,7 +442,7 @@ pub(crate) fn confirmed_end(
             if confirms(at) {
                 return Ok(Some((hit, quad, EndVertex::Known(id))));
             }
-            exclude.push(hit.ball);
+            refuted_touches.push((hit.ball, hit.touch.m));
             refuted += 1;
             continue;
         }
@@ -428,6 +450,11 @@ pub(crate) fn confirmed_end(
         match crate::tangent::solve(events, true) {
             Some(solution) if solution.roots.iter().any(|&r| confirms(r)) => {
                 return Ok(Some((hit, quad, EndVertex::Solved(solution))));
+            }
+            // A touch at infinity: the ball's other touch can still end the edge.
+            Some(solution) if !solution.roots.is_empty() => {
+                refuted_touches.push((hit.ball, hit.touch.m));
+                refuted += 1;
             }
             _ => {
                 exclude.push(hit.ball);

@@ -323,9 +323,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
             return;
         }
         let along = self.tied_along(gates);
-        if !along.is_empty() {
-            let mut tie: Vec<u32> = along.into_iter().chain(gates).collect();
-            tie.sort_unstable();
+        let mut tie: Vec<u32> = along.into_iter().chain(gates).collect();
+        tie.sort_unstable();
+        // Copies moved along one axis are dependent too, but theirs is not the geometry of balls
+        // around a line: the near-duplicate handling stays in charge of them.
+        if tie.len() > 3 && !self.scene.near.any_twins_among(&tie) {
             for triple in self.edges_of_line_tie(&tie) {
                 self.record_one_vertexless(triple, false);
             }

@@ -544,3 +544,75 @@ fn grid05_exact_parabola_is_not_closed() {
     ];
     builds_valid(&balls);
 }
+
+#[test]
+#[ignore = "checker failure, see the comment"]
+fn grid05_line_blocked_on_its_other_branch_by_a_ball_tangent_at_infinity() {
+    // Kind Grid05, random input r01542 of session 6, minimized from 32 balls to 4. Refused as
+    // degenerate at the session start; since this version it builds, and the checker says
+    // edge 0 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer at its
+    // point [-2.38, -4.41, -55.38]. The four balls have a common tangent plane (their
+    // quadratic's second root is at infinity, the finite one on the past cone), so ball 3
+    // meets the trisector nowhere; it is closer on the whole of one part of it, and a Line
+    // edge does not say which part it is. Not fixed: the output model would need it.
+    let balls = [
+        Ball::new([3.5, 2.0, -2.5], 1.5),
+        Ball::new([-0.5, 4.0, -3.5], 0.5),
+        Ball::new([0.0, 4.0, -2.0], 2.0),
+        Ball::new([2.0, -1.5, -4.0], 0.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "checker failure, see the comment"]
+fn grid05_vertex_a_ball_reaches_into_exactly() {
+    // Kind Grid05, random input r02122 of session 6, minimized from 39 balls to 6. Refused as
+    // degenerate at the session start; now: vertex 3 [0, 2, 3, 4] sphere 0: ball 1 reaches into
+    // the exact sphere (float slack 0, checker tolerance 4e9 ulps). Not found yet which search
+    // made it.
+    let balls = [
+        Ball::new([4.0, -4.0, -3.0], 1.0),
+        Ball::new([-2.0, -2.0, -1.5], 0.0),
+        Ball::new([-2.5, -1.0, -3.5], 0.5),
+        Ball::new([-3.0, 1.0, -3.0], 2.0),
+        Ball::new([-3.0, -4.0, -1.0], 0.0),
+        Ball::new([0.5, 3.5, 2.0], 2.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "checker failure, see the comment"]
+fn grid05_line_that_a_ball_reaches_near_the_balls() {
+    // Kind Grid05, random input r03588 of session 6, minimized from 48 balls to 6. Refused as
+    // degenerate at the session start; now: edge 18 [1, 2, 4] Line: vertex-less, so the whole
+    // trisector, but ball 5 is closer at its point [5.11, -1.92, 1.88] (by 0.62). Not found
+    // yet which walk recorded it.
+    let balls = [
+        Ball::new([0.0, 2.0, 4.0], 1.0),
+        Ball::new([2.0, -0.5, 3.0], 1.0),
+        Ball::new([1.5, -3.5, 3.0], 1.5),
+        Ball::new([3.5, -1.5, 4.0], 0.0),
+        Ball::new([4.0, 2.5, 2.5], 2.0),
+        Ball::new([2.5, -0.5, 2.0], 1.0),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}
+
+#[test]
+#[ignore = "checker failure, see the comment"]
+fn near_duplicate_triple_edgeless_face_after_twin_parameter_change() {
+    // Kind NearDuplicates, random input r03181 of session 6, minimized to 4 balls: three copies
+    // of one ball 1e-12 apart and a fourth ball. It passed at the session start and fails since
+    // the twin parameter of near parabolas is projected Euclidean-wise (EdgeFrame::touch_at):
+    // face 0 [0, 1]: edge-less, so the whole bisector sheet, but ball 3 is closer. Clusters of
+    // three copies are the known weak spot (README, Limitations).
+    let balls = [
+        Ball::new([-1.3669704858297473, -4.709636929617941, -3.5502876468629196], 0.35921674533289544),
+        Ball::new([-1.3669704858287473, -4.709636929617941, -3.5502876468629196], 0.3592167453318954),
+        Ball::new([-1.3669704858267473, -4.709636929617941, -3.5502876468629196], 0.3592167453308954),
+        Ball::new([0.3371491584081978, -3.8679881030037677, -0.5654664628771213], 0.8247087297100488),
+    ];
+    builds_valid_or_degenerate(&balls, 0.0);
+}

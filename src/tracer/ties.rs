@@ -29,9 +29,9 @@ pub(super) enum TieExit {
 
 impl Tracer<'_, '_> {
     /// Records which of `near` (balls within the emptiness check's tolerance of new vertex
-    /// `id`'s sphere) touch it exactly, and refuses the vertex if one of them reaches into it
-    /// under the perturbation: the tie-breaking elsewhere should have chosen another vertex, and
-    /// this one would make the graph inconsistent.
+    /// `id`'s sphere) touch it exactly, and refuses the vertex if one of them reaches into it,
+    /// exactly or under the perturbation: the search or the tie-breaking should have chosen
+    /// another vertex, and this one would make the graph inconsistent.
     pub(super) fn note_ties(&mut self, id: u32, near: &[u32]) -> Result<(), Error> {
         let v = self.traced.vertices[id as usize];
         let own = v.balls.map(|b| self.scene.ball(b));
@@ -39,8 +39,14 @@ impl Tracer<'_, '_> {
         let mut tied = Vec::new();
         for &x in near {
             let ball = self.scene.ball(x);
-            if predicates::side_of_tangent_sphere(own, v.sphere, &ball) != Some(Ordering::Equal) {
-                continue;
+            match predicates::side_of_tangent_sphere(own, v.sphere, &ball) {
+                Some(Ordering::Equal) => {}
+                // Within the floating-point tolerance but exactly inside: the search took a
+                // wrong turn below its resolution, and the vertex would corrupt the graph.
+                Some(Ordering::Greater) => {
+                    return Err(degenerate("a vertex a ball reaches into by less than rounding", &v.balls))
+                }
+                _ => continue,
             }
             if predicates::perturbed_side_of_tangent_sphere(own, v.sphere, &ball) != Some(Ordering::Less) {
                 return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
