@@ -71,11 +71,19 @@ fn extra_pairs(traced: &Traced, first_edge: usize) -> Vec<(u32, u32)> {
 /// its larger ones: a row is sorted as made, and only rows that got extra pairs are sorted and
 /// their repeats dropped.
 fn symmetric_rows(n: usize, larger: Flat, extra: &[(u32, u32)]) -> Flat {
-    let pairs = || {
-        let both_ways = (0..n as u32).flat_map(|a| larger.of(a as usize).iter().flat_map(move |&b| [(b, a), (a, b)]));
-        both_ways.chain(extra.iter().flat_map(|&(a, b)| [(a, b), (b, a)]))
+    let emit = |put: &mut dyn FnMut(u32, u32)| {
+        for a in 0..n as u32 {
+            for &b in larger.of(a as usize) {
+                put(b, a);
+                put(a, b);
+            }
+        }
+        for &(a, b) in extra {
+            put(a, b);
+            put(b, a);
+        }
     };
-    let Flat { start, mut items } = Flat::file(n, pairs);
+    let Flat { start, mut items } = Flat::file_from(n, emit);
     drop(larger);
     if extra.is_empty() {
         return Flat { start, items };

@@ -11,19 +11,25 @@ impl Flat {
     /// Files the `(key, item)` pairs that `pairs` yields (it is called twice: once to count,
     /// once to fill), for keys below `n`. Per key, items keep the order they were given in.
     pub fn file<I: Iterator<Item = (u32, u32)>>(n: usize, pairs: impl Fn() -> I) -> Flat {
+        Flat::file_from(n, |put| pairs().for_each(|(key, item)| put(key, item)))
+    }
+
+    /// [`Flat::file`] with the pairs handed to `put` by `emit` (called twice): for callers
+    /// whose pairs come from nested loops. Nested `flat_map`s over small arrays there made
+    /// valgrind report uninitialised reads in the iterator adapters' state (memcheck in the C
+    /// harness), which plain loops do not.
+    pub fn file_from(n: usize, emit: impl Fn(&mut dyn FnMut(u32, u32))) -> Flat {
         let mut start = vec![0u32; n + 1];
-        for (key, _) in pairs() {
-            start[key as usize + 1] += 1;
-        }
+        emit(&mut |key, _| start[key as usize + 1] += 1);
         for k in 0..n {
             start[k + 1] += start[k];
         }
         let mut fill = start.clone();
         let mut items = vec![0u32; start[n] as usize];
-        for (key, item) in pairs() {
+        emit(&mut |key, item| {
             items[fill[key as usize] as usize] = item;
             fill[key as usize] += 1;
-        }
+        });
         Flat { start, items }
     }
 
