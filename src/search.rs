@@ -427,11 +427,7 @@ pub(crate) fn confirmed_end(
     let (mut refuted, mut refuted_touches) = (0, Vec::new());
     while refuted < 8 {
         let pass_over = PassOver { passed, touches: &refuted_touches };
-        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else {
-            if std::env::var("EVD_DEBUG").is_ok() { eprintln!("  confirmed_end {:?}: no touch, exclude {:?} refuted {:?}", gates.map(|g| scene.ball(g)), exclude, refuted_touches); }
-            return Ok(None)
-        };
-        if std::env::var("EVD_DEBUG").is_ok() { eprintln!("  confirmed_end {:?}: hit {:?} at {:?} m {}", gates.map(|g| scene.ball(g)), scene.ball(hit.ball), hit.touch.point, hit.touch.m); }
+        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
         let confirms = |root: DVec4| {
