@@ -220,6 +220,13 @@ impl ExactSphere {
     }
 }
 
+/// Whether the quadratic of four balls' tangent spheres is exactly linear (a = η(n, n) = 0: the
+/// balls have a common tangent plane, and the second root is at infinity). `None` when the
+/// events are dependent or not finite.
+pub(crate) fn quadratic_is_linear(balls: [&Ball; 4]) -> Option<bool> {
+    Some(Line::new(balls)?.a.sign() == Ordering::Equal)
+}
+
 /// Whether four balls' events are dependent (the line of their tangent-sphere events is not
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {

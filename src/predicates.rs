@@ -89,6 +89,18 @@ pub fn perturbed_side_along(gates: [&Ball; 3], other: &Ball) -> Option<Ordering>
     crate::perturbation::perturbed_side_along(gates, other)
 }
 
+/// How far out, in scene extents, a confirmed tangent sphere must be for
+/// [`far_sphere_is_at_infinity`] to be asked: far vertices of nearly flat hull quadruples reach
+/// 10⁶ extents; a root at infinity rounds to 10¹⁵ and beyond.
+pub const FAR_ROOT_EXTENTS: f64 = 1e9;
+
+/// Whether a tangent sphere of four balls found very far out (beyond [`FAR_ROOT_EXTENTS`]) is a
+/// root at infinity that rounding made finite: their quadratic is exactly linear (a common
+/// tangent plane), decided on the input doubles. Such a sphere is no vertex.
+pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
+    crate::exact_sphere::quadratic_is_linear(balls) == Some(true)
+}
+
 /// Whether the events of four balls are dependent, decided exactly: their tangent spheres are
 /// none or infinitely many (four equal balls with coplanar centres, whose trisectors coincide).
 pub fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {

@@ -414,7 +414,9 @@ pub(crate) enum EndVertex {
 /// there is refuted: four dependent events (the ball is excluded), or four balls with a common
 /// tangent plane, whose quadratic has a root at infinity — met at the conic's asymptote, where
 /// rounding puts the touch a hair ahead, 10¹⁶ out, while the one finite sphere the solver
-/// finds is elsewhere (that touch is passed over; the ball's other one may end the edge).
+/// finds is elsewhere (that touch is passed over; the ball's other one may end the edge). A
+/// sphere the solver puts beyond 10⁹ extents is asked exactly whether it is that root at
+/// infinity.
 pub(crate) fn confirmed_end(
     scene: &Scene,
     frame: &EdgeFrame,
@@ -430,9 +432,14 @@ pub(crate) fn confirmed_end(
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
+        let at_infinity = || {
+            let balls = quad.map(|b| scene.ball(b));
+            predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]])
+        };
         let confirms = |root: DVec4| {
             let (touch, near) = (hit.touch.point, root.length() + scene.extent);
-            predicates::sphere_confirms_touch((touch - root).length(), touch.length(), near)
+            let far = root.length() > predicates::FAR_ROOT_EXTENTS * scene.extent;
+            predicates::sphere_confirms_touch((touch - root).length(), touch.length(), near) && !(far && at_infinity())
         };
         if let Some((id, at)) = known(quad) {
             if confirms(at) {

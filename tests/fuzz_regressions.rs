@@ -565,12 +565,12 @@ fn grid05_line_blocked_on_its_other_branch_by_a_ball_tangent_at_infinity() {
 }
 
 #[test]
-#[ignore = "checker failure, see the comment"]
-fn grid05_vertex_a_ball_reaches_into_exactly() {
+fn grid05_vertex_at_infinity_made_finite_by_rounding() {
     // Kind Grid05, random input r02122 of session 6, minimized from 39 balls to 6. Refused as
-    // degenerate at the session start; now: vertex 3 [0, 2, 3, 4] sphere 0: ball 1 reaches into
-    // the exact sphere (float slack 0, checker tolerance 4e9 ulps). Not found yet which search
-    // made it.
+    // degenerate at the session start; after the tie rule it built with vertex 3 [0, 2, 3, 4]
+    // sphere 0, 1e16 out: ball 1 reaches into the exact sphere. The four balls have a common
+    // tangent plane, so that root is at infinity; the solver's rounding made it finite.
+    // Spheres beyond 1e9 extents are now asked exactly (predicates::far_sphere_is_at_infinity).
     let balls = [
         Ball::new([4.0, -4.0, -3.0], 1.0),
         Ball::new([-2.0, -2.0, -1.5], 0.0),
@@ -587,8 +587,10 @@ fn grid05_vertex_a_ball_reaches_into_exactly() {
 fn grid05_line_that_a_ball_reaches_near_the_balls() {
     // Kind Grid05, random input r03588 of session 6, minimized from 48 balls to 6. Refused as
     // degenerate at the session start; now: edge 18 [1, 2, 4] Line: vertex-less, so the whole
-    // trisector, but ball 5 is closer at its point [5.11, -1.92, 1.88] (by 0.62). Not found
-    // yet which walk recorded it.
+    // trisector, but ball 5 is closer at its point [5.11, -1.92, 1.88] (by 0.62). The 8
+    // vertices are exactly those a brute force over all quadruples finds, none of them on
+    // (1, 2, 4): ball 5 is closer on a part of that trisector without meeting it, as in the
+    // case above, and which part the Line is, the output does not say.
     let balls = [
         Ball::new([0.0, 2.0, 4.0], 1.0),
         Ball::new([2.0, -0.5, 3.0], 1.0),
