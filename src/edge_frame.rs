@@ -89,7 +89,7 @@ impl EdgeFrame {
         let tangent = tangent / a.abs().sqrt();
         let normal = n1 * (s / ell);
         let kappa = s * eta(normal, normal);
-        let kappa = predicates::certified_kappa(kappa, || exact_form(gates));
+        let kappa = predicates::certified_conic_form(kappa, || exact_form(gates));
         kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None })
     }
 

@@ -246,8 +246,8 @@ pub(crate) fn three_events_are_collinear(balls: [&Ball; 3]) -> Option<bool> {
 }
 
 /// The signs of λ in E_other = Σ λ_k E_k, Σ λ_k = 1, over three balls' events, when other's
-/// event lies in their affine plane; `None` when it does not, when the three are collinear, or
-/// for non-finite input. With D_k = E_k - E_0 and X = E_other - E_0, X = λ_1 D_1 + λ_2 D_2 is
+/// event lies in their affine plane and it touches every sphere of their edge; `None` when it
+/// does not, when the three are collinear, or for non-finite input. With D_k = E_k - E_0 and X = E_other - E_0, X = λ_1 D_1 + λ_2 D_2 is
 /// solved by Cramer's rule on two coordinates whose 2x2 minor is not zero.
 pub(crate) fn affine_coordinate_signs(balls: [&Ball; 3], other: &Ball) -> Option<[Ordering; 3]> {
     let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
@@ -264,6 +264,19 @@ pub(crate) fn affine_coordinate_signs(balls: [&Ball; 3], other: &Ball) -> Option
     let l1 = minor(&x, &d2, i, j);
     let l2 = minor(&d1, &x, i, j);
     let l0 = det.sub(&l1).sub(&l2);
+    // Dependence alone is not a tie along the edge (equal balls with coplanar centres off the
+    // circle are dependent too). For y on the gates' edge, η(y − E_x, y − E_x) equals the
+    // constant −Σ_{i<j} λ_i λ_j η(E_i − E_j, E_i − E_j): `other` touches every sphere of the
+    // edge exactly when that is zero, here with each λ_i scaled by det.
+    let pair = |i: usize, j: usize| {
+        let d = sub(&e[i], &e[j]);
+        eta(&d, &d)
+    };
+    let l = [&l0, &l1, &l2];
+    let constant = l[0].mul(l[1]).mul(&pair(0, 1)).add(&l[0].mul(l[2]).mul(&pair(0, 2))).add(&l[1].mul(l[2]).mul(&pair(1, 2)));
+    if constant.sign() != Ordering::Equal {
+        return None;
+    }
     let s = det.sign();
     Some([times(l0.sign(), s), times(l1.sign(), s), times(l2.sign(), s)])
 }

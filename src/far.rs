@@ -5,6 +5,7 @@
 //! reach unbounded edges with no vertex and components that no walk from a ball found.
 
 use crate::grid::Visitor;
+use crate::predicates;
 use crate::minkowski::near_duplicates;
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
@@ -88,6 +89,13 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
     let x_t = solve([0, 1].map(|i| -(r[i] - r0)));
     // |x_c + t x_t|² = (t + r0)²
     let a = x_t.length_squared() - 1.0;
+    // An exact parabola has a = 0 and one in-plane point; rounding leaves a ~ 1e-16 and a second
+    // root 1e16 out that no edge has (there the far spheres' tolerance passes anything as
+    // empty). Near zero, the exact form of the trisector decides (`exact_trisector.rs`).
+    let a = predicates::certified_conic_form(a, || {
+        let balls = ev.map(|e| crate::ball::Ball::new([e.x, e.y, e.z], -e.w));
+        crate::exact_trisector::plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
+    });
     let b = 2.0 * (x_c.dot(x_t) - r0);
     let c = x_c.length_squared() - r0 * r0;
     let (roots, count) = crate::tangent::quadratic_roots(a, b, c, false);

@@ -88,6 +88,11 @@ impl NearDuplicates {
         kept
     }
 
+    /// Whether any of `balls` has a twin at all.
+    pub fn any_twinned(&self, balls: &[u32]) -> bool {
+        !self.partners.is_empty() && balls.iter().any(|&j| !self.twins(j).is_empty())
+    }
+
     /// Whether any of `balls` has a twin among them.
     pub fn any_twins_among(&self, balls: &[u32]) -> bool {
         !self.partners.is_empty() && balls.iter().any(|&j| self.twins(j).iter().any(|k| balls.contains(k)))

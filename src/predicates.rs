@@ -270,7 +270,7 @@ pub fn tangent_leaves_start(rate: f64) -> bool {
     rate > 0.0
 }
 
-/// How close to zero κ of an edge frame must be for [`certified_kappa`] to ask the exact form:
+/// How close to zero a form number must be for [`certified_conic_form`] to ask the exact form:
 /// far above its rounding (a few units of 1e-16 on well-conditioned frames), far below the κ
 /// of any conic that is not nearly a parabola.
 const NEAR_PARABOLA: f64 = 1e-9;
@@ -283,12 +283,14 @@ pub fn is_near_parabola(kappa: f64) -> bool {
     kappa.abs() < NEAR_PARABOLA
 }
 
-/// κ of an edge frame (α² + κβ² = 2β) with its sign made exact where rounding could have set
-/// it: within 1e-9 of zero, `exact_form` (the sign of the form of the gates' trisector, exact on
-/// the input doubles: `Greater` for an ellipse) decides, an exact parabola getting κ = 0 and a
-/// wrong sign the smallest κ of the right one. Whether the edge closes or runs to infinity
-/// hangs on that sign: a near parabola read as an ellipse walked on through infinity.
-pub fn certified_kappa(kappa: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
+/// A number whose sign is the form of a trisector's conic (κ of an edge frame, α² + κβ² = 2β;
+/// the leading coefficient of its in-plane quadratic), with that sign made exact where
+/// rounding could have set it: within 1e-9 of zero, `exact_form` (the sign of the form,
+/// exact on the input doubles: `Greater` for an ellipse) decides, an exact parabola getting 0
+/// and a wrong sign the smallest number of the right one. Whether an edge closes or runs to
+/// infinity hangs on that sign: a near parabola read as an ellipse walked on through
+/// infinity, and one read with a second in-plane root found a probe point 10¹⁶ out.
+pub fn certified_conic_form(kappa: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
     if !is_near_parabola(kappa) {
         return kappa;
     }

@@ -546,15 +546,13 @@ fn grid05_exact_parabola_is_not_closed() {
 }
 
 #[test]
-#[ignore = "checker failure, see the comment"]
-fn grid05_line_blocked_on_its_other_branch_by_a_ball_tangent_at_infinity() {
+fn grid05_walk_reached_a_line_that_a_ball_reaches() {
     // Kind Grid05, random input r01542 of session 6, minimized from 32 balls to 4. Refused as
-    // degenerate at the session start; since this version it builds, and the checker says
-    // edge 0 [0, 1, 2] Line: vertex-less, so the whole trisector, but ball 3 is closer at its
-    // point [-2.38, -4.41, -55.38]. The four balls have a common tangent plane (their
-    // quadratic's second root is at infinity, the finite one on the past cone), so ball 3
-    // meets the trisector nowhere; it is closer on the whole of one part of it, and a Line
-    // edge does not say which part it is. Not fixed: the output model would need it.
+    // degenerate at the session start; after the tie rule it built with edge 0 [0, 1, 2] Line:
+    // vertex-less, so the whole trisector, but ball 3 is closer at its point [-2.38, -4.41,
+    // -55.38]. A walk reached the trisector far out and missed ball 3 there (the four balls
+    // have a common tangent plane). A walk's vertex-less edge must now be empty where it
+    // crosses the centres' plane, or the build is refused as degenerate.
     let balls = [
         Ball::new([3.5, 2.0, -2.5], 1.5),
         Ball::new([-0.5, 4.0, -3.5], 0.5),
@@ -583,14 +581,14 @@ fn grid05_vertex_at_infinity_made_finite_by_rounding() {
 }
 
 #[test]
-#[ignore = "checker failure, see the comment"]
-fn grid05_line_that_a_ball_reaches_near_the_balls() {
+fn grid05_parabola_with_a_second_in_plane_point_at_infinity() {
     // Kind Grid05, random input r03588 of session 6, minimized from 48 balls to 6. Refused as
-    // degenerate at the session start; now: edge 18 [1, 2, 4] Line: vertex-less, so the whole
-    // trisector, but ball 5 is closer at its point [5.11, -1.92, 1.88] (by 0.62). The 8
-    // vertices are exactly those a brute force over all quadruples finds, none of them on
-    // (1, 2, 4): ball 5 is closer on a part of that trisector without meeting it, as in the
-    // case above, and which part the Line is, the output does not say.
+    // degenerate at the session start; after the tie rule it built with edge 18 [1, 2, 4] Line:
+    // vertex-less, so the whole trisector, but ball 5 is closer at its point [5.11, -1.92, 1.88]
+    // (by 0.62). The trisector is an exact parabola: in one order of its balls the in-plane
+    // quadratic's leading coefficient rounded to 1e-16 and gave a second probe point 3e16 out,
+    // where the tolerance passed the sphere as empty. That coefficient now takes its sign from
+    // the exact form (predicates::certified_conic_form).
     let balls = [
         Ball::new([0.0, 2.0, 4.0], 1.0),
         Ball::new([2.0, -0.5, 3.0], 1.0),
