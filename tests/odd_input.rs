@@ -739,6 +739,34 @@ fn cube_corners_are_one_tied_sphere_split_into_six_vertices() {
     assert!(diagonals.iter().all(|&a| a.abs() < 1e-9), "{diagonals:?}");
 }
 
+/// The 32 integer points at distance √27 from the origin ((±1, ±1, ±5) in every order and
+/// (±3, ±3, ±3)), as equal balls: one tied sphere of 32. Its vertices are the tetrahedra of a
+/// triangulation of their convex polytope, all at the origin; each of the 2n − 4 hull
+/// triangles is a ray, and each inner triangle, shared by two tetrahedra, a segment of length
+/// zero: 4 V = 2 S + R.
+#[test]
+fn thirty_two_balls_on_one_sphere_triangulate_it() {
+    let mut centres = Vec::new();
+    for x in -5i32..=5 {
+        for y in -5i32..=5 {
+            for z in -5i32..=5 {
+                if x * x + y * y + z * z == 27 {
+                    centres.push([x as f64, y as f64, z as f64]);
+                }
+            }
+        }
+    }
+    assert_eq!(centres.len(), 32);
+    let balls: Vec<Ball> = centres.iter().map(|&c| Ball::new(c, 1.0)).collect();
+    let d = build(&balls);
+    let count = |kind: EdgeKind| d.edges().iter().filter(|e| e.kind == kind).count();
+    let (v, s, r) = (d.vertices().len(), count(EdgeKind::Segment), count(EdgeKind::Ray));
+    assert_eq!(r, 2 * 32 - 4);
+    assert_eq!(4 * v, 2 * s + r, "{v} vertices, {s} segments, {r} rays");
+    assert!(d.vertices().iter().all(|x| x.center.iter().all(|c| c.abs() < 1e-12)));
+    assert_eq!(d.edges().len(), s + r);
+}
+
 /// Equal balls with centres on one circle in a plane (integer points at distance 5 from the
 /// origin): all tie along the circle's axis. Under the tie rule the axis carries one Line edge
 /// per triangle of a triangulation of the polygon (n - 2), and the faces are its sides and
