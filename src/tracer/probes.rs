@@ -1,0 +1,145 @@
+//! The vertex-less parts of the diagram: trisectors of neighbour triples probed where they
+//! cross the plane of their centres (closed conics around a small ball, lines), and the
+//! records of vertex-less edges, whose existence and closedness are decided exactly.
+
+use super::{sorted3, triangles, Tracer};
+use crate::discovery::first_along;
+use crate::edge_frame::EdgeFrame;
+use crate::error::Error;
+use crate::face_pairs::FacePairs;
+use crate::far::{in_plane_tangent_spheres, is_empty};
+use crate::predicates;
+use crate::search::confirmed_touch;
+use glam::DVec3;
+
+impl Tracer<'_, '_> {
+    /// Three balls that are pairwise neighbours but share no traced edge may still carry a
+    /// vertex-less edge (a closed conic around a small ball, or a line), or an untraced component:
+    /// their trisector is probed where it crosses the plane of their centres.
+    ///
+    /// Returns the face pairs known then, for the missing-faces pass: made from the larger
+    /// neighbours that the search for the triangles lists anyway, and the probes' finds.
+    pub(super) fn probe_untraced_triangles(&mut self) -> Result<FacePairs, Error> {
+        let n = self.has_face.len();
+        let (candidates, larger) = triangles::untraced_triangles(n, &self.traced);
+        let edges_listed = self.traced.edges.len();
+        for gates in candidates {
+            self.probe_trisector(gates)?;
+        }
+        Ok(FacePairs::new(n, larger, edges_listed, &self.traced))
+    }
+
+    /// Probes the trisectors of `b` with every pair of candidate neighbours: those met by rays
+    /// from its centre along the 26 grid directions, `known`, the balls within reach of it
+    /// (centres closer than both radii plus twice the largest), and the balls that share a
+    /// traced edge with b or `known`. True when one carried an edge.
+    ///
+    /// The last matter for near duplicates: when `known` is b's twin, every ray but those in
+    /// b's thin cone meets the twin, and the balls that cut the face may be far off; the
+    /// twin's own neighbours are where the face's edges are.
+    pub(super) fn probe_around(&mut self, b: u32, known: u32) -> Result<bool, Error> {
+        let mut met = vec![known];
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let d = DVec3::new(dx as f64, dy as f64, dz as f64);
+                    if d == DVec3::ZERO {
+                        continue;
+                    }
+                    if let Some((k, _)) = first_along(self.scene, b, d.normalize()) {
+                        met.push(k);
+                    }
+                }
+            }
+        }
+        met.extend(self.scene.balls_near(b));
+        met.extend(self.traced_neighbours([b, known]));
+        met.retain(|&k| k != b);
+        met.sort_unstable();
+        met.dedup();
+        let before = (self.traced.edges.len(), self.traced.vertexless.len());
+        for (i, &x) in met.iter().enumerate() {
+            for &y in &met[i + 1..] {
+                self.probe_trisector(sorted3([b, x, y]))?;
+            }
+        }
+        Ok((self.traced.edges.len(), self.traced.vertexless.len()) != before)
+    }
+
+    /// The balls that share a traced edge (with or without vertices) with one of `balls`. A
+    /// scan of every edge, made only for faces about to be called edge-less, which are rare.
+    pub(super) fn traced_neighbours(&self, balls: [u32; 2]) -> Vec<u32> {
+        let with_vertices = self.traced.edges.iter().map(|e| e.gates);
+        let vertexless = self.traced.vertexless.keys().copied();
+        let sharing = with_vertices.chain(vertexless).filter(|g| g.iter().any(|x| balls.contains(x)));
+        sharing.flatten().filter(|k| !balls.contains(k)).collect()
+    }
+
+    pub(super) fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+        self.tick()?;
+        let ev = gates.map(|g| self.scene.events[g as usize]);
+        for y in in_plane_tangent_spheres(ev) {
+            if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
+                continue;
+            }
+            let Some(mut frame) = EdgeFrame::new(ev, y) else { continue };
+            for _ in 0..2 {
+                let mut exclude = gates.to_vec();
+                if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
+                    return self.trace_component_at(quad, hit.touch.point, solution);
+                }
+                if frame.is_closed() {
+                    break;
+                }
+                frame.reverse();
+            }
+            self.record_vertexless(gates, frame.is_closed());
+        }
+        Ok(())
+    }
+
+    /// Records a vertex-less edge (once per gate triple) and marks its gates as having faces.
+    ///
+    /// Whether the edge exists and is closed is decided exactly where the centres span a plane
+    /// (`exact_trisector.rs`): every branch of a trisector crosses that plane, so one without a
+    /// valid point there is no edge, however the floating-point walk came upon it (nearly
+    /// internally tangent copies of one ball do that); the form's sign says closed or not.
+    /// Equal balls around one line tie along all of it: under the perturbation some of their
+    /// triples keep an edge there (`ties.rs`), and all of those are recorded at once.
+    pub(super) fn record_vertexless(&mut self, gates: [u32; 3], closed: bool) {
+        if let Some((false, _)) = self.exact_shape(gates) {
+            return;
+        }
+        let along = self.tied_along(gates);
+        let mut tie: Vec<u32> = along.into_iter().chain(gates).collect();
+        tie.sort_unstable();
+        // Copies moved along one axis are dependent too, but theirs is not the geometry of balls
+        // around a line: the near-duplicate handling stays in charge of them.
+        if tie.len() > 3 && !self.scene.near.any_twins_among(&tie) {
+            for triple in self.edges_of_line_tie(&tie) {
+                self.record_one_vertexless(triple, false);
+            }
+            return;
+        }
+        self.record_one_vertexless(gates, closed);
+    }
+
+    /// [`Tracer::record_vertexless`] for gates no other ball is tied with along their edge.
+    pub(super) fn record_one_vertexless(&mut self, gates: [u32; 3], closed: bool) {
+        let closed = match self.exact_shape(gates) {
+            Some((false, _)) => return,
+            Some((true, exactly_closed)) => exactly_closed,
+            None => closed,
+        };
+        if self.traced.vertexless.insert(gates, closed).is_none() {
+            gates.iter().for_each(|&g| self.has_face[g as usize] = true);
+        }
+    }
+
+    /// Whether the trisector of `gates` exists as a vertex-less edge, and is closed
+    /// ([`predicates::vertexless_trisector`]).
+    pub(super) fn exact_shape(&self, gates: [u32; 3]) -> Option<(bool, bool)> {
+        let balls = gates.map(|g| self.scene.ball(g));
+        predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]])
+    }
+}
