@@ -43,13 +43,6 @@ const FAR_ORIGIN_EXTENTS: f64 = 4.0;
 /// above the rounding of their evaluation (about 1e-15), far below the size of a grid cell.
 const SUPPORT_MARGIN: f64 = 1e-9;
 
-/// The exact sign of the form of the gates' trisector (`Greater`: an ellipse), from the balls
-/// their events hold exactly; `None` for collinear centres.
-fn exact_form(gates: [DVec4; 3]) -> Option<std::cmp::Ordering> {
-    let balls = gates.map(|e| crate::ball::Ball::new([e.x, e.y, e.z], -e.w));
-    crate::exact_trisector::plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
-}
-
 /// Where a ball touches the traced part of an edge: its parameter m (for a far frame, its height
 /// key; either way the larger comes first) and the touching event.
 #[derive(Clone, Copy, Debug)]
@@ -89,7 +82,7 @@ impl EdgeFrame {
         let tangent = tangent / a.abs().sqrt();
         let normal = n1 * (s / ell);
         let kappa = s * eta(normal, normal);
-        let kappa = predicates::certified_conic_form(kappa, || exact_form(gates));
+        let kappa = predicates::certified_conic_form(kappa, || crate::exact_trisector::form_of_events(gates));
         kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None })
     }
 

@@ -231,8 +231,13 @@ pub(crate) fn quadratic_is_linear(balls: [&Ball; 4]) -> Option<bool> {
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
     let e: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
-    let d: [Event; 3] = std::array::from_fn(|i| sub(&e[i + 1], &e[0]));
-    Some(cross4(&d).iter().all(|x| x.sign() == Ordering::Equal))
+    Some(dependent(&std::array::from_fn(|i| sub(&e[i + 1], &e[0]))))
+}
+
+/// Whether three differences of events are linearly dependent: their generalised cross
+/// product (every 3x3 minor) is zero.
+fn dependent(d: &[Event; 3]) -> bool {
+    cross4(d).iter().all(|x| x.sign() == Ordering::Equal)
 }
 
 /// Whether three balls' events lie on one line (equal balls with collinear centres, say),
@@ -254,9 +259,7 @@ pub(crate) fn affine_coordinate_signs(balls: [&Ball; 3], other: &Ball) -> Option
     let x = sub(&event(other)?, &e[0]);
     let (d1, d2) = (sub(&e[1], &e[0]), sub(&e[2], &e[0]));
     let minor = |u: &Event, v: &Event, i: usize, j: usize| u[i].mul(&v[j]).sub(&u[j].mul(&v[i]));
-    // Dependent: every 3x3 minor of [D_1; D_2; X] is zero.
-    let rows = [d1.clone(), d2.clone(), x.clone()];
-    if (0..4).any(|k| det3(without(&rows, k)).sign() != Ordering::Equal) {
+    if !dependent(&[d1.clone(), d2.clone(), x.clone()]) {
         return None;
     }
     let (i, j) = (0..4).flat_map(|i| (i + 1..4).map(move |j| (i, j))).find(|&(i, j)| minor(&d1, &d2, i, j).sign() != Ordering::Equal)?;

@@ -33,6 +33,14 @@ pub(crate) struct PlaneCrossing {
     pub crosses: bool,
 }
 
+/// The sign of the form of the trisector of three balls given by their events (which hold the
+/// balls exactly: centre and minus the radius): `Greater` for an ellipse, `Equal` for a
+/// parabola. `None` as for [`plane_crossing`].
+pub(crate) fn form_of_events(ev: [glam::DVec4; 3]) -> Option<Ordering> {
+    let balls = ev.map(|e| Ball::new([e.x, e.y, e.z], -e.w));
+    plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
+}
+
 /// `None` for collinear centres (no plane) or non-finite input.
 pub(crate) fn plane_crossing(balls: [&Ball; 3]) -> Option<PlaneCrossing> {
     let d = |x: f64| Dyadic::from_f64(x);

@@ -92,10 +92,7 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
     // An exact parabola has a = 0 and one in-plane point; rounding leaves a ~ 1e-16 and a second
     // root 1e16 out that no edge has (there the far spheres' tolerance passes anything as
     // empty). Near zero, the exact form of the trisector decides (`exact_trisector.rs`).
-    let a = predicates::certified_conic_form(a, || {
-        let balls = ev.map(|e| crate::ball::Ball::new([e.x, e.y, e.z], -e.w));
-        crate::exact_trisector::plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
-    });
+    let a = predicates::certified_conic_form(a, || crate::exact_trisector::form_of_events(ev));
     let b = 2.0 * (x_c.dot(x_t) - r0);
     let c = x_c.length_squared() - r0 * r0;
     let (roots, count) = crate::tangent::quadratic_roots(a, b, c, false);

@@ -290,15 +290,15 @@ pub fn is_near_parabola(kappa: f64) -> bool {
 /// and a wrong sign the smallest number of the right one. Whether an edge closes or runs to
 /// infinity hangs on that sign: a near parabola read as an ellipse walked on through
 /// infinity, and one read with a second in-plane root found a probe point 10¹⁶ out.
-pub fn certified_conic_form(kappa: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
-    if !is_near_parabola(kappa) {
-        return kappa;
+pub fn certified_conic_form(form: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
+    if !is_near_parabola(form) {
+        return form;
     }
     match exact_form() {
         Some(Ordering::Equal) => 0.0,
-        Some(Ordering::Greater) if kappa <= 0.0 => f64::MIN_POSITIVE,
-        Some(Ordering::Less) if kappa >= 0.0 => -f64::MIN_POSITIVE,
-        _ => kappa,
+        Some(Ordering::Greater) if form <= 0.0 => f64::MIN_POSITIVE,
+        Some(Ordering::Less) if form >= 0.0 => -f64::MIN_POSITIVE,
+        _ => form,
     }
 }
 

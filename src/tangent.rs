@@ -54,6 +54,12 @@ impl Solution {
         let s = (y - self.origin).dot(self.direction) / self.direction.length_squared();
         predicates::sphere_label(s, self.midpoint)
     }
+
+    /// The valid root of label [`Solution::label_of`]`(y)`: the tangent sphere `y` stands for.
+    /// There must be a root.
+    pub fn root_near(&self, y: DVec4) -> DVec4 {
+        self.roots[(self.label_of(y) as usize).min(self.roots.len() - 1)]
+    }
 }
 
 /// At most two roots, in label order, kept inline: the solver runs once or twice for every

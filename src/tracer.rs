@@ -207,7 +207,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// that is not empty, and then this way in is given up (the component is entered
     /// elsewhere: from its balls' walks, or from another triangle).
     fn try_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
-        let at = solution.roots[(solution.label_of(y) as usize).min(solution.roots.len() - 1)];
+        let at = solution.root_near(y);
         if !vertex_emptiness(self.scene, &quad, at, self.extent).0 {
             return Ok(());
         }

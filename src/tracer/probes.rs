@@ -68,14 +68,14 @@ impl Tracer<'_, '_> {
 
     /// The balls that share a traced edge (with or without vertices) with one of `balls`. A
     /// scan of every edge, made only for faces about to be called edge-less, which are rare.
-    pub(super) fn traced_neighbours(&self, balls: [u32; 2]) -> Vec<u32> {
+    fn traced_neighbours(&self, balls: [u32; 2]) -> Vec<u32> {
         let with_vertices = self.traced.edges.iter().map(|e| e.gates);
         let vertexless = self.traced.vertexless.keys().copied();
         let sharing = with_vertices.chain(vertexless).filter(|g| g.iter().any(|x| balls.contains(x)));
         sharing.flatten().filter(|k| !balls.contains(k)).collect()
     }
 
-    pub(super) fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+    fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
         self.tick()?;
         let ev = gates.map(|g| self.scene.events[g as usize]);
         for y in in_plane_tangent_spheres(ev) {
@@ -107,9 +107,7 @@ impl Tracer<'_, '_> {
     /// Equal balls around one line tie along all of it: under the perturbation some of their
     /// triples keep an edge there (`ties.rs`), and all of those are recorded at once.
     pub(super) fn record_vertexless(&mut self, gates: [u32; 3], closed: bool) {
-        if let Some((false, _)) = self.exact_shape(gates) {
-            return;
-        }
+        let Some(closed) = self.closed_if_edge(gates, closed) else { return };
         let along = self.tied_along(gates);
         let mut tie: Vec<u32> = along.into_iter().chain(gates).collect();
         tie.sort_unstable();
@@ -117,20 +115,28 @@ impl Tracer<'_, '_> {
         // around a line: the near-duplicate handling stays in charge of them.
         if tie.len() > 3 && !self.scene.near.any_twins_among(&tie) {
             for triple in self.edges_of_line_tie(&tie) {
-                self.record_one_vertexless(triple, false);
+                if let Some(closed) = self.closed_if_edge(triple, false) {
+                    self.insert_vertexless(triple, closed);
+                }
             }
             return;
         }
-        self.record_one_vertexless(gates, closed);
+        self.insert_vertexless(gates, closed);
     }
 
-    /// [`Tracer::record_vertexless`] for gates no other ball is tied with along their edge.
-    pub(super) fn record_one_vertexless(&mut self, gates: [u32; 3], closed: bool) {
-        let closed = match self.exact_shape(gates) {
-            Some((false, _)) => return,
-            Some((true, exactly_closed)) => exactly_closed,
-            None => closed,
-        };
+    /// Whether the trisector of `gates` is closed, from its exact shape (`closed` where that is
+    /// not decided: collinear centres); `None` when it has no valid point, so no edge.
+    fn closed_if_edge(&self, gates: [u32; 3], closed: bool) -> Option<bool> {
+        match self.exact_shape(gates) {
+            Some((false, _)) => None,
+            Some((true, exactly_closed)) => Some(exactly_closed),
+            None => Some(closed),
+        }
+    }
+
+    /// Records the vertex-less edge of `gates` (once per gate triple) and marks its gates as
+    /// having faces.
+    fn insert_vertexless(&mut self, gates: [u32; 3], closed: bool) {
         if self.traced.vertexless.insert(gates, closed).is_none() {
             gates.iter().for_each(|&g| self.has_face[g as usize] = true);
         }
@@ -138,7 +144,7 @@ impl Tracer<'_, '_> {
 
     /// Whether the trisector of `gates` exists as a vertex-less edge, and is closed
     /// ([`predicates::vertexless_trisector`]).
-    pub(super) fn exact_shape(&self, gates: [u32; 3]) -> Option<(bool, bool)> {
+    fn exact_shape(&self, gates: [u32; 3]) -> Option<(bool, bool)> {
         let balls = gates.map(|g| self.scene.ball(g));
         predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]])
     }

@@ -64,7 +64,7 @@ impl Tracer<'_, '_> {
     /// (the search that found this one broke the tie by floating point, and any vertex of the
     /// component will do to start from).
     pub(super) fn entry_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: Solution) -> Result<(u32, bool), Error> {
-        let at = solution.roots[(solution.label_of(y) as usize).min(solution.roots.len() - 1)];
+        let at = solution.root_near(y);
         let (empty, near) = super::vertex_emptiness(self.scene, &balls, at, self.extent);
         if !empty || near.is_empty() {
             return self.vertex_from(balls, y, solution);
