@@ -319,6 +319,35 @@ pub fn support_exceeds(delta: f64, gap: f64) -> bool {
     delta > 1e-12 * gap
 }
 
+/// Whether ball `k` is closer than `a` and `b` far out on their bisector sheet, in some direction
+/// of its asymptotic cone: then the sheet is not one face, and an edge-less face of a and b is
+/// impossible.
+///
+/// Far out at p = ρu, the distance to ball i is ρ − h_i(u) + O(1/ρ), with support value
+/// h_i(u) = c_i·u + r_i. The sheet's far points tend to the circle of directions where h_a = h_b:
+/// u·Δ = δ, Δ = c_b − c_a, δ = r_a − r_b, at angle θ from Δ with cos θ = δ/|Δ|. The largest
+/// h_k − h_a on that circle is cos θ (w·Δ̂) + sin θ |w × Δ̂| + r_k − r_a, with w = c_k − c_a;
+/// when positive, k is strictly closer there for ρ large enough. Each difference of input
+/// doubles has a relative rounding of one unit; the sum is trusted beyond 64 units of its terms'
+/// sizes, with sin θ's error (it comes from 1 − cos²θ) weighing 1/sin θ. Near a tie: no claim.
+pub fn beats_pair_at_infinity(a: &Ball, b: &Ball, k: &Ball) -> bool {
+    let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+    let dot = |p: [f64; 3], q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+    let cross = |p: [f64; 3], q: [f64; 3]| [p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]];
+    let (axis, w) = (sub(b.center, a.center), sub(k.center, a.center));
+    let length = dot(axis, axis).sqrt();
+    let delta = a.radius - b.radius;
+    if !(length > delta.abs()) {
+        return false; // one contains the other: no sheet
+    }
+    let (cos, sin) = (delta / length, ((length - delta) * (length + delta)).sqrt() / length);
+    let (along, across) = (dot(w, axis) / length, dot(cross(w, axis), cross(w, axis)).sqrt() / length);
+    let dr = k.radius - a.radius;
+    let lead = cos * along + sin * across + dr;
+    let size = dot(w, w).sqrt() * (1.0 + 1.0 / sin) + dr.abs();
+    lead > 64.0 * f64::EPSILON * size
+}
+
 /// Whether three balls' trisector has a vertex-less edge's worth of points, and whether it is
 /// closed, decided exactly on the input doubles (`exact_trisector.rs`): `Some((exists,
 /// closed))` where the centres span a plane, which every branch of a trisector crosses. It
@@ -359,6 +388,75 @@ pub fn first_along_ray(s_a: f64, ball_a: u32, s_b: f64, ball_b: u32) -> Ordering
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The largest h_k − h_a over many directions of the sheet's asymptotic circle: an
+    /// independent evaluation by sampling.
+    fn sampled_support_gap(a: &Ball, b: &Ball, k: &Ball) -> f64 {
+        let c = |x: &Ball| glam::DVec3::from_array(x.center);
+        let axis = (c(b) - c(a)).normalize();
+        let cos = (a.radius - b.radius) / (c(b) - c(a)).length();
+        let sin = (1.0 - cos * cos).sqrt();
+        let (e1, e2) = axis.any_orthonormal_pair();
+        (0..20_000)
+            .map(|i| {
+                let phi = i as f64 * std::f64::consts::TAU / 20_000.0;
+                let u = cos * axis + sin * (phi.cos() * e1 + phi.sin() * e2);
+                (c(k) - c(a)).dot(u) + k.radius - a.radius
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    #[test]
+    fn a_ball_beats_a_pair_at_infinity_where_it_sticks_out_past_their_sheet() {
+        let (a, b) = (Ball::new([-1.0, 0.0, 0.0], 1.0), Ball::new([1.0, 0.0, 0.0], 1.0));
+        // The sheet is the plane x = 0; far out on it the support values of a and b are 1.
+        assert!(beats_pair_at_infinity(&a, &b, &Ball::new([0.0, 5.0, 0.0], 1.0)));
+        assert!(beats_pair_at_infinity(&a, &b, &Ball::new([0.0, 0.0, 0.0], 1.001)));
+        assert!(!beats_pair_at_infinity(&a, &b, &Ball::new([0.0, 0.0, 0.0], 0.5)));
+        // An exact tie (the same support value in every direction of the plane) is no claim.
+        assert!(!beats_pair_at_infinity(&a, &b, &Ball::new([0.0, 0.0, 0.0], 1.0)));
+        // Off the plane but larger: in the plane's directions its support value is its radius.
+        assert!(beats_pair_at_infinity(&a, &b, &Ball::new([-3.0, 0.0, 0.0], 1.5)));
+        assert!(!beats_pair_at_infinity(&a, &b, &Ball::new([-3.0, 0.0, 0.0], 0.8)));
+    }
+
+    #[test]
+    fn beating_a_pair_at_infinity_agrees_with_sampled_directions() {
+        let mut rng = crate::splitmix::SplitMix(11);
+        let ball = |rng: &mut crate::splitmix::SplitMix, r: f64| {
+            Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.0, r))
+        };
+        let (mut claimed, mut refused) = (0, 0);
+        for _ in 0..2_000 {
+            // A third ball smaller than the pair often loses to them everywhere at infinity.
+            let (a, b, k) = (ball(&mut rng, 3.0), ball(&mut rng, 3.0), ball(&mut rng, 1.0));
+            let dd = glam::DVec3::from_array(b.center).distance(glam::DVec3::from_array(a.center));
+            if !(dd > (a.radius - b.radius).abs() + 0.1) {
+                continue;
+            }
+            let gap = sampled_support_gap(&a, &b, &k);
+            // Sampling misses the maximum by at most |w| (1 − cos(π / 20000)): keep clear cases.
+            if gap.abs() < 1e-6 {
+                continue;
+            }
+            assert_eq!(beats_pair_at_infinity(&a, &b, &k), gap > 0.0, "{a:?} {b:?} {k:?}: gap {gap}");
+            if gap > 0.0 { claimed += 1 } else { refused += 1 }
+        }
+        assert!(claimed > 100 && refused > 100, "{claimed} {refused}");
+    }
+
+    /// Three near duplicates, 1e-12 apart (a fuzz finding): ball 0's sheet with ball 2 is a
+    /// needle of half-angle 0.44° around −x, where ball 1, 2e-12 further along −x and 1e-12
+    /// larger than ball 0, is closer.
+    #[test]
+    fn a_near_duplicate_beats_its_twins_needle_sheet_at_infinity() {
+        let a = Ball::new([0.703296784452039, -2.474232301842659, -2.306926614700988], 0.29975991420937326);
+        let k = Ball::new([0.7032967844500391, -2.474232301842659, -2.306926614700988], 0.29975991421037324);
+        let b = Ball::new([0.7032967844530391, -2.474232301842659, -2.306926614700988], 0.29975991421037324);
+        assert!(beats_pair_at_infinity(&a, &b, &k));
+        // Ball 1 and ball 2 share a plane sheet (equal radii) that ball 0 never beats.
+        assert!(!beats_pair_at_infinity(&k, &b, &a));
+    }
 
     /// The exact sign of (r_o - r_i)² - |c_i - c_o|² for doubles in [1, 4), which are integer
     /// multiples of 2^-52: an independent oracle in 128-bit integers.

@@ -82,6 +82,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
     tracer.discover_from_lonely_balls()?;
+    tracer.confirm_edgeless_faces()?;
     tracer.enter(Stage::Assembling)?;
 
     // Only what the output needs stays alive while it is assembled: the index, the stack and

@@ -601,13 +601,13 @@ fn grid05_parabola_with_a_second_in_plane_point_at_infinity() {
 }
 
 #[test]
-#[ignore = "checker failure, see the comment"]
 fn near_duplicate_triple_edgeless_face_after_twin_parameter_change() {
     // Kind NearDuplicates, random input r03181 of session 6, minimized to 4 balls: three copies
-    // of one ball 1e-12 apart and a fourth ball. It passed at the session start and fails since
-    // the twin parameter of near parabolas is projected Euclidean-wise (EdgeFrame::touch_at):
-    // face 0 [0, 1]: edge-less, so the whole bisector sheet, but ball 3 is closer. Clusters of
-    // three copies are the known weak spot (README, Limitations).
+    // of one ball 1e-12 apart and a fourth ball. It passed at the session 6 start and failed
+    // after the twin parameter of near parabolas was projected Euclidean-wise
+    // (EdgeFrame::touch_at): face 0 [0, 1]: edge-less, so the whole bisector sheet, but ball 3
+    // is closer. Since session 7 an edge-less face that a ball beats far out on its sheet is
+    // refused (predicates::beats_pair_at_infinity).
     let balls = [
         Ball::new([-1.3669704858297473, -4.709636929617941, -3.5502876468629196], 0.35921674533289544),
         Ball::new([-1.3669704858287473, -4.709636929617941, -3.5502876468629196], 0.3592167453318954),
@@ -615,4 +615,37 @@ fn near_duplicate_triple_edgeless_face_after_twin_parameter_change() {
         Ball::new([0.3371491584081978, -3.8679881030037677, -0.5654664628771213], 0.8247087297100488),
     ];
     builds_valid_or_degenerate(&balls, 0.0);
+}
+
+/// Kind NearDuplicates, session 7: three copies of one ball 1e-12 apart (one of them 1e-12
+/// larger, or moved along with its radius) and one other ball, minimized from random inputs
+/// r01560, r03794 and r02611. Each built with a face called edge-less, so the whole bisector
+/// sheet of two copies, where another ball is closer (by 4.1, 2.2 and 0.27): the sheet is a
+/// needle half a degree wide, which the face walks miss. Such a face is now refused when a
+/// ball beats its two balls far out on the sheet (predicates::beats_pair_at_infinity).
+#[test]
+fn near_duplicate_triples_with_needle_sheets_called_edge_less() {
+    let cases = [
+        [
+            Ball::new([-1.4209410391190582, 1.1988767217387055, -4.145104167381433], 1.6299193811076516),
+            Ball::new([-1.4209410391160582, 1.1988767217387055, -4.145104167383433], 1.6299193811106516),
+            Ball::new([-1.4209410391190582, 1.1988767217387055, -4.145104167383433], 1.6299193811096515),
+            Ball::new([-2.9561270249232563, -0.4693805132473834, -0.12226833756051736], 1.8596256190111429),
+        ],
+        [
+            Ball::new([3.1468124639117843, -1.690395729009352, -2.1805503900286753], 0.7877386088432985),
+            Ball::new([1.6219772821067666, -2.7631300490460466, 0.5952978576461767], 0.40984472530273486),
+            Ball::new([3.1468124639117843, -1.690395729009352, -2.1805503900306755], 0.7877386088442985),
+            Ball::new([3.1468124639117843, -1.690395729009352, -2.1805503900296754], 0.7877386088432985),
+        ],
+        [
+            Ball::new([0.703296784452039, -2.474232301842659, -2.306926614700988], 0.29975991420937326),
+            Ball::new([0.7032967844500391, -2.474232301842659, -2.306926614700988], 0.29975991421037324),
+            Ball::new([0.7032967844530391, -2.474232301842659, -2.306926614700988], 0.29975991421037324),
+            Ball::new([0.3062873049236199, -1.9794079388484664, 0.6167357734565195], 0.513902631270406),
+        ],
+    ];
+    for balls in cases {
+        builds_valid_or_degenerate(&balls, 0.0);
+    }
 }

@@ -66,6 +66,32 @@ impl Tracer<'_, '_> {
         Ok((self.traced.edges.len(), self.traced.vertexless.len()) != before)
     }
 
+    /// Refuses the faces recorded as edge-less that no traced edge bounds after all, if a ball
+    /// is closer than both of their balls far out on their sheet: such a face has an unbounded
+    /// edge, and the walk that called it edge-less lost digits (near duplicates' sheets can be
+    /// needles of half a degree). One scan of the edges, and of the balls per such face, as
+    /// `probe_around` made for it.
+    pub(super) fn confirm_edgeless_faces(&self) -> Result<(), Error> {
+        let mut uncovered = self.traced.edgeless_faces.clone();
+        if uncovered.is_empty() {
+            return Ok(());
+        }
+        let with_vertices = self.traced.edges.iter().map(|e| e.gates);
+        for g in with_vertices.chain(self.traced.vertexless.keys().copied()) {
+            for (x, y) in [(g[0], g[1]), (g[0], g[2]), (g[1], g[2])] {
+                uncovered.remove(&[x.min(y), x.max(y)]);
+            }
+        }
+        for [a, b] in uncovered {
+            let (ball_a, ball_b) = (self.scene.ball(a), self.scene.ball(b));
+            let mut others = self.scene.visible.iter().copied().filter(|&k| k != a && k != b);
+            if let Some(k) = others.find(|&k| predicates::beats_pair_at_infinity(&ball_a, &ball_b, &self.scene.ball(k))) {
+                return Err(super::degenerate("an edge-less face that a ball cuts far out", &[a, b, k]));
+            }
+        }
+        Ok(())
+    }
+
     /// The balls that share a traced edge (with or without vertices) with one of `balls`. A
     /// scan of every edge, made only for faces about to be called edge-less, which are rare.
     fn traced_neighbours(&self, balls: [u32; 2]) -> Vec<u32> {
