@@ -174,5 +174,5 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
 }
 
 fn degenerate(what: &str, balls: &[u32]) -> Error {
-    Error::Degenerate { detail: format!("{what} is degenerate (balls {balls:?})") }
+    Error::Degenerate { detail: format!("{what} is degenerate"), balls: balls.to_vec() }
 }

@@ -14,7 +14,12 @@ pub enum Error {
     TooLarge { n: usize },
     /// The input is degenerate in a way the floating-point predicates cannot decide consistently
     /// (for example five balls tangent to one empty sphere); the diagram would be corrupt.
-    Degenerate { detail: String },
+    Degenerate {
+        detail: String,
+        /// The input indices of the balls where the build met it, ascending (empty when it is
+        /// not tied to particular balls).
+        balls: Vec<u32>,
+    },
     /// A bug: an internal invariant failed. The message says which.
     Internal { detail: String },
     /// The progress observer of [`crate::Diagram::build_with_progress`] asked to stop.
@@ -27,7 +32,8 @@ impl fmt::Display for Error {
             Error::NonFinite { index } => write!(f, "ball {index}: coordinate or radius is not finite (or beyond ±1e50)"),
             Error::NegativeRadius { index } => write!(f, "ball {index}: radius is negative"),
             Error::TooLarge { n } => write!(f, "{n} balls are more than evd can index"),
-            Error::Degenerate { detail } => write!(f, "degenerate input: {detail}"),
+            Error::Degenerate { detail, balls } if balls.is_empty() => write!(f, "degenerate input: {detail}"),
+            Error::Degenerate { detail, balls } => write!(f, "degenerate input: {detail} (balls {balls:?})"),
             Error::Internal { detail } => write!(f, "internal error: {detail}"),
             Error::Cancelled => write!(f, "build cancelled by its progress observer"),
         }

@@ -470,9 +470,7 @@ pub(crate) fn confirmed_end(
             }
         }
     }
-    Err(crate::error::Error::Degenerate {
-        detail: format!("the solver refutes every ball touching the edge of balls {gates:?}"),
-    })
+    Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
 }
 
 #[cfg(test)]

@@ -17,6 +17,7 @@
 //! tracer's tie-breaks by ball number.
 
 use crate::assemble::Traced;
+use crate::error::Error;
 use crate::ball::Ball;
 use crate::minkowski::event;
 use crate::tangent;
@@ -68,6 +69,18 @@ impl SpatialOrder {
     #[inline]
     pub fn input(&self, i: u32) -> u32 {
         self.to_input[i as usize]
+    }
+
+    /// `error` with the balls it names in input numbering, ascending.
+    pub fn error_in_input_order(&self, error: Error) -> Error {
+        match error {
+            Error::Degenerate { detail, balls } => {
+                let mut balls: Vec<u32> = balls.iter().map(|&b| self.input(b)).collect();
+                balls.sort_unstable();
+                Error::Degenerate { detail, balls }
+            }
+            other => other,
+        }
     }
 
     /// The tracer's records in input numbering: ball indices mapped back and sorted again, and
@@ -151,6 +164,17 @@ fn spread(v: u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_degenerate_error_names_its_balls_as_the_input_does() {
+        // Input order is the reverse of position along x, so internal ball i is input 3 - i.
+        let balls: Vec<Ball> = (0..4).map(|i| Ball::new([3.0 - i as f64, 0.0, 0.0], 0.5)).collect();
+        let order = SpatialOrder::of(&balls);
+        let internal = Error::Degenerate { detail: "a test".into(), balls: vec![0, 1, 3] };
+        let Error::Degenerate { balls: named, .. } = order.error_in_input_order(internal) else { panic!() };
+        assert_eq!(named, vec![0, 2, 3]);
+        assert_eq!(order.error_in_input_order(Error::Cancelled), Error::Cancelled);
+    }
 
     #[test]
     fn spread_puts_each_bit_three_apart() {

@@ -67,8 +67,21 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // The preparation's temporaries are freed; their pages would stay resident to the end.
     crate::free_memory::release();
     progress.set_visible(scene.visible.len());
+    // The tracer numbers balls in the internal order; an error names them as the caller does.
+    let traced = trace(&scene, hull, input.len(), extent, progress).map_err(|e| order.error_in_input_order(e))?;
+    drop(scene);
+    let traced = order.restore(traced, input);
+    drop(order);
+    // The scene and the tracer's index and lists are freed: what is resident from here on is
+    // the records, and the output as it is made.
+    crate::free_memory::release();
+    Ok(assemble(input, &hidden, traced))
+}
+
+/// The tracing and completing stages: every vertex, edge and face, in internal numbering.
+fn trace(scene: &Scene, hull: Vec<HullTriangle>, n: usize, extent: f64, progress: &mut Reporter) -> Result<Traced, Error> {
     progress.stage(Stage::Tracing, 0, 0)?;
-    let mut tracer = Tracer::new(&scene, input.len(), extent, progress);
+    let mut tracer = Tracer::new(scene, n, extent, progress);
     tracer.discover_from_lonely_balls()?;
     tracer.enter(Stage::Completing)?;
 
@@ -84,17 +97,9 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     tracer.discover_from_lonely_balls()?;
     tracer.confirm_edgeless_faces()?;
     tracer.enter(Stage::Assembling)?;
-
-    // Only what the output needs stays alive while it is assembled: the index, the stack and
-    // the scene go first.
-    let traced = tracer.into_traced();
-    drop(scene);
-    let traced = order.restore(traced, input);
-    drop(order);
-    // The scene and the tracer's index and lists are freed: what is resident from here on is
-    // the records, and the output as it is made.
-    crate::free_memory::release();
-    Ok(assemble(input, &hidden, traced))
+    // Only what the output needs stays alive while it is assembled: the index and the stack go
+    // here, the scene after.
+    Ok(tracer.into_traced())
 }
 
 /// The grid over the visible centres, and the scale of tolerances (twice the largest distance
@@ -482,6 +487,6 @@ fn sorted3(mut b: [u32; 3]) -> [u32; 3] {
 }
 
 fn degenerate(what: &str, balls: &[u32]) -> Error {
-    Error::Degenerate { detail: format!("{what} is degenerate (balls {balls:?})") }
+    Error::Degenerate { detail: format!("{what} is degenerate"), balls: balls.to_vec() }
 }
 

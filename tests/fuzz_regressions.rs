@@ -25,7 +25,7 @@ fn builds_valid_or_degenerate(balls: &[Ball], grid_cell: f64) {
                 );
             }
         }
-        Err(Error::Degenerate { detail }) => eprintln!("note: Degenerate: {detail}"),
+        Err(e @ Error::Degenerate { .. }) => eprintln!("note: {e}"),
         Err(e) => panic!("build failed: {e}\nballs: {}", format_balls(balls)),
     }
 }

@@ -132,6 +132,7 @@ mod tests {
             (
                 Error::Degenerate {
                     detail: "five cospherical".into(),
+                    balls: vec![0, 1, 2, 3, 4],
                 },
                 EVD_ERR_DEGENERATE,
             ),
