@@ -93,6 +93,11 @@ impl NearDuplicates {
         !self.partners.is_empty() && balls.iter().any(|&j| !self.twins(j).is_empty())
     }
 
+    /// Whether balls a and b are twins.
+    pub fn are_twins(&self, a: u32, b: u32) -> bool {
+        !self.partners.is_empty() && self.twins(a).contains(&b)
+    }
+
     /// Whether any of `balls` has a twin among them.
     pub fn any_twins_among(&self, balls: &[u32]) -> bool {
         !self.partners.is_empty() && balls.iter().any(|&j| self.twins(j).iter().any(|k| balls.contains(k)))

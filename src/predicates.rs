@@ -242,16 +242,19 @@ pub fn last_contender(m_best: f64) -> f64 {
 /// sphere, a ball inside that sphere entered before it): `side_of_b_sphere` answers that from
 /// the input doubles, as [`perturbed_side_of_tangent_sphere`] does (`Greater`: a reaches in;
 /// exact ties broken by the perturbation). It is called only when the two parameters are within
-/// a relative 1e-9 of each other and the balls differ; `Equal` falls back on the ball order,
-/// `None` on floating point.
+/// a relative 1e-9 of each other, or the balls are `twins` (near duplicates, whose touches
+/// differ by about their offset, 1e-12, while each is computed with the error of the edge's
+/// frame), and the balls differ; `Equal` falls back on the ball order, `None` on floating
+/// point.
 pub fn first_along_edge_near_ties(
     m_a: f64,
     ball_a: u32,
     m_b: f64,
     ball_b: u32,
+    twins: bool,
     side_of_b_sphere: impl FnOnce() -> Option<Ordering>,
 ) -> Ordering {
-    let near = (m_a - m_b).abs() <= NEAR_TIE * m_a.abs().max(m_b.abs());
+    let near = twins || (m_a - m_b).abs() <= NEAR_TIE * m_a.abs().max(m_b.abs());
     if ball_a == ball_b || !near {
         return first_along_edge(m_a, ball_a, m_b, ball_b);
     }
@@ -522,19 +525,19 @@ mod tests {
     #[test]
     fn near_ties_are_decided_by_the_exact_side_and_clear_gaps_by_the_parameters() {
         let never = || -> Option<Ordering> { panic!("the exact predicate was asked about a clear gap") };
-        assert_eq!(first_along_edge_near_ties(3.0, 7, 1.0, 2, never), Ordering::Less);
-        assert_eq!(first_along_edge_near_ties(1.0, 7, 3.0, 2, never), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(3.0, 7, 1.0, 2, false, never), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(1.0, 7, 3.0, 2, false, never), Ordering::Greater);
         // The same ball twice (its two touches) is ordered by the parameters alone.
-        assert_eq!(first_along_edge_near_ties(1.0, 7, 1.0 + 1e-15, 7, never), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(1.0, 7, 1.0 + 1e-15, 7, false, never), Ordering::Greater);
         // Within the band the exact answer wins over the parameters, whichever way they lean.
         let m = 2.0;
         let close = m * (1.0 + 1e-12);
-        assert_eq!(first_along_edge_near_ties(m, 4, close, 9, || Some(Ordering::Greater)), Ordering::Less);
-        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, || Some(Ordering::Less)), Ordering::Greater);
-        assert_eq!(first_along_edge_near_ties(close, 9, m, 4, || Some(Ordering::Equal)), Ordering::Greater);
-        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, || None), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(m, 4, close, 9, false, || Some(Ordering::Greater)), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, false, || Some(Ordering::Less)), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(close, 9, m, 4, false, || Some(Ordering::Equal)), Ordering::Greater);
+        assert_eq!(first_along_edge_near_ties(close, 4, m, 9, false, || None), Ordering::Less);
         // Just outside the band the parameters decide.
-        assert_eq!(first_along_edge_near_ties(m * (1.0 + 3e-9), 4, m, 9, never), Ordering::Less);
+        assert_eq!(first_along_edge_near_ties(m * (1.0 + 3e-9), 4, m, 9, false, never), Ordering::Less);
     }
 
     /// The largest value of q on [lo, ∞) by sampling densely around the vertex and lo: the

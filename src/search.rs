@@ -264,7 +264,8 @@ impl FirstTouch<'_> {
                 None => true,
                 Some(b) => {
                     let side = || self.side_of_sphere(b, ball);
-                    predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, side) == Ordering::Less
+                    let twins = self.scene.near.are_twins(ball, b.ball);
+                    predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, twins, side) == Ordering::Less
                 }
             };
             if better {
