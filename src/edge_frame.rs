@@ -19,7 +19,7 @@
 //! the rational parameter m.
 
 use crate::height_order::{FarWalk, HeightOrder};
-use crate::minkowski::{cross4, eta, lower};
+use crate::minkowski::{cross4, eta, lower, near_duplicates};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 
@@ -59,8 +59,13 @@ impl EdgeFrame {
         let w = gates.map(|g| g - origin);
         // The gates' differences are taken from the gates themselves: near-duplicate balls
         // subtract exactly, while w[1] - w[0] would keep only the digits the two long vectors
-        // share. The cross product is multilinear, so this is the same tangent.
+        // share. The cross product is multilinear, so this is the same tangent. When the
+        // second and third gates are near duplicates and the first is not, the second
+        // difference is theirs (g10 ∧ g20 = g10 ∧ g21): G2 − G0 and G1 − G0 are then long
+        // and nearly equal, and their plane would keep only the digits they share.
         let (g10, g20) = (gates[1] - gates[0], gates[2] - gates[0]);
+        let g21 = gates[2] - gates[1];
+        let g20 = if near_duplicates(g21, g10) { g21 } else { g20 };
         let tangent = cross4(lower(w[0]), lower(g10), lower(g20));
         // Only exact (or non-finite) degeneracy is refused here. Far vertices of nearly flat
         // hull quadruples make these quantities small relative to their inputs without being
@@ -115,14 +120,28 @@ impl EdgeFrame {
     /// when that fails, the frame's own direction is kept. Such frames bound no arc themselves
     /// ([`EdgeFrame::support_box`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
     /// arc's affine hull (`arc_hull.rs`).
+    ///
+    /// Three gates that are near duplicates of each other make the origin far in the same sense
+    /// wherever it is: seen from a sphere much larger than their spread, their conic turns at
+    /// its apex within that spread (a line of three equal twins, 1e-12 apart, is a hyperbola of
+    /// that width in the frame's plane), and the parameter m of every point beyond the apex
+    /// keeps no digit (touches there were lost, and rays ran through the balls that end them).
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
-        let far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent && !self.is_closed();
+        let origin_far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent;
+        let far = (origin_far || self.gates_are_twins()) && !self.is_closed();
         self.far = if far {
             HeightOrder::walking(self.gates, self.origin, walk)
                 .or_else(|| HeightOrder::new(self.gates, self.origin, self.tangent))
         } else {
             None
         };
+    }
+
+    /// Whether the three gates are near duplicates of each other as seen from the origin's
+    /// sphere: their differences are within a millionth of their distance from it.
+    fn gates_are_twins(&self) -> bool {
+        let span = self.gates[0] - self.origin;
+        near_duplicates(self.gates[1] - self.gates[0], span) && near_duplicates(self.gates[2] - self.gates[0], span)
     }
 
     /// Whether touches are ordered by height (a far origin).
