@@ -649,3 +649,48 @@ fn near_duplicate_triples_with_needle_sheets_called_edge_less() {
         builds_valid_or_degenerate(&balls, 0.0);
     }
 }
+
+/// Builds, passes the checker, and every vertex is exactly empty (no other ball reaches into
+/// its sphere, decided on the input doubles), with the vertices' quadruples `expected`.
+fn builds_exactly(balls: &[Ball], expected: &[[u32; 4]]) {
+    builds_valid(balls);
+    let d = Diagram::build(balls, &Options::default()).expect("built above");
+    let mut quads: Vec<[u32; 4]> = d.vertices().iter().map(|v| v.balls).collect();
+    quads.sort_unstable();
+    assert_eq!(quads, expected);
+    for v in d.vertices() {
+        let four = v.balls.map(|b| &balls[b as usize]);
+        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
+            let side = evd::predicates::side_of_tangent_sphere(four, v.sphere, other);
+            assert_eq!(side, Some(std::cmp::Ordering::Less), "vertex {:?}: ball {k}", v.balls);
+        }
+    }
+}
+
+/// Kind NearDuplicates, session 7 (random inputs 1947 and r00114 of the 4,000-input set):
+/// a ball with three or four copies 1e-12 apart, all of one radius, and other balls. Both were
+/// refused ("a traced vertex that is not empty"): from the copies' tiny vertex, the edge of two
+/// copies and a far ball took its plane from two long, nearly equal differences and went the
+/// wrong way; and on the edge of three copies, a hyperbola that turns within 1e-12, the frame's
+/// parameter kept no digit past the turn, so the far balls' touches were lost. The expected
+/// quadruples are those of a brute force over all quadruples in 100-digit arithmetic (mpmath),
+/// whose centres and radii agreed with the build's to the 13 digits printed.
+#[test]
+fn near_duplicate_clusters_whose_edges_went_the_wrong_way() {
+    let four_copies = [
+        Ball::new([1.048519288364477e0, 2.5591625611940394e-2, -3.0236021872119823e0], 1.0382443421751302e0),
+        Ball::new([1.048519288364477e0, 2.5591625608940394e-2, -3.0236021872129824e0], 1.0382443421751302e0),
+        Ball::new([3.6903029359928183e0, -1.904037665912801e0, -4.631684820075895e0], 1.0070022937407739e0),
+        Ball::new([1.048519288364477e0, 2.5591625611940394e-2, -3.0236021872129824e0], 1.0382443421751302e0),
+        Ball::new([1.048519288365477e0, 2.5591625611940394e-2, -3.0236021872129824e0], 1.0382443421751302e0),
+    ];
+    builds_exactly(&four_copies, &[[0, 1, 2, 4], [0, 1, 3, 4], [1, 2, 3, 4]]);
+    let three_copies = [
+        Ball::new([-4.696726527484819, -4.938732547425172, -4.726072145873703], 1.9784277712751641),
+        Ball::new([-3.4675090603764724, -1.7082933383620222, -4.772107889248817], 1.8363861407358866),
+        Ball::new([-3.4675090603764724, -1.7082933383620222, -4.772107889247817], 1.8363861407358866),
+        Ball::new([-3.4675090603764724, -1.7082933383640222, -4.772107889248817], 1.8363861407358866),
+        Ball::new([-1.5559361778174088, 1.4380277079068762, -0.031161817764282063], 1.9098307665877454),
+    ];
+    builds_exactly(&three_copies, &[[0, 1, 2, 3], [0, 2, 3, 4], [1, 2, 3, 4]]);
+}
