@@ -79,29 +79,33 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
     if !(det > 0.0) {
         return Vec::new();
     }
-    // x = λ d0 + μ d1 with x·d_i = h_i(t), h_i affine in t: x = x_c + t x_t.
+    // x = λ d0 + μ d1 with x·d_i = h_i(τ), h_i affine in τ = t + r0, the distance from c0:
+    // x = x_c + τ x_t. Measured from ball 0's event, the constant part is (|d_i|² − (r_i −
+    // r0)²)/2, free of cancellation: from t instead, x_c − r0 x_t cancelled to 1e-12 for near
+    // duplicates (three copies of a ball cross the plane at their centres) and the
+    // discriminant, 1e-24 there, kept no digit.
     let solve = |h: [f64; 2]| {
         let lambda = (h[0] * g11 - h[1] * g01) / det;
         let mu = (h[1] * g00 - h[0] * g01) / det;
         lambda * d[0] + mu * d[1]
     };
-    let x_c = solve([0, 1].map(|i| (d[i].length_squared() - (r[i] - r0) * (r[i] + r0)) / 2.0));
+    let x_c = solve([0, 1].map(|i| (d[i].length_squared() - (r[i] - r0).powi(2)) / 2.0));
     let x_t = solve([0, 1].map(|i| -(r[i] - r0)));
-    // |x_c + t x_t|² = (t + r0)²
+    // |x_c + τ x_t|² = τ²
     let a = x_t.length_squared() - 1.0;
     // An exact parabola has a = 0 and one in-plane point; rounding leaves a ~ 1e-16 and a second
     // root 1e16 out that no edge has (there the far spheres' tolerance passes anything as
     // empty). Near zero, the exact form of the trisector decides (`exact_trisector.rs`).
     let a = predicates::certified_conic_form(a, || crate::exact_trisector::form_of_events(ev));
-    let b = 2.0 * (x_c.dot(x_t) - r0);
-    let c = x_c.length_squared() - r0 * r0;
+    let b = 2.0 * x_c.dot(x_t);
+    let c = x_c.length_squared();
     let (roots, count) = crate::tangent::quadratic_roots(a, b, c, false);
     roots[..count]
         .iter()
-        .filter(|&&t| ev.iter().all(|e| crate::predicates::is_future(t - e.w)))
-        .map(|&t| {
-            let p = c0 + x_c + t * x_t;
-            DVec4::new(p.x, p.y, p.z, t)
+        .filter(|&&tau| ev.iter().all(|e| crate::predicates::is_future(tau - r0 - e.w)))
+        .map(|&tau| {
+            let p = c0 + x_c + tau * x_t;
+            DVec4::new(p.x, p.y, p.z, tau - r0)
         })
         .filter(|y| y.is_finite())
         .collect()

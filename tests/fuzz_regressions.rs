@@ -694,3 +694,25 @@ fn near_duplicate_clusters_whose_edges_went_the_wrong_way() {
     ];
     builds_exactly(&three_copies, &[[0, 1, 2, 3], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
+
+/// Kind NearDuplicates, session 7 (random input r01626, minimized from 60 balls to 6): three
+/// copies of a ball 3e-12 apart, one of them 2e-12 larger, and three other balls. Refused at
+/// the session start, it built, once the edge frames of copies kept their digits, with a
+/// vertex-less Line of the three copies that a fourth ball cuts (by 0.37). Their trisector
+/// crosses the plane of their centres at two points 2e-11 apart, near the centres: the in-plane
+/// quadratic, measured from the sphere's radius t rather than from ball 0's event, had a
+/// discriminant of 1e-24 that rounding made 1e-16 or negative, and its probe point was 5e-8
+/// off. The expected quadruples are those of a 100-digit brute force.
+#[test]
+fn near_duplicate_triple_crossing_its_plane_at_a_near_double_root() {
+    let balls = [
+        Ball::new([-4.3283518840470725, 1.9424028494299677, -4.887043217416155], 1.5245522567612158),
+        Ball::new([-4.052267640489706, -4.008169906498685, -0.5786446225415389], 1.8431913467491667),
+        Ball::new([-4.052267640490706, -4.008169906498685, -0.5786446225415389], 1.8431913467491667),
+        Ball::new([-4.3283518840470725, 1.9424028494269676, -4.887043217416155], 1.5245522567592158),
+        Ball::new([-2.9699692117957333, 2.8026050877122985, -4.626729863313729], 1.9103593113006923),
+        Ball::new([-4.328351884044072, 1.9424028494299677, -4.887043217416155], 1.5245522567592158),
+    ];
+    let expected = [[0, 1, 2, 3], [0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 3, 4], [0, 1, 3, 4], [0, 3, 4, 5], [0, 3, 4, 5]];
+    builds_exactly(&balls, &expected);
+}
