@@ -188,8 +188,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
         }
         frame.order_by_height_if_far(self.extent, FarWalk::Inward);
         let mut exclude = gates.to_vec();
+        // A triangle of a ball with a twin may be the twin's, where the two tie at the normal
+        // (equal copies moved along it): a way in only, as a tied one.
+        let way_in_only = tri.tied || self.scene.near.any_twinned(&gates);
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-            Some((hit, quad, solution)) if tri.tied => self.try_component_at(quad, hit.touch.point, solution)?,
+            Some((hit, quad, solution)) if way_in_only => self.try_component_at(quad, hit.touch.point, solution)?,
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
             // The triangle of a tied plane is the wrap's choice among the tied balls; an edge
             // of those three need not exist at all, so finding nothing says nothing.

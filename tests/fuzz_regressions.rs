@@ -716,3 +716,22 @@ fn near_duplicate_triple_crossing_its_plane_at_a_near_double_root() {
     let expected = [[0, 1, 2, 3], [0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 3, 4], [0, 1, 3, 4], [0, 3, 4, 5], [0, 3, 4, 5]];
     builds_exactly(&balls, &expected);
 }
+
+/// Kind NearDuplicates, session 7 (random input 1750): two pairs of equal copies moved 1e-12
+/// along y, and a ball with a copy 3e-12 smaller inside it. A supporting plane with its normal
+/// across y touches both copies of each pair, so the hull wrap's triangles of one copy and of
+/// the other tie there; the spurious one led inward to a sphere that a copy reaches into by
+/// 1.3e-13, and the build was refused. Triangles of balls with a copy are now ways in only, as
+/// tied ones are. The expected quadruples are those of a 100-digit brute force.
+#[test]
+fn near_duplicate_pairs_tied_on_a_hull_plane() {
+    let balls = [
+        Ball::new([2.987384164447241e0, -3.9110924729839978e0, 2.4521461186770583e0], 1.0499972528613615e0),
+        Ball::new([4.135229111306485e0, -2.819383210000054e0, 1.8166958681777103e0], 1.226686349255951e0),
+        Ball::new([-4.419064699570616e0, -3.1774709349007315e0, -1.6258355182471682e0], 1.3724596524249e-1),
+        Ball::new([-4.419064699570616e0, -3.1774709349017316e0, -1.6258355182471682e0], 1.3724596524249e-1),
+        Ball::new([4.135229111306485e0, -2.819383210000054e0, 1.8166958681777103e0], 1.226686349252951e0),
+        Ball::new([2.987384164447241e0, -3.911092472984998e0, 2.4521461186770583e0], 1.0499972528613615e0),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 3, 5]]);
+}
