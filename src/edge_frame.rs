@@ -31,6 +31,9 @@ pub(crate) struct EdgeFrame {
     kappa: f64,
     /// Set for a far origin (see [`EdgeFrame::order_by_height_if_far`]).
     far: Option<HeightOrder>,
+    /// False for a frame of three mutual twins whose normal form has no digits
+    /// ([`EdgeFrame::height_only`]): it has only the height order.
+    normal_form: bool,
 }
 
 /// An origin sphere larger than this many scene extents is far: seen from it, every point near
@@ -75,20 +78,36 @@ impl EdgeFrame {
         }
         let a = eta(tangent, tangent);
         if a == 0.0 || !a.is_finite() {
-            return None;
+            return EdgeFrame::height_only(gates, origin, tangent);
         }
         let n0 = cross4(lower(g10), lower(g20), tangent);
         let n1 = n0 - (eta(tangent, n0) / a) * tangent;
         let ell = eta(n1, w[0]);
         if ell == 0.0 || !ell.is_finite() {
-            return None;
+            return EdgeFrame::height_only(gates, origin, tangent);
         }
         let s = a.signum();
         let tangent = tangent / a.abs().sqrt();
         let normal = n1 * (s / ell);
         let kappa = s * eta(normal, normal);
         let kappa = predicates::certified_conic_form(kappa, || crate::exact_trisector::form_of_events(gates));
-        kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None })
+        kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None, normal_form: true })
+    }
+
+    /// The frame of three gates that are near duplicates of each other, seen from a sphere
+    /// where the normal form degenerates: on their trisector, a hyperbola whose apex is as
+    /// narrow as their spread (1e-12), the tangent is null to within 1e-24 a few apex widths
+    /// out, and η(T, T) rounds to 0. Its unbounded branch is ordered by height over the gates'
+    /// plane instead, as a far origin's (`height_order.rs`; the branch's type is decided
+    /// exactly). `None` for other gates, and for a closed conic, which height does not order.
+    fn height_only(gates: [DVec4; 3], origin: DVec4, tangent: DVec4) -> Option<EdgeFrame> {
+        let normal = DVec4::ZERO;
+        let frame = EdgeFrame { origin, tangent, normal, gates, kappa: -1.0, far: None, normal_form: false };
+        if !frame.gates_are_twins() || crate::exact_trisector::form_of_events(gates)? == std::cmp::Ordering::Greater {
+            return None;
+        }
+        let far = HeightOrder::new(gates, origin, tangent)?;
+        Some(EdgeFrame { far: Some(far), ..frame })
     }
 
     /// Turns the frame so that walking forward leaves the cone of `start`, the fourth ball of the
@@ -129,12 +148,14 @@ impl EdgeFrame {
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let origin_far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent;
         let far = (origin_far || self.gates_are_twins()) && !self.is_closed();
-        self.far = if far {
+        let order = if far {
             HeightOrder::walking(self.gates, self.origin, walk)
                 .or_else(|| HeightOrder::new(self.gates, self.origin, self.tangent))
         } else {
             None
         };
+        // A frame without its normal form keeps the order it was made with.
+        self.far = order.or_else(|| self.far.take().filter(|_| !self.normal_form));
     }
 
     /// Whether the three gates are near duplicates of each other as seen from the origin's

@@ -194,9 +194,10 @@ impl<'a, 'p> Tracer<'a, 'p> {
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) if way_in_only => self.try_component_at(quad, hit.touch.point, solution)?,
             Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
-            // The triangle of a tied plane is the wrap's choice among the tied balls; an edge
-            // of those three need not exist at all, so finding nothing says nothing.
-            None if tri.tied => {}
+            // The triangle of a tied plane is the wrap's choice among the tied balls (or may be
+            // a twin's); an edge of those three need not exist at all, so finding nothing says
+            // nothing.
+            None if way_in_only => {}
             None => {
                 // Nothing touches the whole branch: a vertex-less edge, and then every point of
                 // it is empty, the points where it crosses the centres' plane included. A far

@@ -735,3 +735,42 @@ fn near_duplicate_pairs_tied_on_a_hull_plane() {
     ];
     builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 3, 5]]);
 }
+
+/// Kind NearDuplicates, session 7 (random input 100): four copies of one ball, 1e-12 to 2e-12
+/// apart, all of one radius: the Voronoi diagram of four points, one vertex (tangent radius
+/// -1.5047, the copies overlap wholly) and four rays. Refused ("an edge frame far out"): on
+/// the rays of three copies, hyperbolas whose apex is 1e-12 wide, the tangent is null to
+/// within 1e-24 a unit out, and the normal form of the edge frame rounds to nothing. Such
+/// frames are now ordered by height alone (EdgeFrame::height_only). The vertex is that of a
+/// 100-digit brute force.
+#[test]
+fn four_copies_of_a_ball_build_their_one_vertex() {
+    let balls = [
+        Ball::new([5.634053458817352e-1, 8.751308266580775e-1, -4.830702940671928e0], 1.5046787028657473e0),
+        Ball::new([5.634053458817352e-1, 8.751308266560776e-1, -4.830702940673929e0], 1.5046787028657473e0),
+        Ball::new([5.634053458817352e-1, 8.751308266580775e-1, -4.830702940673929e0], 1.5046787028657473e0),
+        Ball::new([5.634053458837351e-1, 8.751308266580775e-1, -4.830702940673929e0], 1.5046787028657473e0),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 3]]);
+}
+
+/// Kind NearDuplicates, session 7 (random input r01288, minimized from 36 balls to 7): three
+/// copies of a ball and four others. Once height-only frames let it build, the far point of
+/// a hull triangle of a copy and two other balls, the twin's triangle at a normal where the
+/// copies tie, found no touch and was recorded as a vertex-less Line that a fourth ball cuts.
+/// Such triangles are ways in only, finding nothing included. The expected quadruples are
+/// those of a 100-digit brute force.
+#[test]
+fn near_duplicate_copy_triangle_is_no_vertexless_line() {
+    let balls = [
+        Ball::new([-0.702052743130162, -4.01110545679229, 2.905806323335847], 1.538651733226744),
+        Ball::new([-3.7332340059390434, -3.058181850463384, -3.5533138503425032], 1.2755116074418444),
+        Ball::new([-0.702052743130162, -4.01110545679229, 2.905806323333847], 1.538651733226744),
+        Ball::new([2.8767180256252516, -3.102931372733254, 4.494181828126587], 1.8721212089535926),
+        Ball::new([3.301891590917066, 4.613738981440088, -1.194227979278284], 0.5736490579937048),
+        Ball::new([4.351483952103216, -4.211645722972316, 2.062032724896606], 1.3323960851498162),
+        Ball::new([-0.702052743128162, -4.01110545679229, 2.905806323333847], 1.538651733226744),
+    ];
+    let expected = [[0, 1, 2, 4], [0, 2, 3, 4], [0, 2, 3, 6], [0, 3, 5, 6], [1, 2, 4, 6], [1, 2, 5, 6], [1, 4, 5, 6], [2, 3, 4, 6], [3, 4, 5, 6]];
+    builds_exactly(&balls, &expected);
+}
