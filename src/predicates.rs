@@ -15,7 +15,10 @@
 //! ([`vertexless_trisector`], big integers, asked only when one is about to be recorded).
 //! Near duplicates are compared with their twins through differences that keep their digits
 //! ([`twin_reaches_in`], [`support_exceeds`]: floating point with a bound relative to the
-//! twins' offset). The other decisions are plain floating-point signs, with ties broken
+//! twins' offset); touches of two twins along an edge are always ordered exactly. Whether a
+//! face can be edge-less is asked of every other ball far out on its sheet
+//! ([`beats_pair_at_infinity`], floating point with an error bound that makes no claim near a
+//! tie). The other decisions are plain floating-point signs, with ties broken
 //! deterministically where noted; an undecidable tie that would corrupt the graph is caught by
 //! the tracer's consistency checks and reported as `Error::Degenerate`.
 
