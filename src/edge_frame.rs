@@ -31,7 +31,7 @@ pub(crate) struct EdgeFrame {
     kappa: f64,
     /// Set for a far origin (see [`EdgeFrame::order_by_height_if_far`]).
     far: Option<HeightOrder>,
-    /// False for a frame of three mutual twins whose normal form has no digits
+    /// False for a frame of twin gates whose normal form has no digits
     /// ([`EdgeFrame::height_only`]): it has only the height order.
     normal_form: bool,
 }
@@ -94,16 +94,16 @@ impl EdgeFrame {
         kappa.is_finite().then_some(EdgeFrame { origin, tangent, normal, gates, kappa, far: None, normal_form: true })
     }
 
-    /// The frame of three gates that are near duplicates of each other, seen from a sphere
-    /// where the normal form degenerates: on their trisector, a hyperbola whose apex is as
-    /// narrow as their spread (1e-12), the tangent is null to within 1e-24 a few apex widths
+    /// The frame of gates two or three of which are near duplicates, seen from a sphere where
+    /// the normal form degenerates: on the trisector of three copies, a hyperbola whose apex is
+    /// as narrow as their spread (1e-12), the tangent is null to within 1e-24 a few apex widths
     /// out, and η(T, T) rounds to 0. Its unbounded branch is ordered by height over the gates'
     /// plane instead, as a far origin's (`height_order.rs`; the branch's type is decided
     /// exactly). `None` for other gates, and for a closed conic, which height does not order.
     fn height_only(gates: [DVec4; 3], origin: DVec4, tangent: DVec4) -> Option<EdgeFrame> {
         let normal = DVec4::ZERO;
         let frame = EdgeFrame { origin, tangent, normal, gates, kappa: -1.0, far: None, normal_form: false };
-        if !frame.gates_are_twins() || crate::exact_trisector::form_of_events(gates)? == std::cmp::Ordering::Greater {
+        if !frame.has_twin_gates() || crate::exact_trisector::form_of_events(gates)? == std::cmp::Ordering::Greater {
             return None;
         }
         let far = HeightOrder::new(gates, origin, tangent)?;
@@ -140,14 +140,16 @@ impl EdgeFrame {
     /// ([`EdgeFrame::support_box`] and [`EdgeFrame::may_reach`] give up): the search bounds it by the
     /// arc's affine hull (`arc_hull.rs`).
     ///
-    /// Three gates that are near duplicates of each other make the origin far in the same sense
-    /// wherever it is: seen from a sphere much larger than their spread, their conic turns at
-    /// its apex within that spread (a line of three equal twins, 1e-12 apart, is a hyperbola of
-    /// that width in the frame's plane), and the parameter m of every point beyond the apex
-    /// keeps no digit (touches there were lost, and rays ran through the balls that end them).
+    /// Gates that are near duplicates make the origin far in the same sense wherever it is:
+    /// seen from a sphere much larger than their spread, three copies' conic turns at its apex
+    /// within that spread (a line of three equal twins, 1e-12 apart, is a hyperbola of that
+    /// width in the frame's plane), and the parameter m of every point beyond the apex keeps no
+    /// digit (touches there were lost, and rays ran through the balls that end them). With two
+    /// copies among the gates, touch points were seen 1e-2 off; the height order takes them
+    /// from the four-ball solver, which keeps their digits.
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let origin_far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent;
-        let far = (origin_far || self.gates_are_twins()) && !self.is_closed();
+        let far = (origin_far || self.has_twin_gates()) && !self.is_closed();
         let order = if far {
             HeightOrder::walking(self.gates, self.origin, walk)
                 .or_else(|| HeightOrder::new(self.gates, self.origin, self.tangent))
@@ -158,11 +160,11 @@ impl EdgeFrame {
         self.far = order.or_else(|| self.far.take().filter(|_| !self.normal_form));
     }
 
-    /// Whether the three gates are near duplicates of each other as seen from the origin's
-    /// sphere: their differences are within a millionth of their distance from it.
-    fn gates_are_twins(&self) -> bool {
-        let span = self.gates[0] - self.origin;
-        near_duplicates(self.gates[1] - self.gates[0], span) && near_duplicates(self.gates[2] - self.gates[0], span)
+    /// Whether two of the gates are near duplicates as seen from the origin's sphere: their
+    /// difference is within a millionth of their distance from it.
+    fn has_twin_gates(&self) -> bool {
+        let (g, span) = (self.gates, self.gates[0] - self.origin);
+        near_duplicates(g[1] - g[0], span) || near_duplicates(g[2] - g[0], span) || near_duplicates(g[2] - g[1], span)
     }
 
     /// Whether touches are ordered by height (a far origin).
