@@ -37,7 +37,7 @@ pub(crate) fn walk(scene: &Scene, b: u32) -> Result<Found, Error> {
 /// Walks from a point `y` of face (b, b1) to the first vertex (or vertex-less edge, or the
 /// conclusion that the face has no edge).
 pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result<Found, Error> {
-    let Some((b2, y2)) = first_on_face(scene, b, b1, y)? else {
+    let Some((b2, y2)) = first_on_face(scene, b, b1, y) else {
         return Ok(Found::EdgelessFace([b, b1]));
     };
     let gates = [b, b1, b2];
@@ -128,14 +128,17 @@ pub(crate) fn first_along(scene: &Scene, b: u32, dir: DVec3) -> Option<(u32, DVe
 
 /// From a point `y` of face (a, b), walks along curves on the face until a third ball touches.
 /// A curve is fixed by a virtual third event on y's cone (any event E with y - E future-null
-/// keeps y on the curve); several directions are tried, both ways along each.
-fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32, DVec4)>, Error> {
+/// keeps y on the curve); several directions are tried, both ways along each. `None` when no
+/// ball touches, or when no curve has a frame (two near duplicates nearly internally tangent,
+/// where every curve's tangent is null): the face is then taken as edge-less, which the tracer
+/// confirms at the end (`Tracer::confirm_edgeless_faces`) and the probes of its balls'
+/// trisectors test first.
+fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Option<(u32, DVec4)> {
     let (ea, eb) = (scene.events[a as usize], scene.events[b as usize]);
     let axis = (eb.truncate() - ea.truncate()).normalize_or_zero();
     let helper = if axis.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
     let q1 = axis.cross(helper).normalize();
     let q2 = axis.cross(q1);
-    let mut any_frame = false;
     // A plane through y parallel to the axis cuts the bisector sheet in an unbounded curve, so
     // walking it both ways must leave a bounded face: the event (c_a + λ n, -r_a) adds exactly
     // the condition n·p = n·c_a + λ/2 to the two tangencies.
@@ -146,10 +149,9 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
         let c = ea.truncate() + 2.0 * off_perp.length() * n;
         let mirror = DVec4::new(c.x, c.y, c.z, ea.w);
         if let Some(mut frame) = EdgeFrame::new([ea, eb, mirror], y) {
-            any_frame = true;
             for _ in 0..2 {
                 if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
-                    return Ok(Some((hit.ball, hit.touch.point)));
+                    return Some((hit.ball, hit.touch.point));
                 }
                 frame.reverse();
             }
@@ -159,20 +161,12 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Result<Option<(u32,
     for q in [q1, q2, -q1, -q2, (q1 + axis).normalize(), (q2 - axis).normalize()] {
         let virtual_event = y - lever * DVec4::new(q.x, q.y, q.z, 1.0);
         let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };
-        any_frame = true;
         for _ in 0..2 {
             if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
-                return Ok(Some((hit.ball, hit.touch.point)));
+                return Some((hit.ball, hit.touch.point));
             }
             frame.reverse();
         }
     }
-    if !any_frame {
-        return Err(degenerate("every walk curve on a face", &[a, b]));
-    }
-    Ok(None)
-}
-
-fn degenerate(what: &str, balls: &[u32]) -> Error {
-    Error::Degenerate { detail: format!("{what} is degenerate"), balls: balls.to_vec() }
+    None
 }

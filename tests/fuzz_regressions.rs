@@ -774,3 +774,20 @@ fn near_duplicate_copy_triangle_is_no_vertexless_line() {
     let expected = [[0, 1, 2, 4], [0, 2, 3, 4], [0, 2, 3, 6], [0, 3, 5, 6], [1, 2, 4, 6], [1, 2, 5, 6], [1, 4, 5, 6], [2, 3, 4, 6], [3, 4, 5, 6]];
     builds_exactly(&balls, &expected);
 }
+
+/// Kind NearDuplicates, session 7 (random input 3117): four copies of a ball, one of them
+/// (ball 3) 2e-12 larger and moved by 1e-12, which hides ball 0 and is nearly internally
+/// tangent to ball 1 (their offset exceeds their radius difference by 6e-17). Refused ("every
+/// walk curve on a face"): on the needle sheet of such a pair every walk curve's tangent is
+/// null. The face is now taken as edge-less by that walk, which the end of the build confirms
+/// or the other walks and probes correct. A 100-digit brute force finds no vertex.
+#[test]
+fn near_duplicates_whose_sheet_has_no_walk_curve() {
+    let balls = [
+        Ball::new([4.4706897920228855e-1, 2.7586019188553337e0, -4.831320541708863e0], 1.685996156923911e0),
+        Ball::new([4.4706897919928856e-1, 2.7586019188553337e0, -4.831320541708863e0], 1.685996156923911e0),
+        Ball::new([4.4706897919928856e-1, 2.7586019188553337e0, -4.831320541706863e0], 1.685996156923911e0),
+        Ball::new([4.470689792012886e-1, 2.7586019188553337e0, -4.831320541708863e0], 1.685996156925911e0),
+    ];
+    builds_exactly(&balls, &[]);
+}
