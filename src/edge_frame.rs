@@ -305,6 +305,41 @@ impl EdgeFrame {
         Some((DVec3::from_array(bounds[0]), DVec3::from_array(bounds[1])))
     }
 
+    /// A box holding the tangent spheres of the traced part from the origin up to the point
+    /// with parameter `until`, cheaper and a little looser than [`EdgeFrame::support_box`]:
+    /// `None` on a far frame, or when the arc turns by half a turn or more (`until <= 0`).
+    ///
+    /// In the frame's coordinates the arc is that of the convex conic α² + κβ² = 2β from the
+    /// origin (m = +∞) to (α, β) at m = `until`; for m > 0 it turns by less than half a turn
+    /// (m = 0 is the point opposite the origin on an ellipse; a hyperbola's branch or a
+    /// parabola turns by less in all), so it lies in the triangle of its ends and the crossing
+    /// of their tangents, the control polygon of a quadratic Bézier. The tangent at the origin
+    /// is β = 0, the one at the end α_m α + (κβ_m - 1) β = β_m: they cross at α = 1/m, the
+    /// event O + T/m. Along each axis, p_k ± t is affine in the event, so over the triangle
+    /// its extremes are at the corners O, O + T/m and y(m). The corners are computed with a
+    /// few roundings each, which the margin covers as in `support_box`, enlarged for y(m) by
+    /// the cancellation in m² + κ near an asymptote.
+    pub fn arc_triangle_box(&self, until: f64) -> Option<(DVec3, DVec3)> {
+        if self.far.is_some() || !(until > 0.0) || !predicates::is_ahead(until, self.kappa) {
+            return None;
+        }
+        let m = until;
+        let d = m * m + self.kappa;
+        let cancellation = 1.0 + (m * m + self.kappa.abs()) / d.abs();
+        let (o, t, n) = (self.origin, self.tangent, self.normal);
+        let (crossing, end) = (o + t / m, self.point(m));
+        let low = |y: DVec4| y.truncate() - DVec3::splat(y.w);
+        let high = |y: DVec4| y.truncate() + DVec3::splat(y.w);
+        // Per axis, the sizes of the terms of p_k ± t at each corner.
+        let size = |v: DVec4| v.truncate().abs() + DVec3::splat(v.w.abs());
+        let (st, sn) = (size(t), size(n));
+        let terms = (st * (2.0 * m / d).abs() + sn * (2.0 / d).abs()) * cancellation + st / m;
+        let margin = SUPPORT_MARGIN * (size(o) + terms) + 1e-12 * (DVec3::ONE + o.truncate().abs());
+        let lo = low(o).min(low(crossing)).min(low(end)) - margin;
+        let hi = high(o).max(high(crossing)).max(high(end)) + margin;
+        (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
+    }
+
     /// Whether a ball (centre, radius) may reach into one of the tangent spheres of the traced
     /// part from the origin up to the point with parameter `until` (the whole traced part when
     /// `None`). Only a ball that does can end the edge before `until`, and a ball inside this one

@@ -130,9 +130,10 @@ struct FirstTouch<'a> {
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
     buf: Vec<Touch>,
-    /// Where the centre of a ball that can still matter lies, once the search knows it (the
-    /// second phase's bounds): balls of the cells that stick out of it are passed over.
-    centres_within: Option<(DVec3, DVec3)>,
+    /// Where the centre of a ball that can still matter lies: everywhere until a first touch,
+    /// then within the bounds of the arc up to the best one, narrowed as it shrinks (and by
+    /// the second phase's bounds). Balls centred outside are passed over.
+    centres_within: (DVec3, DVec3),
 }
 
 impl BoxVisitor for FirstTouch<'_> {
@@ -182,20 +183,22 @@ impl BoxVisitor for FirstTouch<'_> {
     fn visit_all(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
-        } else if let Some(bounds) = self.centres_within {
-            self.visit_run::<true>(items, bounds);
         } else {
-            self.visit_run::<false>(items, (DVec3::ZERO, DVec3::ZERO));
+            self.visit_run(items);
         }
     }
 }
 
+/// Bounds that hold every point (ball centres are finite).
+const EVERYWHERE: (DVec3, DVec3) = (DVec3::NEG_INFINITY, DVec3::INFINITY);
+
 impl FirstTouch<'_> {
-    /// `visit_all` on a frame that is not far; with `BOUNDED`, balls centred outside `bounds`
-    /// are passed over first.
+    /// `visit_all` on a frame that is not far: balls centred outside the current bounds are
+    /// passed over first (the bounds are read again after each touch, which may narrow them).
     #[inline(always)]
-    fn visit_run<const BOUNDED: bool>(&mut self, items: &[u32], (lo, hi): (DVec3, DVec3)) {
+    fn visit_run(&mut self, items: &[u32]) {
         let (frame, events) = (self.frame, &self.scene.events[..]);
+        let (mut lo, mut hi) = self.centres_within;
         for &ball in items {
             if self.is_excluded(ball) {
                 continue;
@@ -203,17 +206,26 @@ impl FirstTouch<'_> {
             let e = events[ball as usize];
             if ball == self.start_ball {
                 self.visit_start(ball, e);
+                (lo, hi) = self.centres_within;
                 continue;
             }
             let c = e.truncate();
-            if BOUNDED && !(c.cmpge(lo).all() && c.cmple(hi).all()) {
+            if !(c.cmpge(lo).all() && c.cmple(hi).all()) {
                 continue;
             }
             let [qa, qb, qc] = frame.touch_quadratic(e);
             if !predicates::roots_clearly_below(qa, qb, qc, self.clearly_after) {
                 self.visit_roots(ball, e, [qa, qb, qc]);
+                (lo, hi) = self.centres_within;
             }
         }
+    }
+
+    /// Narrows the bounds on the centres of balls that can still matter by `bounds` (`None`:
+    /// not known), which hold them for the arc up to the best point or a later one: the arc
+    /// only shrinks, so both the old bounds and the new hold them.
+    fn narrow_centres(&mut self, bounds: Option<(DVec3, DVec3)>) {
+        self.centres_within = narrowed(self.centres_within, bounds);
     }
     #[inline]
     fn is_excluded(&self, ball: u32) -> bool {
@@ -276,6 +288,11 @@ impl FirstTouch<'_> {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
                         self.far_bound = Some(hull);
                     }
+                } else {
+                    // Most balls the first phase goes over come after a first touch is known,
+                    // and most of those are centred too far from the arc up to it.
+                    let bounds = grown(self.frame.arc_triangle_box(t.m), self.scene.max_radius);
+                    self.centres_within = narrowed(self.centres_within, bounds);
                 }
             }
         }
@@ -333,7 +350,7 @@ pub(crate) fn first_touch(
         clearly_after: frame.first_ahead(),
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
-        centres_within: None,
+        centres_within: EVERYWHERE,
     };
     for &ball in pass_over.passed {
         v.visit_passed(ball);
@@ -351,7 +368,7 @@ pub(crate) fn first_touch(
         };
         let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
         // The arc only shrinks from here, so these bounds hold every ball that can still end it.
-        v.centres_within = arc;
+        v.narrow_centres(arc);
         // A second region of a few cells is gone over whole too (most of its cells would pass
         // the box test); a larger one, or the whole grid, box by box.
         match arc {
@@ -374,7 +391,21 @@ thread_local! {
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
 /// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let (lo, hi) = frame.support_box(until)?;
+    grown(frame.support_box(until), max_radius)
+}
+
+/// `within` narrowed to `bounds`, when known.
+fn narrowed(within: (DVec3, DVec3), bounds: Option<(DVec3, DVec3)>) -> (DVec3, DVec3) {
+    match bounds {
+        Some((lo, hi)) => (within.0.max(lo), within.1.min(hi)),
+        None => within,
+    }
+}
+
+/// Bounds of the arc's spheres grown by the largest radius, if finite: bounds on the centres of
+/// the balls that reach into them.
+fn grown(bounds: Option<(DVec3, DVec3)>, max_radius: f64) -> Option<(DVec3, DVec3)> {
+    let (lo, hi) = bounds?;
     let (lo, hi) = (lo - DVec3::splat(max_radius), hi + DVec3::splat(max_radius));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
