@@ -128,6 +128,11 @@ impl Grid {
         (!cells.is_empty()).then_some(cells)
     }
 
+    /// Whether every cell that holds points within the spatial box `within` is in `cells`.
+    pub fn covers(&self, cells: Cells, within: (DVec3, DVec3)) -> bool {
+        self.cells_within(Some(within)).map_or(true, |c| (0..3).all(|k| cells.lo[k] <= c.lo[k] && c.hi[k] <= cells.hi[k]))
+    }
+
     /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
     /// in `skip`, that the visitor's `may_hold` does not rule out, splitting boxes of cells in
     /// eight from there down, skipping empty boxes, those nearest the visitor's `near` first.

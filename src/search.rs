@@ -358,28 +358,41 @@ pub(crate) fn first_touch(
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
     } else {
-        let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
-        // The cells the first search went over hold nothing it did not judge or rule out, for
-        // an arc that has only shrunk since.
-        let within = (origin - half, origin + half);
-        let searched = match scene.grid.visit_small_box(within, &mut v) {
-            Some(cells) => cells,
-            None => scene.grid.search_boxes(Some(within), None, &mut v),
-        };
-        let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-        // The arc only shrinks from here, so these bounds hold every ball that can still end it.
-        v.narrow_centres(arc);
-        // A second region of a few cells is gone over whole too (most of its cells would pass
-        // the box test); a larger one, or the whole grid, box by box.
-        match arc {
-            Some(arc) if scene.grid.visit_small_rest(arc, searched, &mut v) => {}
-            _ => {
-                scene.grid.search_boxes(arc, searched, &mut v);
-            }
-        }
+        search_in_two_phases(scene, origin, &mut v);
     }
     SPARE_TOUCHES.set(v.buf);
     v.best
+}
+
+/// The search on a frame that is not far: the cells around the origin's sphere, then what the
+/// arc up to the best touch may still reach beyond them.
+fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
+    let frame = v.frame;
+    let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+    // The cells the first search went over hold nothing it did not judge or rule out, for
+    // an arc that has only shrunk since.
+    let within = (origin - half, origin + half);
+    let searched = match scene.grid.visit_small_box(within, v) {
+        Some(cells) => cells,
+        None => scene.grid.search_boxes(Some(within), None, v),
+    };
+    // When the triangle bounds of the arc up to the best touch put every ball that can still
+    // end it in the cells gone over, there is nothing left to search (the support box, which
+    // they hold, would say so at more cost).
+    if v.best.is_some() && searched.is_some_and(|cells| scene.grid.covers(cells, v.centres_within)) {
+        return;
+    }
+    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+    // The arc only shrinks from here, so these bounds hold every ball that can still end it.
+    v.narrow_centres(arc);
+    // A second region of a few cells is gone over whole too (most of its cells would pass
+    // the box test); a larger one, or the whole grid, box by box.
+    match arc {
+        Some(arc) if scene.grid.visit_small_rest(arc, searched, v) => {}
+        _ => {
+            scene.grid.search_boxes(arc, searched, v);
+        }
+    }
 }
 
 thread_local! {
