@@ -22,7 +22,8 @@ pub(crate) trait BoxVisitor {
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
     /// Visiting order: boxes nearer this point are searched first.
     fn near(&self) -> DVec3;
-    /// Called once for every item in a cell whose box passed `may_hold`.
+    /// Called once for every item in a cell whose box, or a box of a few cells holding it,
+    /// passed `may_hold`.
     fn visit(&mut self, item: u32);
     /// [`BoxVisitor::visit`] for each of a run of items (a cell, or a row of cells): a visitor
     /// may hoist what every item needs out of its loop.
@@ -227,9 +228,11 @@ impl Grid {
         true
     }
 
-    /// Visits the cells of a box at most two cells along every axis that `may_hold` does not
-    /// rule out, nearest first: what pushing them as children would do, without the stack and
-    /// the summed counts.
+    /// Visits the cells of a box at most two cells along every axis (which passed `may_hold`),
+    /// nearest first: what pushing them as children would do, without the stack, the summed
+    /// counts and the cells' own box tests. A cell holds about two items, and a visitor's own
+    /// test of an item costs about what a box test does (the end-vertex search's are one
+    /// quadratic each), while the cells of a box that passed mostly pass too.
     fn visit_cells<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &mut V) {
         let near = visitor.near();
         let mut near_side = 0usize;
@@ -248,10 +251,7 @@ impl Grid {
             if items.is_empty() {
                 continue;
             }
-            let (blo, bhi) = self.box_bounds(cell, cell.map(|c| c + 1));
-            if visitor.may_hold(blo, bhi) {
-                visitor.visit_all(items);
-            }
+            visitor.visit_all(items);
         }
     }
 
