@@ -74,15 +74,9 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
 fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Vec<u32>) {
     let Flat { start, items: mut list } = file_by_lower_gates(n, edges);
     let mut scratch: Vec<(u32, u32)> = Vec::new();
-    // A first pass counts the faces, so that their array is allocated once at its final size
+    // The faces are counted first, so that their array is allocated once at its final size
     // (growing it by doubling left the old copies' pages resident, a sixth of the peak).
-    let mut count = 0;
-    let mut pending = edgeless.iter().peekable();
-    for a in 0..n {
-        pairs_of(a, &start, &list, edges, &mut pending, &mut scratch);
-        count += scratch.chunk_by(|p, q| p.0 == q.0).count();
-    }
-    let mut faces = Vec::with_capacity(count);
+    let mut faces = Vec::with_capacity(count_faces(n, &start, &list, edges, edgeless));
     let mut pending = edgeless.iter().peekable();
     let mut write = 0usize;
     for a in 0..n {
@@ -100,6 +94,25 @@ fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (V
     }
     debug_assert_eq!(write, list.len());
     (faces, list)
+}
+
+/// How many faces [`faces_of_pairs`] makes: per ball a, the larger balls it shares an edge or
+/// an edge-less face with, told apart by a mark per ball rather than by sorting a's entries.
+fn count_faces(n: usize, start: &[u32], list: &[u32], edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> usize {
+    let mut marked_for = vec![NONE; n];
+    let mut count = 0;
+    let mut pending = edgeless.iter().peekable();
+    for a in 0..n {
+        let others_by_edge = list[start[a] as usize..start[a + 1] as usize].iter().flat_map(|&e| edges[e as usize].gates);
+        let others_by_face = std::iter::from_fn(|| pending.next_if(|&&[x, _]| x as usize == a).map(|&[_, y]| y));
+        for b in others_by_edge.filter(|&g| g as usize > a).chain(others_by_face) {
+            if marked_for[b as usize] != a as u32 {
+                marked_for[b as usize] = a as u32;
+                count += 1;
+            }
+        }
+    }
+    count
 }
 
 /// Ball a's (other ball, edge) entries for its faces with larger balls, sorted; an edge-less
