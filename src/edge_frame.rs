@@ -140,6 +140,12 @@ impl EdgeFrame {
         self.gates.iter().map(|g| g.truncate()).sum::<DVec3>() / 3.0
     }
 
+    /// The direction in which the centre of the tangent sphere moves when walking forward
+    /// from the origin (not normalized).
+    pub fn heading(&self) -> DVec3 {
+        self.tangent.truncate()
+    }
+
     /// The gate events.
     pub fn gates(&self) -> [DVec4; 3] {
         self.gates

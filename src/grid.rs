@@ -32,6 +32,12 @@ pub(crate) trait BoxVisitor {
             self.visit(i);
         }
     }
+    /// [`BoxVisitor::visit_all`] in the opposite order.
+    fn visit_all_reversed(&mut self, items: &[u32]) {
+        for &i in items.iter().rev() {
+            self.visit(i);
+        }
+    }
 }
 
 /// What a grid search asks of its caller.
@@ -174,7 +180,7 @@ impl Grid {
     /// Visits every item in the cells of the spatial box `within`, with no box tests, when that
     /// is at most `ROW_SPAN` cells along y and z (`None` otherwise, having visited nothing): row
     /// by row along x, which are runs of the items array, rows nearer the visitor's `near`
-    /// first. For a small box whose cells nearly all pass `may_hold`, testing them costs more
+    /// first, each from its end nearer it. For a small box whose cells nearly all pass `may_hold`, testing them costs more
     /// than it saves. Returns the cells, for a later search to skip.
     pub fn visit_small_box<V: BoxVisitor>(&self, within: (DVec3, DVec3), visitor: &mut V) -> Option<Option<Cells>> {
         let Some(cells) = self.cells_within(Some(within)) else { return Some(None) };
@@ -203,8 +209,15 @@ impl Grid {
             }
         }
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
+        // Each row from its end nearer `near`.
+        let reversed = near[0] > self.min[0] + (cells.lo[0] + cells.hi[0]) as f64 / 2.0 * self.cell;
         for &(_, y, z) in rows.iter() {
-            visitor.visit_all(&self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)]);
+            let items = &self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)];
+            if reversed {
+                visitor.visit_all_reversed(items);
+            } else {
+                visitor.visit_all(items);
+            }
         }
         Some(Some(cells))
     }

@@ -184,7 +184,15 @@ impl BoxVisitor for FirstTouch<'_> {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
         } else {
-            self.visit_run(items);
+            self.visit_run(items.iter().copied());
+        }
+    }
+
+    fn visit_all_reversed(&mut self, items: &[u32]) {
+        if self.frame.is_far() {
+            items.iter().rev().for_each(|&i| self.visit(i));
+        } else {
+            self.visit_run(items.iter().rev().copied());
         }
     }
 }
@@ -196,10 +204,10 @@ impl FirstTouch<'_> {
     /// `visit_all` on a frame that is not far: balls centred outside the current bounds are
     /// passed over first (the bounds are read again after each touch, which may narrow them).
     #[inline(always)]
-    fn visit_run(&mut self, items: &[u32]) {
+    fn visit_run(&mut self, items: impl Iterator<Item = u32>) {
         let (frame, events) = (self.frame, &self.scene.events[..]);
         let (mut lo, mut hi) = self.centres_within;
-        for &ball in items {
+        for ball in items {
             if self.is_excluded(ball) {
                 continue;
             }
@@ -333,8 +341,15 @@ pub(crate) fn first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
-    // The end of an edge from a far origin is near the balls, most likely near the gates.
-    let near = if frame.is_far() { frame.gate_centroid() } else { origin };
+    // The end of an edge from a far origin is near the balls, most likely near the gates; the
+    // end of another tends to lie ahead, about an origin radius along the edge's heading. The
+    // sooner the search meets the first touch, the more balls the bounds of the arc up to it
+    // rule out. (The order decides nothing else: the first touch is the least in the order of
+    // `consider_touches`, whichever order the balls come in.)
+    let near = match frame.is_far() {
+        true => frame.gate_centroid(),
+        false => origin + frame.heading().normalize_or_zero() * frame.origin_radius().abs(),
+    };
     let mut v = FirstTouch {
         scene,
         frame,
