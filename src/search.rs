@@ -178,8 +178,8 @@ impl BoxVisitor for FirstTouch<'_> {
         }
     }
 
-    /// What `visit` does for each item, with the frame's cheap test inlined: most balls end at
-    /// the exclusion or at that test, and the rest goes out of line.
+    /// What `visit` does for each item, with the frame's cheap tests inlined: most balls end at
+    /// the bounds, the exclusion or the touch quadratic, and the rest goes out of line.
     fn visit_all(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
@@ -208,17 +208,16 @@ impl FirstTouch<'_> {
         let (frame, events) = (self.frame, &self.scene.events[..]);
         let (mut lo, mut hi) = self.centres_within;
         for ball in items {
-            if self.is_excluded(ball) {
+            // A ball centred outside the bounds cannot matter, whether excluded, the start
+            // ball or any other; most balls end here.
+            let e = events[ball as usize];
+            let c = e.truncate();
+            if !(c.cmpge(lo).all() && c.cmple(hi).all()) || self.is_excluded(ball) {
                 continue;
             }
-            let e = events[ball as usize];
             if ball == self.start_ball {
                 self.visit_start(ball, e);
                 (lo, hi) = self.centres_within;
-                continue;
-            }
-            let c = e.truncate();
-            if !(c.cmpge(lo).all() && c.cmple(hi).all()) {
                 continue;
             }
             let [qa, qb, qc] = frame.touch_quadratic(e);
