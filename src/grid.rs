@@ -470,7 +470,9 @@ fn floor_clamped(v: f64) -> i64 {
     const LIMIT: f64 = (1i64 << 40) as f64;
     if v >= -LIMIT && v <= LIMIT {
         // Truncation rounds toward zero: one too high for a negative non-integer.
-        let t = v as i64;
+        // SAFETY: v is within ±2⁴⁰ (not NaN), which i64 holds: the plain conversion with
+        // neither the saturation nor the NaN test `as` adds.
+        let t: i64 = unsafe { v.to_int_unchecked() };
         t - i64::from((t as f64) > v)
     } else if v > LIMIT {
         1 << 40
