@@ -166,7 +166,7 @@ impl Grid {
                 continue;
             }
             if (0..3).all(|k| hi[k] - lo[k] == 1) {
-                visitor.visit_all(self.cell_items(lo));
+                visitor.visit_all(self.items_of_cell_in_grid(lo));
             } else if (0..3).all(|k| hi[k] - lo[k] <= 2) {
                 self.visit_cells(lo, hi, visitor);
             } else {
@@ -189,14 +189,19 @@ impl Grid {
             return None;
         }
         let near = visitor.near();
-        let gap = |k: usize, c: i64| {
+        let gap2 = |k: usize, c: i64| {
             let lo = self.min[k] + c as f64 * self.cell;
-            (lo - near[k]).max(near[k] - (lo + self.cell)).max(0.0)
+            (lo - near[k]).max(near[k] - (lo + self.cell)).max(0.0).powi(2)
         };
-        let mut rows = [(0.0f64, 0i64, 0i64); ROW_SPAN * ROW_SPAN];
+        let (mut gy, mut gz) = ([0.0f64; ROW_SPAN], [0.0f64; ROW_SPAN]);
+        (cells.lo[1]..cells.hi[1]).enumerate().for_each(|(j, y)| gy[j] = gap2(1, y));
+        (cells.lo[2]..cells.hi[2]).enumerate().for_each(|(l, z)| gz[l] = gap2(2, z));
+        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize];
+        // Each row's squared distance from `near` and its run of the items array.
+        let mut rows = [(0.0f64, 0u32, 0u32); ROW_SPAN * ROW_SPAN];
         for (j, y) in (cells.lo[1]..cells.hi[1]).enumerate() {
             for (l, z) in (cells.lo[2]..cells.hi[2]).enumerate() {
-                rows[j * nz + l] = (gap(1, y).powi(2) + gap(2, z).powi(2), y, z);
+                rows[j * nz + l] = (gy[j] + gz[l], row_start(cells.lo[0], y, z), row_start(cells.hi[0], y, z));
             }
         }
         let rows = &mut rows[..ny * nz];
@@ -208,11 +213,10 @@ impl Grid {
                 j -= 1;
             }
         }
-        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
         // Each row from its end nearer `near`.
         let reversed = near[0] > self.min[0] + (cells.lo[0] + cells.hi[0]) as f64 / 2.0 * self.cell;
-        for &(_, y, z) in rows.iter() {
-            let items = &self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)];
+        for &(_, start, end) in rows.iter() {
+            let items = &self.items[start as usize..end as usize];
             if reversed {
                 visitor.visit_all_reversed(items);
             } else {
@@ -260,7 +264,7 @@ impl Grid {
             if (0..3).any(|k| cell[k] >= hi[k]) {
                 continue;
             }
-            let items = self.cell_items(cell);
+            let items = self.items_of_cell_in_grid(cell);
             if items.is_empty() {
                 continue;
             }
@@ -346,6 +350,16 @@ impl Grid {
     #[inline]
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
         let f = self.flat(c);
+        &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
+    }
+
+    /// [`Grid::cell_items`] of a cell known to be in the grid (the box searches' cells, from
+    /// `cells_within`, are), without the clamps.
+    #[inline(always)]
+    fn items_of_cell_in_grid(&self, c: [i64; 3]) -> &[u32] {
+        let d = self.dims;
+        debug_assert!((0..3).all(|k| (0..d[k]).contains(&c[k])));
+        let f = ((c[2] * d[1] + c[1]) * d[0] + c[0]) as usize;
         &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
     }
 
