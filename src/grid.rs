@@ -22,12 +22,19 @@ pub(crate) trait BoxVisitor {
     fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
     /// Visiting order: boxes nearer this point are searched first.
     fn near(&self) -> DVec3;
-    /// Called once for every item in a cell whose box passed `may_hold`.
+    /// Called once for every item in a cell whose box, or a box of a few cells holding it,
+    /// passed `may_hold`.
     fn visit(&mut self, item: u32);
     /// [`BoxVisitor::visit`] for each of a run of items (a cell, or a row of cells): a visitor
     /// may hoist what every item needs out of its loop.
     fn visit_all(&mut self, items: &[u32]) {
         for &i in items {
+            self.visit(i);
+        }
+    }
+    /// [`BoxVisitor::visit_all`] in the opposite order.
+    fn visit_all_reversed(&mut self, items: &[u32]) {
+        for &i in items.iter().rev() {
             self.visit(i);
         }
     }
@@ -128,6 +135,11 @@ impl Grid {
         (!cells.is_empty()).then_some(cells)
     }
 
+    /// Whether every cell that holds points within the spatial box `within` is in `cells`.
+    pub fn covers(&self, cells: Cells, within: (DVec3, DVec3)) -> bool {
+        self.cells_within(Some(within)).map_or(true, |c| (0..3).all(|k| cells.lo[k] <= c.lo[k] && c.hi[k] <= cells.hi[k]))
+    }
+
     /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
     /// in `skip`, that the visitor's `may_hold` does not rule out, splitting boxes of cells in
     /// eight from there down, skipping empty boxes, those nearest the visitor's `near` first.
@@ -154,7 +166,7 @@ impl Grid {
                 continue;
             }
             if (0..3).all(|k| hi[k] - lo[k] == 1) {
-                visitor.visit_all(self.cell_items(lo));
+                visitor.visit_all(self.items_of_cell_in_grid(lo));
             } else if (0..3).all(|k| hi[k] - lo[k] <= 2) {
                 self.visit_cells(lo, hi, visitor);
             } else {
@@ -168,7 +180,7 @@ impl Grid {
     /// Visits every item in the cells of the spatial box `within`, with no box tests, when that
     /// is at most `ROW_SPAN` cells along y and z (`None` otherwise, having visited nothing): row
     /// by row along x, which are runs of the items array, rows nearer the visitor's `near`
-    /// first. For a small box whose cells nearly all pass `may_hold`, testing them costs more
+    /// first, each from its end nearer it. For a small box whose cells nearly all pass `may_hold`, testing them costs more
     /// than it saves. Returns the cells, for a later search to skip.
     pub fn visit_small_box<V: BoxVisitor>(&self, within: (DVec3, DVec3), visitor: &mut V) -> Option<Option<Cells>> {
         let Some(cells) = self.cells_within(Some(within)) else { return Some(None) };
@@ -177,14 +189,19 @@ impl Grid {
             return None;
         }
         let near = visitor.near();
-        let gap = |k: usize, c: i64| {
+        let gap2 = |k: usize, c: i64| {
             let lo = self.min[k] + c as f64 * self.cell;
-            (lo - near[k]).max(near[k] - (lo + self.cell)).max(0.0)
+            (lo - near[k]).max(near[k] - (lo + self.cell)).max(0.0).powi(2)
         };
-        let mut rows = [(0.0f64, 0i64, 0i64); ROW_SPAN * ROW_SPAN];
+        let (mut gy, mut gz) = ([0.0f64; ROW_SPAN], [0.0f64; ROW_SPAN]);
+        (cells.lo[1]..cells.hi[1]).enumerate().for_each(|(j, y)| gy[j] = gap2(1, y));
+        (cells.lo[2]..cells.hi[2]).enumerate().for_each(|(l, z)| gz[l] = gap2(2, z));
+        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize];
+        // Each row's squared distance from `near` and its run of the items array.
+        let mut rows = [(0.0f64, 0u32, 0u32); ROW_SPAN * ROW_SPAN];
         for (j, y) in (cells.lo[1]..cells.hi[1]).enumerate() {
             for (l, z) in (cells.lo[2]..cells.hi[2]).enumerate() {
-                rows[j * nz + l] = (gap(1, y).powi(2) + gap(2, z).powi(2), y, z);
+                rows[j * nz + l] = (gy[j] + gz[l], row_start(cells.lo[0], y, z), row_start(cells.hi[0], y, z));
             }
         }
         let rows = &mut rows[..ny * nz];
@@ -196,9 +213,15 @@ impl Grid {
                 j -= 1;
             }
         }
-        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
-        for &(_, y, z) in rows.iter() {
-            visitor.visit_all(&self.items[row_start(cells.lo[0], y, z)..row_start(cells.hi[0], y, z)]);
+        // Each row from its end nearer `near`.
+        let reversed = near[0] > self.min[0] + (cells.lo[0] + cells.hi[0]) as f64 / 2.0 * self.cell;
+        for &(_, start, end) in rows.iter() {
+            let items = &self.items[start as usize..end as usize];
+            if reversed {
+                visitor.visit_all_reversed(items);
+            } else {
+                visitor.visit_all(items);
+            }
         }
         Some(Some(cells))
     }
@@ -222,9 +245,11 @@ impl Grid {
         true
     }
 
-    /// Visits the cells of a box at most two cells along every axis that `may_hold` does not
-    /// rule out, nearest first: what pushing them as children would do, without the stack and
-    /// the summed counts.
+    /// Visits the cells of a box at most two cells along every axis (which passed `may_hold`),
+    /// nearest first: what pushing them as children would do, without the stack, the summed
+    /// counts and the cells' own box tests. A cell holds about two items, and a visitor's own
+    /// test of an item costs about what a box test does (the end-vertex search's are one
+    /// quadratic each), while the cells of a box that passed mostly pass too.
     fn visit_cells<V: BoxVisitor>(&self, lo: [i64; 3], hi: [i64; 3], visitor: &mut V) {
         let near = visitor.near();
         let mut near_side = 0usize;
@@ -239,14 +264,11 @@ impl Grid {
             if (0..3).any(|k| cell[k] >= hi[k]) {
                 continue;
             }
-            let items = self.cell_items(cell);
+            let items = self.items_of_cell_in_grid(cell);
             if items.is_empty() {
                 continue;
             }
-            let (blo, bhi) = self.box_bounds(cell, cell.map(|c| c + 1));
-            if visitor.may_hold(blo, bhi) {
-                visitor.visit_all(items);
-            }
+            visitor.visit_all(items);
         }
     }
 
@@ -328,6 +350,16 @@ impl Grid {
     #[inline]
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
         let f = self.flat(c);
+        &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
+    }
+
+    /// [`Grid::cell_items`] of a cell known to be in the grid (the box searches' cells, from
+    /// `cells_within`, are), without the clamps.
+    #[inline(always)]
+    fn items_of_cell_in_grid(&self, c: [i64; 3]) -> &[u32] {
+        let d = self.dims;
+        debug_assert!((0..3).all(|k| (0..d[k]).contains(&c[k])));
+        let f = ((c[2] * d[1] + c[1]) * d[0] + c[0]) as usize;
         &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
     }
 
@@ -452,7 +484,9 @@ fn floor_clamped(v: f64) -> i64 {
     const LIMIT: f64 = (1i64 << 40) as f64;
     if v >= -LIMIT && v <= LIMIT {
         // Truncation rounds toward zero: one too high for a negative non-integer.
-        let t = v as i64;
+        // SAFETY: v is within ±2⁴⁰ (not NaN), which i64 holds: the plain conversion with
+        // neither the saturation nor the NaN test `as` adds.
+        let t: i64 = unsafe { v.to_int_unchecked() };
         t - i64::from((t as f64) > v)
     } else if v > LIMIT {
         1 << 40

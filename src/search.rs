@@ -130,9 +130,10 @@ struct FirstTouch<'a> {
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
     buf: Vec<Touch>,
-    /// Where the centre of a ball that can still matter lies, once the search knows it (the
-    /// second phase's bounds): balls of the cells that stick out of it are passed over.
-    centres_within: Option<(DVec3, DVec3)>,
+    /// Where the centre of a ball that can still matter lies: everywhere until a first touch,
+    /// then within the bounds of the arc up to the best one, narrowed as it shrinks (and by
+    /// the second phase's bounds). Balls centred outside are passed over.
+    centres_within: (DVec3, DVec3),
 }
 
 impl BoxVisitor for FirstTouch<'_> {
@@ -177,43 +178,61 @@ impl BoxVisitor for FirstTouch<'_> {
         }
     }
 
-    /// What `visit` does for each item, with the frame's cheap test inlined: most balls end at
-    /// the exclusion or at that test, and the rest goes out of line.
+    /// What `visit` does for each item, with the frame's cheap tests inlined: most balls end at
+    /// the bounds, the exclusion or the touch quadratic, and the rest goes out of line.
     fn visit_all(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
-        } else if let Some(bounds) = self.centres_within {
-            self.visit_run::<true>(items, bounds);
         } else {
-            self.visit_run::<false>(items, (DVec3::ZERO, DVec3::ZERO));
+            self.visit_run(items.iter().copied());
+        }
+    }
+
+    fn visit_all_reversed(&mut self, items: &[u32]) {
+        if self.frame.is_far() {
+            items.iter().rev().for_each(|&i| self.visit(i));
+        } else {
+            self.visit_run(items.iter().rev().copied());
         }
     }
 }
 
+/// Bounds that hold every point (ball centres are finite).
+const EVERYWHERE: (DVec3, DVec3) = (DVec3::NEG_INFINITY, DVec3::INFINITY);
+
 impl FirstTouch<'_> {
-    /// `visit_all` on a frame that is not far; with `BOUNDED`, balls centred outside `bounds`
-    /// are passed over first.
+    /// `visit_all` on a frame that is not far: balls centred outside the current bounds are
+    /// passed over first (the bounds are read again after each touch, which may narrow them).
     #[inline(always)]
-    fn visit_run<const BOUNDED: bool>(&mut self, items: &[u32], (lo, hi): (DVec3, DVec3)) {
+    fn visit_run(&mut self, items: impl Iterator<Item = u32>) {
         let (frame, events) = (self.frame, &self.scene.events[..]);
-        for &ball in items {
-            if self.is_excluded(ball) {
+        let (mut lo, mut hi) = self.centres_within;
+        for ball in items {
+            // A ball centred outside the bounds cannot matter, whether excluded, the start
+            // ball or any other; most balls end here.
+            let e = events[ball as usize];
+            let c = e.truncate();
+            if !(c.cmpge(lo).all() && c.cmple(hi).all()) || self.is_excluded(ball) {
                 continue;
             }
-            let e = events[ball as usize];
             if ball == self.start_ball {
                 self.visit_start(ball, e);
-                continue;
-            }
-            let c = e.truncate();
-            if BOUNDED && !(c.cmpge(lo).all() && c.cmple(hi).all()) {
+                (lo, hi) = self.centres_within;
                 continue;
             }
             let [qa, qb, qc] = frame.touch_quadratic(e);
             if !predicates::roots_clearly_below(qa, qb, qc, self.clearly_after) {
                 self.visit_roots(ball, e, [qa, qb, qc]);
+                (lo, hi) = self.centres_within;
             }
         }
+    }
+
+    /// Narrows the bounds on the centres of balls that can still matter by `bounds` (`None`:
+    /// not known), which hold them for the arc up to the best point or a later one: the arc
+    /// only shrinks, so both the old bounds and the new hold them.
+    fn narrow_centres(&mut self, bounds: Option<(DVec3, DVec3)>) {
+        self.centres_within = narrowed(self.centres_within, bounds);
     }
     #[inline]
     fn is_excluded(&self, ball: u32) -> bool {
@@ -277,6 +296,11 @@ impl FirstTouch<'_> {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
                         self.far_bound = Some(hull);
                     }
+                } else {
+                    // Most balls the first phase goes over come after a first touch is known,
+                    // and most of those are centred too far from the arc up to it.
+                    let bounds = grown(self.frame.arc_triangle_box(t.m), self.scene.max_radius);
+                    self.centres_within = narrowed(self.centres_within, bounds);
                 }
             }
         }
@@ -317,8 +341,15 @@ pub(crate) fn first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
-    // The end of an edge from a far origin is near the balls, most likely near the gates.
-    let near = if frame.is_far() { frame.gate_centroid() } else { origin };
+    // The end of an edge from a far origin is near the balls, most likely near the gates; the
+    // end of another tends to lie ahead, about an origin radius along the edge's heading. The
+    // sooner the search meets the first touch, the more balls the bounds of the arc up to it
+    // rule out. (The order decides nothing else: the first touch is the least in the order of
+    // `consider_touches`, whichever order the balls come in.)
+    let near = match frame.is_far() {
+        true => frame.gate_centroid(),
+        false => origin + frame.heading().normalize_or_zero() * frame.origin_radius().abs(),
+    };
     let mut v = FirstTouch {
         scene,
         frame,
@@ -334,7 +365,7 @@ pub(crate) fn first_touch(
         clearly_after: frame.first_ahead(),
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
-        centres_within: None,
+        centres_within: EVERYWHERE,
     };
     for &ball in pass_over.passed {
         v.visit_passed(ball);
@@ -342,28 +373,41 @@ pub(crate) fn first_touch(
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
     } else {
-        let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
-        // The cells the first search went over hold nothing it did not judge or rule out, for
-        // an arc that has only shrunk since.
-        let within = (origin - half, origin + half);
-        let searched = match scene.grid.visit_small_box(within, &mut v) {
-            Some(cells) => cells,
-            None => scene.grid.search_boxes(Some(within), None, &mut v),
-        };
-        let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
-        // The arc only shrinks from here, so these bounds hold every ball that can still end it.
-        v.centres_within = arc;
-        // A second region of a few cells is gone over whole too (most of its cells would pass
-        // the box test); a larger one, or the whole grid, box by box.
-        match arc {
-            Some(arc) if scene.grid.visit_small_rest(arc, searched, &mut v) => {}
-            _ => {
-                scene.grid.search_boxes(arc, searched, &mut v);
-            }
-        }
+        search_in_two_phases(scene, origin, &mut v);
     }
     SPARE_TOUCHES.set(v.buf);
     v.best
+}
+
+/// The search on a frame that is not far: the cells around the origin's sphere, then what the
+/// arc up to the best touch may still reach beyond them.
+fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
+    let frame = v.frame;
+    let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+    // The cells the first search went over hold nothing it did not judge or rule out, for
+    // an arc that has only shrunk since.
+    let within = (origin - half, origin + half);
+    let searched = match scene.grid.visit_small_box(within, v) {
+        Some(cells) => cells,
+        None => scene.grid.search_boxes(Some(within), None, v),
+    };
+    // When the triangle bounds of the arc up to the best touch put every ball that can still
+    // end it in the cells gone over, there is nothing left to search (the support box, which
+    // they hold, would say so at more cost).
+    if v.best.is_some() && searched.is_some_and(|cells| scene.grid.covers(cells, v.centres_within)) {
+        return;
+    }
+    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+    // The arc only shrinks from here, so these bounds hold every ball that can still end it.
+    v.narrow_centres(arc);
+    // A second region of a few cells is gone over whole too (most of its cells would pass
+    // the box test); a larger one, or the whole grid, box by box.
+    match arc {
+        Some(arc) if scene.grid.visit_small_rest(arc, searched, v) => {}
+        _ => {
+            scene.grid.search_boxes(arc, searched, v);
+        }
+    }
 }
 
 thread_local! {
@@ -375,7 +419,21 @@ thread_local! {
 /// A box holding every ball centre that can reach the arc up to `until` (`None`: unbounded):
 /// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
-    let (lo, hi) = frame.support_box(until)?;
+    grown(frame.support_box(until), max_radius)
+}
+
+/// `within` narrowed to `bounds`, when known.
+fn narrowed(within: (DVec3, DVec3), bounds: Option<(DVec3, DVec3)>) -> (DVec3, DVec3) {
+    match bounds {
+        Some((lo, hi)) => (within.0.max(lo), within.1.min(hi)),
+        None => within,
+    }
+}
+
+/// Bounds of the arc's spheres grown by the largest radius, if finite: bounds on the centres of
+/// the balls that reach into them.
+fn grown(bounds: Option<(DVec3, DVec3)>, max_radius: f64) -> Option<(DVec3, DVec3)> {
+    let (lo, hi) = bounds?;
     let (lo, hi) = (lo - DVec3::splat(max_radius), hi + DVec3::splat(max_radius));
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
