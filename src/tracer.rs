@@ -198,16 +198,28 @@ impl<'a, 'p> Tracer<'a, 'p> {
             // a twin's); an edge of those three need not exist at all, so finding nothing says
             // nothing.
             None if way_in_only => {}
-            None => {
-                // Nothing touches the whole branch: a vertex-less edge, and then every point of
-                // it is empty, the points where it crosses the centres' plane included. A far
-                // sphere that passed only because the intrusion of a ball fades like 1/t at
-                // large radii (exactly flat, equal balls) fails there, and is no edge.
-                let crossings = in_plane_tangent_spheres(ev);
-                if crossings.iter().all(|&p| is_empty(self.scene, &gates, p)) {
-                    self.record_vertexless(gates, false);
-                }
-            }
+            None => self.vertexless_beyond(gates, frame, y)?,
+        }
+        Ok(())
+    }
+
+    /// The branch of a hull triangle's edge that nothing touches inward from the far sphere `y`
+    /// (its frame facing inward): vertex-less if nothing touches it outward either. The far
+    /// sphere is only a few scene sizes out, and the vertices of four balls with a common
+    /// tangent plane can lie farther (fuzz case `grid05_vertexless_line_beside_two_far_vertices`,
+    /// t = 105 and 190 against 36): then the edge is traced from the first of them. A vertex-less
+    /// edge is empty everywhere, the points where it crosses the centres' plane included; a far
+    /// sphere that passed only because the intrusion of a ball fades like 1/t at large radii
+    /// (exactly flat, equal balls) fails there, and is no edge.
+    fn vertexless_beyond(&mut self, gates: [u32; 3], mut frame: EdgeFrame, y: DVec4) -> Result<(), Error> {
+        frame.reverse();
+        let mut exclude = gates.to_vec();
+        if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
+            return self.trace_component_at(quad, hit.touch.point, solution);
+        }
+        let ev = gates.map(|g| self.scene.events[g as usize]);
+        if in_plane_tangent_spheres(ev).iter().all(|&p| is_empty(self.scene, &gates, p)) {
+            self.record_vertexless(gates, false);
         }
         Ok(())
     }

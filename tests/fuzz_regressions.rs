@@ -793,21 +793,21 @@ fn near_duplicates_whose_sheet_has_no_walk_curve() {
 }
 
 #[test]
-#[ignore = "checker failure, see the comment"]
 fn grid05_vertexless_line_beside_two_far_vertices() {
-    // Kind Grid05, fresh random input s02802 of session 7, minimized to 4 balls; it fails the
+    // Kind Grid05, fresh random input s02802 of session 7, minimized to 4 balls; it failed the
     // same way on the session-start build. The four balls have two tangent spheres, both
-    // empty and far out (t = 105 and 190, exactly), and the build gives 2 vertices, 2 Segment,
-    // 4 Ray and 2 Line edges. The checker: edge 7 [0, 2, 3] Line: vertex-less, so the whole
-    // trisector, but ball 1 is closer at its point [-25.0, -70.6, -116.8] (by 6.2e-5), a point
-    // between the two vertices. Not settled: whether the trisector of 0, 2, 3 has a second
-    // valid branch that the Line is (and the checker's whole-trisector samples reach into the
-    // branch with the vertices), or the Line is wrong.
+    // empty and far out (t = 105 and 190, exactly), and the build gave 2 vertices, 2 Segment,
+    // 4 Ray and 2 Line edges: edge 7 [0, 2, 3] Line: vertex-less, so the whole trisector, but
+    // ball 1 is closer at its point [-25.0, -70.6, -116.8] (by 6.2e-5), between the two
+    // vertices. The hull triangle's far sphere (t = 36) lay inside the vertices, and the
+    // inward search found nothing; now the branch is searched outward too before it is
+    // called vertex-less, and the two vertices' edges are all there is (6 edges).
     let balls = [
         Ball::new([0.5, -2.5, 0.0], 2.0),
         Ball::new([1.5, -3.5, -2.0], 0.0),
         Ball::new([-3.5, 1.5, -4.0], 0.0),
         Ball::new([4.0, -2.0, -3.5], 0.0),
     ];
-    builds_valid_or_degenerate(&balls, 0.0);
+    // Both tangent spheres of the four (100-digit arithmetic) are vertices.
+    builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 3]]);
 }
