@@ -27,6 +27,21 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
         for y in 0..ny {
             for x in 0..nx {
                 let own = cells.range(x as i64, y as i64, z as i64).unwrap();
+                if own.is_empty() {
+                    continue;
+                }
+                // The non-empty cells ahead, found once for all the balls of this one (in the
+                // same order, so the pairs come in the same order).
+                let mut ahead = [(0usize, 0usize); 62];
+                let mut count = 0;
+                for (dx, dy, dz) in forward_offsets() {
+                    if let Some(r) = cells.range(x as i64 + dx, y as i64 + dy, z as i64 + dz) {
+                        if !r.is_empty() {
+                            ahead[count] = (r.start, r.end);
+                            count += 1;
+                        }
+                    }
+                }
                 for i in own.clone() {
                     let (a, ea) = (cells.ids[i], cells.events[i]);
                     let mut test = |j: usize| {
@@ -35,10 +50,8 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
                         }
                     };
                     (i + 1..own.end).for_each(&mut test);
-                    for (dx, dy, dz) in forward_offsets() {
-                        if let Some(r) = cells.range(x as i64 + dx, y as i64 + dy, z as i64 + dz) {
-                            r.for_each(&mut test);
-                        }
+                    for &(start, end) in &ahead[..count] {
+                        (start..end).for_each(&mut test);
                     }
                 }
             }
