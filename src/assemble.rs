@@ -79,17 +79,48 @@ fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (V
     let mut faces = Vec::with_capacity(count_faces(n, &start, &list, edges, edgeless));
     let mut pending = edgeless.iter().peekable();
     let mut write = 0usize;
+    // Per other ball b: the ball a whose entries last named it, and b's place among a's
+    // partners; and per partner, its other ball, its edge count, then where its next edge goes.
+    let mut partner_of = vec![(NONE, 0u32); n];
+    let mut partners: Vec<(u32, u32, u32)> = Vec::new();
     for a in 0..n {
         pairs_of(a, &start, &list, edges, &mut pending, &mut scratch);
-        // Ball a's entries are all read into the scratch, so its slots can be overwritten.
-        for group in scratch.chunk_by(|p, q| p.0 == q.0) {
-            let offset = write;
-            for &(_, e) in group.iter().filter(|(_, e)| *e != NONE) {
-                list[write] = e;
-                write += 1;
+        // The entries sorted by (other ball, edge) are those of each other ball in ascending
+        // order, each one's in the order they came in (edges ascending, the edge-less entry,
+        // whose NONE sorts after every edge, last): the partners are sorted, not the entries.
+        partners.clear();
+        for &(b, _) in scratch.iter() {
+            if partner_of[b as usize].0 != a as u32 {
+                partner_of[b as usize].0 = a as u32;
+                partners.push((b, 0, 0));
             }
-            let count = (write - offset) as u32;
-            faces.push(Face { balls: [a as u32, group[0].0], edges_offset: offset as u32, edges_count: count });
+        }
+        partners.sort_unstable();
+        let offset = write;
+        for (i, p) in partners.iter().enumerate() {
+            partner_of[p.0 as usize].1 = i as u32;
+        }
+        for &(b, e) in scratch.iter() {
+            if e != NONE {
+                partners[partner_of[b as usize].1 as usize].1 += 1;
+            }
+        }
+        for p in partners.iter_mut() {
+            p.2 = write as u32;
+            write += p.1 as usize;
+        }
+        // Ball a's entries are all read into the scratch, so its slots can be overwritten.
+        for &(b, e) in scratch.iter() {
+            if e != NONE {
+                let p = &mut partners[partner_of[b as usize].1 as usize];
+                list[p.2 as usize] = e;
+                p.2 += 1;
+            }
+        }
+        let mut at = offset;
+        for &(b, count, _) in partners.iter() {
+            faces.push(Face { balls: [a as u32, b], edges_offset: at as u32, edges_count: count });
+            at += count as usize;
         }
     }
     debug_assert_eq!(write, list.len());
@@ -115,8 +146,9 @@ fn count_faces(n: usize, start: &[u32], list: &[u32], edges: &[Edge], edgeless: 
     count
 }
 
-/// Ball a's (other ball, edge) entries for its faces with larger balls, sorted; an edge-less
-/// face (a, b) gives (b, NONE), which sorts after that pair's edges and is not written out.
+/// Ball a's (other ball, edge) entries for its faces with larger balls, edges ascending (as
+/// filed) and each gate once per edge; an edge-less face (a, b) gives (b, NONE), after them
+/// all, which is not written out.
 fn pairs_of<'a>(
     a: usize,
     start: &[u32],
@@ -141,7 +173,6 @@ fn pairs_of<'a>(
         scratch.push((y, NONE));
         edgeless.next();
     }
-    scratch.sort_unstable();
 }
 
 /// Edge ids filed per ball: twice under the smallest gate, once under the middle one,
