@@ -30,13 +30,15 @@ fn builds_valid_or_degenerate(balls: &[Ball], grid_cell: f64) {
     }
 }
 
-/// Builds and must succeed: for cases that were refused as degenerate before a fix.
-fn builds_valid(balls: &[Ball]) {
+/// Builds and must succeed: for cases that were refused as degenerate before a fix. Returns
+/// the diagram, which passed the checker.
+fn builds_valid(balls: &[Ball]) -> Diagram {
     match Diagram::build(balls, &Options::default()) {
         Ok(d) => {
             if let Err(m) = evd::check::check(&d) {
                 panic!("checker: {} violation(s):\n  {}\nballs: {}", m.len(), m.join("\n  "), format_balls(balls));
             }
+            d
         }
         Err(e) => panic!("build failed: {e}\nballs: {}", format_balls(balls)),
     }
@@ -653,8 +655,7 @@ fn near_duplicate_triples_with_needle_sheets_called_edge_less() {
 /// Builds, passes the checker, and every vertex is exactly empty (no other ball reaches into
 /// its sphere, decided on the input doubles), with the vertices' quadruples `expected`.
 fn builds_exactly(balls: &[Ball], expected: &[[u32; 4]]) {
-    builds_valid(balls);
-    let d = Diagram::build(balls, &Options::default()).expect("built above");
+    let d = builds_valid(balls);
     let mut quads: Vec<[u32; 4]> = d.vertices().iter().map(|v| v.balls).collect();
     quads.sort_unstable();
     assert_eq!(quads, expected);
