@@ -12,9 +12,9 @@ use crate::error::Error;
 use crate::far::in_plane_tangent_spheres;
 use crate::height_order::FarWalk;
 use crate::predicates;
+use crate::ray_hits::{first_along, nearest_visible};
 use crate::search::{confirmed_touch, first_touch, Scene};
 use glam::{DVec3, DVec4};
-use std::cmp::Ordering;
 
 /// What a walk from one ball found.
 pub(crate) enum Found {
@@ -82,48 +82,13 @@ fn trisector_is_closed(ev: [DVec4; 3]) -> Option<bool> {
 fn first_on_ray(scene: &Scene, b: u32) -> Option<(u32, DVec4)> {
     let eb = scene.events[b as usize];
     let cb = eb.truncate();
-    let nearest = scene
-        .visible
-        .iter()
-        .filter(|&&j| j != b)
-        .min_by(|&&i, &&j| {
-            let di = (scene.events[i as usize].truncate() - cb).length_squared();
-            let dj = (scene.events[j as usize].truncate() - cb).length_squared();
-            di.partial_cmp(&dj).unwrap_or(Ordering::Equal).then(i.cmp(&j))
-        })?;
-    let dir = (scene.events[*nearest as usize].truncate() - cb).normalize();
+    let nearest = nearest_visible(scene, b)?;
+    let dir = (scene.events[nearest as usize].truncate() - cb).normalize();
     // Tilted first, so that the face point lies off the axis of the two balls and the face walk
     // can use a plane parallel to that axis; the straight ray always hits.
     let helper = if dir.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
     let tilted = (dir + 0.25 * dir.cross(helper).normalize()).normalize();
     first_along(scene, b, tilted).or_else(|| first_along(scene, b, dir))
-}
-
-/// The first ball to become as close as `b` along the ray from b's centre in direction `dir`
-/// (unit), and the event of that face point; `None` if the ray stays in b's region.
-pub(crate) fn first_along(scene: &Scene, b: u32, dir: DVec3) -> Option<(u32, DVec4)> {
-    let eb = scene.events[b as usize];
-    let cb = eb.truncate();
-    let rb = -eb.w;
-    let mut best: Option<(u32, f64)> = None;
-    for &j in &scene.visible {
-        if j == b {
-            continue;
-        }
-        let ej = scene.events[j as usize];
-        let (delta, rj) = (cb - ej.truncate(), -ej.w);
-        // |c_b + s d - c_j| - r_j = s - r_b, linear in s once squared.
-        let denom = 2.0 * (delta.dot(dir) - (rj - rb));
-        let s = ((rj - rb).powi(2) - delta.length_squared()) / denom;
-        if !(s.is_finite() && s >= 0.0 && predicates::is_future(s - rb + rj)) {
-            continue;
-        }
-        if best.map_or(true, |(bj, bs)| predicates::first_along_ray(s, j, bs, bj) == Ordering::Less) {
-            best = Some((j, s));
-        }
-    }
-    let (b1, s) = best?;
-    Some((b1, DVec4::new(cb.x + s * dir.x, cb.y + s * dir.y, cb.z + s * dir.z, s - rb)))
 }
 
 /// From a point `y` of face (a, b), walks along curves on the face until a third ball touches.

@@ -50,6 +50,7 @@ mod options;
 mod perturbation;
 pub mod predicates;
 mod progress;
+mod ray_hits;
 mod search;
 mod spatial_order;
 mod splitmix;

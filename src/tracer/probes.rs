@@ -3,7 +3,7 @@
 //! records of vertex-less edges, whose existence and closedness are decided exactly.
 
 use super::{sorted3, triangles, Tracer};
-use crate::discovery::first_along;
+use crate::ray_hits::first_along;
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::face_pairs::FacePairs;
