@@ -375,19 +375,30 @@ impl Grid {
     /// unvisited cell is at least k cell edges away, so the search stops as soon as the limit is
     /// below that, or when the rings have covered the whole grid.
     pub fn search(&self, p: DVec3, visitor: &mut dyn Visitor) {
+        self.search_up_to(p, visitor, usize::MAX);
+    }
+
+    /// [`Grid::search`], given up after the ring in which it has gone over `max_cells` cells
+    /// (empty ones included). True if it went to its end. A visitor whose limit stays large (a
+    /// ray that meets nothing) would go over every cell of the grid, several per item; the
+    /// caller can then scan its items instead.
+    pub fn search_up_to(&self, p: DVec3, visitor: &mut dyn Visitor, max_cells: usize) -> bool {
         let c = self.cell_of(p);
         let gap = |k: usize| (-c[k]).max(c[k] - (self.dims[k] - 1)).max(0);
         let first = gap(0).max(gap(1)).max(gap(2));
         let reach = |k: usize| (c[k]).max(self.dims[k] - 1 - c[k]).max(0);
         let last = reach(0).max(reach(1)).max(reach(2));
-        let mut k = first;
-        while k <= last {
+        let mut cells = 0;
+        for k in first..=last {
             if (k - 1).max(0) as f64 * self.cell > visitor.limit() {
-                return;
+                return true;
             }
-            self.visit_ring(p, c, k, visitor);
-            k += 1;
+            if cells >= max_cells {
+                return false;
+            }
+            cells += self.visit_ring(p, c, k, visitor);
         }
+        true
     }
 
     /// Visits the items of every cell that comes within `visitor.limit()` of `p`, as `search`
@@ -442,28 +453,35 @@ impl Grid {
         }
     }
 
-    fn visit_ring(&self, p: DVec3, c: [i64; 3], k: i64, visitor: &mut dyn Visitor) {
-        let range = |a: usize| (c[a] - k).max(0)..=(c[a] + k).min(self.dims[a] - 1);
-        for x in range(0) {
-            let x_edge = (x - c[0]).abs() == k;
-            for y in range(1) {
-                let y_edge = (y - c[1]).abs() == k;
-                if x_edge || y_edge {
-                    for z in range(2) {
-                        self.visit_cell(p, [x, y, z], visitor);
-                    }
-                } else {
-                    for z in [c[2] - k, c[2] + k] {
-                        if (0..self.dims[2]).contains(&z) && (k > 0 || z == c[2]) {
-                            self.visit_cell(p, [x, y, z], visitor);
-                        }
-                        if k == 0 {
-                            break;
-                        }
-                    }
+    /// Visits the cells k steps from cell `c` in the max norm, x, then y, then z ascending.
+    /// Clipped to the grid, a ring may lie on its faces alone: on a grid one cell thick in y and
+    /// z (collinear centres) only the two cells at x = c ± k remain. The loops skip the columns
+    /// and rows that hold no ring cell, so that a ring costs the cells it has, not (2k + 1)²
+    /// steps (a search that finds nothing goes over every ring). Returns how many cells it has.
+    fn visit_ring(&self, p: DVec3, c: [i64; 3], k: i64, visitor: &mut dyn Visitor) -> usize {
+        let on_ring = |a: usize, v: i64| (v - c[a]).abs() == k;
+        // Whether axis a's range holds a value k away from c, where the ring's faces are.
+        let reaches = |a: usize| c[a] - k >= 0 || c[a] + k <= self.dims[a] - 1;
+        let mut cells = 0;
+        for x in self.ring_axis(0, c, k, reaches(1) || reaches(2)) {
+            let x_edge = on_ring(0, x);
+            for y in self.ring_axis(1, c, k, x_edge || reaches(2)) {
+                let face = x_edge || on_ring(1, y);
+                for z in self.ring_axis(2, c, k, face) {
+                    self.visit_cell(p, [x, y, z], visitor);
+                    cells += 1;
                 }
             }
         }
+        cells
+    }
+
+    /// The values of axis `a` within the grid and k steps of c[a] at most, ascending: all of
+    /// them (`every`), or only those exactly k away (c[a] ± k, once when k = 0).
+    fn ring_axis(&self, a: usize, c: [i64; 3], k: i64, every: bool) -> impl Iterator<Item = i64> {
+        let last = self.dims[a] - 1;
+        let (lo, hi, step) = if every { ((c[a] - k).max(0), (c[a] + k).min(last), 1) } else { (c[a] - k, c[a] + k, (2 * k).max(1)) };
+        (lo..=hi).step_by(step as usize).filter(move |&v| (0..=last).contains(&v))
     }
 
     fn visit_cell(&self, p: DVec3, cell: [i64; 3], visitor: &mut dyn Visitor) {
@@ -665,6 +683,39 @@ mod tests {
                 rows.seen.dedup();
                 assert_eq!(rows.seen.len(), count, "a point was visited twice");
                 assert_eq!(rows.seen, rings.seen, "at {q} within {limit}");
+            }
+        }
+    }
+
+    /// The rings visit, in order, the cells k steps away in the max norm (x, then y, then z
+    /// ascending), on grids that are one cell thick in one or two axes too, and a search with
+    /// too small a budget says it stopped.
+    #[test]
+    fn rings_visit_the_cells_at_each_distance_in_order() {
+        let mut rng = crate::splitmix::SplitMix(5);
+        let shapes = [DVec3::new(50.0, 0.0, 0.0), DVec3::new(30.0, 20.0, 0.0), DVec3::new(0.0, 9.0, 0.0), DVec3::new(12.0, 9.0, 7.0)];
+        for shape in shapes {
+            let pts: Vec<(u32, DVec3)> = (0..300).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * shape)).collect();
+            let grid = Grid::new(&pts, 0.0);
+            for q in [pts[7].1, shape * 0.5, shape + DVec3::splat(3.0), DVec3::splat(-2.0)] {
+                let mut rings = Collect { limit: f64::INFINITY, seen: Vec::new() };
+                assert!(grid.search_up_to(q, &mut rings, usize::MAX));
+                let c = grid.cell_of(q);
+                let mut expected = Vec::new();
+                for k in 0..=grid.dims.iter().max().unwrap() + c.iter().map(|v| v.abs()).max().unwrap() {
+                    for x in 0..grid.dims[0] {
+                        for y in 0..grid.dims[1] {
+                            for z in 0..grid.dims[2] {
+                                if (x - c[0]).abs().max((y - c[1]).abs()).max((z - c[2]).abs()) == k {
+                                    expected.extend_from_slice(grid.cell_items([x, y, z]));
+                                }
+                            }
+                        }
+                    }
+                }
+                assert_eq!(rings.seen, expected, "grid {:?} from {q}", grid.dims);
+                let mut cut = Collect { limit: f64::INFINITY, seen: Vec::new() };
+                assert!(!grid.search_up_to(q, &mut cut, 2), "grid {:?} from {q}", grid.dims);
             }
         }
     }

@@ -6,7 +6,9 @@
 //! total (ties go to the smaller index) and no ball beyond the limit can come first. A scan
 //! per walk made the build quadratic: random balls at protein density have a vertex-less ball
 //! (a small one between two big) every thousand or so, each walked from, and at 10⁶ balls the
-//! scans were a quarter of the build.
+//! scans were a quarter of the build. A ray that meets nothing keeps the limit infinite; its
+//! search is given up after as many cells as there are balls, for the scan (collinear centres:
+//! most of a ball's 26 probe rays meet nothing).
 
 use crate::grid::Visitor;
 use crate::predicates;
@@ -24,7 +26,7 @@ pub(crate) fn first_along(scene: &Scene, b: u32, dir: DVec3) -> Option<(u32, DVe
     let eb = scene.events[b as usize];
     let cb = eb.truncate();
     let mut search = RayHit { scene, b, cb, rb: -eb.w, dir, best: None };
-    scene.grid.search(cb, &mut search);
+    search_or_scan(scene, cb, &mut search);
     let (b1, s) = search.best?;
     Some((b1, DVec4::new(cb.x + s * dir.x, cb.y + s * dir.y, cb.z + s * dir.z, s + eb.w)))
 }
@@ -32,8 +34,17 @@ pub(crate) fn first_along(scene: &Scene, b: u32, dir: DVec3) -> Option<(u32, DVe
 /// The visible ball other than `b` whose centre is nearest b's, ties to the smaller index.
 pub(crate) fn nearest_visible(scene: &Scene, b: u32) -> Option<u32> {
     let mut search = Nearest { scene, b, cb: scene.events[b as usize].truncate(), best: None };
-    scene.grid.search(search.cb, &mut search);
+    search_or_scan(scene, search.cb, &mut search);
     search.best.map(|(j, _)| j)
+}
+
+/// The grid search from `p`, or, once it has gone over as many cells as there are visible
+/// balls, a visit of every visible ball: both visitors keep the least ball by a total order, so
+/// the balls visited already may be visited again.
+fn search_or_scan(scene: &Scene, p: DVec3, visitor: &mut dyn Visitor) {
+    if !scene.grid.search_up_to(p, visitor, scene.visible.len()) {
+        scene.visible.iter().for_each(|&j| visitor.visit(j));
+    }
 }
 
 /// Where the ray c_b + s·dir (s ≥ 0) is as close to ball j as to ball b, if it ever is:
