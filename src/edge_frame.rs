@@ -269,6 +269,24 @@ impl EdgeFrame {
         [c, -2.0 * a, c * self.kappa - 2.0 * b]
     }
 
+    /// The touches ahead of ball event `e`, a near duplicate of gate `k` (a not far frame), as
+    /// [`EdgeFrame::touches`] gives them but from the quadratic of `e` relative to that gate.
+    ///
+    /// The gates' cones hold the whole edge, so `touch_quadratic` may measure `e` from gate k
+    /// instead of gate 0, and the origin lies on gate k's cone: with d = e − g_k, η(w, w) for
+    /// w = e − o is η(d, d) + 2 η(d, g_k − o). Every term then carries the tiny d, which the
+    /// close doubles subtract exactly, and keeps its relative digits. From gate 0 and the
+    /// origin, the coefficients of a twin's quadratic are differences of numbers 10¹² times
+    /// larger: its roots came out with no digit, and a touch right after the start went missing
+    /// (a traced vertex that a third copy reaches into).
+    pub fn touches_of_gate_twin(&self, e: DVec4, k: usize, not_before: f64, out: &mut Vec<Touch>) {
+        debug_assert!(self.far.is_none());
+        let g = self.gates[k] - e;
+        let (a, b) = (eta(self.tangent, g), eta(self.normal, g));
+        let c = -(eta(g, g) - 2.0 * eta(g, self.gates[k] - self.origin)) / 2.0;
+        self.push_roots(c, -2.0 * a, c * self.kappa - 2.0 * b, e, not_before, out);
+    }
+
     /// The touches of ball event `e` from its quadratic ([`EdgeFrame::touch_quadratic`]) that
     /// are ahead and not below `not_before`, as [`EdgeFrame::touches`] gives them.
     #[inline(never)]

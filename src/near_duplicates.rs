@@ -54,7 +54,7 @@ impl NearDuplicates {
     #[inline(never)]
     fn twin_reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4) -> bool {
         own.iter().any(|&j| {
-            self.twins(j).iter().any(|&k| !own.contains(&k) && closer_than_twin(events[k as usize], events[j as usize], y))
+            self.twins_of(j).iter().any(|&k| !own.contains(&k) && closer_than_twin(events[k as usize], events[j as usize], y))
         })
     }
 
@@ -90,20 +90,21 @@ impl NearDuplicates {
 
     /// Whether any of `balls` has a twin at all.
     pub fn any_twinned(&self, balls: &[u32]) -> bool {
-        !self.partners.is_empty() && balls.iter().any(|&j| !self.twins(j).is_empty())
+        !self.partners.is_empty() && balls.iter().any(|&j| !self.twins_of(j).is_empty())
     }
 
     /// Whether balls a and b are twins.
     pub fn are_twins(&self, a: u32, b: u32) -> bool {
-        !self.partners.is_empty() && self.twins(a).contains(&b)
+        !self.partners.is_empty() && self.twins_of(a).contains(&b)
     }
 
     /// Whether any of `balls` has a twin among them.
     pub fn any_twins_among(&self, balls: &[u32]) -> bool {
-        !self.partners.is_empty() && balls.iter().any(|&j| self.twins(j).iter().any(|k| balls.contains(k)))
+        !self.partners.is_empty() && balls.iter().any(|&j| self.twins_of(j).iter().any(|k| balls.contains(k)))
     }
 
-    fn twins(&self, j: u32) -> &[u32] {
+    /// The twins of ball j (none for almost every ball).
+    pub fn twins_of(&self, j: u32) -> &[u32] {
         self.partners.get(&j).map_or(&[], Vec::as_slice)
     }
 
@@ -112,7 +113,7 @@ impl NearDuplicates {
     fn shadowing(&self, events: &[DVec4], t: &HullTriangle) -> Option<(u32, u32)> {
         t.balls.iter().find_map(|&j| {
             let in_front = |&&k: &&u32| !t.balls.contains(&k) && ahead_of_twin(events[k as usize], events[j as usize], t.normal);
-            self.twins(j).iter().find(in_front).map(|&k| (j, k))
+            self.twins_of(j).iter().find(in_front).map(|&k| (j, k))
         })
     }
 }

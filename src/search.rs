@@ -262,6 +262,15 @@ impl FirstTouch<'_> {
         }
     }
 
+    /// A near duplicate of gate `k`, by its own quadratic ([`EdgeFrame::touches_of_gate_twin`]).
+    fn visit_gate_twin(&mut self, ball: u32, k: usize) {
+        self.buf.clear();
+        self.frame.touches_of_gate_twin(self.scene.events[ball as usize], k, self.not_before, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
     /// The touches of a ball whose quadratic the cheap test did not rule out.
     #[inline(never)]
     fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
@@ -350,6 +359,16 @@ pub(crate) fn first_touch(
         true => frame.gate_centroid(),
         false => origin + frame.heading().normalize_or_zero() * frame.origin_radius().abs(),
     };
+    // Twins of the gates are visited on their own, with the quadratic that keeps their digits,
+    // and kept out of the grid search.
+    let gate_twins = if frame.is_far() { Vec::new() } else { twins_of_gates(scene, frame, exclude, start) };
+    let with_twins: Vec<u32>;
+    let exclude = if gate_twins.is_empty() {
+        exclude
+    } else {
+        with_twins = exclude.iter().copied().chain(gate_twins.iter().map(|&(x, _)| x)).collect();
+        &with_twins[..]
+    };
     let mut v = FirstTouch {
         scene,
         frame,
@@ -370,6 +389,9 @@ pub(crate) fn first_touch(
     for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
+    for &(ball, k) in &gate_twins {
+        v.visit_gate_twin(ball, k);
+    }
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
     } else {
@@ -377,6 +399,29 @@ pub(crate) fn first_touch(
     }
     SPARE_TOUCHES.set(v.buf);
     v.best
+}
+
+/// The near duplicates of the frame's gate balls that the search would visit (neither excluded
+/// nor the start ball), each with the index of its gate. Empty unless a gate has a twin.
+fn twins_of_gates(scene: &Scene, frame: &EdgeFrame, exclude: &[u32], start: Option<(u32, DVec4)>) -> Vec<(u32, usize)> {
+    let gates = &exclude[..exclude.len().min(3)];
+    if !scene.near.any_twinned(gates) {
+        return Vec::new();
+    }
+    let start_ball = start.map(|(s, _)| s);
+    let mut out = Vec::new();
+    for (k, &g) in gates.iter().enumerate() {
+        // A face walk's third gate is a virtual event, not this ball.
+        if frame.gates()[k] != scene.events[g as usize] {
+            continue;
+        }
+        for &x in scene.near.twins_of(g) {
+            if !exclude.contains(&x) && Some(x) != start_ball && !out.iter().any(|&(y, _)| y == x) {
+                out.push((x, k));
+            }
+        }
+    }
+    out
 }
 
 /// The search on a frame that is not far: the cells around the origin's sphere, then what the

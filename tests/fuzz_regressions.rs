@@ -812,3 +812,56 @@ fn grid05_vertexless_line_beside_two_far_vertices() {
     // Both tangent spheres of the four (100-digit arithmetic) are vertices.
     builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 3]]);
 }
+
+/// Kind NearDuplicates, session 8 (inputs 541 and 1541 of the 4,000-input set, minimized).
+/// Both were refused ("a traced vertex that is not empty"). The first has three copies of a
+/// ball on a line, 1e-12 apart; the second two copies 3e-12 apart. On an edge with a copy among
+/// its gates, another copy's touch quadratic was measured from gate 0 and the frame's origin,
+/// numbers 10¹² times its own offset: its roots kept no digit, a touch 1e-13 after the start
+/// was lost, and the edge ended at a vertex that the lost copy reaches into. The quadratic is
+/// now measured from the copy's own gate. The expected quadruples are a 100-digit brute force
+/// over all quadruples (mpmath); quadruples of the three collinear copies have no trisector.
+#[test]
+fn near_duplicates_of_a_gate_touch_right_after_the_start() {
+    let three_copies = [
+        Ball::new([-3.7123533256252186e0, -3.640430023868879e0, -2.1053516379207693e0], 1.14701220757631e-1),
+        Ball::new([-4.7417768426659457e-1, 8.002602857106604e-1, 2.7952328296342372e0], 1.1603100647361386e-1),
+        Ball::new([4.04041272565453e0, 4.635892651848502e0, -2.545603996433552e0], 1.6274043076065798e0),
+        Ball::new([-4.7417768426659457e-1, 8.002602857126604e-1, 2.7952328296342372e0], 1.1603100647361386e-1),
+        Ball::new([3.505281756131028e0, -2.516805336480612e-1, 1.557939425048426e0], 1.728667529477768e0),
+        Ball::new([-4.7417768426659457e-1, 8.002602857116604e-1, 2.7952328296342372e0], 1.1603100647361386e-1),
+    ];
+    builds_exactly(&three_copies, &[[0, 1, 4, 5], [0, 2, 3, 4], [0, 3, 4, 5]]);
+    let two_copies = [
+        Ball::new([2.775775514660629e0, 4.451319335319976e0, -1.65357216832009e0], 1.51557952674647e0),
+        Ball::new([-2.6084321781745414e0, 2.33511170389084e0, 2.807477950835313e-2], 1.1730427480426846e0),
+        Ball::new([3.107535744225201e0, 7.281344051986487e-1, 2.3509989282091226e0], 1.0748572116789297e0),
+        Ball::new([-7.240355270770005e-1, 5.797057480394496e-1, -1.968895995667169e0], 2.256256550549096e-1),
+        Ball::new([2.775775514663629e0, 4.451319335319976e0, -1.65357216832009e0], 1.51557952674647e0),
+        Ball::new([3.2351558747252813e0, -4.640224196860477e0, -1.6869489551003736e0], 7.567579773007145e-1),
+    ];
+    let expected = [[0, 1, 2, 3], [0, 2, 3, 5], [0, 2, 4, 5], [0, 3, 4, 5], [0, 3, 4, 5], [1, 2, 3, 5]];
+    builds_exactly(&two_copies, &expected);
+}
+
+/// Kind NearDuplicates, session 8 (input r00225 of the 4,000-input set, minimized to 5 balls;
+/// the minimized set fails the same way on the session-start build, and the whole input was
+/// refused there). Four copies of a small ball, 1e-12 to 2e-12 apart with radii up to 2e-12
+/// larger, and a large ball. The vertices are right (a 100-digit brute force agrees on the
+/// quadruples with ball 4; the copies' two inner spheres are 2e-9 apart), but the edge of
+/// copies 1, 2, 3 is two rays from those two spheres where the checker finds ball 4 closer far
+/// out both ways: the arc between the spheres is probably the edge. At the spheres its tangent
+/// is nearly null and the conic turns within 1e-9, and the search from each sphere does not see
+/// the other one ahead. Not fixed: kept so that the next change to twin frames is measured on it.
+#[test]
+#[ignore = "known: three-copy edge between two inner spheres 2e-9 apart traced as two rays"]
+fn four_copies_whose_inner_edge_is_traced_as_two_rays() {
+    let balls = [
+        Ball::new([3.8593359949519908, -0.08482878065039294, -3.3050058046528488], 0.10186330414154443),
+        Ball::new([3.8593359949519908, -0.08482878064939295, -3.3050058046528488], 0.10186330414154443),
+        Ball::new([3.859335994953991, -0.08482878064839294, -3.3050058046528488], 0.10186330414354443),
+        Ball::new([3.859335994952991, -0.08482878064839294, -3.3050058046528488], 0.10186330414254444),
+        Ball::new([3.390781812440517, -1.0629001390752337, 0.22848271299011813], 1.3077271830653088),
+    ];
+    builds_valid(&balls);
+}
