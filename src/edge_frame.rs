@@ -46,6 +46,10 @@ const FAR_ORIGIN_EXTENTS: f64 = 4.0;
 /// above the rounding of their evaluation (about 1e-15), far below the size of a grid cell.
 const SUPPORT_MARGIN: f64 = 1e-9;
 
+/// Rates of a ball's cone along the frame smaller than this, relative to their terms, may be
+/// those of an event dependent with the gates' ([`EdgeFrame::rates_vanish`]).
+const DEPENDENT_RATES: f64 = 1e-9;
+
 /// Where a ball touches the traced part of an edge: its parameter m (for a far frame, its height
 /// key; either way the larger comes first) and the touching event.
 #[derive(Clone, Copy, Debug)]
@@ -267,6 +271,17 @@ impl EdgeFrame {
         let w = e - self.origin;
         let c = -eta(w, w) / 2.0;
         [c, -2.0 * a, c * self.kappa - 2.0 * b]
+    }
+
+    /// Whether ball event `e` may be dependent with the gates' events: then its rates along the
+    /// frame's tangent and normal, η(T, g_0 − e) and η(N, g_0 − e), vanish (T and N are
+    /// orthogonal to every difference of the gates), and its touches are the conic's points at
+    /// infinity, where rounding puts them anywhere far out. A filter far above rounding: the
+    /// exact test decides.
+    pub fn rates_vanish(&self, e: DVec4) -> bool {
+        let g = self.gates[0] - e;
+        let size = g.length() * (self.tangent.length() + self.normal.length());
+        eta(self.tangent, g).abs() <= DEPENDENT_RATES * size && eta(self.normal, g).abs() <= DEPENDENT_RATES * size
     }
 
     /// The touches ahead of ball event `e`, a near duplicate of gate `k` (a not far frame), as

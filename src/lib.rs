@@ -25,6 +25,7 @@ mod assemble;
 mod ball;
 pub mod check;
 pub mod contacts;
+mod dependence;
 mod diagram;
 mod discovery;
 mod error;

@@ -106,8 +106,9 @@ pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
 
 /// Whether the events of four balls are dependent, decided exactly: their tangent spheres are
 /// none or infinitely many (four equal balls with coplanar centres, whose trisectors coincide).
+/// A floating-point filter with Shewchuk's orient3d bound answers first (`dependence.rs`).
 pub fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
-    crate::exact_sphere::events_are_dependent(balls)
+    crate::dependence::events_are_dependent(balls)
 }
 
 /// Whether the events of three balls lie on one line, decided exactly: equal balls with

@@ -274,6 +274,9 @@ impl FirstTouch<'_> {
     /// The touches of a ball whose quadratic the cheap test did not rule out.
     #[inline(never)]
     fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
+        if self.frame.rates_vanish(e) && self.is_dependent_on_gates(ball) {
+            return;
+        }
         self.buf.clear();
         self.frame.push_roots(qa, qb, qc, e, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
@@ -313,6 +316,16 @@ impl FirstTouch<'_> {
                 }
             }
         }
+    }
+
+    /// Whether the ball's event is exactly dependent with the gate balls': it can end no edge of
+    /// theirs ([`confirmed_end`] excludes such a ball once its touch is found, and searches
+    /// again; on equal balls with coplanar centres every ball is one, and an edge took as many
+    /// searches as there are balls).
+    fn is_dependent_on_gates(&self, ball: u32) -> bool {
+        let Some(gates) = self.gate_balls() else { return false };
+        let four = [gates[0], gates[1], gates[2], ball].map(|b| self.scene.ball(b));
+        predicates::events_are_dependent([&four[0], &four[1], &four[2], &four[3]]) == Some(true)
     }
 
     /// The gate balls, when the frame's gates are balls (a walk on a face uses a virtual third).
