@@ -29,6 +29,9 @@ pub(crate) struct ArcHull {
     gate: DVec4,
     /// The largest magnitude in play: the scale of the rounding margin.
     scale: f64,
+    /// A bound on how far each coordinate of a corner may be from the exact corner, when the
+    /// margin of `scale` does not already cover it (see [`ArcHull::of_corners`]).
+    corner_error: f64,
 }
 
 /// How much a tested ball is grown, relative to `scale`, to cover the rounding of the corners
@@ -53,7 +56,7 @@ impl ArcHull {
         let largest = [a, b, p].iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
         // The crossing moves by about the tangents' rounding times |s| / sine.
         let scale = largest + 1e-5 * (s.abs() + d[0].abs() + d[1].abs()) / sine.abs();
-        let hull = ArcHull { corners: [a, p, b], rays: [DVec4::ZERO; 3], gate: gates[0], scale };
+        let hull = ArcHull { corners: [a, p, b], rays: [DVec4::ZERO; 3], gate: gates[0], scale, corner_error: 0.0 };
         (p.is_finite() && scale.is_finite()).then_some(hull)
     }
 
@@ -80,7 +83,16 @@ impl ArcHull {
             _ => [tangent, nulls[0], nulls[1]],
         };
         let scale = y.abs().max_element();
-        scale.is_finite().then_some(ArcHull { corners: [y; 3], rays, gate: gates[0], scale })
+        scale.is_finite().then_some(ArcHull { corners: [y; 3], rays, gate: gates[0], scale, corner_error: 0.0 })
+    }
+
+    /// The triangle of three corners computed elsewhere (an edge frame's, which knows the
+    /// crossing of the tangents), each coordinate within `corner_error` of the exact corner, for
+    /// [`ArcHull::may_reach_box`] alone.
+    pub fn of_corners(corners: [DVec4; 3], gate: DVec4, corner_error: f64) -> Option<ArcHull> {
+        let scale = corners.iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
+        let hull = ArcHull { corners, rays: [DVec4::ZERO; 3], gate, scale, corner_error };
+        (scale.is_finite() && corner_error.is_finite()).then_some(hull)
     }
 
     /// Whether a ball (centre, radius) may reach into a sphere of the arc: `false` only when,
@@ -96,7 +108,68 @@ impl ArcHull {
         let falls_along = |r: &DVec4| *r != DVec4::ZERO && !(eta(*r, g) >= MARGIN * (g.length() + 1.0));
         self.corners.iter().any(below_at) || self.rays.iter().any(falls_along)
     }
+
+    /// Whether a ball centred in the box [lo, hi], of radius at most `max_radius`, may reach into
+    /// a sphere of the arc: [`ArcHull::may_reach`] for all of them at once, as tight as the box.
+    ///
+    /// With d = G - c (c the centre) and s = G_w + ρ (ρ the radius, grown by the margin of
+    /// `may_reach`), D at a corner y, with u = y - G, is
+    ///
+    /// ```text
+    ///     D = Σ_k (d_k² + 2 u_k d_k) - (s² + 2 u_w s),
+    /// ```
+    ///
+    /// separable: each spatial term is least over its interval where the parabola's vertex
+    /// -u_k is clamped to it, and the last term, convex in s, is largest at an end of the radii.
+    /// Along a ray, η(r, g) = Σ r_k d_k - r_w s is least at the box's ends. So `false` only
+    /// when every ball of the box, at every radius from 0 to the grown `max_radius`, would be
+    /// ruled out by `may_reach` evaluated exactly — with `BOX_SLACK` of room for the rounding
+    /// of both tests, and for the corners' own error.
+    pub fn may_reach_box(&self, lo: DVec3, hi: DVec3, max_radius: f64) -> bool {
+        let far_corner = lo.abs().max(hi.abs()).max_element();
+        let grown = max_radius + MARGIN * (self.scale + max_radius + far_corner);
+        let g = self.gate.truncate();
+        // Rounding these ends makes the intervals a few units in the last place narrower or
+        // wider: within the slack, which is relative to the sizes below.
+        let (d_lo, d_hi) = (g - hi, g - lo);
+        let (s_lo, s_hi) = (self.gate.w, self.gate.w + grown);
+        // Every |d_k| and |s| is within these.
+        let d_size = d_lo.abs().max(d_hi.abs());
+        let s_size = s_lo.abs().max(s_hi.abs());
+        let g_size = d_size.element_sum() + s_size;
+        // The corner's error moves D by at most 2 |δ| (|d| + |s|) summed over the coordinates.
+        let error = 2.0 * self.corner_error * g_size;
+        let below_at = |y: &DVec4| {
+            let u = *y - self.gate;
+            let (u3, uw) = (u.truncate(), u.w);
+            let d = (-u3).max(d_lo).min(d_hi);
+            let least = (d * (d + 2.0 * u3)).element_sum() - (s_lo * (s_lo + 2.0 * uw)).max(s_hi * (s_hi + 2.0 * uw));
+            // Every term is at most `size` squared.
+            let size = u.abs().element_sum() + g_size;
+            !(least >= BOX_SLACK * size * size + error)
+        };
+        // The largest |g| of a ball in the box: `may_reach` asks a ray for more rise with it.
+        let g_largest = (d_size.length_squared() + s_size * s_size).sqrt() * (1.0 + BOX_SLACK);
+        let falls_along = |r: &DVec4| {
+            if *r == DVec4::ZERO {
+                return false;
+            }
+            let mut least = -(r.w * s_lo).max(r.w * s_hi);
+            for k in 0..3 {
+                least += (r[k] * d_lo[k]).min(r[k] * d_hi[k]);
+            }
+            let size = r.abs().element_sum() * g_size;
+            !(least >= MARGIN * (g_largest + 1.0) + BOX_SLACK * size)
+        };
+        self.corners.iter().any(below_at) || self.rays.iter().any(falls_along)
+    }
 }
+
+/// Room [`ArcHull::may_reach_box`] leaves, relative to the squared size of the terms, for the
+/// rounding of its own evaluation and of `may_reach`'s (each a few units of 1e-16) and for the
+/// first gate's cone holding the corners only to within rounding: far above those, far below
+/// what decides whether a box is ruled out.
+const BOX_SLACK: f64 = 1e-10;
 
 /// A Euclidean orthonormal basis of the edge's 2-plane of directions (those eta-orthogonal to
 /// the gates' differences), made from the differences alone: they are exact up to one rounding
@@ -193,6 +266,31 @@ mod tests {
         let triangle = ArcHull::triangle(gates, a, b).unwrap();
         assert!(all_kept(&triangle, &frame, m_a, m_b, 1e-4));
         assert!(!triangle.may_reach(DVec3::new(0.0, 0.0, 60.0), 0.5) || !triangle.may_reach(DVec3::new(0.0, 0.0, -60.0), 0.5));
+    }
+
+    /// A box test keeps every box that holds a ball the ball test keeps, and rules out some.
+    #[test]
+    fn box_test_keeps_what_the_ball_test_keeps() {
+        let (gates, frame) = sample_edge();
+        let (a, b) = (frame.point(6.0), frame.point(0.7));
+        let hulls = [ArcHull::triangle(gates, a, b).unwrap(), frame.arc_hull(0.7).unwrap()];
+        let mut rng = crate::splitmix::SplitMix(5);
+        let mut ruled_out = 0;
+        for _ in 0..20_000 {
+            let lo = DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 24.0 - DVec3::splat(12.0);
+            let hi = lo + DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 3.0;
+            let max_radius = 2.0 * rng.unit();
+            for hull in &hulls {
+                let kept = hull.may_reach_box(lo, hi, max_radius);
+                ruled_out += usize::from(!kept);
+                for _ in 0..4 {
+                    let t = DVec3::new(rng.unit(), rng.unit(), rng.unit());
+                    let (c, r) = (lo + (hi - lo) * t, max_radius * rng.unit());
+                    assert!(kept || !hull.may_reach(c, r), "box {lo} {hi} lost ball {c} {r}");
+                }
+            }
+        }
+        assert!(ruled_out > 1000, "{ruled_out}");
     }
 
     /// Every point of the arc between two points of an edge is in the triangle's reach: a ball

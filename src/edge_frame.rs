@@ -18,6 +18,7 @@
 //! ("the tangent sphere that comes first along the edge") with the angular distance replaced by
 //! the rational parameter m.
 
+use crate::arc_hull::ArcHull;
 use crate::height_order::{FarWalk, HeightOrder};
 use crate::minkowski::{cross4, eta, lower, near_duplicates};
 use crate::predicates;
@@ -368,6 +369,28 @@ impl EdgeFrame {
     /// few roundings each, which the margin covers as in `support_box`, enlarged for y(m) by
     /// the cancellation in m² + κ near an asymptote.
     pub fn arc_triangle_box(&self, until: f64) -> Option<(DVec3, DVec3)> {
+        let ([o, crossing, end], margin) = self.arc_triangle(until)?;
+        let low = |y: DVec4| y.truncate() - DVec3::splat(y.w);
+        let high = |y: DVec4| y.truncate() + DVec3::splat(y.w);
+        let lo = low(o).min(low(crossing)).min(low(end)) - margin;
+        let hi = high(o).max(high(crossing)).max(high(end)) + margin;
+        (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
+    }
+
+    /// The affine hull of the traced part from the origin up to the point with parameter
+    /// `until` (`arc_hull.rs`), for box tests tighter than [`EdgeFrame::may_reach`]'s bounding
+    /// balls: the triangle of [`EdgeFrame::arc_triangle_box`], whose margin bounds the error of
+    /// each coordinate of its corners (it bounds that of p_k ± t, whose sizes hold those of
+    /// p_k and of t). `None` where that box is.
+    pub fn arc_hull(&self, until: f64) -> Option<ArcHull> {
+        let (corners, margin) = self.arc_triangle(until)?;
+        ArcHull::of_corners(corners, self.gates[0], margin.max_element())
+    }
+
+    /// The corners of the triangle of [`EdgeFrame::arc_triangle_box`] and the margin, per axis,
+    /// that covers their rounding.
+    #[inline(always)]
+    fn arc_triangle(&self, until: f64) -> Option<([DVec4; 3], DVec3)> {
         if self.far.is_some() || !(until > 0.0) || !predicates::is_ahead(until, self.kappa) {
             return None;
         }
@@ -376,16 +399,12 @@ impl EdgeFrame {
         let cancellation = 1.0 + (m * m + self.kappa.abs()) / d.abs();
         let (o, t, n) = (self.origin, self.tangent, self.normal);
         let (crossing, end) = (o + t / m, self.point(m));
-        let low = |y: DVec4| y.truncate() - DVec3::splat(y.w);
-        let high = |y: DVec4| y.truncate() + DVec3::splat(y.w);
         // Per axis, the sizes of the terms of p_k ± t at each corner.
         let size = |v: DVec4| v.truncate().abs() + DVec3::splat(v.w.abs());
         let (st, sn) = (size(t), size(n));
         let terms = (st * (2.0 * m / d).abs() + sn * (2.0 / d).abs()) * cancellation + st / m;
         let margin = SUPPORT_MARGIN * (size(o) + terms) + 1e-12 * (DVec3::ONE + o.truncate().abs());
-        let lo = low(o).min(low(crossing)).min(low(end)) - margin;
-        let hi = high(o).max(high(crossing)).max(high(end)) + margin;
-        (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
+        Some(([o, crossing, end], margin))
     }
 
     /// Whether a ball (centre, radius) may reach into one of the tangent spheres of the traced

@@ -19,7 +19,7 @@ pub(crate) struct Grid {
 pub(crate) trait BoxVisitor {
     /// Whether the axis-aligned box [lo, hi] may still hold a relevant point. Must be
     /// conservative: answering false for a box that holds one loses it.
-    fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool;
+    fn may_hold(&mut self, lo: DVec3, hi: DVec3) -> bool;
     /// Visiting order: boxes nearer this point are searched first.
     fn near(&self) -> DVec3;
     /// Called once for every item in a cell whose box, or a box of a few cells holding it,

@@ -134,13 +134,20 @@ struct FirstTouch<'a> {
     /// then within the bounds of the arc up to the best one, narrowed as it shrinks (and by
     /// the second phase's bounds). Balls centred outside are passed over.
     centres_within: (DVec3, DVec3),
+    /// On a frame that is not far, the affine hull of the arc up to `hull_until`, made when a
+    /// box test first needs it after the best touch changes (most searches test no box).
+    near_hull: Option<ArcHull>,
+    hull_until: f64,
 }
 
 impl BoxVisitor for FirstTouch<'_> {
     /// Whether the box's bounding ball, grown by the largest radius (so that it holds every ball
     /// centred in the box) and by a margin for rounding, reaches a sphere of the arc up to the
-    /// best point.
-    fn may_hold(&self, lo: DVec3, hi: DVec3) -> bool {
+    /// best point, and whether the box itself, with balls of up to the largest radius, reaches
+    /// the affine hull of that arc ([`ArcHull::may_reach_box`]; each test holds the arc, so
+    /// both must pass). The bounding ball of a cell reaches its half diagonal farther than the
+    /// cell, as far as the largest radius: the hull test passes about half as many boxes.
+    fn may_hold(&mut self, lo: DVec3, hi: DVec3) -> bool {
         let center = (lo + hi) / 2.0;
         let reach = (hi - lo).length() / 2.0 + self.scene.max_radius;
         let reaches = |frame: &EdgeFrame, until: Option<f64>| {
@@ -148,10 +155,12 @@ impl BoxVisitor for FirstTouch<'_> {
             let margin = REACH_MARGIN * (reach + frame.origin_radius().abs() + gap);
             frame.may_reach(center, reach + margin, until)
         };
+        let max_radius = self.scene.max_radius;
         if !self.frame.is_far() {
-            return reaches(self.frame, self.best.map(|b| b.touch.m));
+            let until = self.best.map(|b| b.touch.m);
+            return reaches(self.frame, until) && until.map_or(true, |m| self.hull_up_to(m).map_or(true, |h| h.may_reach_box(lo, hi, max_radius)));
         }
-        self.far_bound.as_ref().map_or(true, |t| t.may_reach(center, reach))
+        self.far_bound.as_ref().map_or(true, |t| t.may_reach(center, reach) && t.may_reach_box(lo, hi, max_radius))
     }
 
     fn near(&self) -> DVec3 {
@@ -228,13 +237,26 @@ impl FirstTouch<'_> {
         }
     }
 
+    /// The hull of the arc up to `until`, the parameter of the best touch (`None`: not known).
+    /// When the frame makes none, an older one, of an arc that has only shrunk since, holds it.
+    fn hull_up_to(&mut self, until: f64) -> Option<&ArcHull> {
+        if until != self.hull_until {
+            self.hull_until = until;
+            if let Some(hull) = self.frame.arc_hull(until) {
+                self.near_hull = Some(hull);
+            }
+        }
+        self.near_hull.as_ref()
+    }
+
     /// Narrows the bounds on the centres of balls that can still matter by `bounds` (`None`:
     /// not known), which hold them for the arc up to the best point or a later one: the arc
     /// only shrinks, so both the old bounds and the new hold them.
     fn narrow_centres(&mut self, bounds: Option<(DVec3, DVec3)>) {
         self.centres_within = narrowed(self.centres_within, bounds);
     }
-    #[inline]
+    // Always inlined: it runs for nearly every ball the searches visit.
+    #[inline(always)]
     fn is_excluded(&self, ball: u32) -> bool {
         let x = self.exclude4;
         let rest = self.exclude_rest;
@@ -366,6 +388,8 @@ pub(crate) fn first_touch(
         far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
         buf: SPARE_TOUCHES.take(),
         centres_within: EVERYWHERE,
+        near_hull: None,
+        hull_until: f64::NAN,
     };
     for &ball in pass_over.passed {
         v.visit_passed(ball);
