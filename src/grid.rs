@@ -413,20 +413,24 @@ impl Grid {
             d * d
         };
         let (x0, x1) = (clamp(0, lo[0]), clamp(0, hi[0]));
+        let (y0, y1) = (clamp(1, lo[1]), clamp(1, hi[1]));
+        // The gaps along x and y, which every row asks again, worked out once (the same
+        // values: the same computation).
+        let (gx, gy) = (Gaps::new(x0, x1, |x| gap2(0, x)), Gaps::new(y0, y1, |y| gap2(1, y)));
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
         for z in clamp(2, lo[2])..=clamp(2, hi[2]) {
             let dz2 = gap2(2, z);
-            for y in clamp(1, lo[1])..=clamp(1, hi[1]) {
-                let room = reach * reach - dz2 - gap2(1, y);
+            for y in y0..=y1 {
+                let room = reach * reach - dz2 - gy.at(y, |y| gap2(1, y));
                 if room < 0.0 {
                     continue;
                 }
                 // The cells of the row within the limit are a run: the gap along x falls, then rises.
                 let (mut a, mut b) = (x0, x1);
-                while a <= b && gap2(0, a) > room {
+                while a <= b && gx.at(a, |x| gap2(0, x)) > room {
                     a += 1;
                 }
-                while b > a && gap2(0, b) > room {
+                while b > a && gx.at(b, |x| gap2(0, x)) > room {
                     b -= 1;
                 }
                 if a > b {
@@ -474,6 +478,35 @@ impl Grid {
         for &i in items {
             visitor.visit(i);
         }
+    }
+}
+
+/// The squared gaps from a point to the slabs of cells first..=last along one axis, for the first
+/// `GAPS` of them; the rest are computed when asked.
+struct Gaps {
+    first: i64,
+    known: usize,
+    gaps: [f64; GAPS],
+}
+
+const GAPS: usize = 16;
+
+impl Gaps {
+    #[inline(always)]
+    fn new(first: i64, last: i64, gap: impl Fn(i64) -> f64) -> Gaps {
+        let known = ((last - first + 1).max(0) as usize).min(GAPS);
+        let mut gaps = [0.0; GAPS];
+        for (k, g) in gaps.iter_mut().enumerate().take(known) {
+            *g = gap(first + k as i64);
+        }
+        Gaps { first, known, gaps }
+    }
+
+    /// The gap of slab `c` (first <= c), from the table or from `gap`.
+    #[inline(always)]
+    fn at(&self, c: i64, gap: impl Fn(i64) -> f64) -> f64 {
+        let k = (c - self.first) as usize;
+        if k < self.known { self.gaps[k] } else { gap(c) }
     }
 }
 
