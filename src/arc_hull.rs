@@ -22,10 +22,12 @@ use crate::minkowski::{cross4, eta, lower};
 use glam::{DVec3, DVec4};
 
 pub(crate) struct ArcHull {
-    /// The corners; unused ones repeat the first.
-    corners: [DVec4; 3],
-    /// Directions of the rays (a cone's); unused ones are zero.
+    /// The corners less the first gate, y - G, the first `corner_count` of them in use.
+    offsets: [DVec4; 3],
+    corner_count: usize,
+    /// Directions of the rays (a cone's), the first `ray_count` of them in use.
     rays: [DVec4; 3],
+    ray_count: usize,
     gate: DVec4,
     /// The largest magnitude in play: the scale of the rounding margin.
     scale: f64,
@@ -56,7 +58,7 @@ impl ArcHull {
         let largest = [a, b, p].iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
         // The crossing moves by about the tangents' rounding times |s| / sine.
         let scale = largest + 1e-5 * (s.abs() + d[0].abs() + d[1].abs()) / sine.abs();
-        let hull = ArcHull { corners: [a, p, b], rays: [DVec4::ZERO; 3], gate: gates[0], scale, corner_error: 0.0 };
+        let hull = ArcHull::new(&[a, p, b], &[], gates[0], scale, 0.0);
         (p.is_finite() && scale.is_finite()).then_some(hull)
     }
 
@@ -78,12 +80,28 @@ impl ArcHull {
         };
         let nulls = plane.null_directions()?;
         let rays = match nulls.map(|a| rise(a) > 1e-9) {
-            [true, false] => [tangent, nulls[0], DVec4::ZERO],
-            [false, true] => [tangent, nulls[1], DVec4::ZERO],
-            _ => [tangent, nulls[0], nulls[1]],
+            [true, false] => &[tangent, nulls[0]][..],
+            [false, true] => &[tangent, nulls[1]][..],
+            _ => &[tangent, nulls[0], nulls[1]][..],
         };
         let scale = y.abs().max_element();
-        scale.is_finite().then_some(ArcHull { corners: [y; 3], rays, gate: gates[0], scale, corner_error: 0.0 })
+        scale.is_finite().then(|| ArcHull::new(&[y], rays, gates[0], scale, 0.0))
+    }
+
+    /// A hull of up to three corners and three rays (a ray of zero is none).
+    fn new(corners: &[DVec4], rays: &[DVec4], gate: DVec4, scale: f64, corner_error: f64) -> ArcHull {
+        let (offsets, rays_in_use) = ([DVec4::ZERO; 3], [DVec4::ZERO; 3]);
+        let mut hull =
+            ArcHull { offsets, corner_count: 0, rays: rays_in_use, ray_count: 0, gate, scale, corner_error };
+        for &y in corners {
+            hull.offsets[hull.corner_count] = y - gate;
+            hull.corner_count += 1;
+        }
+        for &r in rays.iter().filter(|&&r| r != DVec4::ZERO) {
+            hull.rays[hull.ray_count] = r;
+            hull.ray_count += 1;
+        }
+        hull
     }
 
     /// The triangle of three corners computed elsewhere (an edge frame's, which knows the
@@ -91,7 +109,7 @@ impl ArcHull {
     /// [`ArcHull::may_reach_box`] alone.
     pub fn of_corners(corners: [DVec4; 3], gate: DVec4, corner_error: f64) -> Option<ArcHull> {
         let scale = corners.iter().map(|y| y.abs().max_element()).fold(0.0, f64::max);
-        let hull = ArcHull { corners, rays: [DVec4::ZERO; 3], gate, scale, corner_error };
+        let hull = ArcHull::new(&corners, &[], gate, scale, corner_error);
         (scale.is_finite() && corner_error.is_finite()).then_some(hull)
     }
 
@@ -103,10 +121,10 @@ impl ArcHull {
         let e = DVec4::new(center.x, center.y, center.z, -radius);
         let g = self.gate - e;
         let gg = eta(g, g);
-        let below_at = |y: &DVec4| !(2.0 * eta(*y - self.gate, g) + gg >= 0.0);
+        let below_at = |u: &DVec4| !(2.0 * eta(*u, g) + gg >= 0.0);
         // A ray must rise by more than a rounding allowance (rays are unit vectors).
-        let falls_along = |r: &DVec4| *r != DVec4::ZERO && !(eta(*r, g) >= MARGIN * (g.length() + 1.0));
-        self.corners.iter().any(below_at) || self.rays.iter().any(falls_along)
+        let falls_along = |r: &DVec4| !(eta(*r, g) >= MARGIN * (g.length() + 1.0));
+        self.corners().iter().any(below_at) || self.rays().iter().any(falls_along)
     }
 
     /// Whether a ball centred in the box [lo, hi], of radius at most `max_radius`, may reach into
@@ -139,8 +157,7 @@ impl ArcHull {
         let g_size = d_size.element_sum() + s_size;
         // The corner's error moves D by at most 2 |δ| (|d| + |s|) summed over the coordinates.
         let error = 2.0 * self.corner_error * g_size;
-        let below_at = |y: &DVec4| {
-            let u = *y - self.gate;
+        let below_at = |u: &DVec4| {
             let (u3, uw) = (u.truncate(), u.w);
             let d = (-u3).max(d_lo).min(d_hi);
             let least = (d * (d + 2.0 * u3)).element_sum() - (s_lo * (s_lo + 2.0 * uw)).max(s_hi * (s_hi + 2.0 * uw));
@@ -151,9 +168,6 @@ impl ArcHull {
         // The largest |g| of a ball in the box: `may_reach` asks a ray for more rise with it.
         let g_largest = (d_size.length_squared() + s_size * s_size).sqrt() * (1.0 + BOX_SLACK);
         let falls_along = |r: &DVec4| {
-            if *r == DVec4::ZERO {
-                return false;
-            }
             let mut least = -(r.w * s_lo).max(r.w * s_hi);
             for k in 0..3 {
                 least += (r[k] * d_lo[k]).min(r[k] * d_hi[k]);
@@ -161,7 +175,16 @@ impl ArcHull {
             let size = r.abs().element_sum() * g_size;
             !(least >= MARGIN * (g_largest + 1.0) + BOX_SLACK * size)
         };
-        self.corners.iter().any(below_at) || self.rays.iter().any(falls_along)
+        self.corners().iter().any(below_at) || self.rays().iter().any(falls_along)
+    }
+
+    /// The corners less the first gate.
+    fn corners(&self) -> &[DVec4] {
+        &self.offsets[..self.corner_count]
+    }
+
+    fn rays(&self) -> &[DVec4] {
+        &self.rays[..self.ray_count]
     }
 }
 
