@@ -92,6 +92,10 @@ pub(crate) struct PassOver<'a> {
     /// parameter again): a touch at a conic's asymptote, where the ball's other touch may
     /// still end the edge.
     pub touches: &'a [(u32, f64)],
+    /// Balls whose events are dependent with the gates' are passed over, asked exactly: set
+    /// once one was met on this edge (equal balls with coplanar centres are all dependent, and
+    /// finding and excluding them one search at a time took as many searches as balls).
+    pub dependent: bool,
 }
 
 /// No ball: what pads the excluded balls and stands for a missing start ball.
@@ -117,6 +121,8 @@ struct FirstTouch<'a> {
     start: Option<(u32, DVec4)>,
     /// Refuted touches, passed over.
     refuted: &'a [(u32, f64)],
+    /// [`PassOver::dependent`].
+    skip_dependent: bool,
     /// The start ball, or `NO_BALL`.
     start_ball: u32,
     best: Option<Hit>,
@@ -296,9 +302,6 @@ impl FirstTouch<'_> {
     /// The touches of a ball whose quadratic the cheap test did not rule out.
     #[inline(never)]
     fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
-        if self.frame.rates_vanish(e) && self.is_dependent_on_gates(ball) {
-            return;
-        }
         self.buf.clear();
         self.frame.push_roots(qa, qb, qc, e, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
@@ -321,7 +324,7 @@ impl FirstTouch<'_> {
                     predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, twins, side) == Ordering::Less
                 }
             };
-            if better {
+            if better && !(self.skip_dependent && self.is_dependent_on_gates(ball)) {
                 self.best = Some(Hit { ball, touch: *t });
                 self.not_before = predicates::last_contender(t.m);
                 self.clearly_after = self.not_before.max(self.frame.first_ahead());
@@ -341,10 +344,14 @@ impl FirstTouch<'_> {
     }
 
     /// Whether the ball's event is exactly dependent with the gate balls': it can end no edge of
-    /// theirs ([`confirmed_end`] excludes such a ball once its touch is found, and searches
-    /// again; on equal balls with coplanar centres every ball is one, and an edge took as many
-    /// searches as there are balls).
+    /// theirs ([`PassOver::dependent`]). Asked of a touch about to become the best.
+    // Out of line and cold: only edges that met such a ball ask.
+    #[cold]
+    #[inline(never)]
     fn is_dependent_on_gates(&self, ball: u32) -> bool {
+        if !self.frame.rates_vanish(self.scene.events[ball as usize]) {
+            return false;
+        }
         let Some(gates) = self.gate_balls() else { return false };
         let four = [gates[0], gates[1], gates[2], ball].map(|b| self.scene.ball(b));
         predicates::events_are_dependent([&four[0], &four[1], &four[2], &four[3]]) == Some(true)
@@ -413,6 +420,7 @@ pub(crate) fn first_touch(
         exclude_rest: exclude.get(4..).unwrap_or(&[]),
         start,
         refuted: pass_over.touches,
+        skip_dependent: pass_over.dependent,
         start_ball: start.map_or(NO_BALL, |(s, _)| s),
         best: None,
         not_before: f64::NEG_INFINITY,
@@ -567,9 +575,9 @@ pub(crate) fn confirmed_end(
     (start, passed): (Option<(u32, DVec4)>, &[u32]),
     known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
-    let (mut refuted, mut refuted_touches) = (0, Vec::new());
+    let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, Vec::new(), false);
     while refuted < 8 {
-        let pass_over = PassOver { passed, touches: &refuted_touches };
+        let pass_over = PassOver { passed, touches: &refuted_touches, dependent: skip_dependent };
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
@@ -604,10 +612,13 @@ pub(crate) fn confirmed_end(
                 exclude.push(hit.ball);
                 // A ball whose event is exactly dependent with the gates' (equal balls with
                 // coplanar centres) can end no edge of theirs; a plane of a lattice holds many,
-                // met one by one far out where rounding lets them touch. Each is excluded for
-                // good, so they do not count against the budget of other refutations.
+                // met far out where rounding lets them touch. Each is excluded for good, so they
+                // do not count against the budget of other refutations, and once one is met the
+                // searches of this edge pass over every other.
                 let balls = quad.map(|b| scene.ball(b));
-                refuted += usize::from(predicates::events_are_dependent([&balls[0], &balls[1], &balls[2], &balls[3]]) != Some(true));
+                let dependent = predicates::events_are_dependent([&balls[0], &balls[1], &balls[2], &balls[3]]) == Some(true);
+                refuted += usize::from(!dependent);
+                skip_dependent |= dependent;
             }
         }
     }
