@@ -19,20 +19,25 @@ pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> (Vec<[u32; 3]>, F
     let up = larger_neighbours(n, traced, &by_low);
     let mut candidates = Vec::new();
     let mut own = Vec::new();
+    // mark[c] == a while the triples of a are sought and c is a larger neighbour of a.
+    let mut mark = vec![u32::MAX; n];
     for a in 0..n {
         // The (b, c) of the edges whose smallest gate is a.
         own.clear();
         own.extend(by_low.of(a).iter().map(|&e| traced.edges[e as usize].gates).filter(|g| g[0] as usize == a).map(|g| (g[1], g[2])));
         own.sort_unstable();
         let na = up.of(a);
-        for (i, &b) in na.iter().enumerate() {
-            let nb = up.of(b as usize);
-            for &c in &na[i + 1..] {
+        na.iter().for_each(|&c| mark[c as usize] = a as u32);
+        // The edges' (b, c) not yet passed: b and then c only ascend below, so one walk
+        // through them answers every "is there an edge (a, b, c)".
+        let mut edges = own.iter().peekable();
+        for &b in na {
+            // The c > b that are neighbours of both a and b are b's larger neighbours that a
+            // marked, ascending: each pair (b, c) of a's larger neighbours once, as before.
+            for &c in up.of(b as usize).iter().filter(|&&c| mark[c as usize] == a as u32) {
+                while edges.next_if(|&&e| e < (b, c)).is_some() {}
                 let triple = [a as u32, b, c];
-                if nb.binary_search(&c).is_ok()
-                    && own.binary_search(&(b, c)).is_err()
-                    && !traced.vertexless.contains_key(&triple)
-                {
+                if edges.peek() != Some(&&(b, c)) && !traced.vertexless.contains_key(&triple) {
                     candidates.push(triple);
                 }
             }
