@@ -74,9 +74,13 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
 fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Vec<u32>) {
     let Flat { start, items: mut list } = file_by_lower_gates(n, edges);
     let mut scratch: Vec<(u32, u32)> = Vec::new();
-    // The faces are counted first, so that their array is allocated once at its final size
-    // (growing it by doubling left the old copies' pages resident, a sixth of the peak).
-    let mut faces = Vec::with_capacity(count_faces(n, &start, &list, edges, edgeless));
+    // The faces array is allocated once, for as many faces as the filed entries could make
+    // (each entry names at most one new partner), and shrunk at the end: only the pages
+    // written are resident, and shrinking frees the rest where they are, without a copy.
+    // (Growing it by doubling left the old copies' pages resident, a sixth of the peak;
+    // counting the faces first was a second pass over the edges in ball order, one cache
+    // miss per entry at 10⁶ balls.)
+    let mut faces = Vec::with_capacity(list.len() + edgeless.len());
     let mut pending = edgeless.iter().peekable();
     let mut write = 0usize;
     // Per other ball b: the ball a whose entries last named it, and b's place among a's
@@ -124,26 +128,8 @@ fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (V
         }
     }
     debug_assert_eq!(write, list.len());
+    faces.shrink_to_fit();
     (faces, list)
-}
-
-/// How many faces [`faces_of_pairs`] makes: per ball a, the larger balls it shares an edge or
-/// an edge-less face with, told apart by a mark per ball rather than by sorting a's entries.
-fn count_faces(n: usize, start: &[u32], list: &[u32], edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> usize {
-    let mut marked_for = vec![NONE; n];
-    let mut count = 0;
-    let mut pending = edgeless.iter().peekable();
-    for a in 0..n {
-        let others_by_edge = list[start[a] as usize..start[a + 1] as usize].iter().flat_map(|&e| edges[e as usize].gates);
-        let others_by_face = std::iter::from_fn(|| pending.next_if(|&&[x, _]| x as usize == a).map(|&[_, y]| y));
-        for b in others_by_edge.filter(|&g| g as usize > a).chain(others_by_face) {
-            if marked_for[b as usize] != a as u32 {
-                marked_for[b as usize] = a as u32;
-                count += 1;
-            }
-        }
-    }
-    count
 }
 
 /// Ball a's (other ball, edge) entries for its faces with larger balls, edges ascending (as
@@ -157,15 +143,27 @@ fn pairs_of<'a>(
     edgeless: &mut std::iter::Peekable<impl Iterator<Item = &'a [u32; 2]>>,
     scratch: &mut Vec<(u32, u32)>,
 ) {
+    let entries = &list[start[a] as usize..start[a + 1] as usize];
+    // Room for every entry's partner (each edge's entries give one partner apiece).
     scratch.clear();
-    let mut previous = NONE;
-    for &e in &list[start[a] as usize..start[a + 1] as usize] {
+    scratch.resize(entries.len(), (NONE, NONE));
+    let (mut len, mut previous) = (0, NONE);
+    for &e in entries {
         // The two entries of an edge under its smallest gate are adjacent.
         if e != previous {
-            scratch.extend(edges[e as usize].gates.iter().filter(|&&g| g as usize > a).map(|&g| (g, e)));
+            // Gates ascend, and a is the smallest or the middle one: the partners are the two
+            // larger gates, or the largest alone. Chosen without a branch on the gates, whose
+            // loads (one cache miss each at 10⁶ balls) then overlap instead of waiting on a
+            // mispredicted branch each.
+            let g = edges[e as usize].gates;
+            scratch[len] = (g[1], e);
+            len += usize::from(g[0] as usize == a);
+            scratch[len] = (g[2], e);
+            len += 1;
             previous = e;
         }
     }
+    scratch.truncate(len);
     while let Some(&&[x, y]) = edgeless.peek() {
         if x as usize != a {
             break;
