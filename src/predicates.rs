@@ -5,7 +5,8 @@
 //! function below turns such numbers into a discrete answer. Keeping the answers in one module
 //! means a certified version (error bounds with an exact fallback) can replace this one without
 //! touching the tracer. Certified so far: [`contains`] (which balls are hidden), from the input
-//! doubles, with a floating-point filter and an exact fallback (`exact.rs`). The exact
+//! doubles, with a floating-point filter and an exact fallback (`exact.rs`), and
+//! [`events_are_dependent`] (Shewchuk's orient3d bound, then big integers). The exact
 //! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
 //! bound), and exact ties (five balls on one sphere) are broken by a symbolic perturbation of
