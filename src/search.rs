@@ -54,6 +54,13 @@ impl Scene {
         crate::ball::Ball::new([e.x, e.y, e.z], -e.w)
     }
 
+    /// Whether the events of these four balls are exactly dependent
+    /// ([`predicates::events_are_dependent`]): they have no tangent sphere, or infinitely many.
+    pub fn events_are_dependent(&self, quad: [u32; 4]) -> bool {
+        let balls = quad.map(|b| self.ball(b));
+        predicates::events_are_dependent([&balls[0], &balls[1], &balls[2], &balls[3]]) == Some(true)
+    }
+
     /// The visible balls but `b` whose centres are within r_b + r_k + 2 r_max of b's: those
     /// that can share a face with b through a small ball between them.
     pub fn balls_near(&self, b: u32) -> Vec<u32> {
@@ -353,8 +360,7 @@ impl FirstTouch<'_> {
             return false;
         }
         let Some(gates) = self.gate_balls() else { return false };
-        let four = [gates[0], gates[1], gates[2], ball].map(|b| self.scene.ball(b));
-        predicates::events_are_dependent([&four[0], &four[1], &four[2], &four[3]]) == Some(true)
+        self.scene.events_are_dependent([gates[0], gates[1], gates[2], ball])
     }
 
     /// The gate balls, when the frame's gates are balls (a walk on a face uses a virtual third).
@@ -392,6 +398,39 @@ pub(crate) fn first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
+    if frame.is_far() || !scene.near.any_twinned(&exclude[..exclude.len().min(3)]) {
+        return search_first_touch(scene, frame, origin, exclude, start, pass_over, &[]);
+    }
+    first_touch_beside_gate_twins(scene, frame, origin, exclude, start, pass_over)
+}
+
+/// [`first_touch`] on a frame (not far) whose gates have near duplicates: those are visited on
+/// their own, with the quadratic that keeps their digits, and kept out of the grid search.
+#[inline(never)]
+fn first_touch_beside_gate_twins(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec3,
+    exclude: &[u32],
+    start: Option<(u32, DVec4)>,
+    pass_over: PassOver,
+) -> Option<Hit> {
+    let gate_twins = twins_of_gates(scene, frame, exclude, start);
+    let with_twins: Vec<u32> = exclude.iter().copied().chain(gate_twins.iter().map(|&(x, _)| x)).collect();
+    search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &gate_twins)
+}
+
+/// The search of [`first_touch`], with `gate_twins` (ball, gate index; also in `exclude`)
+/// visited first.
+fn search_first_touch(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec3,
+    exclude: &[u32],
+    start: Option<(u32, DVec4)>,
+    pass_over: PassOver,
+    gate_twins: &[(u32, usize)],
+) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates; the
     // end of another tends to lie ahead, about an origin radius along the edge's heading. The
     // sooner the search meets the first touch, the more balls the bounds of the arc up to it
@@ -400,16 +439,6 @@ pub(crate) fn first_touch(
     let near = match frame.is_far() {
         true => frame.gate_centroid(),
         false => origin + frame.heading().normalize_or_zero() * frame.origin_radius().abs(),
-    };
-    // Twins of the gates are visited on their own, with the quadratic that keeps their digits,
-    // and kept out of the grid search.
-    let gate_twins = if frame.is_far() { Vec::new() } else { twins_of_gates(scene, frame, exclude, start) };
-    let with_twins: Vec<u32>;
-    let exclude = if gate_twins.is_empty() {
-        exclude
-    } else {
-        with_twins = exclude.iter().copied().chain(gate_twins.iter().map(|&(x, _)| x)).collect();
-        &with_twins[..]
     };
     let mut v = FirstTouch {
         scene,
@@ -434,7 +463,7 @@ pub(crate) fn first_touch(
     for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
-    for &(ball, k) in &gate_twins {
+    for &(ball, k) in gate_twins {
         v.visit_gate_twin(ball, k);
     }
     if frame.is_far() {
@@ -447,12 +476,9 @@ pub(crate) fn first_touch(
 }
 
 /// The near duplicates of the frame's gate balls that the search would visit (neither excluded
-/// nor the start ball), each with the index of its gate. Empty unless a gate has a twin.
+/// nor the start ball), each with the index of its gate.
 fn twins_of_gates(scene: &Scene, frame: &EdgeFrame, exclude: &[u32], start: Option<(u32, DVec4)>) -> Vec<(u32, usize)> {
     let gates = &exclude[..exclude.len().min(3)];
-    if !scene.near.any_twinned(gates) {
-        return Vec::new();
-    }
     let start_ball = start.map(|(s, _)| s);
     let mut out = Vec::new();
     for (k, &g) in gates.iter().enumerate() {
@@ -615,8 +641,7 @@ pub(crate) fn confirmed_end(
                 // met far out where rounding lets them touch. Each is excluded for good, so they
                 // do not count against the budget of other refutations, and once one is met the
                 // searches of this edge pass over every other.
-                let balls = quad.map(|b| scene.ball(b));
-                let dependent = predicates::events_are_dependent([&balls[0], &balls[1], &balls[2], &balls[3]]) == Some(true);
+                let dependent = scene.events_are_dependent(quad);
                 refuted += usize::from(!dependent);
                 skip_dependent |= dependent;
             }
