@@ -29,14 +29,16 @@ pub(crate) enum Found {
 }
 
 /// Walks from ball `b` to the first vertex of the diagram (or vertex-less edge, or edge-less face).
-pub(crate) fn walk(scene: &Scene, b: u32) -> Result<Found, Error> {
+/// `vertices_possible` is false in a flat scene (`flat_scene.rs`), which has none: an edge the
+/// walk reaches is then vertex-less without searching along it.
+pub(crate) fn walk(scene: &Scene, b: u32, vertices_possible: bool) -> Result<Found, Error> {
     let Some((b1, y1)) = first_on_ray(scene, b) else { return Ok(Found::Alone) };
-    walk_from_face(scene, b, b1, y1)
+    walk_from_face(scene, b, b1, y1, vertices_possible)
 }
 
 /// Walks from a point `y` of face (b, b1) to the first vertex (or vertex-less edge, or the
 /// conclusion that the face has no edge).
-pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result<Found, Error> {
+pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4, vertices_possible: bool) -> Result<Found, Error> {
     let Some((b2, y2)) = first_on_face(scene, b, b1, y) else {
         return Ok(Found::EdgelessFace([b, b1]));
     };
@@ -53,6 +55,9 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4) -> Result
     // Both ways are searched, so which one comes first does not matter.
     frame.order_by_height_if_far(scene.extent, FarWalk::Inward);
     let closed = trisector_is_closed(ev).unwrap_or(frame.is_closed());
+    if !vertices_possible {
+        return Ok(Found::VertexlessEdge(gates, closed));
+    }
     for _ in 0..2 {
         let mut exclude = gates.to_vec();
         if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y2, gates, &mut exclude, None)? {

@@ -35,6 +35,7 @@ mod exact_trisector;
 mod face_pairs;
 mod far;
 mod flat;
+mod flat_scene;
 mod free_memory;
 pub mod geometry;
 mod grid;

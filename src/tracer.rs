@@ -20,6 +20,7 @@ use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
+use crate::flat_scene::{flatness, Flatness};
 use crate::far::{emptiness_and_near_touches, far_point, in_plane_tangent_spheres, is_empty};
 use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
@@ -38,6 +39,7 @@ use index::VertexIndex;
 use std::collections::HashMap;
 use ties::TieExit;
 
+mod flat_seeds;
 mod index;
 mod probes;
 mod ties;
@@ -62,13 +64,19 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     let scene = Scene { events, grid, max_radius, visible, extent, near };
     // The hull triangles are all that still needs the balls themselves (the scene has their
     // events), so they are found now and the renumbered copy goes before the tracing.
-    let hull = scene.near.without_shadowed(&scene.events, hull_triangles(balls, &scene.visible));
+    let flat = flatness(balls, &scene.visible);
+    // Where the flat seeds find every edge and face, the hull is not needed (and its wrap,
+    // which scans the balls for each hull triangle, is quadratic on a line or a sheet).
+    let hull = match flat {
+        Some(f) if f.seeds_everything() => Vec::new(),
+        _ => scene.near.without_shadowed(&scene.events, hull_triangles(balls, &scene.visible)),
+    };
     drop(internal);
     // The preparation's temporaries are freed; their pages would stay resident to the end.
     crate::free_memory::release();
     progress.set_visible(scene.visible.len());
     // The tracer numbers balls in the internal order; an error names them as the caller does.
-    let traced = trace(&scene, hull, input.len(), extent, progress).map_err(|e| order.error_in_input_order(e))?;
+    let traced = trace(&scene, flat, hull, input.len(), extent, progress).map_err(|e| order.error_in_input_order(e))?;
     drop(scene);
     let traced = order.restore(traced, input);
     drop(order);
@@ -79,9 +87,19 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
 }
 
 /// The tracing and completing stages: every vertex, edge and face, in internal numbering.
-fn trace(scene: &Scene, hull: Vec<HullTriangle>, n: usize, extent: f64, progress: &mut Reporter) -> Result<Traced, Error> {
+fn trace(
+    scene: &Scene,
+    flat: Option<Flatness>,
+    hull: Vec<HullTriangle>,
+    n: usize,
+    extent: f64,
+    progress: &mut Reporter,
+) -> Result<Traced, Error> {
     progress.stage(Stage::Tracing, 0, 0)?;
-    let mut tracer = Tracer::new(scene, n, extent, progress);
+    let mut tracer = Tracer::new(scene, flat, n, extent, progress);
+    if let Some(flat) = flat {
+        tracer.seed_flat_scene(flat)?;
+    }
     tracer.discover_from_lonely_balls()?;
     tracer.enter(Stage::Completing)?;
 
@@ -95,6 +113,9 @@ fn trace(scene: &Scene, hull: Vec<HullTriangle>, n: usize, extent: f64, progress
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
     tracer.discover_from_lonely_balls()?;
+    if flat.is_some_and(|f| f.needs_plane_walk()) {
+        tracer.complete_flat_plane()?;
+    }
     tracer.confirm_edgeless_faces()?;
     tracer.enter(Stage::Assembling)?;
     // Only what the output needs stays alive while it is assembled: the index and the stack go
@@ -113,6 +134,8 @@ fn grid_and_extent(balls: &[Ball], visible: &[u32], cell: f64) -> (Grid, f64) {
 
 struct Tracer<'a, 'p> {
     scene: &'a Scene,
+    /// Set for a scene without vertices (`flat_scene.rs`): no edge is searched along.
+    flat: Option<Flatness>,
     /// The largest distance between visible centres (an upper bound): the scale of tolerances.
     extent: f64,
     traced: Traced,
@@ -133,12 +156,12 @@ struct Tracer<'a, 'p> {
 }
 
 impl<'a, 'p> Tracer<'a, 'p> {
-    fn new(scene: &'a Scene, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
+    fn new(scene: &'a Scene, flat: Option<Flatness>, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
         let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len());
         let (stack, has_face) = (Vec::new(), vec![false; n]);
         let ties = HashMap::new();
-        Tracer { scene, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, progress }
+        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, progress }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -177,6 +200,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let gates = tri.balls;
         if self.traced.vertexless.contains_key(&gates) {
             return Ok(());
+        }
+        // A flat scene's edge is a whole trisector, present when it is empty where it crosses
+        // the centres' plane: no far sphere is needed.
+        if self.flat.is_some() {
+            return self.probe_trisector(gates);
         }
         let Some(y) = far_point(self.scene, gates, tri.normal, self.extent) else {
             return Err(degenerate("no empty far sphere on a hull triangle", &gates));
@@ -255,7 +283,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
             // An earlier walk of this loop may have traced this face already.
             known.note(&self.traced);
             if !known.contains(a, b) {
-                let found = walk_from_face(self.scene, a, b, y)?;
+                let found = walk_from_face(self.scene, a, b, y, self.flat.is_none())?;
                 self.take_found(a, found)?;
                 self.tick()?;
             }
@@ -264,7 +292,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     }
 
     fn discover_from(&mut self, b: u32) -> Result<(), Error> {
-        let found = walk(self.scene, b)?;
+        let found = walk(self.scene, b, self.flat.is_none())?;
         self.take_found(b, found)
     }
 
@@ -283,8 +311,15 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 // duplicates' edges, whose walks and checks are tuned apart: asked, 13 of 4,000
                 // fuzz inputs that passed the checker were refused.)
                 let ev = gates.map(|g| self.scene.events[g as usize]);
-                let checked = !self.scene.near.any_twinned(&gates);
+                // (Nor of collinear centres, which span no plane: there rounding makes up points.)
+                let on_line = self.flat.is_some_and(|f| f.line_axis.is_some());
+                let checked = !self.scene.near.any_twinned(&gates) && !on_line;
                 if checked && !in_plane_tangent_spheres(ev).iter().all(|&y| is_empty(self.scene, &gates, y)) {
+                    // In a flat scene that decides it: the trisector is all edge or none, and
+                    // the walk of the cross-section finds the edges from the others.
+                    if self.flat.is_some() {
+                        return Ok(());
+                    }
                     return Err(degenerate("a walk's vertex-less edge that a ball reaches into", &gates));
                 }
                 self.record_vertexless(sorted3(gates), closed);

@@ -420,7 +420,6 @@ fn all_but_one_hidden() {
 // ------------------------------------------------------------------------------------------
 
 #[test]
-#[ignore = "degenerate input left to the robustness issue: equal balls with coplanar or collinear centres have infinitely many tangent spheres per quadruple, and the tracer misses some of their vertex-less edges and faces"]
 fn collinear_equal_radii_parallel_planes() {
     let xs = [0.0, 3.0, 7.0, 12.0, 12.5];
     let balls: Vec<Ball> = xs.iter().map(|&x| Ball::new([x, 0.0, 0.0], 1.0)).collect();
@@ -575,7 +574,6 @@ fn coplanar_unequal_radii_mirror_pairs() {
 }
 
 #[test]
-#[ignore = "degenerate input left to the robustness issue: equal balls with coplanar or collinear centres have infinitely many tangent spheres per quadruple, and the tracer misses some of their vertex-less edges and faces"]
 fn coplanar_equal_radii_extruded_2d_diagram() {
     // Equal radii in a plane: the 2D Voronoi diagram extruded; edges are lines perpendicular to
     // the plane, one per Delaunay triangle, and there are no vertices.

@@ -72,8 +72,10 @@ impl Tracer<'_, '_> {
     /// needles of half a degree). One scan of the edges, and of the balls per such face, as
     /// `probe_around` made for it.
     pub(super) fn confirm_edgeless_faces(&self) -> Result<(), Error> {
+        // Balls with collinear events have no edge at all, and their faces are exactly those
+        // of neighbours along the line (`flat_seeds.rs`), nothing to confirm.
         let mut uncovered = self.traced.edgeless_faces.clone();
-        if uncovered.is_empty() {
+        if uncovered.is_empty() || self.flat.is_some_and(|f| f.events_collinear) {
             return Ok(());
         }
         let with_vertices = self.traced.edges.iter().map(|e| e.gates);
@@ -101,14 +103,25 @@ impl Tracer<'_, '_> {
         sharing.flatten().filter(|k| !balls.contains(k)).collect()
     }
 
-    fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+    /// Probes the trisector of `gates` (sorted) where it crosses the plane of their centres: an
+    /// empty sphere there is on an edge, traced to its vertices or recorded as vertex-less. In a
+    /// flat scene it is vertex-less without a search (`flat_scene.rs`).
+    pub(super) fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
         self.tick()?;
+        // Collinear centres span no plane, and the points rounding makes up for one are no probe.
+        if self.flat.is_some_and(|f| f.line_axis.is_some()) {
+            return Ok(());
+        }
         let ev = gates.map(|g| self.scene.events[g as usize]);
         for y in in_plane_tangent_spheres(ev) {
             if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
                 continue;
             }
             let Some(mut frame) = EdgeFrame::new(ev, y) else { continue };
+            if self.flat.is_some() {
+                self.record_vertexless(gates, frame.is_closed());
+                continue;
+            }
             for _ in 0..2 {
                 let mut exclude = gates.to_vec();
                 if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {

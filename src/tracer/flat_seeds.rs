@@ -1,0 +1,166 @@
+//! Where a flat scene's diagram (`flat_scene.rs`) is found first: where it crosses the line or
+//! plane of the centres. The general passes that follow then meet only what is known already.
+//!
+//! - Collinear centres: along the line, each visible ball is closer than every other between
+//!   its neighbours' bisector points (distances along it are |t − t_i| − r_i, all of slope ±1,
+//!   and a ball that another's reaches past would be inside it, hidden), so the pairs of
+//!   neighbours along the line have faces. With collinear events there is no edge, every face
+//!   is a whole bisector sheet crossing the line, and these are all the faces. Otherwise the
+//!   faces are walked from those points, which finds their closed edges.
+//! - A sheet of equal balls in a coordinate plane: the diagram is the planar Voronoi diagram of
+//!   the centres times the normal line. Its edges are the Delaunay triangles (spade, with exact
+//!   predicates, on the two coordinates that vary, so the plane's metric is kept exactly). Each
+//!   triangle's trisector is probed as any other; for cocircular centres the probe records the
+//!   triples the perturbation keeps, whichever triangulation spade chose.
+//! - Any other plane (tilted, or radii affine in it, where the cross-section is not a Voronoi
+//!   diagram of points): after the general passes, the cross-section's own graph is walked
+//!   ([`Tracer::complete_flat_plane`]). It is connected (its regions are star-shaped, so
+//!   simply connected), so from any edge found, stepping along each face's curve in the plane
+//!   to the next third ball reaches every edge.
+
+use super::{sorted3, Tracer};
+use crate::discovery::walk_from_face;
+use crate::error::Error;
+use crate::far::{in_plane_tangent_spheres, no_ball_reaches_into};
+use crate::flat_scene::Flatness;
+use crate::missing_faces::bisector_point;
+use crate::search::Scene;
+use glam::{DVec3, DVec4};
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
+use std::collections::HashSet;
+
+impl Tracer<'_, '_> {
+    /// Finds the faces and edges of a flat scene that cross its centres' line or plane.
+    pub(super) fn seed_flat_scene(&mut self, flat: Flatness) -> Result<(), Error> {
+        if let Some(axis) = flat.line_axis {
+            self.faces_along_line(axis, flat.events_collinear)?;
+        }
+        if let Some(axes) = flat.delaunay_axes {
+            self.edges_of_delaunay_triangles(axes)?;
+        }
+        Ok(())
+    }
+
+    /// The faces of neighbours along the centres' line, ordered by coordinate `axis` (exact on
+    /// a line). With collinear events they are recorded edge-less; otherwise walked from their
+    /// bisector point on the line.
+    fn faces_along_line(&mut self, axis: usize, edgeless: bool) -> Result<(), Error> {
+        let scene = self.scene;
+        let mut along = scene.visible.clone();
+        along.sort_by(|&a, &b| scene.events[a as usize][axis].total_cmp(&scene.events[b as usize][axis]));
+        for pair in along.windows(2) {
+            self.tick()?;
+            let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
+            if edgeless {
+                self.traced.edgeless_faces.insert([a, b]);
+                self.has_face[a as usize] = true;
+                self.has_face[b as usize] = true;
+                continue;
+            }
+            let Some(y) = bisector_point(scene.events[a as usize], scene.events[b as usize]) else { continue };
+            // Free by the argument above; asked anyway, so that a rounding of y cannot start a
+            // walk off the diagram.
+            if no_ball_reaches_into(scene, &[a, b], y, 1e-12 * (y.w.abs() + 1.0)) {
+                let found = walk_from_face(scene, a, b, y, false)?;
+                self.take_found(a, found)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Probes the trisector of every Delaunay triangle of the centres, in coordinates `axes`.
+    /// A scene spade cannot take (coordinates beyond its range) is left to the general passes.
+    fn edges_of_delaunay_triangles(&mut self, axes: [usize; 2]) -> Result<(), Error> {
+        let scene = self.scene;
+        let sites: Vec<Site> = scene
+            .visible
+            .iter()
+            .map(|&ball| {
+                let e = scene.events[ball as usize];
+                Site { ball, at: Point2::new(e[axes[0]], e[axes[1]]) }
+            })
+            .collect();
+        let Ok(delaunay) = DelaunayTriangulation::<Site>::bulk_load(sites) else { return Ok(()) };
+        for face in delaunay.inner_faces() {
+            let gates = face.vertices().map(|v| v.data().ball);
+            self.probe_trisector(sorted3(gates))?;
+        }
+        Ok(())
+    }
+}
+
+impl Tracer<'_, '_> {
+    /// On a flat scene with coplanar centres that the seeds do not cover: from every edge known,
+    /// along each of its three faces' curves in the centres' plane both ways, to the next third
+    /// ball, whose trisector is probed; until no new edge turns up. Each step looks at every
+    /// ball (these scenes are rare and small; the sheets of equal balls in a coordinate plane,
+    /// which are not, have their Delaunay seeds).
+    pub(super) fn complete_flat_plane(&mut self) -> Result<(), Error> {
+        let Some(normal) = plane_normal(self.scene) else { return Ok(()) };
+        let mut expanded = HashSet::new();
+        loop {
+            let fresh: Vec<[u32; 3]> = self.traced.vertexless.keys().filter(|g| !expanded.contains(*g)).copied().collect();
+            if fresh.is_empty() {
+                return Ok(());
+            }
+            for gates in fresh {
+                expanded.insert(gates);
+                for (a, b, c) in [(gates[0], gates[1], gates[2]), (gates[0], gates[2], gates[1]), (gates[1], gates[2], gates[0])] {
+                    for d in self.next_along_face(a, b, c, normal) {
+                        self.probe_trisector(sorted3([a, b, d]))?;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The first ball other than `c` to become as close as a and b along their face's curve in
+    /// the plane (normal `normal`), each way from where the trisector of (a, b, c) crosses it.
+    /// The curve, one branch of a planar bisector, is a graph over the in-plane direction
+    /// across the axis of a and b, so that coordinate orders its points.
+    fn next_along_face(&self, a: u32, b: u32, c: u32, normal: DVec3) -> Vec<u32> {
+        let events = &self.scene.events;
+        let (ea, eb) = (events[a as usize], events[b as usize]);
+        let across = normal.cross(eb.truncate() - ea.truncate());
+        let height = |y: DVec4| (y.truncate() - ea.truncate()).dot(across);
+        let mut next = Vec::new();
+        for y in in_plane_tangent_spheres([ea, eb, events[c as usize]]) {
+            let h = height(y);
+            let (mut below, mut above) = ((f64::NEG_INFINITY, None), (f64::INFINITY, None));
+            for &d in self.scene.visible.iter().filter(|&&d| d != a && d != b && d != c) {
+                for z in in_plane_tangent_spheres([ea, eb, events[d as usize]]) {
+                    let hz = height(z);
+                    if hz > h && hz < above.0 {
+                        above = (hz, Some(d));
+                    } else if hz < h && hz > below.0 {
+                        below = (hz, Some(d));
+                    }
+                }
+            }
+            next.extend(below.1.into_iter().chain(above.1));
+        }
+        next
+    }
+}
+
+/// The normal of the plane of the visible centres (which are coplanar, not all collinear).
+fn plane_normal(scene: &Scene) -> Option<DVec3> {
+    let centre = |i: &u32| scene.events[*i as usize].truncate();
+    let c0 = centre(scene.visible.first()?);
+    let c1 = scene.visible.iter().map(centre).max_by(|p, q| (*p - c0).length_squared().total_cmp(&(*q - c0).length_squared()))?;
+    let normal = scene.visible.iter().map(|i| (c1 - c0).cross(centre(i) - c0)).max_by(|p, q| p.length_squared().total_cmp(&q.length_squared()))?;
+    (normal.length_squared() > 0.0).then(|| normal.normalize())
+}
+
+/// A ball's centre in the sheet's two coordinates.
+struct Site {
+    ball: u32,
+    at: Point2<f64>,
+}
+
+impl HasPosition for Site {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.at
+    }
+}
