@@ -32,16 +32,16 @@ pub(crate) struct Flatness {
 }
 
 impl Flatness {
-    /// Whether the seeds (`tracer/flat_seeds.rs`) find every edge and face: on a line of
-    /// collinear events, and on a sheet of equal balls in a coordinate plane.
+    /// Whether the seeds (`tracer/flat_seeds.rs`) find every edge and face: with collinear
+    /// centres, and on a sheet of equal balls in a coordinate plane.
     pub fn seeds_everything(&self) -> bool {
-        self.events_collinear || self.delaunay_axes.is_some()
+        self.line_axis.is_some() || self.delaunay_axes.is_some()
     }
 
     /// Whether the centres span a plane that the seeds do not cover, whose cross-section is
     /// walked instead.
     pub fn needs_plane_walk(&self) -> bool {
-        !self.seeds_everything() && self.line_axis.is_none()
+        !self.seeds_everything()
     }
 }
 

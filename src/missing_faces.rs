@@ -89,7 +89,7 @@ fn in_grid_order(
 }
 
 /// The event on the segment from a's centre to b's where the two distances are equal.
-pub(crate) fn bisector_point(ea: DVec4, eb: DVec4) -> Option<DVec4> {
+fn bisector_point(ea: DVec4, eb: DVec4) -> Option<DVec4> {
     let (ca, cb) = (ea.truncate(), eb.truncate());
     let d = (cb - ca).length();
     let (ra, rb) = (-ea.w, -eb.w);

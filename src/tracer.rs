@@ -39,6 +39,7 @@ use index::VertexIndex;
 use std::collections::HashMap;
 use ties::TieExit;
 
+mod axis_walk;
 mod flat_seeds;
 mod index;
 mod probes;

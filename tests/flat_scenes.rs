@@ -164,6 +164,29 @@ fn collinear_balls_with_unequal_radii_match_the_brute_force() {
 }
 
 #[test]
+fn collinear_big_and_small_balls_along_a_tilted_line_match_the_brute_force() {
+    // Small balls between big ones: each has a closed edge with its two big neighbours, and
+    // the big ones share a face beyond it. The line (1, −2, 2) holds them exactly.
+    let mut rng = Rng::new(36);
+    for n in [3usize, 5, 8, 11] {
+        for _ in 0..4 {
+            let balls: Vec<Ball> = (0..n)
+                .map(|i| {
+                    let s = 4.0 * i as f64 + (rng.range(-0.5, 0.5) * 64.0).round() / 64.0;
+                    let r = if i % 2 == 0 { rng.range(2.0, 2.6) } else { rng.range(0.1, 0.6) };
+                    Ball::new([1.0 + s, 2.0 - 2.0 * s, 0.5 + 2.0 * s], r)
+                })
+                .collect();
+            let (d, _, _, _) = build_and_compare(&balls);
+            assert_eq!(d.vertices().len(), 0);
+            if n >= 5 {
+                assert!(d.edges().iter().any(|e| e.kind == EdgeKind::Closed), "{:?}", d.edges());
+            }
+        }
+    }
+}
+
+#[test]
 fn long_line_and_large_sheet_build_in_linear_time_with_their_counts() {
     // Not timed (benchmarks time): these sizes took minutes when each edge or hull triangle
     // scanned every ball, and would time the test run out if that came back.

@@ -6,7 +6,8 @@
 //!   and a ball that another's reaches past would be inside it, hidden), so the pairs of
 //!   neighbours along the line have faces. With collinear events there is no edge, every face
 //!   is a whole bisector sheet crossing the line, and these are all the faces. Otherwise the
-//!   faces are walked from those points, which finds their closed edges.
+//!   diagram is that of a half-plane turned about the line, walked from those faces
+//!   (`axis_walk.rs`), which finds the closed edges and the faces they bound.
 //! - A sheet of equal balls in a coordinate plane: the diagram is the planar Voronoi diagram of
 //!   the centres times the normal line. Its edges are the Delaunay triangles (spade, with exact
 //!   predicates, on the two coordinates that vary, so the plane's metric is kept exactly). Each
@@ -19,11 +20,9 @@
 //!   to the next third ball reaches every edge.
 
 use super::{sorted3, Tracer};
-use crate::discovery::walk_from_face;
 use crate::error::Error;
-use crate::far::{in_plane_tangent_spheres, no_ball_reaches_into};
+use crate::far::in_plane_tangent_spheres;
 use crate::flat_scene::Flatness;
-use crate::missing_faces::bisector_point;
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
@@ -42,28 +41,21 @@ impl Tracer<'_, '_> {
     }
 
     /// The faces of neighbours along the centres' line, ordered by coordinate `axis` (exact on
-    /// a line). With collinear events they are recorded edge-less; otherwise walked from their
-    /// bisector point on the line.
+    /// a line): recorded edge-less with collinear events; otherwise the half-plane's graph is
+    /// walked from them (`axis_walk.rs`).
     fn faces_along_line(&mut self, axis: usize, edgeless: bool) -> Result<(), Error> {
         let scene = self.scene;
         let mut along = scene.visible.clone();
         along.sort_by(|&a, &b| scene.events[a as usize][axis].total_cmp(&scene.events[b as usize][axis]));
+        if !edgeless {
+            return self.walk_half_plane(&along);
+        }
         for pair in along.windows(2) {
             self.tick()?;
             let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
-            if edgeless {
-                self.traced.edgeless_faces.insert([a, b]);
-                self.has_face[a as usize] = true;
-                self.has_face[b as usize] = true;
-                continue;
-            }
-            let Some(y) = bisector_point(scene.events[a as usize], scene.events[b as usize]) else { continue };
-            // Free by the argument above; asked anyway, so that a rounding of y cannot start a
-            // walk off the diagram.
-            if no_ball_reaches_into(scene, &[a, b], y, 1e-12 * (y.w.abs() + 1.0)) {
-                let found = walk_from_face(scene, a, b, y, false)?;
-                self.take_found(a, found)?;
-            }
+            self.traced.edgeless_faces.insert([a, b]);
+            self.has_face[a as usize] = true;
+            self.has_face[b as usize] = true;
         }
         Ok(())
     }

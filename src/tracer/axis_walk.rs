@@ -1,0 +1,130 @@
+//! Balls with collinear centres and unequal radii: the diagram is turned about the centres'
+//! axis, so it is that of a half-plane bounded by the axis. There a point is (α, β): α along
+//! the axis, β ≥ 0 away from it. A face (a, b) is a curve in the half-plane, one half of a
+//! bisector branch, which starts on the axis (where a and b are neighbours along it) and climbs
+//! monotonically in β; an edge (a, b, c) is a point of it, turned into a closed circle.
+//!
+//! The half-plane's graph is walked from the axis: up each face from its point on the axis, and
+//! from every edge found, both ways along each of its three faces, to the first third ball —
+//! the one whose point on the face comes next in β. Every face starts on the axis or at an edge,
+//! so this reaches them all. Each step looks at every ball: such scenes (linear molecules) are
+//! small. An edge found is recorded after its sphere is checked empty; in a flat scene that
+//! holds on the whole circle or nowhere.
+
+use super::Tracer;
+use crate::error::Error;
+use crate::far::is_empty;
+use glam::{DVec3, DVec4};
+
+/// The axis frame: a point on it, its direction, and a direction across it.
+struct Axis {
+    origin: DVec3,
+    along: DVec3,
+    across: DVec3,
+}
+
+impl Tracer<'_, '_> {
+    /// The closed edges of a scene with collinear centres, and the faces of neighbours along the
+    /// axis that none bounds, recorded edge-less. `along` lists the visible balls in axis order.
+    pub(super) fn walk_half_plane(&mut self, along: &[u32]) -> Result<(), Error> {
+        let Some(axis) = self.axis(along) else { return Ok(()) };
+        let mut pending: Vec<([u32; 3], f64)> = Vec::new();
+        for pair in along.windows(2) {
+            self.tick()?;
+            if let Some(found) = self.next_on_face(&axis, pair[0], pair[1], None, 0.0, true) {
+                pending.push(found);
+            }
+        }
+        let mut expanded = std::collections::HashSet::new();
+        while let Some((gates, height)) = pending.pop() {
+            if !expanded.insert(gates) || !self.record_if_empty(&axis, gates) {
+                continue;
+            }
+            let [a, b, c] = gates;
+            for (x, y, z) in [(a, b, c), (a, c, b), (b, c, a)] {
+                for up in [true, false] {
+                    self.tick()?;
+                    pending.extend(self.next_on_face(&axis, x, y, Some(z), height, up));
+                }
+            }
+        }
+        for pair in along.windows(2) {
+            let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
+            let covered = self.traced.vertexless.keys().any(|g| g.contains(&a) && g.contains(&b));
+            if !covered {
+                self.traced.edgeless_faces.insert([a, b]);
+                self.has_face[a as usize] = true;
+                self.has_face[b as usize] = true;
+            }
+        }
+        Ok(())
+    }
+
+    /// The frame of the axis through the first and last centres along it.
+    fn axis(&self, along: &[u32]) -> Option<Axis> {
+        let centre = |i: u32| self.scene.events[i as usize].truncate();
+        let (first, last) = (centre(*along.first()?), centre(*along.last()?));
+        let along_unit = (last - first).normalize_or_zero();
+        if along_unit == DVec3::ZERO {
+            return None;
+        }
+        let helper = if along_unit.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
+        Some(Axis { origin: first, along: along_unit, across: along_unit.cross(helper).normalize() })
+    }
+
+    /// From height `height` on face (a, b), the first ball other than a, b and `skip` whose
+    /// point on the face comes next going up (or down), with that edge's sorted gates.
+    fn next_on_face(&self, axis: &Axis, a: u32, b: u32, skip: Option<u32>, height: f64, up: bool) -> Option<([u32; 3], f64)> {
+        let mut best: Option<(f64, u32)> = None;
+        for &d in &self.scene.visible {
+            if d == a || d == b || Some(d) == skip {
+                continue;
+            }
+            let Some(point) = self.half_plane_point(axis, [a, b, d]) else { continue };
+            let beta = point.1;
+            let ahead = if up { beta > height } else { beta < height };
+            let nearer = best.is_none_or(|(h, _)| if up { beta < h } else { beta > h });
+            if ahead && nearer {
+                best = Some((beta, d));
+            }
+        }
+        let (beta, d) = best?;
+        let mut gates = [a, b, d];
+        gates.sort_unstable();
+        Some((gates, beta))
+    }
+
+    /// Where the tangent circle of three balls crosses the half-plane: (α, β, τ), α from the
+    /// axis origin, τ the signed radius. Relative to ball a, with T, R the other balls' offsets
+    /// along the axis and in radius, α' T + τ' R = (T² − R²)/2 for each (τ' = τ + r_a, the
+    /// distance to a's centre), and β² = τ'² − α'².
+    fn half_plane_point(&self, axis: &Axis, balls: [u32; 3]) -> Option<(f64, f64, f64)> {
+        let [ea, eb, ed] = balls.map(|i| self.scene.events[i as usize]);
+        let offset = |e: DVec4| ((e.truncate() - ea.truncate()).dot(axis.along), ea.w - e.w);
+        let ((tb, rb), (td, rd)) = (offset(eb), offset(ed));
+        let (hb, hd) = ((tb * tb - rb * rb) / 2.0, (td * td - rd * rd) / 2.0);
+        let det = tb * rd - td * rb;
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let alpha = (hb * rd - hd * rb) / det;
+        let distance = (tb * hd - td * hb) / det;
+        let beta_squared = distance * distance - alpha * alpha;
+        let reachable = distance >= 0.0 && distance + rb >= 0.0 && distance + rd >= 0.0;
+        (reachable && beta_squared >= 0.0).then(|| {
+            let start = (ea.truncate() - axis.origin).dot(axis.along);
+            (start + alpha, beta_squared.sqrt(), distance + ea.w)
+        })
+    }
+
+    /// Records the closed edge of `gates` if its sphere in the half-plane is empty.
+    fn record_if_empty(&mut self, axis: &Axis, gates: [u32; 3]) -> bool {
+        let Some((alpha, beta, radius)) = self.half_plane_point(axis, gates) else { return false };
+        let centre = axis.origin + alpha * axis.along + beta * axis.across;
+        if !is_empty(self.scene, &gates, centre.extend(radius)) {
+            return false;
+        }
+        self.record_vertexless(gates, true);
+        true
+    }
+}
