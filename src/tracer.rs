@@ -267,7 +267,16 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     /// Traces the component of a vertex found by a probe or from infinity, if it is new (a known
     /// vertex means its component, this edge included, is traced already).
+    ///
+    /// A sphere that a ball within rounding of it is exactly inside is no vertex: the search
+    /// that came upon it took a wrong turn below its resolution. That way in is given up, the
+    /// component entered elsewhere. (On nearly flat sheets — a rotated graphene-like sheet at
+    /// PDB precision — the spheres found from hull triangles are 10⁵ times the sheet's size.)
     fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
+        let (empty, near) = vertex_emptiness(self.scene, &quad, solution.root_near(y), self.extent);
+        if empty && self.reaches_in_exactly(quad, solution.label_of(y), &near) {
+            return Ok(());
+        }
         let (id, created) = self.entry_vertex(quad, y, solution)?;
         if created {
             self.stack.push(id);

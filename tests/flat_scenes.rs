@@ -186,6 +186,28 @@ fn collinear_big_and_small_balls_along_a_tilted_line_match_the_brute_force() {
     }
 }
 
+/// Not flat: a sheet turned out of every coordinate plane, at PDB precision (0.001 Å), is
+/// coplanar only to within rounding. Its quadruples' spheres are up to 10⁵ times its size, and
+/// hull triangles led to spheres a ball is inside by less than rounding, which were refused.
+#[test]
+fn rotated_sheet_at_pdb_precision_builds() {
+    let (tilt, turn) = (23f64.to_radians(), 41f64.to_radians());
+    let round = |x: f64| (x * 1000.0).round() / 1000.0;
+    for n in [10, 20] {
+        let balls: Vec<Ball> = hexagonal_sheet(n, n, 2.46)
+            .iter()
+            .map(|&[x, y]| {
+                let (y, z) = (y * tilt.cos(), y * tilt.sin());
+                let c = [x * turn.cos() - y * turn.sin(), x * turn.sin() + y * turn.cos(), z];
+                Ball::new(c.map(round), 1.7)
+            })
+            .collect();
+        let (d, s) = build_checked(&balls);
+        assert!(s.vertices > 3 * balls.len(), "{} vertices", s.vertices);
+        assert_eq!(d.components(), 1);
+    }
+}
+
 #[test]
 fn long_line_and_large_sheet_build_in_linear_time_with_their_counts() {
     // Not timed (benchmarks time): these sizes took minutes when each edge or hull triangle

@@ -59,6 +59,14 @@ impl Tracer<'_, '_> {
         Ok(())
     }
 
+    /// Whether one of `near` (balls within rounding of the sphere `label` of `quad`) is exactly
+    /// inside it.
+    pub(super) fn reaches_in_exactly(&self, quad: [u32; 4], label: u32, near: &[u32]) -> bool {
+        let own = quad.map(|b| self.scene.ball(b));
+        let own = [&own[0], &own[1], &own[2], &own[3]];
+        near.iter().any(|&x| predicates::side_of_tangent_sphere(own, label, &self.scene.ball(x)) == Some(Ordering::Greater))
+    }
+
     /// The vertex a walk, a probe or a far sphere came upon, where tracing a component starts:
     /// when other balls touch its sphere exactly, a vertex of the tie under the perturbation
     /// (the search that found this one broke the tie by floating point, and any vertex of the
