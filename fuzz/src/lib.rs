@@ -43,9 +43,13 @@ pub enum Kind {
     /// A random set with NaN or infinite values (any field) or negative radii put in: must be
     /// rejected (except for a radius of -0.0, which is valid).
     Invalid,
+    /// Flat scenes, exactly: equal balls in a coordinate plane (at full precision or on a grid
+    /// of 0.5, cocircular), in the tilted plane x + y = 4, collinear balls with equal or random
+    /// radii along an axis or along (1, -2, 2).
+    Flat,
 }
 
-pub const KINDS: [Kind; 8] = [
+pub const KINDS: [Kind; 9] = [
     Kind::Random,
     Kind::Grid05,
     Kind::Grid001,
@@ -54,6 +58,7 @@ pub const KINDS: [Kind; 8] = [
     Kind::Scaled,
     Kind::ZeroRadii,
     Kind::Invalid,
+    Kind::Flat,
 ];
 
 /// One decoded input.
@@ -135,6 +140,27 @@ fn random_ball(r: &mut Reader) -> evd_ball {
         z: r.range(-5.0, 5.0),
         r: r.range(0.0, 2.0),
     }
+}
+
+/// A ball of the flat layout `param % 6` picks (see [`Kind::Flat`]); the plane's level, the
+/// shared radius and the axis come from `param` too, so that all balls of an input share them.
+fn flat_ball(r: &mut Reader, param: u8) -> evd_ball {
+    let level = f64::from(param / 6 % 4) - 1.5;
+    let radius = 0.25 + f64::from(param / 24) * 0.2;
+    let snap = |x: f64, step: f64| (x / step).round() * step;
+    let (u, v) = (r.range(-5.0, 5.0), r.range(-5.0, 5.0));
+    let (x, y, z, rad) = match param % 6 {
+        0 => (u, v, level, radius),
+        1 => (level, snap(u, 0.5), snap(v, 0.5), radius),
+        2 => (snap(u, 1.0 / 64.0), 4.0 - snap(u, 1.0 / 64.0), snap(v, 1.0 / 64.0), radius),
+        3 => (0.0, u, 0.0, radius),
+        4 => (level, level, u, r.range(0.0, 2.0)),
+        _ => {
+            let s = snap(u, 1.0 / 64.0);
+            (1.0 + s, 2.0 - 2.0 * s, 0.5 + 2.0 * s, r.range(0.1, 2.5))
+        }
+    };
+    evd_ball { x, y, z, r: rad }
 }
 
 /// The kinds named in `EVD_FUZZ_KINDS` (comma-separated, as printed in the stats, e.g.
@@ -255,6 +281,11 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
                 balls.push(b);
             }
         }
+        Kind::Flat => {
+            for _ in 0..n {
+                balls.push(flat_ball(&mut rd, param));
+            }
+        }
         Kind::Invalid => {
             let n = n.max(1);
             for _ in 0..n {
@@ -354,7 +385,7 @@ pub fn count_checker_failures_from_env() -> bool {
 
 /// Counters per kind: runs, OK, degenerate, rejected, checker failures (counted).
 pub struct Stats {
-    counts: [[AtomicU64; 5]; 8],
+    counts: [[AtomicU64; 5]; KINDS.len()],
 }
 
 impl Stats {
@@ -363,7 +394,7 @@ impl Stats {
         const Z: AtomicU64 = AtomicU64::new(0);
         #[allow(clippy::declare_interior_mutable_const)]
         const ROW: [AtomicU64; 5] = [Z, Z, Z, Z, Z];
-        Stats { counts: [ROW; 8] }
+        Stats { counts: [ROW; KINDS.len()] }
     }
 
     pub fn record(&self, kind: Kind, outcome: &Outcome) {
