@@ -296,3 +296,10 @@ fn dot(a: &Event, b: &Event) -> Dyadic {
 pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball) -> Option<Ordering> {
     ExactSphere::new(balls, label)?.side(other)
 }
+
+/// [`side_of_tangent_sphere`] for many balls against one sphere: the sphere's exact form, most
+/// of the cost, is made once.
+pub(crate) fn sides_of_tangent_sphere(balls: [&Ball; 4], label: u32) -> Option<impl Fn(&Ball) -> Option<Ordering>> {
+    let sphere = ExactSphere::new(balls, label)?;
+    Some(move |other: &Ball| sphere.side(other))
+}

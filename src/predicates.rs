@@ -69,6 +69,13 @@ pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u32, other: &Ball) -> O
     crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
 }
 
+/// [`side_of_tangent_sphere`] of one sphere for many balls, made once: `None` when the four
+/// balls have no such sphere, or infinitely many. Near-flat sheets put dozens of balls within
+/// rounding of one huge vertex sphere.
+pub fn sides_of_tangent_sphere(balls: [&Ball; 4], sphere: u32) -> Option<impl Fn(&Ball) -> Option<Ordering>> {
+    crate::exact_sphere::sides_of_tangent_sphere(balls, sphere)
+}
+
 /// [`side_of_tangent_sphere`] with exact ties broken by the symbolic perturbation of the radii
 /// (`perturbation.rs`): `Greater` or `Less`, never `Equal`. This is the emptiness the tracer
 /// builds the diagram for: five balls on one empty sphere give distinct vertices at one point.

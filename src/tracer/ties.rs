@@ -36,10 +36,11 @@ impl Tracer<'_, '_> {
         let v = self.traced.vertices[id as usize];
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
+        let Some(side) = predicates::sides_of_tangent_sphere(own, v.sphere) else { return Ok(()) };
         let mut tied = Vec::new();
         for &x in near {
             let ball = self.scene.ball(x);
-            match predicates::side_of_tangent_sphere(own, v.sphere, &ball) {
+            match side(&ball) {
                 Some(Ordering::Equal) => {}
                 // Within the floating-point tolerance but exactly inside: the search took a
                 // wrong turn below its resolution, and the vertex would corrupt the graph.
@@ -64,7 +65,8 @@ impl Tracer<'_, '_> {
     pub(super) fn reaches_in_exactly(&self, quad: [u32; 4], label: u32, near: &[u32]) -> bool {
         let own = quad.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        near.iter().any(|&x| predicates::side_of_tangent_sphere(own, label, &self.scene.ball(x)) == Some(Ordering::Greater))
+        let Some(side) = predicates::sides_of_tangent_sphere(own, label) else { return false };
+        near.iter().any(|&x| side(&self.scene.ball(x)) == Some(Ordering::Greater))
     }
 
     /// The vertex a walk, a probe or a far sphere came upon, where tracing a component starts:
@@ -78,11 +80,9 @@ impl Tracer<'_, '_> {
             return self.vertex_from(balls, y, solution);
         }
         let own = balls.map(|b| self.scene.ball(b));
-        let label = solution.label_of(y);
-        let tied = |x: &u32| {
-            let own = [&own[0], &own[1], &own[2], &own[3]];
-            predicates::side_of_tangent_sphere(own, label, &self.scene.ball(*x)) == Some(Ordering::Equal)
-        };
+        let own = [&own[0], &own[1], &own[2], &own[3]];
+        let side = predicates::sides_of_tangent_sphere(own, solution.label_of(y));
+        let tied = |x: &u32| side.as_ref().is_some_and(|side| side(&self.scene.ball(*x)) == Some(Ordering::Equal));
         let mut tie: Vec<u32> = near.iter().copied().filter(tied).chain(balls).collect();
         tie.sort_unstable();
         match self.vertex_of_tie(&tie, at) {
