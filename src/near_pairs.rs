@@ -3,9 +3,10 @@
 //!
 //! The missing-faces pass asked the shared grid for each ball's near balls: a ring search per
 //! ball, visiting each pair twice and reading the balls' events scattered in input order. Here
-//! the events are copied in cell order, cells are twice the largest reach (4 r_max) across /
-//! 2, and each cell is paired with itself and the 62 cells ahead of it in a 5×5×5 block. The
-//! test is conservative (a relative margin above rounding); the caller applies the exact one.
+//! the centres and reaches are copied in cell order, cells are twice the largest reach (4 r_max)
+//! across / 2, and each cell is paired with itself and the 62 cells ahead of it in a 5×5×5
+//! block. The test is conservative (a relative margin above rounding); the caller applies the
+//! exact one.
 
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
@@ -43,15 +44,19 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
                     }
                 }
                 for i in own.clone() {
-                    let (a, ea) = (cells.ids[i], cells.events[i]);
-                    let mut test = |j: usize| {
-                        if cells.may_be_near(ea, cells.events[j], scene.max_radius) {
-                            pair(a, cells.ids[j]);
+                    let (a, reach_a) = (cells.ids[i], cells.reaches[i]);
+                    // The entries of one cell as slices, which the loop reads without bounds
+                    // checks: this test runs some 150 times per ball.
+                    let mut test = |from: usize, to: usize| {
+                        for (reach_b, &b) in cells.reaches[from..to].iter().zip(&cells.ids[from..to]) {
+                            if may_be_near(reach_a, *reach_b) {
+                                pair(a, b);
+                            }
                         }
                     };
-                    (i + 1..own.end).for_each(&mut test);
+                    test(i + 1, own.end);
                     for &(start, end) in &ahead[..count] {
-                        (start..end).for_each(&mut test);
+                        test(start, end);
                     }
                 }
             }
@@ -67,13 +72,15 @@ fn forward_offsets() -> impl Iterator<Item = (i64, i64, i64)> {
         .filter(|&(dx, dy, dz)| (dz, dy, dx) > (0, 0, 0))
 }
 
-/// The visible balls filed by cell, their events copied in that order.
+/// The visible balls filed by cell, their reaches copied in that order.
 struct Cells {
     dims: [usize; 3],
     /// Cell c (x fastest) holds entries start[c]..start[c + 1].
     start: Vec<u32>,
     ids: Vec<u32>,
-    events: Vec<DVec4>,
+    /// Per entry, its ball's centre and reach (r + r_max)(1 + MARGIN): two balls may be near
+    /// when their centres are within the sum of their reaches.
+    reaches: Vec<DVec4>,
 }
 
 impl Cells {
@@ -90,8 +97,12 @@ impl Cells {
         let flat = crate::flat::Flat::file(dims.iter().product(), || {
             scene.visible.iter().map(|b| (index(centre(b)) as u32, *b))
         });
-        let events = flat.items.iter().map(|&b| scene.events[b as usize]).collect();
-        Cells { dims, start: flat.start, ids: flat.items, events }
+        let reach = |b: u32| {
+            let e = scene.events[b as usize];
+            DVec4::new(e.x, e.y, e.z, (-e.w + scene.max_radius) * (1.0 + MARGIN))
+        };
+        let reaches = flat.items.iter().map(|&b| reach(b)).collect();
+        Cells { dims, start: flat.start, ids: flat.items, reaches }
     }
 
     /// The entries of cell (x, y, z), or None outside the grid.
@@ -103,13 +114,13 @@ impl Cells {
         let c = ((z * ny + y) * nx + x) as usize;
         Some(self.start[c] as usize..self.start[c + 1] as usize)
     }
+}
 
-    /// Whether the centres of the balls of events ea and eb (w = minus the radius) may be within
-    /// r_a + r_b + 2 r_max.
-    fn may_be_near(&self, ea: DVec4, eb: DVec4, max_radius: f64) -> bool {
-        let reach = (-ea.w - eb.w + 2.0 * max_radius) * (1.0 + MARGIN);
-        (ea.truncate() - eb.truncate()).length_squared() <= reach * reach
-    }
+/// Whether two balls' centres are within the sum of their reaches (`Cells::reaches`): within
+/// r_a + r_b + 2 r_max, grown by MARGIN, far above the rounding of the sum.
+fn may_be_near(a: DVec4, b: DVec4) -> bool {
+    let reach = a.w + b.w;
+    (a.truncate() - b.truncate()).length_squared() <= reach * reach
 }
 
 /// Half the largest reach (4 r_max), grown above the rounding of cell indices, so that balls
