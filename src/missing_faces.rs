@@ -11,7 +11,10 @@ use crate::far::{intruder_among, no_ball_reaches_into};
 use crate::flat::Flat;
 use crate::near_pairs::for_each_near_pair;
 use crate::search::Scene;
+use deep::{reaches_deep_into, Around};
 use glam::DVec4;
+
+mod deep;
 
 /// The pairs (a, b) of balls within `2 r_max` of touching, not in `known`, whose bisector point
 /// on the centre segment is free (no third ball reaches into its sphere), with that point; by
@@ -30,19 +33,21 @@ pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, 
     // neighbour_of[k] == a while the pairs of a are looked at and k is a face neighbour of a.
     let mut neighbour_of = vec![u32::MAX; n];
     let mut stamped = u32::MAX;
+    let mut around = Around::default();
     // The last ball that rejected a pair: the next pairs are near it, and it often rejects them.
     let mut last = None;
     let mut free = Vec::new();
     for_each_near_pair(scene, |a, b| {
         if a != stamped {
             neighbours.of(a as usize).iter().for_each(|&k| neighbour_of[k as usize] = a);
+            around.fill(scene, neighbours.of(a as usize));
             stamped = a;
         }
         if neighbour_of[b as usize] == a {
             return;
         }
         let (a, b) = (a.min(b), a.max(b));
-        if let Some(y) = free_bisector_point(scene, a, b, neighbours, &mut last) {
+        if let Some(y) = free_bisector_point(scene, a, b, neighbours, &around, &mut last) {
             free.push((a, b, y));
         }
     });
@@ -50,11 +55,26 @@ pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, 
 }
 
 /// The bisector point of a < b, if no third ball reaches into its sphere. The balls most likely
-/// to are tried first: `last` (the one that rejected the previous pair, updated here), then the
-/// face neighbours of a and b.
-fn free_bisector_point(scene: &Scene, a: u32, b: u32, neighbours: &Flat, last: &mut Option<u32>) -> Option<DVec4> {
+/// to are tried first, by the quick test (`deep.rs`): `last` (the one that rejected the
+/// previous pair, updated here), then the face neighbours in `around` (those of a or b, neither
+/// of which is among them); then, by the full test, the face neighbours of a and b. A ball that
+/// one of these tests finds would stop the grid search too, so the answer is the grid search's.
+fn free_bisector_point(
+    scene: &Scene,
+    a: u32,
+    b: u32,
+    neighbours: &Flat,
+    around: &Around,
+    last: &mut Option<u32>,
+) -> Option<DVec4> {
     let ea = scene.events[a as usize];
     let y = bisector_point(ea, scene.events[b as usize])?;
+    let depth = deep::depth(scene, y, ea);
+    let last_again = last.filter(|&k| k != a && k != b && reaches_deep_into(scene.events[k as usize], y, depth));
+    if let Some(k) = last_again.or_else(|| around.deep_intruder(y, depth)) {
+        *last = Some(k);
+        return None;
+    }
     let tolerance = 1e-12 * (y.w.abs() + (y.truncate() - ea.truncate()).length());
     let hints = last.iter().chain(neighbours.of(a as usize)).chain(neighbours.of(b as usize)).copied();
     if let Some(k) = intruder_among(scene, &[a, b], y, -tolerance, hints) {
