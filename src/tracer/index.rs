@@ -5,9 +5,11 @@
 //! held about a tenth of the build's peak memory. Only lookups and inserts are needed; the
 //! table's order never shows in the output.
 //!
-//! Beside each slot, one byte of its key's hash: a probe reads the vertex array (tens of MB,
-//! one cache and TLB miss per read) only when that byte matches, instead of at every occupied
-//! slot it passes (about three times per lookup at 1e5 balls).
+//! In each slot, the bits above those the ids need hold a tag, some low bits of its key's hash
+//! (8 at 10⁶ balls, 12 at 10⁵): a probe reads the vertex array (tens of MB, one cache and TLB
+//! miss per read) only when the tag matches, instead of at every occupied slot it passes
+//! (about three times per lookup at 1e5 balls). Kept in an array of bytes beside the slots,
+//! the tags cost a byte a slot and a second cache miss per lookup at 10⁶ balls.
 //!
 //! The table is made at the size the expected vertex count needs and grows only beyond it; its
 //! length need not be a power of two (the slot is the hash's high bits scaled to the length).
@@ -22,10 +24,10 @@ const MIN_SLOTS: usize = 64;
 
 #[derive(Default)]
 pub(super) struct VertexIndex {
-    /// Vertex ids, or EMPTY.
+    /// Vertex ids in the low `id_bits` bits and their keys' tags above, or EMPTY.
     slots: Vec<u32>,
-    /// Per slot, the tag (top hash byte) of its vertex's key.
-    tags: Vec<u8>,
+    /// Bits that hold every id below the table's length (ids stay below 3/4 of it).
+    id_bits: u32,
     len: usize,
 }
 
@@ -47,9 +49,14 @@ impl VertexIndex {
         }
         match self.probe(balls, label, vertices) {
             Ok(id) => Some(id),
+            // Ids are the vertices' numbers, below the count the table grows with; a larger
+            // one would spill into the tag, so the table grows for it (never, as called).
+            Err(_) if new_id >= self.id_mask() => {
+                self.resize(2 * self.slots.len(), vertices);
+                self.find_or_insert(balls, label, vertices, new_id)
+            }
             Err((i, tag)) => {
-                self.slots[i] = new_id;
-                self.tags[i] = tag;
+                self.slots[i] = new_id | tag;
                 self.len += 1;
                 None
             }
@@ -65,15 +72,17 @@ impl VertexIndex {
     }
 
     /// Linear probing for the key: the id found, or the empty slot where the probe ended with
-    /// the key's tag. The table must not be empty.
+    /// the key's tag (in place above the id bits). The table must not be empty.
     #[inline]
-    fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Result<u32, (usize, u8)> {
+    fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Result<u32, (usize, u32)> {
         let h = hash(balls, label);
-        let (mut i, tag) = (slot_of(h, self.slots.len()), tag_of(h));
+        let mask = self.id_mask();
+        let (mut i, tag) = (slot_of(h, self.slots.len()), tag_of(h, self.id_bits));
         loop {
             match self.slots[i] {
                 EMPTY => return Err((i, tag)),
-                id if self.tags[i] == tag => {
+                slot if slot & !mask == tag => {
+                    let id = slot & mask;
                     let v = &vertices[id as usize];
                     if v.balls == balls && v.sphere == label {
                         return Ok(id);
@@ -85,22 +94,35 @@ impl VertexIndex {
         }
     }
 
+    /// The low `id_bits` bits, which hold a slot's id.
+    #[inline]
+    fn id_mask(&self) -> u32 {
+        ((1u64 << self.id_bits) - 1) as u32
+    }
+
     /// Moves the entries to a table of `size` slots (the old one is freed first: its ids are
     /// all that is needed, and the keys are in `vertices`).
     fn resize(&mut self, size: usize, vertices: &[Vertex]) {
+        let old_mask = self.id_mask();
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
-        self.tags = vec![0; size];
-        for id in old.into_iter().filter(|&id| id != EMPTY) {
+        self.id_bits = id_bits_for(size);
+        for id in old.into_iter().filter(|&slot| slot != EMPTY).map(|slot| slot & old_mask) {
             let v = &vertices[id as usize];
             let h = hash(v.balls, v.sphere);
             let mut i = slot_of(h, size);
             while self.slots[i] != EMPTY {
                 i = next(i, size);
             }
-            self.slots[i] = id;
-            self.tags[i] = tag_of(h);
+            self.slots[i] = id | tag_of(h, self.id_bits);
         }
     }
+}
+
+/// The bits that hold every id below `size`, the table's length: then an id and the largest
+/// tag never make EMPTY, as ids stay below 3/4 of the length. (A table of 2³² slots or more
+/// leaves no bits to tags, and every occupied slot is compared, as without them.)
+fn id_bits_for(size: usize) -> u32 {
+    (usize::BITS - size.saturating_sub(1).leading_zeros()).clamp(1, 32)
 }
 
 /// A multiplicative (Fx-style) hash of the key, folded so that the low bits used for the slot
@@ -136,10 +158,11 @@ fn next(i: usize, len: usize) -> usize {
     }
 }
 
-/// The byte of a hash kept beside its slot: the lowest one, which the slot index (from the
-/// high bits) barely depends on.
-fn tag_of(h: usize) -> u8 {
-    h as u8
+/// The tag of hash `h` in a slot whose ids take `id_bits` bits: its lowest bits, which the slot
+/// index (from the high bits) barely depends on, shifted above the id.
+#[inline]
+fn tag_of(h: usize, id_bits: u32) -> u32 {
+    ((h as u64) << id_bits) as u32
 }
 
 #[cfg(test)]
@@ -168,6 +191,24 @@ mod tests {
             assert_eq!(index.find(v.balls, v.sphere, &vertices), Some(k as u32));
             assert_eq!(index.find(v.balls, v.sphere + 2, &vertices), None);
         }
+    }
+
+    #[test]
+    fn ids_and_tags_share_a_slot_without_making_it_empty() {
+        assert_eq!(id_bits_for(64), 6);
+        assert_eq!(id_bits_for(65), 7);
+        assert_eq!(id_bits_for(9_333_334), 24);
+        // A table of 64 slots holds ids below 48: with the largest tag, never EMPTY.
+        assert_ne!(47 | tag_of(usize::MAX, id_bits_for(64)), EMPTY);
+        assert_eq!(tag_of(usize::MAX, 32), 0);
+        // An id too large for the table's id bits makes it grow instead.
+        let mut index = VertexIndex::with_capacity(10);
+        let mut vertices: Vec<Vertex> = (0..200u32).map(|k| vertex([k, k + 1, k + 2, k + 3], 0)).collect();
+        let key = [7, 8, 9, 1000];
+        assert_eq!(index.find_or_insert(key, 1, &vertices, 200), None);
+        vertices.push(vertex(key, 1));
+        assert!(index.slots.len() > 200);
+        assert_eq!(index.find(key, 1, &vertices), Some(200));
     }
 
     const NEW: u32 = 999_999;
