@@ -5,8 +5,8 @@
 //! ball, visiting each pair twice and reading the balls' events scattered in input order. Here
 //! the centres and reaches are copied in cell order, cells are twice the largest reach (4 r_max)
 //! across / 2, and each cell is paired with itself and the 62 cells ahead of it in a 5×5×5
-//! block. The test is conservative (a relative margin above rounding); the caller applies the
-//! exact one.
+//! block, read as 13 runs of contiguous entries. The test is conservative (a relative margin
+//! above rounding); the caller applies the exact one.
 
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
@@ -27,26 +27,26 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
     for z in 0..nz {
         for y in 0..ny {
             for x in 0..nx {
-                let own = cells.range(x as i64, y as i64, z as i64).unwrap();
+                let own = cells.range(x, y, z);
                 if own.is_empty() {
                     continue;
                 }
-                // The non-empty cells ahead, found once for all the balls of this one (in the
-                // same order, so the pairs come in the same order).
-                let mut ahead = [(0usize, 0usize); 62];
+                // The cells ahead, found once for all the balls of this one: the rest of its
+                // row of the block (x + 1, x + 2), which follows its own entries, and the 12
+                // rows ahead, each five cells whose entries are contiguous (x fastest).
+                let mut rows = [(0usize, 0usize); 12];
                 let mut count = 0;
-                for (dx, dy, dz) in forward_offsets() {
-                    if let Some(r) = cells.range(x as i64 + dx, y as i64 + dy, z as i64 + dz) {
-                        if !r.is_empty() {
-                            ahead[count] = (r.start, r.end);
-                            count += 1;
-                        }
+                for (dy, dz) in forward_rows() {
+                    if let Some(r) = cells.row(x, y as i64 + dy, z as i64 + dz) {
+                        rows[count] = (r.start, r.end);
+                        count += 1;
                     }
                 }
-                for i in own.clone() {
+                let row_end = cells.row(x, y as i64, z as i64).unwrap().end;
+                for i in own {
                     let (a, reach_a) = (cells.ids[i], cells.reaches[i]);
-                    // The entries of one cell as slices, which the loop reads without bounds
-                    // checks: this test runs some 150 times per ball.
+                    // The entries as slices, which the loop reads without bounds checks: this
+                    // test runs some 150 times per ball.
                     let mut test = |from: usize, to: usize| {
                         for (reach_b, &b) in cells.reaches[from..to].iter().zip(&cells.ids[from..to]) {
                             if may_be_near(reach_a, *reach_b) {
@@ -54,8 +54,8 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
                             }
                         }
                     };
-                    test(i + 1, own.end);
-                    for &(start, end) in &ahead[..count] {
+                    test(i + 1, row_end);
+                    for &(start, end) in &rows[..count] {
                         test(start, end);
                     }
                 }
@@ -64,12 +64,11 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
     }
 }
 
-/// The 62 cell offsets of a 5×5×5 block that come after (0, 0, 0) in (z, y, x) order: with
-/// their mirror images and the cell itself, the whole block.
-fn forward_offsets() -> impl Iterator<Item = (i64, i64, i64)> {
-    (-2..=2i64)
-        .flat_map(|dz| (-2..=2i64).flat_map(move |dy| (-2..=2i64).map(move |dx| (dx, dy, dz))))
-        .filter(|&(dx, dy, dz)| (dz, dy, dx) > (0, 0, 0))
+/// The 12 rows (dy, dz) of a 5×5×5 block that come after its centre row in (z, y) order: with
+/// the centre row's cells after the centre, they are the 62 cells after it in (z, y, x) order,
+/// which with their mirror images and the centre cell make the whole block.
+fn forward_rows() -> impl Iterator<Item = (i64, i64)> {
+    (0..=2i64).flat_map(|dz| (-2..=2i64).map(move |dy| (dy, dz))).filter(|&(dy, dz)| (dz, dy) > (0, 0))
 }
 
 /// The visible balls filed by cell, their reaches copied in that order.
@@ -105,14 +104,22 @@ impl Cells {
         Cells { dims, start: flat.start, ids: flat.items, reaches }
     }
 
-    /// The entries of cell (x, y, z), or None outside the grid.
-    fn range(&self, x: i64, y: i64, z: i64) -> Option<std::ops::Range<usize>> {
-        let [nx, ny, nz] = self.dims.map(|d| d as i64);
-        if !(0..nx).contains(&x) || !(0..ny).contains(&y) || !(0..nz).contains(&z) {
+    /// The entries of cell (x, y, z), inside the grid.
+    fn range(&self, x: usize, y: usize, z: usize) -> std::ops::Range<usize> {
+        let c = (z * self.dims[1] + y) * self.dims[0] + x;
+        self.start[c] as usize..self.start[c + 1] as usize
+    }
+
+    /// The entries of the cells x - 2 ..= x + 2 of row (y, z) that are in the grid, one run
+    /// since x varies fastest; None when the row is outside the grid.
+    fn row(&self, x: usize, y: i64, z: i64) -> Option<std::ops::Range<usize>> {
+        let [nx, ny, nz] = self.dims;
+        if !(0..ny as i64).contains(&y) || !(0..nz as i64).contains(&z) {
             return None;
         }
-        let c = ((z * ny + y) * nx + x) as usize;
-        Some(self.start[c] as usize..self.start[c + 1] as usize)
+        let first = self.range(x.saturating_sub(2), y as usize, z as usize);
+        let last = self.range((x + 2).min(nx - 1), y as usize, z as usize);
+        Some(first.start..last.end)
     }
 }
 
