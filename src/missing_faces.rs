@@ -11,7 +11,7 @@ use crate::far::{intruder_among, no_ball_reaches_into};
 use crate::flat::Flat;
 use crate::near_pairs::for_each_near_pair;
 use crate::search::Scene;
-use deep::{reaches_deep_into, Around};
+use deep::{reaches_deep_into, Around, Depth};
 use glam::DVec4;
 
 mod deep;
@@ -34,6 +34,7 @@ pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, 
     let mut neighbour_of = vec![u32::MAX; n];
     let mut stamped = u32::MAX;
     let mut around = Around::default();
+    let depth = Depth::of(scene);
     // The last ball that rejected a pair: the next pairs are near it, and it often rejects them.
     let mut last = None;
     let mut free = Vec::new();
@@ -47,7 +48,7 @@ pub(crate) fn free_unknown_pairs(scene: &Scene, known: &FacePairs) -> Vec<(u32, 
             return;
         }
         let (a, b) = (a.min(b), a.max(b));
-        if let Some(y) = free_bisector_point(scene, a, b, neighbours, &around, &mut last) {
+        if let Some(y) = free_bisector_point(scene, a, b, neighbours, (&around, &depth), &mut last) {
             free.push((a, b, y));
         }
     });
@@ -64,12 +65,12 @@ fn free_bisector_point(
     a: u32,
     b: u32,
     neighbours: &Flat,
-    around: &Around,
+    (around, depth): (&Around, &Depth),
     last: &mut Option<u32>,
 ) -> Option<DVec4> {
     let ea = scene.events[a as usize];
     let y = bisector_point(ea, scene.events[b as usize])?;
-    let depth = deep::depth(scene, y, ea);
+    let depth = depth.at(y);
     let last_again = last.filter(|&k| k != a && k != b && reaches_deep_into(scene.events[k as usize], y, depth));
     if let Some(k) = last_again.or_else(|| around.deep_intruder(y, depth)) {
         *last = Some(k);

@@ -14,11 +14,27 @@ use glam::DVec4;
 /// The margin relative to the sizes in play: 10× the grid limit's margin, 10⁴× the tolerance.
 const MARGIN: f64 = 1e-8;
 
-/// The depth a ball must reach into the sphere `y`, whose first ball has centre `c`, for the
-/// quick test: `MARGIN` times a bound on the sizes the full test's tolerance and margin take
-/// (the sphere's radius, the largest radius, and the coordinates of y and c).
-pub(super) fn depth(scene: &Scene, y: DVec4, c: DVec4) -> f64 {
-    MARGIN * (y.w.abs() + scene.max_radius + y.truncate().abs().max_element() + c.truncate().abs().max_element())
+/// The depth a ball must reach into a bisector point's sphere for the quick test: `MARGIN`
+/// times a bound on the sizes the full test's tolerance and margin take (the sphere's radius,
+/// the largest radius, and the coordinates of the point and of the first ball's centre).
+pub(super) struct Depth {
+    /// `MARGIN` times the largest radius and twice the largest coordinate of a visible centre,
+    /// which bounds the coordinates of both centres and of the point between them.
+    base: f64,
+}
+
+impl Depth {
+    pub fn of(scene: &Scene) -> Depth {
+        let coordinate = |&b: &u32| scene.events[b as usize].truncate().abs().max_element();
+        let largest = scene.visible.iter().map(coordinate).fold(0.0, f64::max);
+        Depth { base: MARGIN * (scene.max_radius + 2.0 * largest) }
+    }
+
+    /// The depth for the sphere `y`.
+    #[inline]
+    pub fn at(&self, y: DVec4) -> f64 {
+        self.base + MARGIN * y.w.abs()
+    }
 }
 
 /// Whether the ball of event `e` (w = minus the radius) reaches deeper than `depth` into the
@@ -91,7 +107,7 @@ mod tests {
             let rk = rng.range(0.0, 2.0) * scale;
             let direction = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)).normalize();
             let probe = Scene { max_radius: a.radius.max(b.radius).max(rk), ..scene_of(&[a, b]) };
-            let depth = depth(&probe, y, event(&a));
+            let depth = Depth::of(&probe).at(y);
             // Just inside the quick test's bound, by a relative step from 0 to a few ulps.
             let distance = (y.w + rk - depth) * (1.0 - f64::EPSILON * (trial % 5) as f64);
             if !(distance > 0.0) {
