@@ -3,9 +3,10 @@
 //!
 //! The missing-faces pass asked the shared grid for each ball's near balls: a ring search per
 //! ball, visiting each pair twice and reading the balls' events scattered in input order. Here
-//! the events are copied in cell order, cells are twice the largest reach (4 r_max) across /
-//! 2, and each cell is paired with itself and the 62 cells ahead of it in a 5×5×5 block. The
-//! test is conservative (a relative margin above rounding); the caller applies the exact one.
+//! the centres and reaches are copied in cell order, cells are twice the largest reach (4 r_max)
+//! across / 2, and each cell is paired with itself and the 62 cells ahead of it in a 5×5×5
+//! block, read as 13 runs of contiguous entries. The test is conservative (a relative margin
+//! above rounding); the caller applies the exact one.
 
 use crate::search::Scene;
 use glam::{DVec3, DVec4};
@@ -26,32 +27,36 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
     for z in 0..nz {
         for y in 0..ny {
             for x in 0..nx {
-                let own = cells.range(x as i64, y as i64, z as i64).unwrap();
+                let own = cells.range(x, y, z);
                 if own.is_empty() {
                     continue;
                 }
-                // The non-empty cells ahead, found once for all the balls of this one (in the
-                // same order, so the pairs come in the same order).
-                let mut ahead = [(0usize, 0usize); 62];
+                // The cells ahead, found once for all the balls of this one: the rest of its
+                // row of the block (x + 1, x + 2), which follows its own entries, and the 12
+                // rows ahead, each five cells whose entries are contiguous (x fastest).
+                let mut rows = [(0usize, 0usize); 12];
                 let mut count = 0;
-                for (dx, dy, dz) in forward_offsets() {
-                    if let Some(r) = cells.range(x as i64 + dx, y as i64 + dy, z as i64 + dz) {
-                        if !r.is_empty() {
-                            ahead[count] = (r.start, r.end);
-                            count += 1;
-                        }
+                for (dy, dz) in forward_rows() {
+                    if let Some(r) = cells.row(x, y as i64 + dy, z as i64 + dz) {
+                        rows[count] = (r.start, r.end);
+                        count += 1;
                     }
                 }
-                for i in own.clone() {
-                    let (a, ea) = (cells.ids[i], cells.events[i]);
-                    let mut test = |j: usize| {
-                        if cells.may_be_near(ea, cells.events[j], scene.max_radius) {
-                            pair(a, cells.ids[j]);
+                let row_end = cells.row(x, y as i64, z as i64).unwrap().end;
+                for i in own {
+                    let (a, reach_a) = (cells.ids[i], cells.reaches[i]);
+                    // The entries as slices, which the loop reads without bounds checks: this
+                    // test runs some 150 times per ball.
+                    let mut test = |from: usize, to: usize| {
+                        for (reach_b, &b) in cells.reaches[from..to].iter().zip(&cells.ids[from..to]) {
+                            if may_be_near(reach_a, *reach_b) {
+                                pair(a, b);
+                            }
                         }
                     };
-                    (i + 1..own.end).for_each(&mut test);
-                    for &(start, end) in &ahead[..count] {
-                        (start..end).for_each(&mut test);
+                    test(i + 1, row_end);
+                    for &(start, end) in &rows[..count] {
+                        test(start, end);
                     }
                 }
             }
@@ -59,21 +64,22 @@ pub(crate) fn for_each_near_pair(scene: &Scene, mut pair: impl FnMut(u32, u32)) 
     }
 }
 
-/// The 62 cell offsets of a 5×5×5 block that come after (0, 0, 0) in (z, y, x) order: with
-/// their mirror images and the cell itself, the whole block.
-fn forward_offsets() -> impl Iterator<Item = (i64, i64, i64)> {
-    (-2..=2i64)
-        .flat_map(|dz| (-2..=2i64).flat_map(move |dy| (-2..=2i64).map(move |dx| (dx, dy, dz))))
-        .filter(|&(dx, dy, dz)| (dz, dy, dx) > (0, 0, 0))
+/// The 12 rows (dy, dz) of a 5×5×5 block that come after its centre row in (z, y) order: with
+/// the centre row's cells after the centre, they are the 62 cells after it in (z, y, x) order,
+/// which with their mirror images and the centre cell make the whole block.
+fn forward_rows() -> impl Iterator<Item = (i64, i64)> {
+    (0..=2i64).flat_map(|dz| (-2..=2i64).map(move |dy| (dy, dz))).filter(|&(dy, dz)| (dz, dy) > (0, 0))
 }
 
-/// The visible balls filed by cell, their events copied in that order.
+/// The visible balls filed by cell, their reaches copied in that order.
 struct Cells {
     dims: [usize; 3],
     /// Cell c (x fastest) holds entries start[c]..start[c + 1].
     start: Vec<u32>,
     ids: Vec<u32>,
-    events: Vec<DVec4>,
+    /// Per entry, its ball's centre and reach (r + r_max)(1 + MARGIN): two balls may be near
+    /// when their centres are within the sum of their reaches.
+    reaches: Vec<DVec4>,
 }
 
 impl Cells {
@@ -90,26 +96,38 @@ impl Cells {
         let flat = crate::flat::Flat::file(dims.iter().product(), || {
             scene.visible.iter().map(|b| (index(centre(b)) as u32, *b))
         });
-        let events = flat.items.iter().map(|&b| scene.events[b as usize]).collect();
-        Cells { dims, start: flat.start, ids: flat.items, events }
+        let reach = |b: u32| {
+            let e = scene.events[b as usize];
+            DVec4::new(e.x, e.y, e.z, (-e.w + scene.max_radius) * (1.0 + MARGIN))
+        };
+        let reaches = flat.items.iter().map(|&b| reach(b)).collect();
+        Cells { dims, start: flat.start, ids: flat.items, reaches }
     }
 
-    /// The entries of cell (x, y, z), or None outside the grid.
-    fn range(&self, x: i64, y: i64, z: i64) -> Option<std::ops::Range<usize>> {
-        let [nx, ny, nz] = self.dims.map(|d| d as i64);
-        if !(0..nx).contains(&x) || !(0..ny).contains(&y) || !(0..nz).contains(&z) {
+    /// The entries of cell (x, y, z), inside the grid.
+    fn range(&self, x: usize, y: usize, z: usize) -> std::ops::Range<usize> {
+        let c = (z * self.dims[1] + y) * self.dims[0] + x;
+        self.start[c] as usize..self.start[c + 1] as usize
+    }
+
+    /// The entries of the cells x - 2 ..= x + 2 of row (y, z) that are in the grid, one run
+    /// since x varies fastest; None when the row is outside the grid.
+    fn row(&self, x: usize, y: i64, z: i64) -> Option<std::ops::Range<usize>> {
+        let [nx, ny, nz] = self.dims;
+        if !(0..ny as i64).contains(&y) || !(0..nz as i64).contains(&z) {
             return None;
         }
-        let c = ((z * ny + y) * nx + x) as usize;
-        Some(self.start[c] as usize..self.start[c + 1] as usize)
+        let first = self.range(x.saturating_sub(2), y as usize, z as usize);
+        let last = self.range((x + 2).min(nx - 1), y as usize, z as usize);
+        Some(first.start..last.end)
     }
+}
 
-    /// Whether the centres of the balls of events ea and eb (w = minus the radius) may be within
-    /// r_a + r_b + 2 r_max.
-    fn may_be_near(&self, ea: DVec4, eb: DVec4, max_radius: f64) -> bool {
-        let reach = (-ea.w - eb.w + 2.0 * max_radius) * (1.0 + MARGIN);
-        (ea.truncate() - eb.truncate()).length_squared() <= reach * reach
-    }
+/// Whether two balls' centres are within the sum of their reaches (`Cells::reaches`): within
+/// r_a + r_b + 2 r_max, grown by MARGIN, far above the rounding of the sum.
+fn may_be_near(a: DVec4, b: DVec4) -> bool {
+    let reach = a.w + b.w;
+    (a.truncate() - b.truncate()).length_squared() <= reach * reach
 }
 
 /// Half the largest reach (4 r_max), grown above the rounding of cell indices, so that balls
