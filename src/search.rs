@@ -10,7 +10,9 @@
 //!
 //! The search runs in two phases: the cells around the start sphere, where the end usually is;
 //! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
-//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. A region a
+//! the arc's spheres (those of the triangles of the arcs up to the best touches,
+//! [`EdgeFrame::arc_triangle_box`]; [`EdgeFrame::support_box`] before any), skipping those
+//! already gone over. A region a
 //! few cells wide is gone over whole, every ball's own touch test being about as cheap as a box
 //! test; in a larger one, boxes are opened nearest the start first, and each is judged again
 //! when taken from the stack, against the arc up to the best point found so far.
@@ -513,7 +515,13 @@ fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
     if v.best.is_some() && searched.is_some_and(|cells| scene.grid.covers(cells, v.centres_within)) {
         return;
     }
-    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+    // Once there is a best touch, the bounds it narrowed the centres to (the triangles of the
+    // arcs up to each best) hold every ball that can still end the arc: the support box of the
+    // arc, a little tighter, cost more to make (six quadratics) than it spared in cells.
+    let arc = match v.best {
+        Some(_) => finite(v.centres_within).or_else(|| arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius)),
+        None => arc_bounds(frame, None, scene.max_radius),
+    };
     // The arc only shrinks from here, so these bounds hold every ball that can still end it.
     v.narrow_centres(arc);
     // A second region of a few cells is gone over whole too (most of its cells would pass
@@ -536,6 +544,11 @@ thread_local! {
 /// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
     grown(frame.support_box(until), max_radius)
+}
+
+/// The bounds, if finite (bounds of centres start out unbounded).
+fn finite((lo, hi): (DVec3, DVec3)) -> Option<(DVec3, DVec3)> {
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
 /// `within` narrowed to `bounds`, when known.
