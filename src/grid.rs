@@ -135,9 +135,10 @@ impl Grid {
         (!cells.is_empty()).then_some(cells)
     }
 
-    /// Whether every cell that holds points within the spatial box `within` is in `cells`.
-    pub fn covers(&self, cells: Cells, within: (DVec3, DVec3)) -> bool {
-        self.cells_within(Some(within)).map_or(true, |c| (0..3).all(|k| cells.lo[k] <= c.lo[k] && c.hi[k] <= cells.hi[k]))
+    /// The cells of the grid that hold points within the spatial box `within`; `None` when no
+    /// cell does.
+    pub fn cells_of(&self, within: (DVec3, DVec3)) -> Option<Cells> {
+        self.cells_within(Some(within))
     }
 
     /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
@@ -226,11 +227,11 @@ impl Grid {
         Some(Some(cells))
     }
 
-    /// Visits every item in the cells of the spatial box `within` outside `skip`, with no box
-    /// tests, row by row, when `within` is at most `ROW_SPAN` cells along y and z; false
-    /// (having visited nothing) otherwise.
-    pub fn visit_small_rest<V: BoxVisitor>(&self, within: (DVec3, DVec3), skip: Option<Cells>, visitor: &mut V) -> bool {
-        let Some(cells) = self.cells_within(Some(within)) else { return true };
+    /// Visits every item in `cells` (those of a spatial box, [`Grid::cells_of`]; `None`: none)
+    /// outside `skip`, with no box tests, row by row, when they are at most `ROW_SPAN` cells
+    /// along every axis; false (having visited nothing) otherwise.
+    pub fn visit_small_rest<V: BoxVisitor>(&self, cells: Option<Cells>, skip: Option<Cells>, visitor: &mut V) -> bool {
+        let Some(cells) = cells else { return true };
         if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > ROW_SPAN) {
             return false;
         }
@@ -591,6 +592,11 @@ pub(crate) struct Cells {
 impl Cells {
     fn is_empty(&self) -> bool {
         (0..3).any(|k| self.lo[k] >= self.hi[k])
+    }
+
+    /// Whether every cell of `inner` (`None`: no cell) is one of these.
+    pub fn holds(&self, inner: Option<Cells>) -> bool {
+        inner.map_or(true, |c| (0..3).all(|k| self.lo[k] <= c.lo[k] && c.hi[k] <= self.hi[k]))
     }
 
     /// Up to six disjoint boxes that together are the cells of `self` outside `skip`: slabs

@@ -509,12 +509,6 @@ fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
         Some(cells) => cells,
         None => scene.grid.search_boxes(Some(within), None, v),
     };
-    // When the triangle bounds of the arc up to the best touch put every ball that can still
-    // end it in the cells gone over, there is nothing left to search (the support box, which
-    // they hold, would say so at more cost).
-    if v.best.is_some() && searched.is_some_and(|cells| scene.grid.covers(cells, v.centres_within)) {
-        return;
-    }
     // Once there is a best touch, the bounds it narrowed the centres to (the triangles of the
     // arcs up to each best) hold every ball that can still end the arc: the support box of the
     // arc, a little tighter, cost more to make (six quadratics) than it spared in cells.
@@ -524,13 +518,19 @@ fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
     };
     // The arc only shrinks from here, so these bounds hold every ball that can still end it.
     v.narrow_centres(arc);
+    let Some(arc) = arc else {
+        scene.grid.search_boxes(None, searched, v);
+        return;
+    };
+    // When the cells gone over hold every ball that can still end the arc, nothing is left.
+    let cells = scene.grid.cells_of(arc);
+    if searched.is_some_and(|gone_over| gone_over.holds(cells)) {
+        return;
+    }
     // A second region of a few cells is gone over whole too (most of its cells would pass
-    // the box test); a larger one, or the whole grid, box by box.
-    match arc {
-        Some(arc) if scene.grid.visit_small_rest(arc, searched, v) => {}
-        _ => {
-            scene.grid.search_boxes(arc, searched, v);
-        }
+    // the box test); a larger one box by box.
+    if !scene.grid.visit_small_rest(cells, searched, v) {
+        scene.grid.search_boxes(Some(arc), searched, v);
     }
 }
 
