@@ -305,11 +305,16 @@ impl Grid {
     /// bit k set for the upper half along axis k: from the 27 corners' summed counts rather
     /// than eight corners for each octant.
     fn octant_counts(&self, cuts: [[i64; 3]; 3]) -> [u32; 8] {
+        // The table's index is affine in the corner: its three axes' parts, added.
+        let [dx, dy, _] = self.dims.map(|d| d as usize);
+        let xs = cuts[0].map(|x| x as usize);
+        let ys = cuts[1].map(|y| y as usize * (dx + 1));
+        let zs = cuts[2].map(|z| z as usize * ((dy + 1) * (dx + 1)));
         let mut corner = [[[0u32; 3]; 3]; 3];
-        for (i, &x) in cuts[0].iter().enumerate() {
-            for (j, &y) in cuts[1].iter().enumerate() {
-                for (l, &z) in cuts[2].iter().enumerate() {
-                    corner[i][j][l] = self.prefix[prefix_index(self.dims, x as usize, y as usize, z as usize)];
+        for (i, &x) in xs.iter().enumerate() {
+            for (j, &y) in ys.iter().enumerate() {
+                for (l, &z) in zs.iter().enumerate() {
+                    corner[i][j][l] = self.prefix[z + y + x];
                 }
             }
         }
