@@ -129,8 +129,9 @@ impl Grid {
         let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
         let (ca, cb) = (self.cell_of(a), self.cell_of(b));
         let d = self.dims;
-        let lo = [ca[0].clamp(0, d[0]), ca[1].clamp(0, d[1]), ca[2].clamp(0, d[2])];
-        let hi = [(cb[0] + 1).clamp(0, d[0]), (cb[1] + 1).clamp(0, d[1]), (cb[2] + 1).clamp(0, d[2])];
+        // `max` then `min` rather than `clamp`, which checks its bounds' order on every call.
+        let lo = [ca[0].max(0).min(d[0]), ca[1].max(0).min(d[1]), ca[2].max(0).min(d[2])];
+        let hi = [(cb[0] + 1).max(0).min(d[0]), (cb[1] + 1).max(0).min(d[1]), (cb[2] + 1).max(0).min(d[2])];
         let cells = Cells { lo, hi };
         (!cells.is_empty()).then_some(cells)
     }

@@ -456,12 +456,17 @@ fn search_first_touch(
         best: None,
         not_before: f64::NEG_INFINITY,
         clearly_after: frame.first_ahead(),
-        far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
+        far_bound: None,
         buf: SPARE_TOUCHES.take(),
         centres_within: EVERYWHERE,
         near_hull: None,
         hull_until: f64::NAN,
     };
+    // Set apart from the rest: made in place, the hull of a frame that is not far (nearly every
+    // one) was copied into the visitor with it.
+    if let Some(climb) = frame.far_climb() {
+        v.far_bound = ArcHull::cone(frame.gates(), frame.origin(), climb);
+    }
     for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
