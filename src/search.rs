@@ -507,9 +507,15 @@ fn twins_of_gates(scene: &Scene, frame: &EdgeFrame, exclude: &[u32], start: Opti
 fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
     let frame = v.frame;
     let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+    // The box leads a little the way the sphere's centre moves: the bounds of the arc up to the
+    // best touch, which the cells gone over must hold to end the search there, reach past the
+    // origin's sphere that way (half the largest radius, each axis by its share of the heading).
+    let ahead = frame.heading().normalize_or_zero();
+    let lead = LEAD * scene.max_radius;
+    let (behind, before) = ((-ahead).max(DVec3::ZERO) * lead, ahead.max(DVec3::ZERO) * lead);
     // The cells the first search went over hold nothing it did not judge or rule out, for
     // an arc that has only shrunk since.
-    let within = (origin - half, origin + half);
+    let within = (origin - half - behind, origin + half + before);
     let searched = match scene.grid.visit_small_box(within, v) {
         Some(cells) => cells,
         None => scene.grid.search_boxes(Some(within), None, v),
@@ -538,6 +544,10 @@ fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
         scene.grid.search_boxes(Some(arc), searched, v);
     }
 }
+
+/// How far the first phase's box leads the origin's sphere along the heading, in largest radii
+/// (tuned on random balls: a quarter to a whole radius all gain, half the most).
+const LEAD: f64 = 0.5;
 
 thread_local! {
     /// The touches of one ball, kept between searches (one for every edge) to spare an
