@@ -229,11 +229,11 @@ impl Grid {
     }
 
     /// Visits every item in `cells` (those of a spatial box, [`Grid::cells_of`]; `None`: none)
-    /// outside `skip`, with no box tests, row by row, when they are at most `ROW_SPAN` cells
+    /// outside `skip`, with no box tests, row by row, when they are at most `REST_SPAN` cells
     /// along every axis; false (having visited nothing) otherwise.
     pub fn visit_small_rest<V: BoxVisitor>(&self, cells: Option<Cells>, skip: Option<Cells>, visitor: &mut V) -> bool {
         let Some(cells) = cells else { return true };
-        if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > ROW_SPAN) {
+        if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > REST_SPAN) {
             return false;
         }
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
@@ -566,6 +566,10 @@ type CellBox = ([i64; 3], [i64; 3]);
 
 /// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
 const ROW_SPAN: usize = 6;
+
+/// The most cells along every axis of the rest that [`Grid::visit_small_rest`] goes over: the
+/// second phase's bounds are the triangle bounds of the arc, and most of their cells pass.
+const REST_SPAN: usize = 10;
 
 thread_local! {
     /// The box search's stack, kept between searches: the end-vertex search runs two for every

@@ -141,6 +141,8 @@ struct FirstTouch<'a> {
     /// first parameter ahead on an open conic ([`EdgeFrame::first_ahead`]), below which a
     /// computed root is not ahead.
     clearly_after: f64,
+    /// [`EdgeFrame::first_ahead`], asked again at every new best touch.
+    first_ahead: f64,
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
@@ -336,7 +338,7 @@ impl FirstTouch<'_> {
             if better && !(self.skip_dependent && self.is_dependent_on_gates(ball)) {
                 self.best = Some(Hit { ball, touch: *t });
                 self.not_before = predicates::last_contender(t.m);
-                self.clearly_after = self.not_before.max(self.frame.first_ahead());
+                self.clearly_after = self.not_before.max(self.first_ahead);
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
@@ -456,6 +458,7 @@ fn search_first_touch(
         best: None,
         not_before: f64::NEG_INFINITY,
         clearly_after: frame.first_ahead(),
+        first_ahead: frame.first_ahead(),
         far_bound: None,
         buf: SPARE_TOUCHES.take(),
         centres_within: EVERYWHERE,
