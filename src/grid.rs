@@ -198,12 +198,15 @@ impl Grid {
         let (mut gy, mut gz) = ([0.0f64; ROW_SPAN], [0.0f64; ROW_SPAN]);
         (cells.lo[1]..cells.hi[1]).enumerate().for_each(|(j, y)| gy[j] = gap2(1, y));
         (cells.lo[2]..cells.hi[2]).enumerate().for_each(|(l, z)| gz[l] = gap2(2, z));
-        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize];
-        // Each row's squared distance from `near` and its run of the items array.
+        // Each row's squared distance from `near` and its run of the items array, from the flat
+        // index of its first cell, which steps by a row along y and by a slab along z.
+        let (row, slab) = (self.dims[0] as usize, (self.dims[1] * self.dims[0]) as usize);
+        let (first, width) = (self.flat_in_grid(cells.lo), (cells.hi[0] - cells.lo[0]) as usize);
         let mut rows = [(0.0f64, 0u32, 0u32); ROW_SPAN * ROW_SPAN];
-        for (j, y) in (cells.lo[1]..cells.hi[1]).enumerate() {
-            for (l, z) in (cells.lo[2]..cells.hi[2]).enumerate() {
-                rows[j * nz + l] = (gy[j] + gz[l], row_start(cells.lo[0], y, z), row_start(cells.hi[0], y, z));
+        for j in 0..ny {
+            for l in 0..nz {
+                let f = first + j * row + l * slab;
+                rows[j * nz + l] = (gy[j] + gz[l], self.starts[f], self.starts[f + width]);
             }
         }
         let rows = &mut rows[..ny * nz];
@@ -358,6 +361,12 @@ impl Grid {
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
         let f = self.flat(c);
         &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
+    }
+
+    /// The index of a cell known to be in the grid.
+    #[inline(always)]
+    fn flat_in_grid(&self, c: [i64; 3]) -> usize {
+        ((c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]) as usize
     }
 
     /// [`Grid::cell_items`] of a cell known to be in the grid (the box searches' cells, from
