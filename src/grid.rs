@@ -129,15 +129,17 @@ impl Grid {
         let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
         let (ca, cb) = (self.cell_of(a), self.cell_of(b));
         let d = self.dims;
-        let lo = [ca[0].clamp(0, d[0]), ca[1].clamp(0, d[1]), ca[2].clamp(0, d[2])];
-        let hi = [(cb[0] + 1).clamp(0, d[0]), (cb[1] + 1).clamp(0, d[1]), (cb[2] + 1).clamp(0, d[2])];
+        // `max` then `min` rather than `clamp`, which checks its bounds' order on every call.
+        let lo = [ca[0].max(0).min(d[0]), ca[1].max(0).min(d[1]), ca[2].max(0).min(d[2])];
+        let hi = [(cb[0] + 1).max(0).min(d[0]), (cb[1] + 1).max(0).min(d[1]), (cb[2] + 1).max(0).min(d[2])];
         let cells = Cells { lo, hi };
         (!cells.is_empty()).then_some(cells)
     }
 
-    /// Whether every cell that holds points within the spatial box `within` is in `cells`.
-    pub fn covers(&self, cells: Cells, within: (DVec3, DVec3)) -> bool {
-        self.cells_within(Some(within)).map_or(true, |c| (0..3).all(|k| cells.lo[k] <= c.lo[k] && c.hi[k] <= cells.hi[k]))
+    /// The cells of the grid that hold points within the spatial box `within`; `None` when no
+    /// cell does.
+    pub fn cells_of(&self, within: (DVec3, DVec3)) -> Option<Cells> {
+        self.cells_within(Some(within))
     }
 
     /// Visits every cell within the spatial box `within` (the whole grid when `None`) but those
@@ -196,12 +198,15 @@ impl Grid {
         let (mut gy, mut gz) = ([0.0f64; ROW_SPAN], [0.0f64; ROW_SPAN]);
         (cells.lo[1]..cells.hi[1]).enumerate().for_each(|(j, y)| gy[j] = gap2(1, y));
         (cells.lo[2]..cells.hi[2]).enumerate().for_each(|(l, z)| gz[l] = gap2(2, z));
-        let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize];
-        // Each row's squared distance from `near` and its run of the items array.
+        // Each row's squared distance from `near` and its run of the items array, from the flat
+        // index of its first cell, which steps by a row along y and by a slab along z.
+        let (row, slab) = (self.dims[0] as usize, (self.dims[1] * self.dims[0]) as usize);
+        let (first, width) = (self.flat_in_grid(cells.lo), (cells.hi[0] - cells.lo[0]) as usize);
         let mut rows = [(0.0f64, 0u32, 0u32); ROW_SPAN * ROW_SPAN];
-        for (j, y) in (cells.lo[1]..cells.hi[1]).enumerate() {
-            for (l, z) in (cells.lo[2]..cells.hi[2]).enumerate() {
-                rows[j * nz + l] = (gy[j] + gz[l], row_start(cells.lo[0], y, z), row_start(cells.hi[0], y, z));
+        for j in 0..ny {
+            for l in 0..nz {
+                let f = first + j * row + l * slab;
+                rows[j * nz + l] = (gy[j] + gz[l], self.starts[f], self.starts[f + width]);
             }
         }
         let rows = &mut rows[..ny * nz];
@@ -226,12 +231,12 @@ impl Grid {
         Some(Some(cells))
     }
 
-    /// Visits every item in the cells of the spatial box `within` outside `skip`, with no box
-    /// tests, row by row, when `within` is at most `ROW_SPAN` cells along y and z; false
-    /// (having visited nothing) otherwise.
-    pub fn visit_small_rest<V: BoxVisitor>(&self, within: (DVec3, DVec3), skip: Option<Cells>, visitor: &mut V) -> bool {
-        let Some(cells) = self.cells_within(Some(within)) else { return true };
-        if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > ROW_SPAN) {
+    /// Visits every item in `cells` (those of a spatial box, [`Grid::cells_of`]; `None`: none)
+    /// outside `skip`, with no box tests, row by row, when they are at most `REST_SPAN` cells
+    /// along every axis; false (having visited nothing) otherwise.
+    pub fn visit_small_rest<V: BoxVisitor>(&self, cells: Option<Cells>, skip: Option<Cells>, visitor: &mut V) -> bool {
+        let Some(cells) = cells else { return true };
+        if (0..3).any(|k| (cells.hi[k] - cells.lo[k]) as usize > REST_SPAN) {
             return false;
         }
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
@@ -304,11 +309,16 @@ impl Grid {
     /// bit k set for the upper half along axis k: from the 27 corners' summed counts rather
     /// than eight corners for each octant.
     fn octant_counts(&self, cuts: [[i64; 3]; 3]) -> [u32; 8] {
+        // The table's index is affine in the corner: its three axes' parts, added.
+        let [dx, dy, _] = self.dims.map(|d| d as usize);
+        let xs = cuts[0].map(|x| x as usize);
+        let ys = cuts[1].map(|y| y as usize * (dx + 1));
+        let zs = cuts[2].map(|z| z as usize * ((dy + 1) * (dx + 1)));
         let mut corner = [[[0u32; 3]; 3]; 3];
-        for (i, &x) in cuts[0].iter().enumerate() {
-            for (j, &y) in cuts[1].iter().enumerate() {
-                for (l, &z) in cuts[2].iter().enumerate() {
-                    corner[i][j][l] = self.prefix[prefix_index(self.dims, x as usize, y as usize, z as usize)];
+        for (i, &x) in xs.iter().enumerate() {
+            for (j, &y) in ys.iter().enumerate() {
+                for (l, &z) in zs.iter().enumerate() {
+                    corner[i][j][l] = self.prefix[z + y + x];
                 }
             }
         }
@@ -351,6 +361,12 @@ impl Grid {
     fn cell_items(&self, c: [i64; 3]) -> &[u32] {
         let f = self.flat(c);
         &self.items[self.starts[f] as usize..self.starts[f + 1] as usize]
+    }
+
+    /// The index of a cell known to be in the grid.
+    #[inline(always)]
+    fn flat_in_grid(&self, c: [i64; 3]) -> usize {
+        ((c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]) as usize
     }
 
     /// [`Grid::cell_items`] of a cell known to be in the grid (the box searches' cells, from
@@ -560,6 +576,10 @@ type CellBox = ([i64; 3], [i64; 3]);
 /// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
 const ROW_SPAN: usize = 6;
 
+/// The most cells along every axis of the rest that [`Grid::visit_small_rest`] goes over: the
+/// second phase's bounds are the triangle bounds of the arc, and most of their cells pass.
+const REST_SPAN: usize = 10;
+
 thread_local! {
     /// The box search's stack, kept between searches: the end-vertex search runs two for every
     /// edge, and reusing it spares an allocation each time. (A search that finds it taken, by
@@ -591,6 +611,11 @@ pub(crate) struct Cells {
 impl Cells {
     fn is_empty(&self) -> bool {
         (0..3).any(|k| self.lo[k] >= self.hi[k])
+    }
+
+    /// Whether every cell of `inner` (`None`: no cell) is one of these.
+    pub fn holds(&self, inner: Option<Cells>) -> bool {
+        inner.map_or(true, |c| (0..3).all(|k| self.lo[k] <= c.lo[k] && c.hi[k] <= self.hi[k]))
     }
 
     /// Up to six disjoint boxes that together are the cells of `self` outside `skip`: slabs

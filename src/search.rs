@@ -10,7 +10,9 @@
 //!
 //! The search runs in two phases: the cells around the start sphere, where the end usually is;
 //! then, if the arc up to the best point may reach beyond them, the cells within the bounds of
-//! the arc's spheres ([`EdgeFrame::support_box`]), skipping those already gone over. A region a
+//! the arc's spheres (those of the triangles of the arcs up to the best touches,
+//! [`EdgeFrame::arc_triangle_box`]; [`EdgeFrame::support_box`] before any), skipping those
+//! already gone over. A region a
 //! few cells wide is gone over whole, every ball's own touch test being about as cheap as a box
 //! test; in a larger one, boxes are opened nearest the start first, and each is judged again
 //! when taken from the stack, against the arc up to the best point found so far.
@@ -139,6 +141,8 @@ struct FirstTouch<'a> {
     /// first parameter ahead on an open conic ([`EdgeFrame::first_ahead`]), below which a
     /// computed root is not ahead.
     clearly_after: f64,
+    /// [`EdgeFrame::first_ahead`], asked again at every new best touch.
+    first_ahead: f64,
     /// For a far frame, a hull of the arc up to the best point: the cone of the whole traced
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
@@ -334,7 +338,7 @@ impl FirstTouch<'_> {
             if better && !(self.skip_dependent && self.is_dependent_on_gates(ball)) {
                 self.best = Some(Hit { ball, touch: *t });
                 self.not_before = predicates::last_contender(t.m);
-                self.clearly_after = self.not_before.max(self.frame.first_ahead());
+                self.clearly_after = self.not_before.max(self.first_ahead);
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {
                     if let Some(hull) = ArcHull::triangle(self.frame.gates(), self.frame.origin(), t.point) {
@@ -454,12 +458,18 @@ fn search_first_touch(
         best: None,
         not_before: f64::NEG_INFINITY,
         clearly_after: frame.first_ahead(),
-        far_bound: frame.far_climb().and_then(|climb| ArcHull::cone(frame.gates(), frame.origin(), climb)),
+        first_ahead: frame.first_ahead(),
+        far_bound: None,
         buf: SPARE_TOUCHES.take(),
         centres_within: EVERYWHERE,
         near_hull: None,
         hull_until: f64::NAN,
     };
+    // Set apart from the rest: made in place, the hull of a frame that is not far (nearly every
+    // one) was copied into the visitor with it.
+    if let Some(climb) = frame.far_climb() {
+        v.far_bound = ArcHull::cone(frame.gates(), frame.origin(), climb);
+    }
     for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
@@ -500,31 +510,47 @@ fn twins_of_gates(scene: &Scene, frame: &EdgeFrame, exclude: &[u32], start: Opti
 fn search_in_two_phases(scene: &Scene, origin: DVec3, v: &mut FirstTouch) {
     let frame = v.frame;
     let half = DVec3::splat(frame.origin_radius().abs() + scene.max_radius);
+    // The box leads a little the way the sphere's centre moves: the bounds of the arc up to the
+    // best touch, which the cells gone over must hold to end the search there, reach past the
+    // origin's sphere that way (half the largest radius, each axis by its share of the heading).
+    let ahead = frame.heading().normalize_or_zero();
+    let lead = LEAD * scene.max_radius;
+    let (behind, before) = ((-ahead).max(DVec3::ZERO) * lead, ahead.max(DVec3::ZERO) * lead);
     // The cells the first search went over hold nothing it did not judge or rule out, for
     // an arc that has only shrunk since.
-    let within = (origin - half, origin + half);
+    let within = (origin - half - behind, origin + half + before);
     let searched = match scene.grid.visit_small_box(within, v) {
         Some(cells) => cells,
         None => scene.grid.search_boxes(Some(within), None, v),
     };
-    // When the triangle bounds of the arc up to the best touch put every ball that can still
-    // end it in the cells gone over, there is nothing left to search (the support box, which
-    // they hold, would say so at more cost).
-    if v.best.is_some() && searched.is_some_and(|cells| scene.grid.covers(cells, v.centres_within)) {
-        return;
-    }
-    let arc = arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius);
+    // Once there is a best touch, the bounds it narrowed the centres to (the triangles of the
+    // arcs up to each best) hold every ball that can still end the arc: the support box of the
+    // arc, a little tighter, cost more to make (six quadratics) than it spared in cells.
+    let arc = match v.best {
+        Some(_) => finite(v.centres_within).or_else(|| arc_bounds(frame, v.best.map(|b| b.touch.m), scene.max_radius)),
+        None => arc_bounds(frame, None, scene.max_radius),
+    };
     // The arc only shrinks from here, so these bounds hold every ball that can still end it.
     v.narrow_centres(arc);
+    let Some(arc) = arc else {
+        scene.grid.search_boxes(None, searched, v);
+        return;
+    };
+    // When the cells gone over hold every ball that can still end the arc, nothing is left.
+    let cells = scene.grid.cells_of(arc);
+    if searched.is_some_and(|gone_over| gone_over.holds(cells)) {
+        return;
+    }
     // A second region of a few cells is gone over whole too (most of its cells would pass
-    // the box test); a larger one, or the whole grid, box by box.
-    match arc {
-        Some(arc) if scene.grid.visit_small_rest(arc, searched, v) => {}
-        _ => {
-            scene.grid.search_boxes(arc, searched, v);
-        }
+    // the box test); a larger one box by box.
+    if !scene.grid.visit_small_rest(cells, searched, v) {
+        scene.grid.search_boxes(Some(arc), searched, v);
     }
 }
+
+/// How far the first phase's box leads the origin's sphere along the heading, in largest radii
+/// (tuned on random balls: a quarter to a whole radius all gain, half the most).
+const LEAD: f64 = 0.5;
 
 thread_local! {
     /// The touches of one ball, kept between searches (one for every edge) to spare an
@@ -536,6 +562,11 @@ thread_local! {
 /// the bounds of the arc's spheres, grown by the largest radius.
 fn arc_bounds(frame: &EdgeFrame, until: Option<f64>, max_radius: f64) -> Option<(DVec3, DVec3)> {
     grown(frame.support_box(until), max_radius)
+}
+
+/// The bounds, if finite (bounds of centres start out unbounded).
+fn finite((lo, hi): (DVec3, DVec3)) -> Option<(DVec3, DVec3)> {
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
 /// `within` narrowed to `bounds`, when known.
