@@ -117,20 +117,10 @@ impl Visitor for Nearest<'_> {
 mod tests {
     use super::*;
     use crate::ball::Ball;
-    use crate::grid::Grid;
-    use crate::minkowski::event;
     use crate::splitmix::SplitMix;
 
     fn scene_of(balls: &[Ball], cell: f64) -> Scene {
-        let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
-        Scene {
-            events: balls.iter().map(event).collect(),
-            grid: Grid::new(&points, cell),
-            max_radius: balls.iter().map(|b| b.radius).fold(0.0, f64::max),
-            visible: (0..balls.len() as u32).collect(),
-            extent: 100.0,
-            near: Default::default(),
-        }
+        Scene::of_balls(balls, cell, 100.0)
     }
 
     /// The scan over every visible ball that the grid searches replace: the oracle.

@@ -49,6 +49,21 @@ pub(crate) struct Scene {
 }
 
 impl Scene {
+    /// The scene of `balls`, all visible, none near duplicates, for unit tests: grid cell
+    /// `cell` (0: automatic) and tolerance scale `extent`.
+    #[cfg(test)]
+    pub(crate) fn of_balls(balls: &[crate::ball::Ball], cell: f64, extent: f64) -> Scene {
+        let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
+        Scene {
+            events: balls.iter().map(crate::minkowski::event).collect(),
+            grid: Grid::new(&points, cell),
+            max_radius: balls.iter().map(|b| b.radius).fold(0.0, f64::max),
+            visible: (0..balls.len() as u32).collect(),
+            extent,
+            near: Default::default(),
+        }
+    }
+
     /// Ball k as given (its event holds centre and minus the radius exactly), for the exact
     /// predicates, which work on balls.
     pub fn ball(&self, k: u32) -> crate::ball::Ball {

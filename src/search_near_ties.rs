@@ -20,15 +20,7 @@ fn cospherical() -> [Ball; 5] {
 }
 
 fn scene_of(balls: &[Ball]) -> Scene {
-    let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
-    Scene {
-        events: balls.iter().map(event).collect(),
-        grid: Grid::new(&points, 0.0),
-        max_radius: balls.iter().map(|b| b.radius).fold(0.0, f64::max),
-        visible: (0..balls.len() as u32).collect(),
-        extent: 20.0,
-        near: Default::default(),
-    }
+    Scene::of_balls(balls, 0.0, 20.0)
 }
 
 /// An empty sphere on the edge of the gates, near the tied one about the origin: the start of

@@ -73,21 +73,12 @@ mod tests {
     use super::*;
     use crate::ball::Ball;
     use crate::far::intruder_among;
-    use crate::grid::Grid;
     use crate::minkowski::event;
     use crate::splitmix::SplitMix;
     use glam::DVec3;
 
     fn scene_of(balls: &[Ball]) -> Scene {
-        let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
-        Scene {
-            events: balls.iter().map(event).collect(),
-            grid: Grid::new(&points, 0.0),
-            max_radius: balls.iter().map(|b| b.radius).fold(0.0, f64::max),
-            visible: (0..balls.len() as u32).collect(),
-            extent: 1e5,
-            near: Default::default(),
-        }
+        Scene::of_balls(balls, 0.0, 1e5)
     }
 
     /// A third ball placed just inside the quick test's depth, at scales from 1e-3 to 1e4 and
