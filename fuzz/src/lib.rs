@@ -47,9 +47,13 @@ pub enum Kind {
     /// of 0.5, cocircular), in the tilted plane x + y = 4, collinear balls with equal or random
     /// radii along an axis or along (1, -2, 2).
     Flat,
+    /// A sheet turned out of the coordinate planes and rounded to 0.001, as a PDB file writes
+    /// it: flat only to within rounding (random points or a hexagonal lattice; equal radii, or
+    /// radii uniform in [1.5, 1.9]).
+    NearFlat,
 }
 
-pub const KINDS: [Kind; 9] = [
+pub const KINDS: [Kind; 10] = [
     Kind::Random,
     Kind::Grid05,
     Kind::Grid001,
@@ -59,6 +63,7 @@ pub const KINDS: [Kind; 9] = [
     Kind::ZeroRadii,
     Kind::Invalid,
     Kind::Flat,
+    Kind::NearFlat,
 ];
 
 /// One decoded input.
@@ -161,6 +166,21 @@ fn flat_ball(r: &mut Reader, param: u8) -> evd_ball {
         }
     };
     evd_ball { x, y, z, r: rad }
+}
+
+/// Ball `i` of a near-flat sheet (see [`Kind::NearFlat`]): `param` bit 0 picks the lattice,
+/// bit 1 equal radii; the sheet is tilted about x, then turned about z.
+fn near_flat_ball(r: &mut Reader, param: u8, i: usize, tilt: f64, turn: f64) -> evd_ball {
+    let (x, y) = if param & 1 == 0 {
+        let (col, row) = ((i % 7) as f64, (i / 7) as f64);
+        (col * 2.13, row * 2.46 + if i % 2 == 1 { 1.23 } else { 0.0 })
+    } else {
+        (r.range(0.0, 12.0), r.range(0.0, 12.0))
+    };
+    let (y, z) = (y * tilt.cos(), y * tilt.sin());
+    let round = |v: f64| (v * 1000.0).round() / 1000.0;
+    let rad = if param & 2 == 0 { 1.7 } else { round(r.range(1.5, 1.9)) };
+    evd_ball { x: round(x * turn.cos() - y * turn.sin()), y: round(x * turn.sin() + y * turn.cos()), z: round(z), r: rad }
 }
 
 /// The kinds named in `EVD_FUZZ_KINDS` (comma-separated, as printed in the stats, e.g.
@@ -284,6 +304,12 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
         Kind::Flat => {
             for _ in 0..n {
                 balls.push(flat_ball(&mut rd, param));
+            }
+        }
+        Kind::NearFlat => {
+            let (tilt, turn) = (rd.range(0.0, 3.2), rd.range(0.0, 3.2));
+            for i in 0..n {
+                balls.push(near_flat_ball(&mut rd, param, i, tilt, turn));
             }
         }
         Kind::Invalid => {
