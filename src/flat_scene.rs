@@ -72,6 +72,10 @@ pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
         Some(k) if equal_radii && !centres_collinear => Some([(k + 1) % 3, (k + 2) % 3]),
         _ => None,
     };
+    // spade takes coordinates of magnitude 2⁻¹⁴² to 2²⁰¹ (or zero); a sheet with others is
+    // walked as a tilted one.
+    let in_range = |axes: [usize; 2]| visible.iter().all(|&i| axes.iter().all(|&k| spade::validate_coordinate(ball(i).center[k]).is_ok()));
+    let delaunay_axes = delaunay_axes.filter(|&axes| in_range(axes));
     Some(Flatness { events_collinear: false, line_axis, delaunay_axes })
 }
 
@@ -111,6 +115,9 @@ mod tests {
         assert_eq!(axis, Some(Flatness { events_collinear: false, line_axis: Some(2), delaunay_axes: None }));
         let sheet = of(&[[0.0, 0.0, 2.0, 1.0], [3.0, 0.0, 2.0, 1.0], [0.0, 4.0, 2.0, 1.0], [5.0, 5.0, 2.0, 1.0]]);
         assert_eq!(sheet, Some(Flatness { events_collinear: false, line_axis: None, delaunay_axes: Some([0, 1]) }));
+        // A coordinate below spade's range: walked, not triangulated.
+        let tiny = of(&[[0.0, 0.0, 2.0, 1.0], [3.0, 1e-300, 2.0, 1.0], [0.0, 4.0, 2.0, 1.0], [5.0, 5.0, 2.0, 1.0]]);
+        assert_eq!(tiny, Some(Flatness { events_collinear: false, line_axis: None, delaunay_axes: None }));
         // Coplanar, radius affine in the plane (r = 1 + x/8, exact in doubles): flat, but not a
         // Voronoi sheet.
         let affine = of(&[[0.0, 0.0, 0.0, 1.0], [2.0, 0.0, 0.0, 1.25], [0.0, 4.0, 0.0, 1.0], [4.0, 5.0, 0.0, 1.5]]);

@@ -48,10 +48,11 @@ impl Tracer<'_, '_> {
                 }
             }
         }
+        let covered: std::collections::HashSet<[u32; 2]> =
+            self.traced.vertexless.keys().flat_map(|g| [[g[0], g[1]], [g[0], g[2]], [g[1], g[2]]]).collect();
         for pair in along.windows(2) {
             let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
-            let covered = self.traced.vertexless.keys().any(|g| g.contains(&a) && g.contains(&b));
-            if !covered {
+            if !covered.contains(&[a, b]) {
                 self.traced.edgeless_faces.insert([a, b]);
                 self.has_face[a as usize] = true;
                 self.has_face[b as usize] = true;

@@ -60,8 +60,8 @@ impl Tracer<'_, '_> {
         Ok(())
     }
 
-    /// Probes the trisector of every Delaunay triangle of the centres, in coordinates `axes`.
-    /// A scene spade cannot take (coordinates beyond its range) is left to the general passes.
+    /// Probes the trisector of every Delaunay triangle of the centres, in coordinates `axes`
+    /// (within spade's range, `flat_scene.rs` saw to that).
     fn edges_of_delaunay_triangles(&mut self, axes: [usize; 2]) -> Result<(), Error> {
         let scene = self.scene;
         let sites: Vec<Site> = scene
@@ -72,7 +72,8 @@ impl Tracer<'_, '_> {
                 Site { ball, at: Point2::new(e[axes[0]], e[axes[1]]) }
             })
             .collect();
-        let Ok(delaunay) = DelaunayTriangulation::<Site>::bulk_load(sites) else { return Ok(()) };
+        let delaunay = DelaunayTriangulation::<Site>::bulk_load(sites)
+            .map_err(|e| Error::Degenerate { detail: format!("a sheet that spade refuses ({e:?})"), balls: Vec::new() })?;
         for face in delaunay.inner_faces() {
             let gates = face.vertices().map(|v| v.data().ball);
             self.probe_trisector(sorted3(gates))?;
