@@ -38,6 +38,11 @@ impl Flatness {
         self.line_axis.is_some() || self.delaunay_axes.is_some()
     }
 
+    /// Whether the centres lie on one line (there is no plane of centres to probe in).
+    pub fn centres_collinear(&self) -> bool {
+        self.line_axis.is_some()
+    }
+
     /// Whether the centres span a plane that the seeds do not cover, whose cross-section is
     /// walked instead.
     pub fn needs_plane_walk(&self) -> bool {
@@ -53,18 +58,18 @@ pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
     }
     let ball = |i: u32| &balls[i as usize];
     let (b0, b1) = (ball(visible[0]), ball(visible[1]));
-    let third = visible[2..].iter().map(|&i| ball(i)).find(|b| predicates::three_events_are_collinear([b0, b1, b]) != Some(true));
-    let Some(b2) = third else {
-        return Some(Flatness { events_collinear: true, line_axis: Some(line_axis(b0, b1)), delaunay_axes: None });
+    let collinear = |b: &Ball| predicates::three_events_are_collinear([b0, b1, b]);
+    let third = visible[2..].iter().map(|&i| (ball(i), collinear(ball(i)))).find(|(_, c)| *c != Some(true));
+    let b2 = match third {
+        None => return Some(Flatness { events_collinear: true, line_axis: Some(line_axis(b0, b1)), delaunay_axes: None }),
+        Some((_, None)) => return None,
+        Some((b2, Some(_))) => b2,
     };
-    if predicates::three_events_are_collinear([b0, b1, b2]).is_none() {
-        return None;
-    }
     let in_plane = |b: &Ball| predicates::events_are_dependent([b0, b1, b2, b]) == Some(true);
     if !visible.iter().all(|&i| in_plane(ball(i))) {
         return None;
     }
-    let centres_collinear = visible.iter().all(|&i| centres_collinear(b0, b1, ball(i)));
+    let centres_collinear = visible.iter().all(|&i| three_centres_collinear(b0, b1, ball(i)));
     let line_axis = centres_collinear.then(|| line_axis(b0, b1));
     let equal_radii = visible.iter().all(|&i| ball(i).radius == b0.radius);
     let constant = (0..3).find(|&k| visible.iter().all(|&i| ball(i).center[k] == b0.center[k]));
@@ -81,7 +86,7 @@ pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
 
 /// Whether three centres lie on one line, exactly: their events with the radii set to zero are
 /// collinear.
-fn centres_collinear(a: &Ball, b: &Ball, c: &Ball) -> bool {
+fn three_centres_collinear(a: &Ball, b: &Ball, c: &Ball) -> bool {
     let point = |x: &Ball| Ball::new(x.center, 0.0);
     predicates::three_events_are_collinear([&point(a), &point(b), &point(c)]) == Some(true)
 }

@@ -273,11 +273,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// component entered elsewhere. (On nearly flat sheets — a rotated graphene-like sheet at
     /// PDB precision — the spheres found from hull triangles are 10⁵ times the sheet's size.)
     fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
-        let (empty, near) = vertex_emptiness(self.scene, &quad, solution.root_near(y), self.extent);
-        if empty && self.reaches_in_exactly(quad, solution.label_of(y), &near) {
+        let emptiness = vertex_emptiness(self.scene, &quad, solution.root_near(y), self.extent);
+        if emptiness.0 && self.reaches_in_exactly(quad, solution.label_of(y), &emptiness.1) {
             return Ok(());
         }
-        let (id, created) = self.entry_vertex(quad, y, solution)?;
+        let (id, created) = self.entry_vertex_with(quad, y, solution, emptiness)?;
         if created {
             self.stack.push(id);
             self.run()?;
@@ -322,7 +322,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 // fuzz inputs that passed the checker were refused.)
                 let ev = gates.map(|g| self.scene.events[g as usize]);
                 // (Nor of collinear centres, which span no plane: there rounding makes up points.)
-                let on_line = self.flat.is_some_and(|f| f.line_axis.is_some());
+                let on_line = self.flat.is_some_and(|f| f.centres_collinear());
                 let checked = !self.scene.near.any_twinned(&gates) && !on_line;
                 if checked && !in_plane_tangent_spheres(ev).iter().all(|&y| is_empty(self.scene, &gates, y)) {
                     // In a flat scene that decides it: the trisector is all edge or none, and
@@ -342,9 +342,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 if self.probe_around(b, pair[1])? {
                     return Ok(());
                 }
-                let pair = if pair[0] < pair[1] { pair } else { [pair[1], pair[0]] };
-                self.traced.edgeless_faces.insert(pair);
-                pair.iter().for_each(|&g| self.has_face[g as usize] = true);
+                self.record_edgeless_face(pair[0], pair[1]);
                 Ok(())
             }
             Found::Alone => Ok(()),

@@ -11,6 +11,7 @@
 //! small. An edge found is recorded after its sphere is checked empty; in a flat scene that
 //! holds on the whole circle or nowhere.
 
+use super::flat_seeds::nearest_each_way;
 use super::Tracer;
 use crate::error::Error;
 use crate::far::is_empty;
@@ -53,9 +54,7 @@ impl Tracer<'_, '_> {
         for pair in along.windows(2) {
             let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
             if !covered.contains(&[a, b]) {
-                self.traced.edgeless_faces.insert([a, b]);
-                self.has_face[a as usize] = true;
-                self.has_face[b as usize] = true;
+                self.record_edgeless_face(a, b);
             }
         }
         Ok(())
@@ -76,20 +75,10 @@ impl Tracer<'_, '_> {
     /// From height `height` on face (a, b), the first ball other than a, b and `skip` whose
     /// point on the face comes next going up (or down), with that edge's sorted gates.
     fn next_on_face(&self, axis: &Axis, a: u32, b: u32, skip: Option<u32>, height: f64, up: bool) -> Option<([u32; 3], f64)> {
-        let mut best: Option<(f64, u32)> = None;
-        for &d in &self.scene.visible {
-            if d == a || d == b || Some(d) == skip {
-                continue;
-            }
-            let Some(point) = self.half_plane_point(axis, [a, b, d]) else { continue };
-            let beta = point.1;
-            let ahead = if up { beta > height } else { beta < height };
-            let nearer = best.is_none_or(|(h, _)| if up { beta < h } else { beta > h });
-            if ahead && nearer {
-                best = Some((beta, d));
-            }
-        }
-        let (beta, d) = best?;
+        let others = self.scene.visible.iter().filter(|&&d| d != a && d != b && Some(d) != skip);
+        let points = others.filter_map(|&d| Some((self.half_plane_point(axis, [a, b, d])?.1, d)));
+        let [below, above] = nearest_each_way(height, points);
+        let (beta, d) = if up { above } else { below }?;
         let mut gates = [a, b, d];
         gates.sort_unstable();
         Some((gates, beta))

@@ -52,10 +52,7 @@ impl Tracer<'_, '_> {
         }
         for pair in along.windows(2) {
             self.tick()?;
-            let (a, b) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
-            self.traced.edgeless_faces.insert([a, b]);
-            self.has_face[a as usize] = true;
-            self.has_face[b as usize] = true;
+            self.record_edgeless_face(pair[0], pair[1]);
         }
         Ok(())
     }
@@ -118,22 +115,27 @@ impl Tracer<'_, '_> {
         let height = |y: DVec4| (y.truncate() - ea.truncate()).dot(across);
         let mut next = Vec::new();
         for y in in_plane_tangent_spheres([ea, eb, events[c as usize]]) {
-            let h = height(y);
-            let (mut below, mut above) = ((f64::NEG_INFINITY, None), (f64::INFINITY, None));
-            for &d in self.scene.visible.iter().filter(|&&d| d != a && d != b && d != c) {
-                for z in in_plane_tangent_spheres([ea, eb, events[d as usize]]) {
-                    let hz = height(z);
-                    if hz > h && hz < above.0 {
-                        above = (hz, Some(d));
-                    } else if hz < h && hz > below.0 {
-                        below = (hz, Some(d));
-                    }
-                }
-            }
-            next.extend(below.1.into_iter().chain(above.1));
+            let others = self.scene.visible.iter().filter(|&&d| d != a && d != b && d != c);
+            let points = others.flat_map(|&d| in_plane_tangent_spheres([ea, eb, events[d as usize]]).into_iter().map(move |z| (height(z), d)));
+            let [below, above] = nearest_each_way(height(y), points);
+            next.extend(below.into_iter().chain(above).map(|(_, d)| d));
         }
         next
     }
+}
+
+/// Of the (height, ball) points, the nearest below `h` and the nearest above it (the first of
+/// equals): where a face's curve, ordered by height, meets its next third ball each way.
+pub(super) fn nearest_each_way(h: f64, points: impl Iterator<Item = (f64, u32)>) -> [Option<(f64, u32)>; 2] {
+    let (mut below, mut above): (Option<(f64, u32)>, Option<(f64, u32)>) = (None, None);
+    for (hz, d) in points {
+        if hz > h && above.is_none_or(|(best, _)| hz < best) {
+            above = Some((hz, d));
+        } else if hz < h && below.is_none_or(|(best, _)| hz > best) {
+            below = Some((hz, d));
+        }
+    }
+    [below, above]
 }
 
 /// The normal of the plane of the visible centres (which are coplanar, not all collinear).

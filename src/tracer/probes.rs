@@ -109,7 +109,7 @@ impl Tracer<'_, '_> {
     pub(super) fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
         self.tick()?;
         // Collinear centres span no plane, and the points rounding makes up for one are no probe.
-        if self.flat.is_some_and(|f| f.line_axis.is_some()) {
+        if self.flat.is_some_and(|f| f.centres_collinear()) {
             return Ok(());
         }
         let ev = gates.map(|g| self.scene.events[g as usize]);
@@ -171,6 +171,13 @@ impl Tracer<'_, '_> {
             Some((true, exactly_closed)) => Some(exactly_closed),
             None => Some(closed),
         }
+    }
+
+    /// Records the face of a and b as edge-less and marks both as having faces.
+    pub(super) fn record_edgeless_face(&mut self, a: u32, b: u32) {
+        self.traced.edgeless_faces.insert([a.min(b), a.max(b)]);
+        self.has_face[a as usize] = true;
+        self.has_face[b as usize] = true;
     }
 
     /// Records the vertex-less edge of `gates` (once per gate triple) and marks its gates as

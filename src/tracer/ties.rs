@@ -74,8 +74,20 @@ impl Tracer<'_, '_> {
     /// (the search that found this one broke the tie by floating point, and any vertex of the
     /// component will do to start from).
     pub(super) fn entry_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: Solution) -> Result<(u32, bool), Error> {
+        let emptiness = super::vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
+        self.entry_vertex_with(balls, y, solution, emptiness)
+    }
+
+    /// [`Tracer::entry_vertex`] given the emptiness of its sphere (`vertex_emptiness` at the
+    /// root nearest `y`), which the caller has already asked.
+    pub(super) fn entry_vertex_with(
+        &mut self,
+        balls: [u32; 4],
+        y: DVec4,
+        solution: Solution,
+        (empty, near): (bool, Vec<u32>),
+    ) -> Result<(u32, bool), Error> {
         let at = solution.root_near(y);
-        let (empty, near) = super::vertex_emptiness(self.scene, &balls, at, self.extent);
         if !empty || near.is_empty() {
             return self.vertex_from(balls, y, solution);
         }
