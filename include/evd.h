@@ -60,22 +60,24 @@
 #define EVD_NONE 4294967295u
 
 /**
- * `evd_edge.kind`: from `start` to `end`, both vertices.
+ * Edge kind (`evd_diagram_edge_kind`): from `start` to `end`, both vertices.
  */
 #define EVD_EDGE_SEGMENT 0
 
 /**
- * `evd_edge.kind`: from `start` to infinity; `end == EVD_NONE`.
+ * Edge kind (`evd_diagram_edge_kind`): from `start` to infinity; `end == EVD_NONE`.
  */
 #define EVD_EDGE_RAY 1
 
 /**
- * `evd_edge.kind`: no vertex, unbounded at both ends; `start == end == EVD_NONE`.
+ * Edge kind (`evd_diagram_edge_kind`): no vertex, unbounded at both ends;
+ * `start == end == EVD_NONE`.
  */
 #define EVD_EDGE_LINE 2
 
 /**
- * `evd_edge.kind`: no vertex, a closed conic (circle or ellipse); `start == end == EVD_NONE`.
+ * Edge kind (`evd_diagram_edge_kind`): no vertex, a closed conic (circle or ellipse);
+ * `start == end == EVD_NONE`.
  */
 #define EVD_EDGE_CLOSED 3
 
@@ -186,17 +188,14 @@ typedef struct evd_face_mesh evd_face_mesh;
 
 /**
  * A Voronoi vertex: the centre of an empty sphere tangent to four balls.
- * Owned by the `evd_diagram` it was read from.
+ * Owned by the `evd_diagram` it was read from. Two vertices can share their four balls (the
+ * balls' two tangent spheres); `evd_diagram_vertex_spheres` tells which sphere each is.
  */
 typedef struct evd_vertex {
   /**
    * The four balls, ascending input indices.
    */
   uint32_t balls[4];
-  /**
-   * 0 or 1: which of the two tangent spheres of these four balls this is.
-   */
-  uint32_t sphere;
   /**
    * Centre of the tangent sphere.
    */
@@ -210,7 +209,9 @@ typedef struct evd_vertex {
 
 /**
  * A Voronoi edge: points equidistant from three gate balls.
- * Owned by the `evd_diagram` it was read from.
+ * Owned by the `evd_diagram` it was read from. Its kind follows from its ends: both vertices,
+ * `EVD_EDGE_SEGMENT`; `end` alone `EVD_NONE`, `EVD_EDGE_RAY`; both `EVD_NONE`, an edge without
+ * vertices, `EVD_EDGE_LINE` or `EVD_EDGE_CLOSED`, which `evd_diagram_edge_kind` tells apart.
  */
 typedef struct evd_edge {
   /**
@@ -225,10 +226,6 @@ typedef struct evd_edge {
    * End vertex index, or `EVD_NONE` (kinds `EVD_EDGE_RAY`, `EVD_EDGE_LINE`, `EVD_EDGE_CLOSED`).
    */
   uint32_t end;
-  /**
-   * One of `EVD_EDGE_*`.
-   */
-  uint32_t kind;
 } evd_edge;
 
 /**
@@ -478,6 +475,32 @@ enum evd_status evd_diagram_vertices(const struct evd_diagram *d,
 enum evd_status evd_diagram_edges(const struct evd_diagram *d,
                                   const struct evd_edge **data,
                                   size_t *len);
+
+/**
+ * The sphere labels of `d`'s vertices, one byte per vertex in vertex order: 0 or 1, which of
+ * the two tangent spheres of its four balls the vertex is (two vertices share their four balls
+ * when both spheres are empty). Borrowed from `d` until it is freed.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+ */
+enum evd_status evd_diagram_vertex_spheres(const struct evd_diagram *d,
+                                           const uint8_t **data,
+                                           size_t *len);
+
+/**
+ * Writes the kind of edge `edge` of `d` (one of `EVD_EDGE_*`) into `*out_kind`: what its ends
+ * say, and for an edge without vertices whether it is a line or a closed conic.
+ *
+ * Ownership: `d` is borrowed; `out_kind` is caller-owned, written only on success. An edge
+ * index out of range gives `EVD_ERR_INVALID_ARGUMENT`.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `out_kind` NULL or writable.
+ */
+enum evd_status evd_diagram_edge_kind(const struct evd_diagram *d,
+                                      uint32_t edge,
+                                      uint32_t *out_kind);
 
 /**
  * The faces of `d` (`evd_counts.faces` of them), borrowed from `d` until it is freed.

@@ -2,7 +2,7 @@
 //! regions, and connected components.
 
 use crate::ball::Ball;
-use crate::diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
+use crate::diagram::{kind_of, BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
 use crate::flat::Flat;
 use glam::DVec3;
 use std::collections::{BTreeMap, BTreeSet};
@@ -12,6 +12,8 @@ use std::collections::{BTreeMap, BTreeSet};
 pub(crate) struct Traced {
     /// The vertices, already in their output form (the event is centre and radius).
     pub vertices: Vec<Vertex>,
+    /// Per vertex, its sphere label (0 or 1).
+    pub spheres: Vec<u8>,
     /// Per vertex, bit k set once the edge in its slot k (the edge whose gates omit the k-th
     /// ball) is traced. Only whether a slot is traced is ever asked, so a byte does what four
     /// edge ids (16 bytes a vertex, a tenth of the tracing's memory) did.
@@ -34,6 +36,7 @@ impl Traced {
     pub fn with_capacity(visible: usize) -> Traced {
         Traced {
             vertices: Vec::with_capacity(VERTICES_PER_BALL * visible),
+            spheres: Vec::with_capacity(VERTICES_PER_BALL * visible),
             slots: Vec::with_capacity(VERTICES_PER_BALL * visible),
             edges: Vec::with_capacity(EDGES_PER_BALL * visible),
             ..Traced::default()
@@ -45,23 +48,38 @@ impl Traced {
 /// ball that contains each). Each step frees what the next does not need, so that the peak
 /// stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) -> Diagram {
-    let Traced { mut vertices, slots, mut edges, vertexless, edgeless_faces } = traced;
+    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces } = traced;
     drop(slots);
     edges.reserve_exact(vertexless.len());
+    let mut closed_edges = Vec::new();
     for (gates, closed) in &vertexless {
-        let kind = if *closed { EdgeKind::Closed } else { EdgeKind::Line };
-        edges.push(Edge { gates: *gates, start: NONE, end: NONE, kind });
+        if *closed {
+            closed_edges.push(edges.len() as u32);
+        }
+        edges.push(Edge { gates: *gates, start: NONE, end: NONE });
     }
     vertices.shrink_to_fit();
+    spheres.shrink_to_fit();
     edges.shrink_to_fit();
     let components = count_components(vertices.len(), &edges);
     let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
     drop(edgeless_faces);
-    let (ball_info, ball_face_list) = regions(balls, hidden, &faces, &edges);
+    let (ball_info, ball_face_list) = regions(balls, hidden, &faces, &edges, &closed_edges);
     // The components' union-find array and the filing's counts were freed; the copy of the
     // balls, the last allocation, is the build's peak.
     crate::free_memory::release();
-    Diagram { balls: balls.to_vec(), vertices, edges, faces, face_edge_list, ball_info, ball_face_list, components }
+    Diagram {
+        balls: balls.to_vec(),
+        vertices,
+        vertex_spheres: spheres,
+        edges,
+        closed_edges,
+        faces,
+        face_edge_list,
+        ball_info,
+        ball_face_list,
+        components,
+    }
 }
 
 /// The faces, one per ball pair (a, b) that shares an edge or is an edge-less face, ascending
@@ -184,23 +202,28 @@ fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
 
 /// Per ball: what the diagram says of it, and its faces ascending in one flat list (`hidden`:
 /// the hidden balls, ascending, with a ball that contains each).
-fn regions(balls: &[Ball], hidden: &[(u32, u32)], faces: &[Face], edges: &[Edge]) -> (Vec<BallInfo>, Vec<u32>) {
+fn regions(
+    balls: &[Ball],
+    hidden: &[(u32, u32)],
+    faces: &[Face],
+    edges: &[Edge],
+    closed_edges: &[u32],
+) -> (Vec<BallInfo>, Vec<u32>) {
     let n = balls.len();
     let Flat { start, items: list } =
         Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));
-    let ends = region_ends(n, faces, edges);
+    let ends = region_ends(n, faces, edges, closed_edges);
     let mut hidden = hidden.iter().peekable();
     let ball_info = (0..n)
         .map(|b| {
             let mine = &list[start[b] as usize..start[b + 1] as usize];
             let hidden_by = hidden.next_if(|&&(h, _)| h as usize == b).map(|&(_, by)| by);
-            BallInfo {
-                hidden: hidden_by.is_some(),
-                hidden_by: hidden_by.unwrap_or(NONE),
-                bounded: region_is_bounded(b, mine, ends[b], faces, balls),
-                faces_offset: start[b],
-                faces_count: mine.len() as u32,
-            }
+            BallInfo::new(
+                hidden_by.unwrap_or(NONE),
+                region_is_bounded(b, mine, ends[b], faces, balls),
+                start[b],
+                mine.len() as u32,
+            )
         })
         .collect();
     (ball_info, list)
@@ -210,10 +233,10 @@ fn regions(balls: &[Ball], hidden: &[(u32, u32)], faces: &[Face], edges: &[Edge]
 /// has no edge (`OPEN`), some edge ends at a vertex (`CLOSED_BY_VERTEX`). The edges of a ball's
 /// faces are the edges it is a gate of, so one pass over the edges in their order finds both,
 /// without looking the edges up face by face.
-fn region_ends(n: usize, faces: &[Face], edges: &[Edge]) -> Vec<u8> {
+fn region_ends(n: usize, faces: &[Face], edges: &[Edge], closed: &[u32]) -> Vec<u8> {
     let mut ends = vec![0u8; n];
-    for e in edges {
-        let mark = match e.kind {
+    for (k, e) in edges.iter().enumerate() {
+        let mark = match kind_of(edges, closed, k) {
             EdgeKind::Ray | EdgeKind::Line => OPEN,
             EdgeKind::Segment => CLOSED_BY_VERTEX,
             EdgeKind::Closed => 0,

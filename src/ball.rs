@@ -3,7 +3,11 @@
 use crate::error::Error;
 
 /// One input ball: centre `(x, y, z)` and radius `r >= 0`.
+///
+/// `#[repr(C)]` with the layout of the C API's `evd_ball`, so that `evd_build` reads the
+/// caller's array in place rather than converting a copy of it (32 bytes per ball).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Ball {
     pub center: [f64; 3],
     pub radius: f64,

@@ -15,15 +15,15 @@ pub const NONE: u32 = u32::MAX;
 ///
 /// `#[repr(C)]`, like [`Edge`] and [`Face`]: the C API hands out these arrays themselves, so
 /// their layout is that of `evd_vertex` (checked at compile time in `ffi/layout.rs`).
+///
+/// Four balls can have two empty tangent spheres, and then both are vertices; which one a
+/// vertex is, its sphere label, is [`Diagram::vertex_sphere`]. It is kept apart, a byte a
+/// vertex: as a field it was 4 bytes and 4 of padding, 8 of a vertex's 56 (45 bytes per ball).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub struct Vertex {
     /// The four balls, ascending input indices.
     pub balls: [u32; 4],
-    /// Which tangent sphere of these four balls this is: 0 or 1. Four balls can have two empty
-    /// tangent spheres; then both are vertices and this tells them apart (0 = the root with the
-    /// smaller parameter along the solver's canonical null direction, see [`crate::tangent_spheres`]).
-    pub sphere: u32,
     /// Centre of the tangent sphere.
     pub center: [f64; 3],
     /// Signed radius of the tangent sphere: the distance from `center` to each of the four balls.
@@ -46,6 +46,10 @@ pub enum EdgeKind {
 }
 
 /// A Voronoi edge: points equidistant from three gate balls.
+///
+/// Its [`EdgeKind`] is [`Diagram::edge_kind`]: its ends tell a segment from a ray from an edge
+/// without vertices, and the diagram lists which of those are closed. (A kind field took 4 of
+/// an edge's 24 bytes, 52 bytes per ball.)
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub struct Edge {
@@ -55,7 +59,6 @@ pub struct Edge {
     pub start: u32,
     /// End vertex, or [`NONE`] when the edge runs to infinity or has no vertex.
     pub end: u32,
-    pub kind: EdgeKind,
 }
 
 /// A Voronoi face: the part of the bisector sheet of two balls that is closer to them than to
@@ -71,18 +74,41 @@ pub struct Face {
 }
 
 /// What the diagram says about one input ball.
+///
+/// `#[repr(C)]` with the layout of `evd_ball_info`, like the arrays above: the C API lends
+/// this array too, where a converted copy cost 16 bytes per ball at the build's peak.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct BallInfo {
-    /// The ball lies inside another (internal tangency and duplicates included): its region is
-    /// empty and it takes part in no vertex, edge or face.
-    pub hidden: bool,
+    /// [`BallInfo::HIDDEN`] and [`BallInfo::BOUNDED`], as bits.
+    pub(crate) flags: u32,
     /// A ball that contains this one, or [`NONE`].
     pub hidden_by: u32,
-    /// The region of this ball is bounded.
-    pub bounded: bool,
     /// Range into [`Diagram::ball_face_list`]: the faces of this ball's region.
     pub faces_offset: u32,
     pub faces_count: u32,
+}
+
+impl BallInfo {
+    /// The flag bit of a hidden ball (see [`BallInfo::hidden`]).
+    pub const HIDDEN: u32 = 1;
+    /// The flag bit of a bounded region (see [`BallInfo::bounded`]).
+    pub const BOUNDED: u32 = 2;
+
+    /// A ball's record: hidden when `hidden_by` names a ball that contains it.
+    pub(crate) fn new(hidden_by: u32, bounded: bool, faces_offset: u32, faces_count: u32) -> BallInfo {
+        let flags = u32::from(hidden_by != NONE) * Self::HIDDEN | u32::from(bounded) * Self::BOUNDED;
+        BallInfo { flags, hidden_by, faces_offset, faces_count }
+    }
+    /// The ball lies inside another (internal tangency and duplicates included): its region is
+    /// empty and it takes part in no vertex, edge or face.
+    pub fn hidden(&self) -> bool {
+        self.flags & Self::HIDDEN != 0
+    }
+    /// The region of this ball is bounded.
+    pub fn bounded(&self) -> bool {
+        self.flags & Self::BOUNDED != 0
+    }
 }
 
 /// A complete Euclidean Voronoi diagram of a set of balls.
@@ -90,7 +116,11 @@ pub struct BallInfo {
 pub struct Diagram {
     pub(crate) balls: Vec<Ball>,
     pub(crate) vertices: Vec<Vertex>,
+    /// Per vertex, its sphere label (0 or 1).
+    pub(crate) vertex_spheres: Vec<u8>,
     pub(crate) edges: Vec<Edge>,
+    /// The edges without vertices whose conic is closed, ascending.
+    pub(crate) closed_edges: Vec<u32>,
     pub(crate) faces: Vec<Face>,
     pub(crate) face_edge_list: Vec<u32>,
     pub(crate) ball_info: Vec<BallInfo>,
@@ -128,8 +158,27 @@ impl Diagram {
     pub fn vertices(&self) -> &[Vertex] {
         &self.vertices
     }
+    /// Which tangent sphere of its four balls vertex `v` is: 0 or 1. When four balls have two
+    /// empty tangent spheres, both are vertices and this tells them apart (0 = the root with
+    /// the smaller parameter along the solver's canonical null direction, see
+    /// [`crate::tangent_spheres`]).
+    pub fn vertex_sphere(&self, v: usize) -> u32 {
+        u32::from(self.vertex_spheres[v])
+    }
+    /// The sphere labels of all vertices, in vertex order (see [`Diagram::vertex_sphere`]).
+    pub fn vertex_spheres(&self) -> &[u8] {
+        &self.vertex_spheres
+    }
     pub fn edges(&self) -> &[Edge] {
         &self.edges
+    }
+    /// The kind of edge `e`.
+    pub fn edge_kind(&self, e: usize) -> EdgeKind {
+        kind_of(&self.edges, &self.closed_edges, e)
+    }
+    /// The edges without vertices whose conic is closed, ascending (the others are lines).
+    pub fn closed_edges(&self) -> &[u32] {
+        &self.closed_edges
     }
     pub fn faces(&self) -> &[Face] {
         &self.faces
@@ -160,11 +209,23 @@ impl Diagram {
     }
     /// Number of hidden balls.
     pub fn hidden_count(&self) -> usize {
-        self.ball_info.iter().filter(|b| b.hidden).count()
+        self.ball_info.iter().filter(|b| b.hidden()).count()
     }
     /// Connected components of the edge graph (vertices joined by edges; a vertex-less edge is a
     /// component of its own). Faces without any edge are not counted.
     pub fn components(&self) -> u32 {
         self.components
+    }
+}
+
+/// The kind of edge `e` of `edges`, of which those in `closed` (ascending) are closed conics.
+/// A ray starts at its vertex, so an edge without a start has no vertex at all.
+pub(crate) fn kind_of(edges: &[Edge], closed: &[u32], e: usize) -> EdgeKind {
+    let edge = &edges[e];
+    match (edge.start, edge.end) {
+        (NONE, _) if closed.binary_search(&(e as u32)).is_ok() => EdgeKind::Closed,
+        (NONE, _) => EdgeKind::Line,
+        (_, NONE) => EdgeKind::Ray,
+        _ => EdgeKind::Segment,
     }
 }

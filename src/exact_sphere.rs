@@ -169,7 +169,7 @@ pub(crate) struct ExactSphere {
 
 impl ExactSphere {
     /// Tangent sphere `label` of `balls` (in the order of [`crate::Vertex::balls`], labels as
-    /// [`crate::Vertex::sphere`]); `None` when the four balls have no such sphere, or
+    /// [`crate::Diagram::vertex_sphere`]); `None` when the four balls have no such sphere, or
     /// infinitely many.
     pub fn new(balls: [&Ball; 4], label: u32) -> Option<ExactSphere> {
         let line = Line::new(balls)?;
@@ -290,7 +290,7 @@ fn dot(a: &Event, b: &Event) -> Dyadic {
 }
 
 /// Where `other` is relative to tangent sphere `label` of `balls` (in the order of
-/// [`crate::Vertex::balls`]; labels as [`crate::Vertex::sphere`]): `Greater` when it reaches
+/// [`crate::Vertex::balls`]; labels as [`crate::Diagram::vertex_sphere`]): `Greater` when it reaches
 /// into the sphere, `Equal` when it touches it from outside, `Less` when it is clear of it.
 /// `None` when the four balls have no such sphere or infinitely many.
 pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball) -> Option<Ordering> {

@@ -141,13 +141,13 @@ impl Hasher for PairHasher {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::diagram::{Edge, EdgeKind};
+    use crate::diagram::Edge;
 
     #[test]
     fn knows_the_pairs_of_edges_vertexless_edges_and_edgeless_faces() {
         let mut traced = Traced::default();
-        traced.edges.push(Edge { gates: [1, 4, 9], start: 0, end: 0, kind: EdgeKind::Segment });
-        traced.edges.push(Edge { gates: [1, 4, 8], start: 0, end: 0, kind: EdgeKind::Segment });
+        traced.edges.push(Edge { gates: [1, 4, 9], start: 0, end: 0 });
+        traced.edges.push(Edge { gates: [1, 4, 8], start: 0, end: 0 });
         traced.vertexless.insert([2, 3, 5], true);
         traced.edgeless_faces.insert([6, 7]);
         // The larger neighbours of the first edge and the edge-less face, as the triangle pass
@@ -162,7 +162,7 @@ mod tests {
         assert_eq!(pairs.neighbours().of(4), &[1, 8, 9]);
         assert_eq!(pairs.neighbours().of(7), &[6]);
         assert!(pairs.neighbours().of(0).is_empty());
-        traced.edges.push(Edge { gates: [0, 1, 2], start: 0, end: 0, kind: EdgeKind::Segment });
+        traced.edges.push(Edge { gates: [0, 1, 2], start: 0, end: 0 });
         pairs.note(&traced);
         assert!(pairs.contains(0, 1) && pairs.contains(1, 2) && pairs.contains(0, 2));
         assert_eq!(pairs.later.len(), 3);

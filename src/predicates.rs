@@ -61,7 +61,7 @@ const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 /// on the input doubles: `Greater` when it reaches into the sphere (a vertex there would not be
 /// empty), `Equal` when it touches it from outside (five balls on one empty sphere), `Less`
 /// when it is clear of it. The balls are given in the order of [`crate::Vertex::balls`] and
-/// `sphere` is [`crate::Vertex::sphere`]. `None` when the four balls have no such sphere, or
+/// `sphere` is [`crate::Diagram::vertex_sphere`]. `None` when the four balls have no such sphere, or
 /// infinitely many. The tracer asks it only for near ties ([`first_along_edge_near_ties`]); it
 /// costs about 20 µs a call (big integers throughout, no floating-point filter; 21,057 calls on
 /// the vertices of four 40-ball diagrams took 0.38 s).

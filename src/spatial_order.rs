@@ -89,15 +89,15 @@ impl SpatialOrder {
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
-        let Traced { vertices, slots, edges, vertexless, edgeless_faces } = traced;
+        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces } = traced;
         drop(slots);
         let mut vertices = vertices;
-        for v in &mut vertices {
+        for (v, sphere) in vertices.iter_mut().zip(&mut spheres) {
             let mapped = v.balls.map(|b| self.input(b));
             v.balls = sorted(mapped);
             // Balls in the same relative order both ways: the solver saw these very events.
             if v.balls != mapped {
-                resolve_in_input_order(v, balls);
+                resolve_in_input_order(v, sphere, balls);
             }
         }
         let mut edges = edges;
@@ -106,6 +106,7 @@ impl SpatialOrder {
         }
         Traced {
             vertices,
+            spheres,
             slots: Vec::new(),
             edges,
             vertexless: vertexless.into_iter().map(|(g, closed)| (sorted(g.map(|b| self.input(b))), closed)).collect(),
@@ -120,7 +121,7 @@ impl SpatialOrder {
 /// difference on nearly dependent balls), the traced values stay; when it finds two equal ones
 /// (a double root, whose twins the tracer's order told apart and this one cannot), the traced
 /// label stays.
-fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
+fn resolve_in_input_order(v: &mut crate::diagram::Vertex, sphere: &mut u8, balls: &[Ball]) {
     let traced = DVec4::new(v.center[0], v.center[1], v.center[2], v.radius);
     let Some(solution) = tangent::solve(v.balls.map(|b| event(&balls[b as usize])), true) else { return };
     let nearest = solution
@@ -129,12 +130,12 @@ fn resolve_in_input_order(v: &mut crate::diagram::Vertex, balls: &[Ball]) {
         .enumerate()
         .min_by(|a, b| (*a.1 - traced).length_squared().total_cmp(&(*b.1 - traced).length_squared()));
     let Some((label, root)) = nearest else { return };
-    if solution.roots.len() == 1 && v.sphere == 1 {
+    if solution.roots.len() == 1 && *sphere == 1 {
         return; // the twin of a sphere this order does not separate: keep the tracer's
     }
     let double_root = solution.roots.len() == 2 && solution.roots[0] == solution.roots[1];
     if !double_root {
-        v.sphere = label as u32;
+        *sphere = label as u8;
     }
     v.center = [root.x, root.y, root.z];
     v.radius = root.w;

@@ -22,7 +22,7 @@ pub struct TangentSphere {
 }
 
 /// The spheres externally tangent to four balls — zero, one or two — in the order of their
-/// `sphere` label (see [`crate::Vertex::sphere`]). Empty when the four balls' events are
+/// `sphere` label (see [`crate::Diagram::vertex_sphere`]). Empty when the four balls' events are
 /// dependent (for instance four equal balls with cocircular centres: infinitely many spheres).
 pub fn tangent_spheres(balls: [&Ball; 4]) -> Vec<TangentSphere> {
     let events = balls.map(event);

@@ -14,7 +14,7 @@
 
 use crate::assemble::{assemble, Traced, VERTICES_PER_BALL};
 use crate::ball::Ball;
-use crate::diagram::{Diagram, Edge, EdgeKind, Vertex, NONE};
+use crate::diagram::{Diagram, Edge, Vertex, NONE};
 use crate::discovery::{walk, walk_from_face, Found};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
@@ -408,7 +408,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         };
         let Some((hit, quad, end)) = found else {
             self.traced.slots[v as usize] |= 1 << slot;
-            self.traced.edges.push(Edge { gates, start: v, end: NONE, kind: EdgeKind::Ray });
+            self.traced.edges.push(Edge { gates, start: v, end: NONE });
             return Ok(());
         };
         let (w, created) = match end {
@@ -422,7 +422,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         }
         self.traced.slots[w as usize] |= 1 << w_slot;
         self.traced.slots[v as usize] |= 1 << slot;
-        self.traced.edges.push(Edge { gates, start: v, end: w, kind: EdgeKind::Segment });
+        self.traced.edges.push(Edge { gates, start: v, end: w });
         if created {
             self.stack.push(w);
         }
@@ -474,7 +474,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn vertex_entry(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
-        if let Some(known) = self.index.find_or_insert(balls, label, &self.traced.vertices, id) {
+        if let Some(known) = self.index.find_or_insert(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
             return (known, false);
         }
         let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
@@ -482,7 +482,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
             self.has_twin.push(0);
         }
         self.has_twin[id as usize / 64] |= u64::from(solution.roots.len() == 2) << (id % 64);
-        self.traced.vertices.push(Vertex { balls, sphere: label, center: [e.x, e.y, e.z], radius: e.w });
+        self.traced.vertices.push(Vertex { balls, center: [e.x, e.y, e.z], radius: e.w });
+        self.traced.spheres.push(label as u8);
         self.traced.slots.push(0);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
@@ -492,7 +493,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// sphere only, with its event: then any point on it has label 0, and solving them again is
     /// not needed.
     fn known_single(&self, balls: [u32; 4]) -> Option<(u32, DVec4)> {
-        let id = self.index.find(balls, 0, &self.traced.vertices)?;
+        let id = self.index.find(balls, 0, &self.traced.vertices, &self.traced.spheres)?;
         (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then(|| (id, event_of(&self.traced.vertices[id as usize])))
     }
 
@@ -506,7 +507,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         }
         let events = v.balls.map(|b| self.scene.events[b as usize]);
         let solution = tangent::solve(events, true)?;
-        (solution.roots.len() == 2).then(|| solution.roots[1 - v.sphere as usize])
+        (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
     }
 }
 

@@ -135,8 +135,8 @@ fn header_is_valid_cpp17() {
 #include <cstdio>
 #include <cstring>
 static_assert(sizeof(evd_ball) == 32, "evd_ball layout");
-static_assert(sizeof(evd_vertex) == 56, "evd_vertex layout");
-static_assert(sizeof(evd_edge) == 24, "evd_edge layout");
+static_assert(sizeof(evd_vertex) == 48, "evd_vertex layout");
+static_assert(sizeof(evd_edge) == 20, "evd_edge layout");
 static_assert(sizeof(evd_counts) == 6 * sizeof(size_t), "evd_counts layout");
 static_assert(EVD_NONE == 0xFFFFFFFFu, "EVD_NONE");
 int main() {

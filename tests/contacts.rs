@@ -141,7 +141,7 @@ fn crambin_contacts_match_clipped_face_meshes() {
     let mut worst_face = 0;
     for f in (0..d.faces().len()).step_by(5) {
         // Unbounded faces would be meshed out to the bound sphere: slow, and no different here.
-        if !d.faces()[f].balls.iter().all(|&b| d.ball_info()[b as usize].bounded) {
+        if !d.faces()[f].balls.iter().all(|&b| d.ball_info()[b as usize].bounded()) {
             continue;
         }
         let ours = by_face.get(&(f as u32)).copied().unwrap_or(0.0);
@@ -178,7 +178,7 @@ fn huge_probe_gives_whole_bounded_faces() {
             let e = d.edges()[e as usize];
             [e.start, e.end].iter().any(|&v| v == evd::NONE || d.vertices()[v as usize].radius > 30.0)
         });
-        let bounded = d.faces()[f].balls.iter().all(|&b| d.ball_info()[b as usize].bounded);
+        let bounded = d.faces()[f].balls.iter().all(|&b| d.ball_info()[b as usize].bounded());
         if far || !bounded {
             continue;
         }

@@ -57,16 +57,16 @@ fn serialize(d: &Diagram) -> Vec<u8> {
         f64s(&mut out, &b.center);
         f64s(&mut out, &[b.radius]);
     }
-    for v in d.vertices() {
+    for (k, v) in d.vertices().iter().enumerate() {
         u32s(&mut out, &v.balls);
-        u32s(&mut out, &[v.sphere]);
+        u32s(&mut out, &[d.vertex_sphere(k)]);
         f64s(&mut out, &v.center);
         f64s(&mut out, &[v.radius]);
     }
-    for e in d.edges() {
+    for (k, e) in d.edges().iter().enumerate() {
         u32s(&mut out, &e.gates);
         u32s(&mut out, &[e.start, e.end]);
-        out.push(e.kind as u8);
+        out.push(d.edge_kind(k) as u8);
     }
     for f in d.faces() {
         u32s(&mut out, &f.balls);
@@ -74,8 +74,8 @@ fn serialize(d: &Diagram) -> Vec<u8> {
     }
     u32s(&mut out, d.face_edge_list());
     for b in d.ball_info() {
-        out.push(b.hidden as u8);
-        out.push(b.bounded as u8);
+        out.push(b.hidden() as u8);
+        out.push(b.bounded() as u8);
         u32s(&mut out, &[b.hidden_by, b.faces_offset, b.faces_count]);
     }
     u32s(&mut out, d.ball_face_list());
@@ -147,20 +147,20 @@ fn relabel(d: &Diagram, perm: &[usize], reference: &Diagram, tol: f64) -> Result
             None => return Err(format!("vertex {k} {q:?} at {:?} has no counterpart", v.center)),
         }
     }
-    let edge_key = |e: &evd::Edge| {
+    let edge_key = |(k, e): (usize, &evd::Edge)| {
         let mut g = e.gates.map(orig);
         g.sort_unstable();
         let end = |x: u32| if x == evd::NONE { NO } else { vid[x as usize] };
         let mut ends = [end(e.start), end(e.end)];
         ends.sort_unstable();
-        (g, e.kind as u8, ends)
+        (g, d.edge_kind(k) as u8, ends)
     };
-    let edges: BTreeSet<_> = d.edges().iter().map(edge_key).collect();
+    let edges: BTreeSet<_> = d.edges().iter().enumerate().map(edge_key).collect();
     let faces = (0..d.faces().len())
         .map(|f| {
             let mut p = d.faces()[f].balls.map(orig);
             p.sort_unstable();
-            let mut es: Vec<_> = d.face_edges(f).iter().map(|&e| edge_key(&d.edges()[e as usize])).collect();
+            let mut es: Vec<_> = d.face_edges(f).iter().map(|&e| edge_key((e as usize, &d.edges()[e as usize]))).collect();
             es.sort_unstable();
             (p, es)
         })
@@ -178,14 +178,14 @@ fn relabel(d: &Diagram, perm: &[usize], reference: &Diagram, tol: f64) -> Result
             .collect();
         partners.sort_unstable();
         let group = &copies[perm[i]];
-        let place = if group.len() == 1 || !info.hidden {
+        let place = if group.len() == 1 || !info.hidden() {
             Some(group[0])
         } else {
             group[1..].iter().copied().find(|&k| !taken[k])
         };
         let place = place.filter(|&k| !taken[k]).ok_or_else(|| format!("ball {i}: more visible copies than one"))?;
         taken[place] = true;
-        balls[place] = (info.hidden, info.bounded, partners);
+        balls[place] = (info.hidden(), info.bounded(), partners);
     }
     Ok(Relabelled { vertices, edges, faces, balls, components: d.components() })
 }
@@ -287,7 +287,7 @@ fn relabel_detects_a_changed_diagram() {
         Err(_) => {}
         Ok(r) => assert!(r != me, "moving a ball changed nothing"),
     }
-    let kinds: BTreeSet<u8> = reference.edges().iter().map(|e| e.kind as u8).collect();
+    let kinds: BTreeSet<u8> = (0..reference.edges().len()).map(|e| reference.edge_kind(e) as u8).collect();
     assert!(kinds.contains(&(EdgeKind::Segment as u8)));
 }
 

@@ -50,15 +50,15 @@ fn every_vertex_of_built_diagrams_is_exactly_empty() {
     for _ in 0..4 {
         let balls = random_balls(&mut rng, 40);
         let d = Diagram::build(&balls, &Options::default()).unwrap();
-        let hidden: Vec<bool> = d.ball_info().iter().map(|b| b.hidden).collect();
-        for v in d.vertices() {
+        let hidden: Vec<bool> = d.ball_info().iter().map(|b| b.hidden()).collect();
+        for (k, v) in d.vertices().iter().enumerate() {
             let four = v.balls.map(|i| &balls[i as usize]);
             for (j, b) in balls.iter().enumerate() {
                 if hidden[j] || v.balls.contains(&(j as u32)) {
                     continue;
                 }
                 judged += 1;
-                assert_eq!(side_of_tangent_sphere(four, v.sphere, b), Some(Ordering::Less), "vertex {v:?}, ball {j}");
+                assert_eq!(side_of_tangent_sphere(four, d.vertex_sphere(k), b), Some(Ordering::Less), "vertex {v:?}, ball {j}");
             }
         }
     }

@@ -46,7 +46,7 @@ fn hexagonal_sheet(nx: usize, ny: usize, a: f64) -> Vec<[f64; 2]> {
 /// relation, E = T + n − 1, for n points not all collinear).
 fn assert_extruded_voronoi(d: &Diagram, n: usize) {
     assert_eq!(d.vertices().len(), 0);
-    assert!(d.edges().iter().all(|e| e.kind == EdgeKind::Line));
+    assert!((0..d.edges().len()).all(|e| d.edge_kind(e) == EdgeKind::Line));
     assert_eq!(d.components() as usize, d.edges().len());
     assert_eq!(d.faces().len(), d.edges().len() + n - 1, "Euler for the planar Delaunay triangulation");
 }
@@ -140,7 +140,7 @@ fn collinear_balls_have_the_faces_of_neighbours_along_the_line() {
             .collect();
         let (d, s) = build_checked(&balls);
         assert_eq!((s.vertices, s.edges), (0, 0));
-        let visible: Vec<usize> = (0..n).filter(|&i| !d.ball_info()[i].hidden).collect();
+        let visible: Vec<usize> = (0..n).filter(|&i| !d.ball_info()[i].hidden()).collect();
         let mut along = visible.clone();
         along.sort_by(|&a, &b| balls[a].center[0].total_cmp(&balls[b].center[0]));
         let mut want: Vec<[u32; 2]> = along.windows(2).map(|w| [w[0].min(w[1]) as u32, w[0].max(w[1]) as u32]).collect();
@@ -180,7 +180,7 @@ fn collinear_big_and_small_balls_along_a_tilted_line_match_the_brute_force() {
             let (d, _, _, _) = build_and_compare(&balls);
             assert_eq!(d.vertices().len(), 0);
             if n >= 5 {
-                assert!(d.edges().iter().any(|e| e.kind == EdgeKind::Closed), "{:?}", d.edges());
+                assert!(!d.closed_edges().is_empty(), "{:?}", d.edges());
             }
         }
     }

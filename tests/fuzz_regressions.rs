@@ -659,10 +659,10 @@ fn builds_exactly(balls: &[Ball], expected: &[[u32; 4]]) {
     let mut quads: Vec<[u32; 4]> = d.vertices().iter().map(|v| v.balls).collect();
     quads.sort_unstable();
     assert_eq!(quads, expected);
-    for v in d.vertices() {
+    for (i, v) in d.vertices().iter().enumerate() {
         let four = v.balls.map(|b| &balls[b as usize]);
         for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
-            let side = evd::predicates::side_of_tangent_sphere(four, v.sphere, other);
+            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
             assert_eq!(side, Some(std::cmp::Ordering::Less), "vertex {:?}: ball {k}", v.balls);
         }
     }

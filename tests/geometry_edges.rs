@@ -65,7 +65,7 @@ fn intrusion(s: &Scene, e: usize, p: [f64; 3], t: f64) -> f64 {
     let g = s.d.edges()[e].gates;
     let info = s.d.ball_info();
     (0..s.balls.len())
-        .filter(|&i| !info[i].hidden && !g.contains(&(i as u32)))
+        .filter(|&i| !info[i].hidden() && !g.contains(&(i as u32)))
         .map(|i| t - (dist(p, s.balls[i].center) - s.balls[i].radius))
         .fold(f64::NEG_INFINITY, f64::max)
 }
@@ -78,7 +78,7 @@ fn check_sample(s: &Scene, e: usize, p: [f64; 3], what: &str) -> f64 {
     let r = edge_point_radius(&s.d, e, p).unwrap();
     assert!((r - t).abs() <= tol, "{what} edge {e}: radius {r} vs {t}");
     let closer = intrusion(s, e, p, t);
-    assert!(closer <= tol, "{what} edge {e} ({:?}): another ball is {closer:e} closer at {p:?}", s.d.edges()[e].kind);
+    assert!(closer <= tol, "{what} edge {e} ({:?}): another ball is {closer:e} closer at {p:?}", s.d.edge_kind(e));
     spread / (s.scale + t.abs())
 }
 
@@ -88,7 +88,7 @@ fn check_polylines(name: &str, s: &Scene) -> f64 {
     for (e, edge) in s.d.edges().iter().enumerate() {
         let line = edge_polyline(&s.d, e, &s.res);
         let vertex = |i: u32| s.d.vertices()[i as usize].center;
-        match edge.kind {
+        match s.d.edge_kind(e) {
             EdgeKind::Segment => {
                 assert!(line.len() >= 2, "{name} edge {e}: empty segment");
                 assert_eq!(line[0], vertex(edge.start), "{name} edge {e}: start");
@@ -117,7 +117,7 @@ fn check_clipped_ends(name: &str, s: &Scene, e: usize, line: &[[f64; 3]]) {
     let b = s.res.bound;
     let on_sphere = |p: [f64; 3]| (dist(p, b.center) - b.radius).abs() <= REL * b.radius;
     assert!(on_sphere(last), "{name} edge {e}: unbounded end {last:?} not on the bound");
-    if edge.kind == EdgeKind::Ray && dist(s.d.vertices()[edge.start as usize].center, b.center) < b.radius {
+    if s.d.edge_kind(e) == EdgeKind::Ray && dist(s.d.vertices()[edge.start as usize].center, b.center) < b.radius {
         assert_eq!(first, s.d.vertices()[edge.start as usize].center, "{name} edge {e}: ray start");
     } else {
         assert!(on_sphere(first), "{name} edge {e}: entry {first:?} not on the bound");
@@ -218,7 +218,7 @@ fn check_paper_beziers(name: &str, s: &Scene) -> (f64, usize, usize) {
     let (mut worst, mut negative, mut split) = (0.0f64, 0, 0);
     for (e, edge) in s.d.edges().iter().enumerate() {
         let Some(curves) = s.d.edge_bezier(e) else {
-            assert_ne!(edge.kind, EdgeKind::Segment, "{name} edge {e}: no Bézier for a segment");
+            assert_ne!(s.d.edge_kind(e), EdgeKind::Segment, "{name} edge {e}: no Bézier for a segment");
             continue;
         };
         let vertex = |i: u32| s.d.vertices()[i as usize].center;
@@ -293,7 +293,7 @@ fn closed_edges_form_loops() {
     for (y, kind) in [(0.0, ConicKind::Circle), (0.5, ConicKind::Ellipse)] {
         let s = scene(big_brothers(y));
         assert_eq!(s.d.edges().len(), 1);
-        assert_eq!(s.d.edges()[0].kind, EdgeKind::Closed);
+        assert_eq!(s.d.edge_kind(0), EdgeKind::Closed);
         assert_eq!(s.d.edge_curve(0).unwrap().kind(), kind);
         check_polylines(&format!("{kind:?}"), &s);
         check_arcs(&format!("{kind:?}"), &s);
@@ -318,11 +318,11 @@ fn unbounded_edges_outside_the_bound_vanish() {
     let s = scene(random_balls(&mut rng, 40, 10.0, 0.2, 2.0));
     let far = Resolution { max_edge_length: s.res.max_edge_length, bound: Bound { center: [1e3, -2e3, 5e2], radius: 1.0 } };
     let mut unbounded = 0;
-    for (e, edge) in s.d.edges().iter().enumerate() {
+    for e in 0..s.d.edges().len() {
         let line = edge_polyline(&s.d, e, &far);
         let arcs = s.d.edge_curve(e).unwrap().arcs(&far);
-        if matches!(edge.kind, EdgeKind::Ray | EdgeKind::Line) {
-            assert!(line.is_empty() && arcs.is_empty(), "edge {e} ({:?}) reaches the far bound", edge.kind);
+        if matches!(s.d.edge_kind(e), EdgeKind::Ray | EdgeKind::Line) {
+            assert!(line.is_empty() && arcs.is_empty(), "edge {e} ({:?}) reaches the far bound", s.d.edge_kind(e));
             unbounded += 1;
         } else {
             assert_eq!(line, edge_polyline(&s.d, e, &s.res), "edge {e}: a bounded edge depends on the bound");

@@ -61,8 +61,8 @@ fn segment_faces(d: &Diagram) -> Vec<usize> {
         .filter(|&f| {
             let edges = d.face_edges(f);
             let balls = d.faces()[f].balls;
-            balls.iter().any(|&b| d.ball_info()[b as usize].bounded)
-                && edges.iter().all(|&e| d.edges()[e as usize].kind == EdgeKind::Segment)
+            balls.iter().any(|&b| d.ball_info()[b as usize].bounded())
+                && edges.iter().all(|&e| d.edge_kind(e as usize) == EdgeKind::Segment)
         })
         .collect()
 }
@@ -129,7 +129,7 @@ fn equal_radii_bounded_regions_have_the_exact_polyhedron_volume() {
     let res = resolution(&d, 0.5);
     let mut checked = 0;
     for b in 0..d.balls().len() {
-        if !d.ball_info()[b].bounded {
+        if !d.ball_info()[b].bounded() {
             continue;
         }
         // Pyramids from the centre over each planar face: height = half the centre distance.
@@ -264,7 +264,7 @@ fn bounded_region_volumes_agree_with_monte_carlo() {
     let res = resolution(&d, 0.25);
     let mut rng = Rng::new(99);
     let mut checked = 0;
-    for b in (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded) {
+    for b in (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded()) {
         let m = d.region_measure(b, &res);
         let (mc, se) = monte_carlo(d.balls(), region_box(&d, b, &res), 40_000, &mut rng, |k| k == b);
         println!("ball {b}: mesh {:.4} MC {mc:.4} ± {se:.4} ({:+.2} SE)", m.volume, (m.volume - mc) / se);
@@ -283,7 +283,7 @@ fn bounded_region_volumes_add_up_to_their_union() {
     let frame = ([-2.0; 3], [14.0; 3]);
     let inside = |(lo, hi): ([f64; 3], [f64; 3])| (0..3).all(|k| lo[k] >= frame.0[k] && hi[k] <= frame.1[k]);
     let members: Vec<usize> = (0..d.balls().len())
-        .filter(|&b| d.ball_info()[b].bounded && inside(region_box(&d, b, &res)))
+        .filter(|&b| d.ball_info()[b].bounded() && inside(region_box(&d, b, &res)))
         .collect();
     assert!(members.len() >= 20, "only {} regions", members.len());
     let total: f64 = members.iter().map(|&b| d.region_measure(b, &res).volume).sum();
@@ -314,7 +314,7 @@ fn all_region_volumes_fill_the_bound() {
 #[test]
 fn convergence_of_areas_and_volumes() {
     let d = unequal(40, 10.0, 51);
-    let bounded: Vec<usize> = (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded).collect();
+    let bounded: Vec<usize> = (0..d.balls().len()).filter(|&b| d.ball_info()[b].bounded()).collect();
     assert!(!bounded.is_empty());
     let totals = |h: f64| -> (f64, f64) {
         let res = resolution(&d, h);

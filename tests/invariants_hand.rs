@@ -8,8 +8,8 @@ use evd::{Ball, Diagram, EdgeKind, Options, NONE};
 
 fn kinds(d: &Diagram) -> [usize; 4] {
     let mut k = [0; 4];
-    for e in d.edges() {
-        k[e.kind as usize] += 1;
+    for e in 0..d.edges().len() {
+        k[d.edge_kind(e) as usize] += 1;
     }
     k
 }
@@ -62,7 +62,7 @@ fn one_ball() {
         );
         assert_eq!(d.components(), 0);
         let info = d.ball_info()[0];
-        assert!(!info.hidden && info.hidden_by == NONE && !info.bounded);
+        assert!(!info.hidden() && info.hidden_by == NONE && !info.bounded());
         assert_eq!(d.ball_faces(0).len(), 0);
     }
 }
@@ -92,7 +92,7 @@ fn two_balls() {
         assert_eq!(d.components(), 0);
         for i in 0..2 {
             assert_eq!(d.ball_faces(i), &[0]);
-            assert!(!d.ball_info()[i].bounded);
+            assert!(!d.ball_info()[i].bounded());
         }
     }
 }
@@ -151,7 +151,7 @@ fn four_balls_regular_tetrahedron() {
         assert_eq!(d.face_edges(f).len(), 2);
     }
     assert_eq!(d.components(), 1);
-    assert!(d.ball_info().iter().all(|b| !b.bounded && !b.hidden));
+    assert!(d.ball_info().iter().all(|b| !b.bounded() && !b.hidden()));
 }
 
 #[test]
@@ -187,17 +187,19 @@ fn four_balls_brute_force() {
                     let es: Vec<_> = d
                         .edges()
                         .iter()
-                        .filter(|e| e.gates.to_vec() == triple)
+                        .enumerate()
+                        .filter(|(_, e)| e.gates.to_vec() == triple)
+                        .map(|(k, e)| (e, d.edge_kind(k)))
                         .collect();
-                    let ok = (es.len() == 1 && es[0].kind == EdgeKind::Segment)
-                        || (es.len() == 2 && es.iter().all(|e| e.kind == EdgeKind::Ray));
+                    let ok = (es.len() == 1 && es[0].1 == EdgeKind::Segment)
+                        || (es.len() == 2 && es.iter().all(|e| e.1 == EdgeKind::Ray));
                     assert!(
                         ok,
                         "triple {triple:?}: {es:?}\nballs: {}",
                         format_balls(&balls)
                     );
                 }
-                assert_ne!(d.vertices()[0].sphere, d.vertices()[1].sphere);
+                assert_ne!(d.vertex_sphere(0), d.vertex_sphere(1));
             }
             _ => unreachable!(),
         }
@@ -220,11 +222,11 @@ fn five_balls() {
         Ball::new([0.05, 0.02, -0.03], 0.3),
     ];
     let (d, _, _, _) = build_and_compare(&balls);
-    assert!(d.ball_info()[4].bounded, "central ball bounded");
+    assert!(d.ball_info()[4].bounded(), "central ball bounded");
     assert_eq!(d.ball_faces(4).len(), 4);
     assert_eq!(d.vertices().len(), 4);
     for i in 0..4 {
-        assert!(!d.ball_info()[i].bounded);
+        assert!(!d.ball_info()[i].bounded());
     }
     // Random general position.
     let mut rng = Rng::new(5);
@@ -257,7 +259,7 @@ fn big_brothers_closed_edge() {
         let small = order.iter().position(|&i| i == 2).unwrap();
         for i in 0..3 {
             assert_eq!(
-                d.ball_info()[i].bounded,
+                d.ball_info()[i].bounded(),
                 i == small,
                 "ball {i} bounded flag"
             );
@@ -293,7 +295,7 @@ fn big_brothers_among_far_balls() {
         .edges()
         .iter()
         .enumerate()
-        .filter(|(_, e)| e.kind == EdgeKind::Closed)
+        .filter(|&(k, _)| d.edge_kind(k) == EdgeKind::Closed)
         .collect();
     assert_eq!(closed.len(), 1, "{:?}", d.edges());
     assert_eq!(closed[0].1.gates, want);
@@ -301,7 +303,7 @@ fn big_brothers_among_far_balls() {
         d.vertices().iter().all(|v| !v.balls.contains(&is)),
         "the small ball is in no vertex"
     );
-    assert!(d.ball_info()[is as usize].bounded);
+    assert!(d.ball_info()[is as usize].bounded());
     let sf = d.ball_faces(is as usize);
     assert_eq!(sf.len(), 2);
     for &f in sf {
@@ -340,7 +342,7 @@ fn hidden_balls_take_part_in_nothing() {
     assert_eq!(s.hidden, 4);
     let info = d.ball_info();
     for i in [1usize, 4, 8] {
-        assert!(info[i].hidden, "ball {i} hidden");
+        assert!(info[i].hidden(), "ball {i} hidden");
         let by = info[i].hidden_by as usize;
         assert!(
             by < balls.len() && by != i && contains(&balls[by], &balls[i]),
@@ -349,14 +351,14 @@ fn hidden_balls_take_part_in_nothing() {
     }
     // Exactly one of the duplicates is hidden, by the other.
     assert!(
-        info[2].hidden != info[6].hidden,
+        info[2].hidden() != info[6].hidden(),
         "exactly one duplicate hidden"
     );
-    let (h, o) = if info[2].hidden { (2, 6) } else { (6, 2) };
+    let (h, o) = if info[2].hidden() { (2, 6) } else { (6, 2) };
     assert_eq!(info[h].hidden_by, o as u32);
     for i in [0usize, 3, 5, 7, 9] {
         assert!(
-            !info[i].hidden && info[i].hidden_by == NONE,
+            !info[i].hidden() && info[i].hidden_by == NONE,
             "ball {i} visible"
         );
     }
@@ -367,7 +369,7 @@ fn hidden_balls_take_part_in_nothing() {
         assert!(d.ball_faces(hb as usize).is_empty());
     }
     // The same diagram as without the hidden balls (indices mapped).
-    let keep: Vec<usize> = (0..balls.len()).filter(|&i| !info[i].hidden).collect();
+    let keep: Vec<usize> = (0..balls.len()).filter(|&i| !info[i].hidden()).collect();
     let reduced: Vec<Ball> = keep.iter().map(|&i| balls[i]).collect();
     let (r, _) = build_checked(&reduced);
     let map = |x: u32| keep[x as usize] as u32;
@@ -376,11 +378,12 @@ fn hidden_balls_take_part_in_nothing() {
     q1.sort_unstable();
     q2.sort_unstable();
     assert_eq!(q1, q2);
-    let mut e1: Vec<([u32; 3], EdgeKind)> = d.edges().iter().map(|e| (e.gates, e.kind)).collect();
+    let mut e1: Vec<([u32; 3], EdgeKind)> = d.edges().iter().enumerate().map(|(k, e)| (e.gates, d.edge_kind(k))).collect();
     let mut e2: Vec<([u32; 3], EdgeKind)> = r
         .edges()
         .iter()
-        .map(|e| (e.gates.map(map), e.kind))
+        .enumerate()
+        .map(|(k, e)| (e.gates.map(map), r.edge_kind(k)))
         .collect();
     e1.sort_by_key(|x| (x.0, x.1 as u8));
     e2.sort_by_key(|x| (x.0, x.1 as u8));
@@ -411,8 +414,8 @@ fn all_but_one_hidden() {
         ),
         (0, 0, 0, 0)
     );
-    assert!(d.ball_info()[1].hidden != d.ball_info()[2].hidden);
-    assert!(d.ball_info()[0].hidden && d.ball_info()[3].hidden && d.ball_info()[4].hidden);
+    assert!(d.ball_info()[1].hidden() != d.ball_info()[2].hidden());
+    assert!(d.ball_info()[0].hidden() && d.ball_info()[3].hidden() && d.ball_info()[4].hidden());
 }
 
 // ------------------------------------------------------------------------------------------
@@ -518,7 +521,7 @@ fn collinear_unequal_radii() {
         let mut got: Vec<[u32; 3]> = d.edges().iter().map(|e| e.gates).collect();
         got.sort_unstable();
         assert!(
-            d.edges().iter().all(|e| e.kind == EdgeKind::Closed),
+            (0..d.edges().len()).all(|e| d.edge_kind(e) == EdgeKind::Closed),
             "{:?}",
             d.edges()
         );
@@ -562,8 +565,8 @@ fn coplanar_unequal_radii_mirror_pairs() {
                     )
                 });
                 assert_ne!(
-                    d.vertices()[m].sphere,
-                    v.sphere,
+                    d.vertex_sphere(m),
+                    d.vertex_sphere(k),
                     "mirror pair has distinct sphere indices"
                 );
                 pairs_seen += 1;
@@ -585,7 +588,7 @@ fn coplanar_equal_radii_extruded_2d_diagram() {
         let (d, s, _, _) = build_and_compare(&balls);
         assert_eq!(s.vertices, 0);
         assert!(
-            d.edges().iter().all(|e| e.kind == EdgeKind::Line),
+            (0..d.edges().len()).all(|e| d.edge_kind(e) == EdgeKind::Line),
             "{:?}",
             d.edges()
         );

@@ -94,9 +94,9 @@ fn duplicates_keep_the_lowest_index_and_change_nothing_else() {
     let d = build(&balls);
     for (i, info) in d.ball_info().iter().enumerate() {
         let want = expected_hidden_by(&balls, i);
-        assert_eq!(info.hidden, want != NONE, "ball {i} (base {}) hidden", order[i]);
+        assert_eq!(info.hidden(), want != NONE, "ball {i} (base {}) hidden", order[i]);
         assert_eq!(info.hidden_by, want, "ball {i} (base {}) hidden_by", order[i]);
-        if info.hidden {
+        if info.hidden() {
             assert_eq!(info.faces_count, 0, "hidden ball {i} has faces");
         }
     }
@@ -104,9 +104,9 @@ fn duplicates_keep_the_lowest_index_and_change_nothing_else() {
     for k in [17u32, 3, 25] {
         let members: Vec<usize> = (0..balls.len()).filter(|&i| order[i] == k).collect();
         assert!(members.len() >= 2);
-        assert!(!d.ball_info()[members[0]].hidden, "group {k}: lowest index {} hidden", members[0]);
+        assert!(!d.ball_info()[members[0]].hidden(), "group {k}: lowest index {} hidden", members[0]);
         for &m in &members[1..] {
-            assert!(d.ball_info()[m].hidden, "group {k}: copy {m} visible");
+            assert!(d.ball_info()[m].hidden(), "group {k}: copy {m} visible");
             assert_eq!(d.ball_info()[m].hidden_by, members[0] as u32);
         }
     }
@@ -127,12 +127,12 @@ fn all_balls_equal() {
         let balls = vec![Ball::new([1.5, -2.0, 0.25], 1.1); n];
         let (d, s) = build_checked(&balls);
         assert_eq!(s.hidden, n - 1, "n = {n}");
-        assert!(!d.ball_info()[0].hidden);
+        assert!(!d.ball_info()[0].hidden());
         for i in 1..n {
             assert_eq!(d.ball_info()[i].hidden_by, 0, "n = {n}, ball {i}");
         }
         assert_eq!((d.vertices().len(), d.edges().len(), d.faces().len(), d.components()), (0, 0, 0, 0));
-        assert!(!d.ball_info()[0].bounded);
+        assert!(!d.ball_info()[0].bounded());
     }
 }
 
@@ -147,10 +147,10 @@ fn concentric_radius_1e_minus_12_larger_hides() {
     c.radius -= 1e-12;
     balls.push(c); // 11 contains 21
     let d = build(&balls);
-    assert!(d.ball_info()[6].hidden && d.ball_info()[6].hidden_by == 20);
-    assert!(!d.ball_info()[20].hidden);
-    assert!(d.ball_info()[21].hidden && d.ball_info()[21].hidden_by == 11);
-    assert!(!d.ball_info()[11].hidden);
+    assert!(d.ball_info()[6].hidden() && d.ball_info()[6].hidden_by == 20);
+    assert!(!d.ball_info()[20].hidden());
+    assert!(d.ball_info()[21].hidden() && d.ball_info()[21].hidden_by == 11);
+    assert!(!d.ball_info()[11].hidden());
     assert_eq!(d.hidden_count(), 2);
 }
 
@@ -171,7 +171,7 @@ fn balls_1e_minus_12_apart_are_both_visible_and_share_a_face() {
                 if let Err(m) = evd::check::check(&d) {
                     panic!("ball {k} shifted by 1e-12 along axis {axis}: checker:\n  {}", m.join("\n  "));
                 }
-                assert!(!d.ball_info()[k].hidden && !d.ball_info()[n as usize].hidden);
+                assert!(!d.ball_info()[k].hidden() && !d.ball_info()[n as usize].hidden());
                 let pair = [k as u32, n];
                 assert!(d.faces().iter().any(|f| f.balls == pair), "no face {pair:?}");
             }
@@ -202,7 +202,7 @@ fn assert_scales(balls: &[Ball], s: f64) {
     let l = scene_scale(balls);
     let key = |d: &Diagram, f: f64| {
         let mut v: Vec<([u32; 4], u32, [f64; 3], f64)> =
-            d.vertices().iter().map(|v| (v.balls, v.sphere, v.center.map(|c| c * f), v.radius * f)).collect();
+            d.vertices().iter().enumerate().map(|(k, v)| (v.balls, d.vertex_sphere(k), v.center.map(|c| c * f), v.radius * f)).collect();
         v.sort_by(|a, b| a.partial_cmp(b).unwrap());
         v
     };
@@ -214,7 +214,7 @@ fn assert_scales(balls: &[Ball], s: f64) {
         assert!(dist(x.2, y.2) <= tol && (x.3 - y.3).abs() <= tol, "scale {s:e}: vertex {:?}: {x:?} vs {y:?}", x.0);
     }
     let edges = |d: &Diagram| {
-        let mut e: Vec<([u32; 3], u8)> = d.edges().iter().map(|e| (e.gates, e.kind as u8)).collect();
+        let mut e: Vec<([u32; 3], u8)> = d.edges().iter().enumerate().map(|(k, e)| (e.gates, d.edge_kind(k) as u8)).collect();
         e.sort_unstable();
         e
     };
@@ -225,7 +225,7 @@ fn assert_scales(balls: &[Ball], s: f64) {
         f
     };
     assert_eq!(faces(&unit), faces(&d), "scale {s:e}: faces");
-    let flags = |d: &Diagram| d.ball_info().iter().map(|b| (b.hidden, b.bounded)).collect::<Vec<_>>();
+    let flags = |d: &Diagram| d.ball_info().iter().map(|b| (b.hidden(), b.bounded())).collect::<Vec<_>>();
     assert_eq!(flags(&unit), flags(&d), "scale {s:e}: flags");
     assert_eq!(unit.components(), d.components(), "scale {s:e}: components");
 }
@@ -326,7 +326,7 @@ fn zero_radii_give_the_voronoi_diagram_of_the_points() {
             assert!((v.radius - r).abs() <= 1e-9 * (l + r), "vertex radius {} vs circumradius {r}", v.radius);
         }
         // Points in general position: every edge has a vertex, no point is hidden.
-        assert!(d.edges().iter().all(|e| matches!(e.kind, EdgeKind::Segment | EdgeKind::Ray)));
+        assert!((0..d.edges().len()).all(|e| matches!(d.edge_kind(e), EdgeKind::Segment | EdgeKind::Ray)));
         assert_eq!(d.hidden_count(), 0);
         // Euler for the Delaunay tetrahedrization of a point set: V - E + F - T = 1 where V = n
         // points, E = faces of the Voronoi diagram, F = edges, T = vertices.
@@ -354,7 +354,7 @@ fn zero_balls() {
 fn one_ball() {
     let (d, s) = build_checked(&[Ball::new([1.0, 2.0, 3.0], 0.5)]);
     assert_eq!((s.vertices, s.edges, s.faces, s.components, s.hidden), (0, 0, 0, 0, 0));
-    assert!(!d.ball_info()[0].bounded);
+    assert!(!d.ball_info()[0].bounded());
 }
 
 #[test]
@@ -372,9 +372,9 @@ fn two_balls() {
         if faces == 1 {
             assert_eq!(d.faces()[0].balls, [0, 1]);
             assert_eq!(d.faces()[0].edges_count, 0, "the whole bisector sheet");
-            assert!(!d.ball_info()[0].bounded && !d.ball_info()[1].bounded);
+            assert!(!d.ball_info()[0].bounded() && !d.ball_info()[1].bounded());
         } else {
-            assert!(d.ball_info()[1].hidden && d.ball_info()[1].hidden_by == 0);
+            assert!(d.ball_info()[1].hidden() && d.ball_info()[1].hidden_by == 0);
         }
     }
 }
@@ -390,7 +390,7 @@ fn three_balls() {
     let (d, s, _, cmp) = build_and_compare(&balls);
     assert_eq!((s.vertices, s.edges, s.faces, s.components), (0, 1, 3, 1));
     assert_eq!(d.edges()[0].gates, [0, 1, 2]);
-    assert_eq!(d.edges()[0].kind, EdgeKind::Line);
+    assert_eq!(d.edge_kind(0), EdgeKind::Line);
     assert_eq!(cmp.vertexless_edges, 1);
     // A small ball between two large ones: its trisector with them is a closed conic.
     let balls = [
@@ -400,7 +400,7 @@ fn three_balls() {
     ];
     let (d, s, _, cmp) = build_and_compare(&balls);
     assert_eq!((s.vertices, s.edges), (0, 1));
-    assert_eq!(d.edges()[0].kind, EdgeKind::Closed);
+    assert_eq!(d.edge_kind(0), EdgeKind::Closed);
     assert_eq!(cmp.vertexless_edges, 1);
 }
 
@@ -474,9 +474,9 @@ fn nonzero_area_partners(d: &Diagram, b: usize, scale: f64) -> BTreeSet<u32> {
         let edges = d.face_edges(f as usize);
         let mut pts: Vec<[f64; 3]> = Vec::new();
         let mut open = edges.is_empty();
-        for &e in edges {
-            let e = &d.edges()[e as usize];
-            if e.kind != EdgeKind::Segment {
+        for &k in edges {
+            let e = &d.edges()[k as usize];
+            if d.edge_kind(k as usize) != EdgeKind::Segment {
                 open = true;
                 continue;
             }
@@ -557,7 +557,7 @@ fn check_lattice_diagram(
         let want = expected(i);
         *counts.entry(got.len()).or_default() += 1;
         assert_eq!(got, want, "{name}: ball {i} at {:?}: non-zero-area neighbours", balls[i].center);
-        assert!(d.ball_info()[i].bounded, "{name}: interior ball {i} unbounded");
+        assert!(d.ball_info()[i].bounded(), "{name}: interior ball {i} unbounded");
     }
     assert!(checked >= 8, "{name}: only {checked} interior balls");
     eprintln!("{name}: {checked} interior balls, neighbour counts {counts:?}");
@@ -655,7 +655,7 @@ fn grid_6x6x6_radii_1_and_1_5_is_valid() {
     assert_eq!(d.hidden_count(), 0);
     for (i, p) in pos.iter().enumerate() {
         if inside(*p, 1, 4) {
-            assert!(d.ball_info()[i].bounded, "interior ball {i} unbounded");
+            assert!(d.ball_info()[i].bounded(), "interior ball {i} unbounded");
         }
     }
 }
@@ -720,7 +720,7 @@ fn cube_corners_are_one_tied_sphere_split_into_six_vertices() {
         assert!(v.center.iter().all(|&c| (c - 0.5).abs() < 1e-15), "{v:?}");
         assert!((v.radius - (0.75f64.sqrt() - 0.25)).abs() < 1e-15, "{v:?}");
     }
-    let count = |kind: EdgeKind| d.edges().iter().filter(|e| e.kind == kind).count();
+    let count = |kind: EdgeKind| (0..d.edges().len()).filter(|&e| d.edge_kind(e) == kind).count();
     assert_eq!((count(EdgeKind::Segment), count(EdgeKind::Ray), d.edges().len()), (6, 12, 18));
     assert_eq!(d.faces().len(), 19);
     // Clipped at a sphere of radius 10 about the centre, a side's face is a quarter disk less
@@ -759,7 +759,7 @@ fn thirty_two_balls_on_one_sphere_triangulate_it() {
     assert_eq!(centres.len(), 32);
     let balls: Vec<Ball> = centres.iter().map(|&c| Ball::new(c, 1.0)).collect();
     let d = build(&balls);
-    let count = |kind: EdgeKind| d.edges().iter().filter(|e| e.kind == kind).count();
+    let count = |kind: EdgeKind| (0..d.edges().len()).filter(|&e| d.edge_kind(e) == kind).count();
     let (v, s, r) = (d.vertices().len(), count(EdgeKind::Segment), count(EdgeKind::Ray));
     assert_eq!(r, 2 * 32 - 4);
     assert_eq!(4 * v, 2 * s + r, "{v} vertices, {s} segments, {r} rays");
@@ -778,7 +778,7 @@ fn equal_balls_on_a_circle_give_a_triangulation_of_lines() {
         let balls: Vec<Ball> = points[..n].iter().map(|p| Ball::new([p[0], p[1], 0.0], 1.0)).collect();
         let d = build(&balls);
         assert_eq!(d.vertices().len(), 0, "{n} balls");
-        assert!(d.edges().iter().all(|e| e.kind == EdgeKind::Line), "{n} balls");
+        assert!((0..d.edges().len()).all(|e| d.edge_kind(e) == EdgeKind::Line), "{n} balls");
         assert_eq!((d.edges().len(), d.faces().len()), (n - 2, 2 * n - 3), "{n} balls");
         let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
         let r = build(&reversed);

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use evd::{Ball, Diagram, EdgeKind, Error, Options};
+use evd::{Ball, Diagram, Error, Options};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use std::collections::BTreeSet;
@@ -75,7 +75,7 @@ fn topology(
         .into_iter()
         .filter(|q| !ties.contains(q))
         .collect();
-    let mut e: Vec<([u32; 3], u8)> = d.edges().iter().map(|e| (e.gates, e.kind as u8)).collect();
+    let mut e: Vec<([u32; 3], u8)> = d.edges().iter().enumerate().map(|(i, e)| (e.gates, d.edge_kind(i) as u8)).collect();
     e.sort_unstable();
     let mut f: Vec<[u32; 2]> = d.faces().iter().map(|f| f.balls).collect();
     f.sort_unstable();
@@ -112,16 +112,6 @@ proptest! {
             let bf = brute_force(&balls);
             if let Err(m) = compare_with_brute_force(&d, &balls, &bf) {
                 prop_assert!(false, "{}", m);
-            }
-            // Kinds are consistent with the ends (also checked by the checker, kept explicit).
-            for e in d.edges() {
-                let ends = (e.start != evd::NONE, e.end != evd::NONE);
-                let want = match e.kind {
-                    EdgeKind::Segment => (true, true),
-                    EdgeKind::Ray => (true, false),
-                    EdgeKind::Line | EdgeKind::Closed => (false, false),
-                };
-                prop_assert_eq!(ends, want);
             }
         }
     }

@@ -189,7 +189,7 @@ pub fn add_measures(object: json::Object, d: &Diagram, args: &MeshArgs) -> json:
     let measures = d.region_measures(&res);
     let (mut volume, mut area) = (0.0, 0.0);
     for (info, m) in d.ball_info().iter().zip(&measures) {
-        if info.bounded && !info.hidden {
+        if info.bounded() && !info.hidden() {
             volume += m.volume;
             area += m.area;
         }

@@ -10,10 +10,10 @@ use crate::json;
 
 /// Total order of printed vertices: ball indices, then which tangent sphere, then centre and
 /// radius (so the output is deterministic even if the library's order is not).
-fn vertex_order(a: &Vertex, b: &Vertex) -> Ordering {
+fn vertex_order((a, sa): (&Vertex, u8), (b, sb): (&Vertex, u8)) -> Ordering {
     a.balls
         .cmp(&b.balls)
-        .then(a.sphere.cmp(&b.sphere))
+        .then(sa.cmp(&sb))
         .then_with(|| {
             let ka = [a.center[0], a.center[1], a.center[2], a.radius];
             let kb = [b.center[0], b.center[1], b.center[2], b.radius];
@@ -33,9 +33,9 @@ pub fn write_vertices(
     labels: Option<&[String]>,
     out: &mut dyn Write,
 ) -> io::Result<()> {
-    let mut vertices: Vec<&Vertex> = d.vertices().iter().collect();
-    vertices.sort_by(|a, b| vertex_order(a, b));
-    for v in vertices {
+    let mut vertices: Vec<(&Vertex, u8)> = d.vertices().iter().zip(d.vertex_spheres().iter().copied()).collect();
+    vertices.sort_by(|&a, &b| vertex_order(a, b));
+    for (v, _) in vertices {
         match labels {
             Some(names) => {
                 let [i, j, k, l] = v.balls.map(|b| names[b as usize].as_str());
@@ -57,8 +57,8 @@ pub fn write_vertices(
 /// (atoms that got the fallback radius) and `radii` (the sources) follow.
 pub fn stats_object(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> json::Object {
     let mut by_kind = [0u64; 4];
-    for e in d.edges() {
-        let k = match e.kind {
+    for e in 0..d.edges().len() {
+        let k = match d.edge_kind(e) {
             EdgeKind::Segment => 0,
             EdgeKind::Ray => 1,
             EdgeKind::Line => 2,
@@ -69,7 +69,7 @@ pub fn stats_object(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> j
     let bounded = d
         .ball_info()
         .iter()
-        .filter(|b| b.bounded && !b.hidden)
+        .filter(|b| b.bounded() && !b.hidden())
         .count();
     let object = json::Object::new()
         .int("balls", d.balls().len() as u64)

@@ -266,7 +266,7 @@ pub fn edges_svg(d: &Diagram, res: &evd::Resolution, cam: &Camera, notes: &[Stri
         .balls()
         .iter()
         .zip(d.ball_info())
-        .filter(|(_, info)| !info.hidden)
+        .filter(|(_, info)| !info.hidden())
         .map(|(b, _)| {
             let (x, y, _) = cam.project(b.center);
             (x, y)

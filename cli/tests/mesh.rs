@@ -150,10 +150,10 @@ fn obj_region_matches_region_measure() {
     let (path, balls) = crambin();
     let d = Diagram::build(&balls, &Options::default()).unwrap();
     let bounded = (0..balls.len())
-        .find(|&b| d.ball_info()[b].bounded && b >= 10)
+        .find(|&b| d.ball_info()[b].bounded() && b >= 10)
         .unwrap();
     let unbounded = (0..balls.len())
-        .find(|&b| !d.ball_info()[b].bounded)
+        .find(|&b| !d.ball_info()[b].bounded())
         .unwrap();
     for ball in [bounded, unbounded] {
         let out = temp("cell.obj");
@@ -380,7 +380,7 @@ fn stats_measure_sums_bounded_regions() {
     let (mut volume, mut area, mut count) = (0.0, 0.0, 0);
     for b in 0..balls.len() {
         let info = d.ball_info()[b];
-        if info.bounded && !info.hidden {
+        if info.bounded() && !info.hidden() {
             let m = d.region_measure(b, &res);
             volume += m.volume;
             area += m.area;

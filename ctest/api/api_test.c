@@ -70,12 +70,14 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
   const evd_edge *e = NULL;
   const evd_face *f = NULL;
   const uint32_t *fe = NULL, *bf = NULL;
+  const uint8_t *spheres = NULL;
   const evd_ball_info *bi = NULL;
-  size_t nv = 0, ne = 0, nf = 0, nfe = 0, nb = 0, nbf = 0, i, k;
+  size_t nv = 0, ns = 0, ne = 0, nf = 0, nfe = 0, nb = 0, nbf = 0, i, k;
   evd_counts c;
   memset(&c, 0xff, sizeof c);
   CHECK(evd_diagram_counts(d, &c) == EVD_OK, "%s: counts", what);
   CHECK(evd_diagram_vertices(d, &v, &nv) == EVD_OK, "%s: vertices", what);
+  CHECK(evd_diagram_vertex_spheres(d, &spheres, &ns) == EVD_OK && ns == nv, "%s: vertex spheres", what);
   CHECK(evd_diagram_edges(d, &e, &ne) == EVD_OK, "%s: edges", what);
   CHECK(evd_diagram_faces(d, &f, &nf) == EVD_OK, "%s: faces", what);
   CHECK(evd_diagram_face_edges(d, &fe, &nfe) == EVD_OK, "%s: face edges", what);
@@ -91,7 +93,7 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
             (nb == 0 || bi) && (nbf == 0 || bf),
         "%s: a non-empty array has a NULL pointer", what);
   for (i = 0; i < nv; ++i) {
-    int ok = v[i].sphere <= 1;
+    int ok = spheres[i] <= 1;
     for (k = 0; k < 4; ++k) ok = ok && v[i].balls[k] < nballs && (k == 0 || v[i].balls[k - 1] < v[i].balls[k]);
     ok = ok && isfinite(v[i].center[0]) && isfinite(v[i].center[1]) && isfinite(v[i].center[2]) &&
          isfinite(v[i].radius);
@@ -99,15 +101,15 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
     if (!ok) break;
   }
   for (i = 0; i < ne; ++i) {
-    int ok = e[i].kind <= EVD_EDGE_CLOSED;
+    uint32_t kind = 99;
+    int ok = evd_diagram_edge_kind(d, (uint32_t)i, &kind) == EVD_OK && kind <= EVD_EDGE_CLOSED;
     for (k = 0; k < 3; ++k) ok = ok && e[i].gates[k] < nballs && (k == 0 || e[i].gates[k - 1] < e[i].gates[k]);
-    switch (e[i].kind) {
+    switch (kind) {
       case EVD_EDGE_SEGMENT: ok = ok && e[i].start < nv && e[i].end < nv; break;
       case EVD_EDGE_RAY: ok = ok && e[i].start < nv && e[i].end == EVD_NONE; break;
       default: ok = ok && e[i].start == EVD_NONE && e[i].end == EVD_NONE; break;
     }
-    CHECK(ok, "%s: edge %zu malformed (kind %u start %u end %u)", what, i, e[i].kind, e[i].start,
-          e[i].end);
+    CHECK(ok, "%s: edge %zu malformed (kind %u start %u end %u)", what, i, kind, e[i].start, e[i].end);
     if (!ok) break;
   }
   for (i = 0; i < nf; ++i) {
@@ -325,7 +327,7 @@ static void check_geometry(void) {
 
   /* edges */
   for (i = 0; i < ne; ++i) {
-    uint32_t kind = 99;
+    uint32_t kind = 99, edge_kind = 99;
     evd_bezier bz[2];
     size_t count = 0, len = 0, np = 0;
     evd_bezier *arcs = NULL;
@@ -334,8 +336,9 @@ static void check_geometry(void) {
     s = evd_diagram_edge_conic(d, (uint32_t)i, &kind);
     CHECK(s == EVD_OK && kind <= EVD_CONIC_HYPERBOLA, "edge %zu: conic %s kind %u", i, status_name(s), kind);
     if (kind <= EVD_CONIC_HYPERBOLA) kinds[kind]++;
+    CHECK(evd_diagram_edge_kind(d, (uint32_t)i, &edge_kind) == EVD_OK, "edge %zu: kind", i);
     s = evd_diagram_edge_bezier(d, (uint32_t)i, bz, &count);
-    if (e[i].kind == EVD_EDGE_SEGMENT) {
+    if (edge_kind == EVD_EDGE_SEGMENT) {
       if (seg == EVD_NONE) seg = (uint32_t)i;
       CHECK(s == EVD_OK && (count == 1 || count == 2), "edge %zu: bezier %s, %zu curves", i, status_name(s), count);
       if (s == EVD_OK && (count == 1 || count == 2))
@@ -344,16 +347,16 @@ static void check_geometry(void) {
                   (count == 1 || dist3(bz[0].p[2], bz[1].p[0]) <= tol),
               "edge %zu: bezier runs from the start vertex to the end vertex", i);
     } else {
-      if (e[i].kind == EVD_EDGE_RAY && ray == EVD_NONE) ray = (uint32_t)i;
-      CHECK(s == EVD_ERR_INVALID_ARGUMENT, "edge %zu (kind %u): bezier %s", i, e[i].kind, status_name(s));
+      if (edge_kind == EVD_EDGE_RAY && ray == EVD_NONE) ray = (uint32_t)i;
+      CHECK(s == EVD_ERR_INVALID_ARGUMENT, "edge %zu (kind %u): bezier %s", i, edge_kind, status_name(s));
     }
     s = evd_diagram_edge_arcs(d, (uint32_t)i, c, bound, &arcs, &len);
     CHECK(s == EVD_OK && (len == 0) == (arcs == NULL), "edge %zu: arcs %s, %zu arcs", i, status_name(s), len);
     if (s == EVD_OK) {
-      int ok = e[i].kind == EVD_EDGE_SEGMENT ? len >= 1 : 1;
+      int ok = edge_kind == EVD_EDGE_SEGMENT ? len >= 1 : 1;
       for (k = 0; k < len; ++k) ok = ok && arcs[k].w1 > 0 && isfinite(arcs[k].w1);
       for (k = 1; k < len; ++k) ok = ok && dist3(arcs[k - 1].p[2], arcs[k].p[0]) <= tol;
-      if (e[i].kind == EVD_EDGE_SEGMENT && len >= 1)
+      if (edge_kind == EVD_EDGE_SEGMENT && len >= 1)
         ok = ok && dist3(arcs[0].p[0], v[e[i].start].center) <= tol &&
              dist3(arcs[len - 1].p[2], v[e[i].end].center) <= tol;
       CHECK(ok, "edge %zu: %zu arcs with positive weights, joined end to start", i, len);
@@ -363,12 +366,12 @@ static void check_geometry(void) {
     s = evd_diagram_edge_polyline(d, (uint32_t)i, h, c, bound, &xyz, &np);
     CHECK(s == EVD_OK && (np == 0) == (xyz == NULL), "edge %zu: polyline %s, %zu points", i, status_name(s), np);
     if (s == EVD_OK) {
-      int ok = e[i].kind == EVD_EDGE_SEGMENT ? np >= 2 : 1;
+      int ok = edge_kind == EVD_EDGE_SEGMENT ? np >= 2 : 1;
       for (k = 1; k < np; ++k) ok = ok && dist3(&xyz[3 * (k - 1)], &xyz[3 * k]) <= h * (1 + 1e-9);
-      if (e[i].kind == EVD_EDGE_SEGMENT && np >= 2)
+      if (edge_kind == EVD_EDGE_SEGMENT && np >= 2)
         ok = ok && memcmp(&xyz[0], v[e[i].start].center, sizeof(double[3])) == 0 &&
              memcmp(&xyz[3 * (np - 1)], v[e[i].end].center, sizeof(double[3])) == 0;
-      if (e[i].kind == EVD_EDGE_CLOSED && np >= 2)
+      if (edge_kind == EVD_EDGE_CLOSED && np >= 2)
         ok = ok && memcmp(&xyz[0], &xyz[3 * (np - 1)], sizeof(double[3])) == 0;
       CHECK(ok, "edge %zu: polyline steps <= %g, segment ends at its vertices", i, h);
       points_total += np;

@@ -357,8 +357,10 @@ int main(int argc, char** argv) {
     const evd_face& face = faces[f];
     bool bounded = (info[face.balls[0]].flags & EVD_BALL_BOUNDED) || (info[face.balls[1]].flags & EVD_BALL_BOUNDED);
     for (std::uint32_t k = 0; bounded && k < face.edges_count; ++k) {
-      const std::uint32_t kind = edges[face_edges[face.edges_offset + k]].kind;
-      bounded = kind == EVD_EDGE_SEGMENT || kind == EVD_EDGE_CLOSED;
+      std::uint32_t kind = 0;
+      const bool known = evd_diagram_edge_kind(d, face_edges[face.edges_offset + k], &kind) == EVD_OK;
+      ck.check(known, "evd_diagram_edge_kind of a face's edge");
+      bounded = known && (kind == EVD_EDGE_SEGMENT || kind == EVD_EDGE_CLOSED);
     }
     if (!bounded) continue;
     FaceResult r = compare_face(d, scene.balls, face, f, h, c, bound_r, scene.scale);

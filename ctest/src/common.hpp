@@ -123,7 +123,9 @@ struct EvdResult {
   double seconds = 0;
   evd_counts counts{};
   std::vector<evd_vertex> vertices;
+  std::vector<uint8_t> vertex_spheres;  // per vertex, which tangent sphere (0 or 1)
   std::vector<evd_edge> edges;
+  std::vector<uint32_t> edge_kinds;  // per edge, its EVD_EDGE_* kind
   std::vector<evd_face> faces;
   std::vector<uint32_t> face_edges;
   std::vector<evd_ball_info> balls;
@@ -146,6 +148,7 @@ inline EvdResult run_evd(const Scene& s) {
     return r;
   }
   const evd_vertex* v;
+  const uint8_t* spheres;
   const evd_edge* e;
   const evd_face* f;
   const uint32_t* u;
@@ -154,8 +157,13 @@ inline EvdResult run_evd(const Scene& s) {
   bool ok = evd_diagram_counts(d, &r.counts) == EVD_OK;
   ok = ok && evd_diagram_vertices(d, &v, &len) == EVD_OK;
   if (ok) copy_array(v, len, r.vertices);
+  ok = ok && evd_diagram_vertex_spheres(d, &spheres, &len) == EVD_OK;
+  if (ok) copy_array(spheres, len, r.vertex_spheres);
   ok = ok && evd_diagram_edges(d, &e, &len) == EVD_OK;
   if (ok) copy_array(e, len, r.edges);
+  r.edge_kinds.assign(r.edges.size(), EVD_EDGE_CLOSED + 1);
+  for (std::size_t k = 0; ok && k < r.edges.size(); ++k)
+    ok = evd_diagram_edge_kind(d, std::uint32_t(k), &r.edge_kinds[k]) == EVD_OK;
   ok = ok && evd_diagram_faces(d, &f, &len) == EVD_OK;
   if (ok) copy_array(f, len, r.faces);
   ok = ok && evd_diagram_face_edges(d, &u, &len) == EVD_OK;

@@ -171,11 +171,11 @@ int main(int argc, char** argv) {
     const evd_vertex& v = ev.vertices[i];
     const Quad q{v.balls[0], v.balls[1], v.balls[2], v.balls[3]};
     if (!evd_vertex_of.emplace(q, std::uint32_t(i)).second) ++dup_vertices;
-    if (v.sphere > 1) ++bad_sphere;
+    if (ev.vertex_spheres[i] > 1) ++bad_sphere;
   }
   ck.check(dup_vertices == 0, "no quadruple appears twice among evd vertices (equal radii: one tangent sphere)",
            fmt("%zu duplicates", dup_vertices));
-  ck.check(bad_sphere == 0, "evd_vertex.sphere is 0 or 1", fmt("%zu bad", bad_sphere));
+  ck.check(bad_sphere == 0, "every vertex sphere label is 0 or 1", fmt("%zu bad", bad_sphere));
 
   QuadSet cgal_certain, cgal_deg;
   std::vector<Quad> missing_v;
@@ -257,7 +257,8 @@ int main(int argc, char** argv) {
   if (max_center_rel > 1e-9) {
     // Diagnostics of the worst vertex: its balls, both centres, and how well each satisfies the
     // tangency equations (a small residual with a large centre error = ill-conditioned quadruple).
-    const evd_vertex& v = ev.vertices[evd_vertex_of[worst_center]];
+    const std::uint32_t worst = evd_vertex_of[worst_center];
+    const evd_vertex& v = ev.vertices[worst];
     EK::Point_3 p[4];
     for (int k = 0; k < 4; ++k) {
       const evd_ball& b = scene.balls[worst_center[k]];
@@ -279,7 +280,7 @@ int main(int argc, char** argv) {
     };
     std::printf("  worst vertex: evd centre (%.17g, %.17g, %.17g) t %.17g, sphere %u; max tangency residual "
                 "%.3e\n",
-                v.center[0], v.center[1], v.center[2], v.radius, unsigned(v.sphere), residual(v.center, v.radius));
+                v.center[0], v.center[1], v.center[2], v.radius, unsigned(ev.vertex_spheres[worst]), residual(v.center, v.radius));
     std::printf("  worst vertex: exact circumcentre (%.17g, %.17g, %.17g) R - r %.17g; residual %.3e; "
                 "tetrahedron volume %.3e, circumradius %.4g\n",
                 c[0], c[1], c[2], R - radius, residual(c, R - radius), vol, R);
@@ -333,20 +334,21 @@ int main(int argc, char** argv) {
     }
     bool ok = it->second.size() == 1;
     const evd_edge& e = ev.edges[it->second[0]];
+    const std::uint32_t kind = ev.edge_kinds[it->second[0]];
     Quad qs{}, qe{};
     if (ok && !dt.is_infinite(c) && !dt.is_infinite(nb)) {
       const Quad a = quad_of(c), b = quad_of(nb);
-      ok = e.kind == EVD_EDGE_SEGMENT && vertex_quad(e.start, qs) && vertex_quad(e.end, qe) &&
+      ok = kind == EVD_EDGE_SEGMENT && vertex_quad(e.start, qs) && vertex_quad(e.end, qe) &&
            ((qs == a && qe == b) || (qs == b && qe == a));
     } else if (ok) {
       const Quad a = quad_of(dt.is_infinite(c) ? nb : c);
-      ok = e.kind == EVD_EDGE_RAY && e.end == EVD_NONE && vertex_quad(e.start, qs) && qs == a;
+      ok = kind == EVD_EDGE_RAY && e.end == EVD_NONE && vertex_quad(e.start, qs) && qs == a;
     }
     if (!ok) {
       ++edge_wrong;
       if (edge_problems.size() < 8)
         edge_problems.push_back(fmt("%s: %zu evd edges, kind %u start %u end %u", tri_str(t).c_str(),
-                                    it->second.size(), e.kind, e.start, e.end));
+                                    it->second.size(), kind, e.start, e.end));
     }
   }
   std::size_t edge_extra = 0, edge_excluded = 0;

@@ -15,7 +15,8 @@
 use evd::ffi::{
     evd_ball, evd_ball_info, evd_build, evd_counts, evd_diagram, evd_diagram_ball_faces,
     evd_diagram_balls, evd_diagram_counts, evd_diagram_edges, evd_diagram_face_edges,
-    evd_diagram_faces, evd_diagram_free, evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
+    evd_diagram_edge_kind, evd_diagram_faces, evd_diagram_free, evd_diagram_vertex_spheres,
+    evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
     evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
 };
 use evd::{Ball, Diagram, Options};
@@ -521,9 +522,12 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
         return Err(format!("counts {counts:?}, Rust build {want:?}"));
     }
     let vs: &[evd_vertex] = unsafe { array(c, evd_diagram_vertices) };
+    let spheres: &[u8] = unsafe { array(c, evd_diagram_vertex_spheres) };
+    if spheres != d.vertex_spheres() {
+        return Err(format!("vertex spheres: C {spheres:?}, Rust {:?}", d.vertex_spheres()));
+    }
     for (i, (a, b)) in vs.iter().zip(d.vertices()).enumerate() {
         if a.balls != b.balls
-            || a.sphere != u32::from(b.sphere)
             || bits3(a.center) != bits3(b.center)
             || a.radius.to_bits() != b.radius.to_bits()
         {
@@ -532,8 +536,10 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     }
     let es: &[evd_edge] = unsafe { array(c, evd_diagram_edges) };
     for (i, (a, b)) in es.iter().zip(d.edges()).enumerate() {
-        if a.gates != b.gates || a.start != b.start || a.end != b.end || a.kind != b.kind as u32 {
-            return Err(format!("edge {i}: C {a:?}, Rust {b:?}"));
+        let mut kind = u32::MAX;
+        let s = unsafe { evd_diagram_edge_kind(c, i as u32, &mut kind) };
+        if a.gates != b.gates || a.start != b.start || a.end != b.end || (s, kind) != (evd_status::EVD_OK, d.edge_kind(i) as u32) {
+            return Err(format!("edge {i}: C {a:?} kind {kind} ({s:?}), Rust {b:?} {:?}", d.edge_kind(i)));
         }
     }
     let fs: &[evd_face] = unsafe { array(c, evd_diagram_faces) };
@@ -556,8 +562,8 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
         ));
     }
     for (i, (a, b)) in bs.iter().zip(d.ball_info()).enumerate() {
-        let flags = if b.hidden { EVD_BALL_HIDDEN } else { 0 }
-            | if b.bounded { EVD_BALL_BOUNDED } else { 0 };
+        let flags = if b.hidden() { EVD_BALL_HIDDEN } else { 0 }
+            | if b.bounded() { EVD_BALL_BOUNDED } else { 0 };
         if a.flags != flags
             || a.hidden_by != b.hidden_by
             || a.faces_offset != b.faces_offset

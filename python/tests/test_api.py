@@ -109,6 +109,12 @@ def test_edge_kinds_exposed():
         assert set(kinds.tolist()) <= {0, 1, 2, 3}
         # The README example: 3 vertices joined by 3 segments, and 6 rays.
         assert (kinds == evd.EDGE_SEGMENT).sum() == 3 and (kinds == evd.EDGE_RAY).sum() == 6
+    # The paper's big brothers: a small ball between two big ones, one closed edge.
+    with evd.build([[-10.5, 0, 0, 10], [10.5, 0, 0, 10], [0, 0.3, 0, 1]]) as d:
+        assert d.edges.kind.tolist() == [evd.EDGE_CLOSED]
+    # Three balls and nothing else: one edge without vertices, unbounded both ways.
+    with evd.build([[0, 0, 0, 1], [4, 0.5, 0, 1], [1, 3.7, 0.4, 1]]) as d:
+        assert d.edges.kind.tolist() == [evd.EDGE_LINE]
 
 
 def run_python(code, **env):

@@ -25,7 +25,7 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
     };
     for i in 0..n {
         let info = &d.ball_info[i];
-        if !info.hidden {
+        if !info.hidden() {
             continue;
         }
         let j = info.hidden_by as usize;
@@ -98,7 +98,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
     let mut list: Vec<u32> = Vec::new();
     for i in 0..n {
         let info = &d.ball_info[i];
-        if info.bounded {
+        if info.bounded() {
             bounded += 1;
         }
         let bf = d.ball_faces(i);
@@ -124,7 +124,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
                     d.faces[f as usize].balls
                 );
             }
-            if info.bounded && face_unbounded[f as usize] {
+            if info.bounded() && face_unbounded[f as usize] {
                 fail!(r, "ball {i}: marked bounded, but its face {f} {:?} is unbounded (edge-less or with rays/lines)", d.faces[f as usize].balls);
             }
         }
@@ -135,7 +135,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
                     "ball {i}: not hidden, {n_visible} balls visible, but it has no face"
                 );
             }
-            if n_visible == 1 && info.bounded {
+            if n_visible == 1 && info.bounded() {
                 fail!(
                     r,
                     "ball {i}: the only visible ball, its region is all space, but marked bounded"
@@ -157,7 +157,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
 mod tests {
     use crate::ball::Ball;
     use crate::check::fixtures::{assemble, expect_violation, tetra, tetra_with};
-    use crate::diagram::NONE;
+    use crate::diagram::{BallInfo, NONE};
 
     #[test]
     fn ball_violations_fire() {
@@ -174,7 +174,7 @@ mod tests {
 
         // Bounded flag on an unbounded region.
         let mut d = tetra();
-        d.ball_info[2].bounded = true;
+        d.ball_info[2].flags |= BallInfo::BOUNDED;
         expect_violation(&d, "marked bounded");
 
         // A hidden ball that is not contained.
@@ -192,7 +192,7 @@ mod tests {
         // Two duplicates hiding each other.
         let d = tetra_with(vec![Ball::new([1.0, 1.0, 1.0], 0.5)], vec![0]);
         let mut d2 = d.clone();
-        d2.ball_info[0].hidden = true;
+        d2.ball_info[0].flags |= BallInfo::HIDDEN;
         d2.ball_info[0].hidden_by = 4;
         expect_violation(&d2, "never reaches");
         expect_violation(&d2, "uses hidden ball 0");
@@ -205,7 +205,7 @@ mod tests {
         d3.ball_info[4].hidden_by = 4;
         expect_violation(&d3, "is not another ball");
         let mut d3 = d.clone();
-        d3.ball_info[4].hidden = false;
+        d3.ball_info[4].flags &= !BallInfo::HIDDEN;
         expect_violation(&d3, "not hidden but hidden_by");
 
         // ball_info of the wrong length.

@@ -8,7 +8,7 @@ use super::intruder::Intruders;
 use super::report::{fail, Report};
 use super::trisector::TriFrame;
 use super::{Context, CONIC_TOL};
-use crate::diagram::{EdgeKind, NONE};
+use crate::diagram::EdgeKind;
 
 /// Stage 9 (see the module docs).
 pub(super) fn check_branches(ctx: &Context, intruders: &Intruders, r: &mut Report) {
@@ -21,13 +21,14 @@ pub(super) fn check_branches(ctx: &Context, intruders: &Intruders, r: &mut Repor
     // all the way (sampled). Rays cannot lie on ellipses. (Arcs of ellipses are not sampled: two
     // arcs join the same two points.)
     for (k, e) in d.edges.iter().enumerate() {
-        if !matches!(e.kind, EdgeKind::Segment | EdgeKind::Ray) || e.start == NONE {
+        let kind = d.edge_kind(k);
+        if !matches!(kind, EdgeKind::Segment | EdgeKind::Ray) {
             continue;
         }
         let g = e.gates.map(|i| &balls[i as usize]);
         let Some(f) = TriFrame::new(g) else { continue };
         let form = f.form();
-        if e.kind == EdgeKind::Ray && form > CONIC_TOL {
+        if kind == EdgeKind::Ray && form > CONIC_TOL {
             fail!(
                 r,
                 "edge {k} {:?} Ray: the trisector of its gates is an ellipse (form {form:.3e})",
@@ -39,10 +40,7 @@ pub(super) fn check_branches(ctx: &Context, intruders: &Intruders, r: &mut Repor
             continue;
         }
         let ha = f.height(d.vertices[e.start as usize].center);
-        if e.kind == EdgeKind::Segment {
-            if e.end == NONE {
-                continue;
-            }
+        if kind == EdgeKind::Segment {
             let hb = f.height(d.vertices[e.end as usize].center);
             'samples: for frac in [0.25, 0.5, 0.75] {
                 for (p, t) in f.at(ha + frac * (hb - ha)) {
@@ -103,13 +101,7 @@ mod tests {
     fn with_intruder(d: &Diagram, b: Ball) -> Diagram {
         let mut bad = d.clone();
         bad.balls.push(b);
-        bad.ball_info.push(BallInfo {
-            hidden: false,
-            hidden_by: NONE,
-            bounded: false,
-            faces_offset: bad.ball_face_list.len() as u32,
-            faces_count: 0,
-        });
+        bad.ball_info.push(BallInfo::new(NONE, false, bad.ball_face_list.len() as u32, 0));
         bad
     }
 
@@ -139,7 +131,9 @@ mod tests {
         let mid = d
             .edges
             .iter()
-            .filter(|e| e.kind == EdgeKind::Segment)
+            .enumerate()
+            .filter(|&(k, _)| d.edge_kind(k) == EdgeKind::Segment)
+            .map(|(_, e)| e)
             .filter_map(|e| {
                 let f = frame(e)?;
                 if f.form() > -1e-3 {
@@ -160,7 +154,9 @@ mod tests {
         let (e, f) = d
             .edges
             .iter()
-            .filter(|e| e.kind == EdgeKind::Ray)
+            .enumerate()
+            .filter(|&(k, _)| d.edge_kind(k) == EdgeKind::Ray)
+            .map(|(_, e)| e)
             .find_map(|e| frame(e).filter(|f| f.form() < -1e-3).map(|f| (*e, f)))
             .expect("a hyperbolic ray");
         let ha = f.height(d.vertices[e.start as usize].center);
@@ -194,10 +190,10 @@ mod tests {
                 .form()
                 > 0.0
         );
-        bb.edges[0].kind = EdgeKind::Line;
+        bb.closed_edges.clear();
         expect_violation(&bb, "is an ellipse");
         let mut tri = triangle(vec![]);
-        tri.edges[0].kind = EdgeKind::Closed;
+        tri.closed_edges = vec![0];
         expect_violation(&tri, "is a hyperbola branch");
     }
 }

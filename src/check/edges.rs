@@ -25,7 +25,7 @@ pub(super) fn check_edges(ctx: &Context, r: &mut Report) -> EdgeCounts {
     let mut degree = vec![0u32; nv];
     let mut omitted = vec![[NONE; 4]; nv];
     for (k, e) in d.edges.iter().enumerate() {
-        match e.kind {
+        match d.edge_kind(k) {
             EdgeKind::Segment => segments += 1,
             EdgeKind::Ray => rays += 1,
             EdgeKind::Line => lines += 1,
@@ -64,7 +64,7 @@ pub(super) fn check_edges(ctx: &Context, r: &mut Report) -> EdgeCounts {
                 r,
                 "vertex {k} {:?} sphere {}: degree {} (expected 4)",
                 v.balls,
-                v.sphere,
+                d.vertex_sphere(k),
                 degree[k]
             );
             continue;
@@ -73,7 +73,7 @@ pub(super) fn check_edges(ctx: &Context, r: &mut Report) -> EdgeCounts {
             let c = omitted[k].iter().filter(|&&o| o == b).count();
             if c != 1 {
                 let triple: Vec<u32> = v.balls.iter().copied().filter(|&x| x != b).collect();
-                fail!(r, "vertex {k} {:?} sphere {}: gate triple {:?} appears {c} times at it (expected once)", v.balls, v.sphere, triple);
+                fail!(r, "vertex {k} {:?} sphere {}: gate triple {:?} appears {c} times at it (expected once)", v.balls, d.vertex_sphere(k), triple);
             }
         }
     }
@@ -95,17 +95,19 @@ pub(super) fn check_edges(ctx: &Context, r: &mut Report) -> EdgeCounts {
 mod tests {
     use crate::ball::Ball;
     use crate::check::fixtures::{big_brothers, expect_violation, tetra, tetra_with};
-    use crate::diagram::{EdgeKind, NONE};
+    use crate::diagram::{BallInfo, NONE};
 
     #[test]
     fn edge_violations_fire() {
         let mut d = tetra();
+        d.edges[0].start = NONE;
         d.edges[0].end = 0;
-        expect_violation(&d, "inconsistent with start");
+        expect_violation(&d, "without a start");
 
+        // A ray turned into an edge without vertices leaves its vertex at degree 3.
         let mut d = tetra();
-        d.edges[0].kind = EdgeKind::Line;
-        expect_violation(&d, "inconsistent with start");
+        d.edges[0].start = NONE;
+        expect_violation(&d, "degree 3");
 
         let mut d = tetra();
         d.edges[0].start = 7;
@@ -129,7 +131,6 @@ mod tests {
 
         // A segment from the vertex to itself counts twice.
         let mut d = tetra();
-        d.edges[0].kind = EdgeKind::Segment;
         d.edges[0].end = 0;
         expect_violation(&d, "degree 5");
 
@@ -145,15 +146,18 @@ mod tests {
 
     #[test]
     fn closed_edge_violations_fire() {
+        let mut d = tetra();
+        d.closed_edges = vec![0];
+        expect_violation(&d, "has a vertex");
         let mut d = big_brothers();
-        d.edges[0].kind = EdgeKind::Ray;
-        expect_violation(&d, "inconsistent with start");
+        d.closed_edges = vec![0, 1];
+        expect_violation(&d, "out of range");
         let mut d = big_brothers();
         d.components = 0;
         expect_violation(&d, "components");
         let mut d = big_brothers();
-        d.edges[0].kind = EdgeKind::Line;
-        d.ball_info[2].bounded = true;
+        d.closed_edges.clear();
+        d.ball_info[2].flags |= BallInfo::BOUNDED;
         expect_violation(&d, "marked bounded");
     }
 }

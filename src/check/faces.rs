@@ -71,7 +71,7 @@ pub(super) fn check_faces(ctx: &Context, r: &mut Report) -> FaceStats {
             }
             let third = edge.gates.iter().position(|&g| g != a && g != b).unwrap();
             occ[e as usize][third] += 1;
-            match edge.kind {
+            match d.edge_kind(e as usize) {
                 EdgeKind::Ray => {
                     open_ends += 1;
                     face_unbounded[f] = true;
@@ -121,7 +121,7 @@ pub(super) fn check_faces(ctx: &Context, r: &mut Report) -> FaceStats {
                 r,
                 "edge {k} {:?} {:?}: appears in {total} faces (expected 3)",
                 e.gates,
-                e.kind
+                d.edge_kind(k)
             );
         }
         for (pos, &c) in occ[k].iter().enumerate() {

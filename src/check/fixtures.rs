@@ -6,9 +6,10 @@
 
 use super::{check_with_limit, CheckSummary, BRUTE_FORCE_LIMIT};
 use crate::ball::Ball;
-use crate::diagram::{BallInfo, Diagram, Edge, EdgeKind, Face, Vertex, NONE};
+use crate::diagram::{BallInfo, Diagram, Edge, Face, Vertex, NONE};
 
-/// Assembles a diagram; ball face lists are derived from the faces.
+/// Assembles a diagram; ball face lists are derived from the faces, every vertex has sphere
+/// label 0 and no edge is closed.
 pub(super) fn assemble(
     balls: Vec<Ball>,
     vertices: Vec<Vertex>,
@@ -37,18 +38,14 @@ pub(super) fn assemble(
                 ball_face_list.push(f as u32);
             }
         }
-        ball_info.push(BallInfo {
-            hidden: hidden_by[i] != NONE,
-            hidden_by: hidden_by[i],
-            bounded: bounded[i],
-            faces_offset: off,
-            faces_count: ball_face_list.len() as u32 - off,
-        });
+        ball_info.push(BallInfo::new(hidden_by[i], bounded[i], off, ball_face_list.len() as u32 - off));
     }
     Diagram {
         balls,
+        vertex_spheres: vec![0; vertices.len()],
         vertices,
         edges,
+        closed_edges: Vec::new(),
         faces: fs,
         face_edge_list,
         ball_info,
@@ -72,7 +69,6 @@ pub(super) fn tetra_with(extra: Vec<Ball>, extra_hidden_by: Vec<u32>) -> Diagram
     balls.extend(extra);
     let vertices = vec![Vertex {
         balls: [0, 1, 2, 3],
-        sphere: 0,
         center: [0.0; 3],
         radius: 3f64.sqrt() - 0.5,
     }];
@@ -83,7 +79,6 @@ pub(super) fn tetra_with(extra: Vec<Ball>, extra_hidden_by: Vec<u32>) -> Diagram
                 gates: [g[0], g[1], g[2]],
                 start: 0,
                 end: NONE,
-                kind: EdgeKind::Ray,
             }
         })
         .collect();
@@ -112,10 +107,9 @@ pub(super) fn big_brothers() -> Diagram {
         gates: [0, 1, 2],
         start: NONE,
         end: NONE,
-        kind: EdgeKind::Closed,
     }];
     let faces = vec![([0, 1], vec![0]), ([0, 2], vec![0]), ([1, 2], vec![0])];
-    assemble(
+    let mut d = assemble(
         balls,
         vec![],
         edges,
@@ -123,7 +117,9 @@ pub(super) fn big_brothers() -> Diagram {
         vec![NONE; 3],
         vec![false, false, true],
         1,
-    )
+    );
+    d.closed_edges = vec![0];
+    d
 }
 
 pub(super) fn expect_violation(d: &Diagram, needle: &str) {
@@ -161,7 +157,6 @@ pub(super) fn triangle(extra: Vec<Ball>) -> Diagram {
         gates: [0, 1, 2],
         start: NONE,
         end: NONE,
-        kind: EdgeKind::Line,
     }];
     let faces = vec![([0, 1], vec![0]), ([0, 2], vec![0]), ([1, 2], vec![0])];
     assemble(

@@ -1,11 +1,12 @@
-//! Stage 1 of the check: every index in range, ball lists strictly ascending, edge kinds
-//! matching their ends, list ranges inside their arrays, `hidden_by` naming another ball.
+//! Stage 1 of the check: every index in range, ball lists strictly ascending, one sphere
+//! label per vertex, edge ends and the closed-edge list consistent, list ranges inside their
+//! arrays, `hidden_by` naming another ball.
 //!
 //! It runs first and alone: past an index out of range nothing else can be looked at, so the
 //! later stages may index freely.
 
 use super::report::{fail, idx, Report};
-use crate::diagram::{Diagram, EdgeKind, NONE};
+use crate::diagram::{Diagram, NONE};
 
 /// Stage 1 (see the module docs). Returns false when an index is out of range (or `ball_info`
 /// has the wrong length): the check must stop there.
@@ -37,12 +38,13 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
         if !(v.balls[0] < v.balls[1] && v.balls[1] < v.balls[2] && v.balls[2] < v.balls[3]) {
             fail!(r, "vertex {k}: balls {:?} not strictly ascending", v.balls);
         }
-        if v.sphere > 1 {
-            fail!(
-                r,
-                "vertex {k}: sphere index {} is neither 0 nor 1",
-                v.sphere
-            );
+        match d.vertex_spheres.get(k) {
+            Some(&s) if s > 1 => fail!(r, "vertex {k}: sphere index {s} is neither 0 nor 1"),
+            None => {
+                fail!(r, "vertex {k}: no sphere label ({} labels)", d.vertex_spheres.len());
+                fatal = true;
+            }
+            _ => {}
         }
         if !(v.center.iter().all(|x| x.is_finite()) && v.radius.is_finite()) {
             fail!(
@@ -74,21 +76,15 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
                 fatal = true;
             }
         }
-        let ok = match e.kind {
-            EdgeKind::Segment => e.start != NONE && e.end != NONE,
-            EdgeKind::Ray => e.start != NONE && e.end == NONE,
-            EdgeKind::Line | EdgeKind::Closed => e.start == NONE && e.end == NONE,
-        };
-        if !ok {
-            fail!(
-                r,
-                "edge {k}: kind {:?} inconsistent with start {} end {}",
-                e.kind,
-                idx(e.start),
-                idx(e.end)
-            );
+        // A ray starts at its vertex: an edge with an end but no start has no kind.
+        if e.start == NONE && e.end != NONE {
+            fail!(r, "edge {k}: end {} without a start", idx(e.end));
         }
     }
+    if d.vertex_spheres.len() > nv {
+        fail!(r, "{} sphere labels for {nv} vertices", d.vertex_spheres.len());
+    }
+    check_closed_edges(d, r);
     for (k, f) in d.faces.iter().enumerate() {
         if f.balls.iter().any(|&b| b as usize >= n) {
             fail!(
@@ -139,7 +135,7 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
                 }
             }
         }
-        if b.hidden {
+        if b.hidden() {
             if b.hidden_by as usize >= n || b.hidden_by as usize == i {
                 fail!(
                     r,
@@ -153,4 +149,20 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
         }
     }
     !fatal
+}
+
+/// The closed-edge list: strictly ascending, each an edge without vertices.
+fn check_closed_edges(d: &Diagram, r: &mut Report) {
+    for (i, &e) in d.closed_edges.iter().enumerate() {
+        if i > 0 && d.closed_edges[i - 1] >= e {
+            fail!(r, "closed edges not strictly ascending at {e}");
+        }
+        match d.edges.get(e as usize) {
+            None => fail!(r, "closed edge {e} out of range ({} edges)", d.edges.len()),
+            Some(x) if x.start != NONE || x.end != NONE => {
+                fail!(r, "closed edge {e} has a vertex (start {} end {})", idx(x.start), idx(x.end))
+            }
+            _ => {}
+        }
+    }
 }

@@ -137,7 +137,7 @@ impl<'a> Context<'a> {
     fn new(d: &'a Diagram, brute_limit: usize) -> Self {
         let balls = &d.balls;
         let scale = scene_scale(balls);
-        let hidden: Vec<bool> = d.ball_info.iter().map(|b| b.hidden).collect();
+        let hidden: Vec<bool> = d.ball_info.iter().map(|b| b.hidden()).collect();
         let visible: Vec<bool> = hidden.iter().map(|h| !h).collect();
         let rmax = balls
             .iter()

@@ -56,8 +56,8 @@ mod tests {
         for v in 0..200 {
             let mut x = d.vertices[0];
             x.center = [v as f64, 0.0, 0.0];
-            x.sphere = 0;
             d.vertices.push(x);
+            d.vertex_spheres.push(0);
         }
         let msgs = check(&d).unwrap_err();
         assert!(msgs.len() <= MAX_MESSAGES + 1, "{} messages", msgs.len());

@@ -41,7 +41,8 @@ pub(super) fn check_vertexless(ctx: &Context, intruders: &Intruders, r: &mut Rep
         }
     }
     for (k, e) in d.edges.iter().enumerate() {
-        if !matches!(e.kind, EdgeKind::Line | EdgeKind::Closed) {
+        let kind = d.edge_kind(k);
+        if !matches!(kind, EdgeKind::Line | EdgeKind::Closed) {
             continue;
         }
         let g = e.gates.map(|i| &balls[i as usize]);
@@ -49,14 +50,13 @@ pub(super) fn check_vertexless(ctx: &Context, intruders: &Intruders, r: &mut Rep
             continue;
         };
         let form = TriFrame::new(g).map(|f| f.form()).unwrap_or(0.0);
-        if (e.kind == EdgeKind::Closed && form < -CONIC_TOL)
-            || (e.kind == EdgeKind::Line && form > CONIC_TOL)
+        if (kind == EdgeKind::Closed && form < -CONIC_TOL) || (kind == EdgeKind::Line && form > CONIC_TOL)
         {
             fail!(
                 r,
                 "edge {k} {:?} {:?}: the trisector of its gates is {} (form {form:.3e})",
                 e.gates,
-                e.kind,
+                kind,
                 if form > 0.0 {
                     "an ellipse"
                 } else {
@@ -65,7 +65,7 @@ pub(super) fn check_vertexless(ctx: &Context, intruders: &Intruders, r: &mut Rep
             );
         }
         if !samples.iter().any(|s| s.2 == 0.0) {
-            fail!(r, "edge {k} {:?} {:?}: the trisector of its gates does not cross their centre plane (no such edge)", e.gates, e.kind);
+            fail!(r, "edge {k} {:?} {:?}: the trisector of its gates does not cross their centre plane (no such edge)", e.gates, kind);
             continue;
         }
         for (p, t, _) in samples {
@@ -74,7 +74,7 @@ pub(super) fn check_vertexless(ctx: &Context, intruders: &Intruders, r: &mut Rep
                     r,
                     "edge {k} {:?} {:?}: vertex-less, so the whole trisector, but ball {j} is closer at its point {:?} (distance {t:.6e}, by {:.2e})",
                     e.gates,
-                    e.kind,
+                    kind,
                     p,
                     -slack
                 );

@@ -48,7 +48,7 @@ pub(super) fn check_vertices(ctx: &Context, r: &mut Report) -> VertexStats {
                     r,
                     "vertex {k} {:?} sphere {}: not equidistant: ball {b} at distance {dist:.12e}, vertex radius {t:.12e} (error {err:.2e} > tol {tol:.2e})",
                     v.balls,
-                    v.sphere
+                    d.vertex_sphere(k)
                 );
             }
         }
@@ -58,15 +58,15 @@ pub(super) fn check_vertices(ctx: &Context, r: &mut Report) -> VertexStats {
         let mut seen: HashMap<([u32; 4], u32), usize> = HashMap::with_capacity(nv);
         let mut per_quad: HashMap<[u32; 4], u32> = HashMap::with_capacity(nv);
         for (k, v) in d.vertices.iter().enumerate() {
-            if let Some(&other) = seen.get(&(v.balls, v.sphere)) {
+            if let Some(&other) = seen.get(&(v.balls, d.vertex_sphere(k))) {
                 fail!(
                     r,
                     "duplicate vertex: {k} and {other} both have balls {:?} sphere {}",
                     v.balls,
-                    v.sphere
+                    d.vertex_sphere(k)
                 );
             } else {
-                seen.insert((v.balls, v.sphere), k);
+                seen.insert((v.balls, d.vertex_sphere(k)), k);
             }
             *per_quad.entry(v.balls).or_insert(0) += 1;
         }
@@ -99,7 +99,7 @@ pub(super) fn check_vertices(ctx: &Context, r: &mut Report) -> VertexStats {
                         r,
                         "vertex {k} {:?} sphere {}: ball {j} is closer: distance {:.12e} < vertex radius {t:.12e} (by {:.2e}, tol {tol:.2e})",
                         v.balls,
-                        v.sphere,
+                        d.vertex_sphere(k),
                         slack + t,
                         -slack
                     );
@@ -107,12 +107,12 @@ pub(super) fn check_vertices(ctx: &Context, r: &mut Report) -> VertexStats {
                     // Within the tolerance either way: the exact predicate decides whether the
                     // true sphere of these four balls has ball j inside.
                     let four = v.balls.map(|i| &balls[i as usize]);
-                    if crate::predicates::side_of_tangent_sphere(four, v.sphere, b) == Some(std::cmp::Ordering::Greater) {
+                    if crate::predicates::side_of_tangent_sphere(four, d.vertex_sphere(k), b) == Some(std::cmp::Ordering::Greater) {
                         fail!(
                             r,
                             "vertex {k} {:?} sphere {}: ball {j} reaches into the exact sphere (float slack {slack:.2e}, tol {tol:.2e})",
                             v.balls,
-                            v.sphere
+                            d.vertex_sphere(k)
                         );
                     }
                 }
@@ -133,7 +133,7 @@ mod tests {
     use crate::check::check;
     use crate::check::fixtures::{expect_violation, tetra, tetra_with};
     use crate::ball::Ball;
-    use crate::diagram::NONE;
+    use crate::diagram::{BallInfo, NONE};
 
     #[test]
     fn vertex_violations_fire() {
@@ -147,7 +147,7 @@ mod tests {
 
         // A fifth ball close to the vertex.
         let mut d = tetra_with(vec![Ball::new([0.1, 0.0, 0.0], 0.3)], vec![NONE]);
-        d.ball_info[4].bounded = false;
+        d.ball_info[4].flags &= !BallInfo::BOUNDED;
         expect_violation(&d, "ball 4 is closer");
 
         // A fifth ball inside the vertex's sphere by far less than the tolerance: only the
@@ -155,7 +155,7 @@ mod tests {
         let root3 = 3f64.sqrt();
         for (centre, inside) in [(root3 * (1.0 - 1e-12), true), (root3 * (1.0 + 1e-12), false)] {
             let mut d = tetra_with(vec![Ball::new([centre, 0.0, 0.0], 0.5)], vec![NONE]);
-            d.ball_info[4].bounded = false;
+            d.ball_info[4].flags &= !BallInfo::BOUNDED;
             let needle = "reaches into the exact sphere";
             if inside {
                 expect_violation(&d, needle);
@@ -173,12 +173,14 @@ mod tests {
         expect_violation(&d, "out of range");
 
         let mut d = tetra();
-        d.vertices[0].sphere = 2;
+        d.vertex_spheres[0] = 2;
         expect_violation(&d, "sphere index");
 
         let mut d = tetra();
         let v = d.vertices[0];
         d.vertices.push(v);
+        expect_violation(&d, "no sphere label");
+        d.vertex_spheres.push(0);
         expect_violation(&d, "duplicate vertex");
 
         let mut d = tetra();

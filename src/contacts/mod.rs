@@ -195,7 +195,7 @@ fn add_edge(
 }
 
 pub(crate) fn visible(d: &Diagram) -> Vec<bool> {
-    d.ball_info().iter().map(|b| !b.hidden).collect()
+    d.ball_info().iter().map(|b| !b.hidden()).collect()
 }
 
 /// The contact areas (and cone volumes) of every face of `d`.
@@ -362,7 +362,7 @@ pub fn atom_measures(d: &Diagram, set: &ContactSet, o: &ContactOptions) -> Vec<A
         }
     }
     for (m, info) in out.iter_mut().zip(d.ball_info()) {
-        if info.hidden {
+        if info.hidden() {
             *m = AtomMeasure::default();
         }
     }

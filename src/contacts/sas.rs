@@ -69,13 +69,13 @@ pub fn sas_areas(d: &Diagram, probe: f64, points: usize) -> Vec<f64> {
 /// by |x − c| − r.
 pub fn monte_carlo_volume(d: &Diagram, i: usize, probe: f64, samples: usize, seed: u64) -> (f64, f64) {
     let balls = d.balls();
-    if d.ball_info()[i].hidden {
+    if d.ball_info()[i].hidden() {
         return (0.0, 0.0);
     }
     let b = &balls[i];
     let big = b.radius + probe;
     let others: Vec<usize> = (0..balls.len())
-        .filter(|&j| j != i && !d.ball_info()[j].hidden)
+        .filter(|&j| j != i && !d.ball_info()[j].hidden())
         .filter(|&j| dist(balls[j].center, b.center) < big + balls[j].radius + probe)
         .collect();
     let mut rng = SplitMix(seed);

@@ -1,16 +1,17 @@
 //! Read access to a built diagram: the borrowed arrays and the counts.
 //!
-//! Every accessor takes `const evd_diagram *d` and two out-pointers. On success `*data` points
+//! Every array accessor takes `const evd_diagram *d` and two out-pointers. On success `*data` points
 //! to the first element of an array owned by `d` and `*len` is its length; the array is valid
 //! until `evd_diagram_free(d)` and must not be written or freed. An empty array gives
 //! `*data == NULL` and `*len == 0`. On failure (`EVD_ERR_NULL_POINTER` when any argument is NULL)
 //! nothing is written.
 
 use super::build::evd_diagram;
-use super::layout::{c_edges, c_faces, c_vertices};
+use super::edge_geometry::{invalid, require};
+use super::layout::{c_ball_infos, c_edges, c_faces, c_vertices};
 use super::guard::{guard, Failure};
 use super::status::evd_status;
-use super::types::{evd_ball_info, evd_counts, evd_edge, evd_face, evd_vertex};
+use super::types::{edge_kind_code, evd_ball_info, evd_counts, evd_edge, evd_face, evd_vertex};
 
 /// Shared body of the array accessors.
 ///
@@ -76,6 +77,50 @@ pub unsafe extern "C" fn evd_diagram_edges(
     unsafe { borrow_array("evd_diagram_edges", d, data, len, |d| c_edges(d.core.edges())) }
 }
 
+/// The sphere labels of `d`'s vertices, one byte per vertex in vertex order: 0 or 1, which of
+/// the two tangent spheres of its four balls the vertex is (two vertices share their four balls
+/// when both spheres are empty). Borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_vertex_spheres(
+    d: *const evd_diagram,
+    data: *mut *const u8,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_vertex_spheres", d, data, len, |d| d.core.vertex_spheres()) }
+}
+
+/// Writes the kind of edge `edge` of `d` (one of `EVD_EDGE_*`) into `*out_kind`: what its ends
+/// say, and for an edge without vertices whether it is a line or a closed conic.
+///
+/// Ownership: `d` is borrowed; `out_kind` is caller-owned, written only on success. An edge
+/// index out of range gives `EVD_ERR_INVALID_ARGUMENT`.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `out_kind` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_edge_kind(
+    d: *const evd_diagram,
+    edge: u32,
+    out_kind: *mut u32,
+) -> evd_status {
+    const F: &str = "evd_diagram_edge_kind";
+    guard(|| {
+        require(F, &[(d.is_null(), "d"), (out_kind.is_null(), "out_kind")])?;
+        // SAFETY: non-NULL and, by the contract, a live diagram.
+        let core = unsafe { &(*d).core };
+        let count = core.edges().len();
+        if edge as usize >= count {
+            return Err(invalid(F, format!("edge {edge} is out of range ({count} edges)")));
+        }
+        // SAFETY: non-NULL and, by the contract, writable.
+        unsafe { out_kind.write(edge_kind_code(core.edge_kind(edge as usize))) };
+        Ok(())
+    })
+}
+
 /// The faces of `d` (`evd_counts.faces` of them), borrowed from `d` until it is freed.
 ///
 /// # Safety
@@ -114,7 +159,7 @@ pub unsafe extern "C" fn evd_diagram_balls(
     data: *mut *const evd_ball_info,
     len: *mut usize,
 ) -> evd_status {
-    unsafe { borrow_array("evd_diagram_balls", d, data, len, |d| &d.balls) }
+    unsafe { borrow_array("evd_diagram_balls", d, data, len, |d| c_ball_infos(d.core.ball_info())) }
 }
 
 /// The flat ball-face list of `d`: face indices; ball `b` owns entries

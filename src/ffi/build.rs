@@ -4,8 +4,9 @@ use std::mem::size_of;
 use std::os::raw::{c_int, c_void};
 
 use super::guard::{guard, guard_value, Failure};
+use super::layout::core_balls;
 use super::status::evd_status;
-use super::types::{evd_ball, evd_ball_info, evd_counts, evd_options, evd_progress};
+use super::types::{evd_ball, evd_counts, evd_options, evd_progress};
 use crate::{Ball, Diagram, Flow, Options, Progress};
 
 /// A built diagram, opaque to C. Created by `evd_build`, owned by the caller from then on, and
@@ -13,11 +14,9 @@ use crate::{Ball, Diagram, Flow, Options, Progress};
 /// `evd_diagram_*` accessors live inside it and are valid until it is freed. It is never
 /// modified after `evd_build`, so several threads may read one diagram at the same time.
 pub struct evd_diagram {
-    /// The per-ball records in their C form (flags instead of two booleans).
-    pub(crate) balls: Vec<evd_ball_info>,
     pub(crate) counts: evd_counts,
-    /// The core diagram: its vertex, edge, face and list arrays are lent to C as they are
-    /// (`layout.rs`), and the geometry is computed from it on demand (`evd_diagram_edge_*`).
+    /// The core diagram: its arrays are lent to C as they are (`layout.rs`), and the geometry
+    /// is computed from it on demand (`evd_diagram_edge_*`).
     pub(crate) core: Diagram,
 }
 
@@ -47,7 +46,6 @@ impl evd_diagram {
             components: d.components() as usize,
         };
         Ok(evd_diagram {
-            balls: try_map(d.ball_info(), "ball infos", |b| evd_ball_info::from(b))?,
             counts,
             core: d,
         })
@@ -152,11 +150,9 @@ pub unsafe extern "C" fn evd_build(
             // contract `balls` points to n readable, aligned balls.
             unsafe { std::slice::from_raw_parts(balls, n) }
         };
-        let core_balls: Vec<Ball> = try_map(input, "balls", |b| Ball::from(b))?;
         // SAFETY: `callback` is the caller's, who vouches for it by the contract above.
-        let diagram = unsafe { build_reporting(&core_balls, &options, callback) }
+        let diagram = unsafe { build_reporting(core_balls(input), &options, callback) }
             .map_err(|e| build_failure(&e))?;
-        drop(core_balls);
         let boxed = Box::new(evd_diagram::from_core(diagram)?);
         // SAFETY: as above.
         unsafe { out.write(Box::into_raw(boxed)) };

@@ -68,14 +68,14 @@ fn beziers_arcs_and_polylines_match_the_core() {
             max_edge_length: 0.5,
             bound: bound(),
         };
-        for (e, edge) in core.edges().iter().enumerate() {
+        for e in 0..core.edges().len() {
             let mut out = [evd_bezier {
                 p: [[f64::NAN; 3]; 3],
                 w1: f64::NAN,
             }; 2];
             let mut count = usize::MAX;
             let s = unsafe { evd_diagram_edge_bezier(d, e as u32, out.as_mut_ptr(), &mut count) };
-            if edge.kind == EdgeKind::Segment {
+            if core.edge_kind(e) == EdgeKind::Segment {
                 assert_eq!(s, EVD_OK);
                 let want = core.edge_bezier(e).unwrap();
                 assert_eq!(count, want.len());

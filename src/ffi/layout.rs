@@ -1,15 +1,17 @@
 //! The core's output arrays seen as the C API's, without copies.
 //!
-//! `Vertex`, `Edge` and `Face` are `#[repr(C)]` with the fields of `evd_vertex`, `evd_edge` and
-//! `evd_face` in the same order and of the same types, an `EdgeKind` being a `u32` whose values
-//! are the `EVD_EDGE_*` codes. So the accessors lend C the core diagram's own arrays: a
-//! diagram held from C costs what the core's does, where copies doubled it. The assertions
-//! below fail the build if a layout drifts, and they are what makes the casts sound.
+//! `Vertex`, `Edge`, `Face` and `BallInfo` are `#[repr(C)]` with the fields of `evd_vertex`,
+//! `evd_edge`, `evd_face` and `evd_ball_info` in the same order and of the same types (a ball's
+//! flags with the same bits), and `Ball` with those of `evd_ball` (its centre an array of the
+//! three coordinates). So the accessors lend C the core diagram's own arrays, and `evd_build`
+//! reads the caller's balls where they are: a diagram held from C costs what the core's does,
+//! where copies doubled it. The assertions below fail the build if a layout drifts, and they
+//! are what makes the casts sound.
 
 use std::mem::{align_of, offset_of, size_of};
 
-use super::types::{evd_edge, evd_face, evd_vertex, EVD_EDGE_CLOSED, EVD_EDGE_LINE, EVD_EDGE_RAY, EVD_EDGE_SEGMENT};
-use crate::{Edge, EdgeKind, Face, Vertex};
+use super::types::{evd_ball, evd_ball_info, evd_edge, evd_face, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN};
+use crate::{Ball, BallInfo, Edge, Face, Vertex};
 
 /// Same size, alignment and field offsets.
 macro_rules! assert_same_layout {
@@ -22,26 +24,53 @@ macro_rules! assert_same_layout {
     };
 }
 
-assert_same_layout!(Vertex, evd_vertex, balls, sphere, center, radius);
-assert_same_layout!(Edge, evd_edge, gates, start, end, kind);
+assert_same_layout!(Vertex, evd_vertex, balls, center, radius);
+assert_same_layout!(Edge, evd_edge, gates, start, end);
 assert_same_layout!(Face, evd_face, balls, edges_offset, edges_count);
+assert_same_layout!(BallInfo, evd_ball_info, flags, hidden_by, faces_offset, faces_count);
+const _: () = assert!(BallInfo::HIDDEN == EVD_BALL_HIDDEN && BallInfo::BOUNDED == EVD_BALL_BOUNDED);
 const _: () = {
-    assert!(size_of::<EdgeKind>() == size_of::<u32>());
-    assert!(EdgeKind::Segment as u32 == EVD_EDGE_SEGMENT);
-    assert!(EdgeKind::Ray as u32 == EVD_EDGE_RAY);
-    assert!(EdgeKind::Line as u32 == EVD_EDGE_LINE);
-    assert!(EdgeKind::Closed as u32 == EVD_EDGE_CLOSED);
+    assert!(size_of::<Ball>() == size_of::<evd_ball>());
+    assert!(align_of::<Ball>() == align_of::<evd_ball>());
+    assert!(offset_of!(Ball, center) == offset_of!(evd_ball, x));
+    assert!(offset_of!(evd_ball, y) == offset_of!(evd_ball, x) + size_of::<f64>());
+    assert!(offset_of!(evd_ball, z) == offset_of!(evd_ball, x) + 2 * size_of::<f64>());
+    assert!(offset_of!(Ball, radius) == offset_of!(evd_ball, r));
 };
 
-/// Never called: it compiles only while the fields have the same types (an edge's kind aside,
-/// a `u32`-sized enum checked above).
+/// Never called: it compiles only while the fields have the same types.
 #[allow(dead_code)]
-fn same_field_types(v: Vertex, e: Edge, f: Face) -> (evd_vertex, evd_edge, evd_face) {
+fn same_field_types(
+    v: Vertex,
+    e: Edge,
+    f: Face,
+    i: BallInfo,
+    b: Ball,
+) -> (evd_vertex, evd_edge, evd_face, evd_ball_info, evd_ball) {
+    let [x, y, z]: [f64; 3] = b.center;
     (
-        evd_vertex { balls: v.balls, sphere: v.sphere, center: v.center, radius: v.radius },
-        evd_edge { gates: e.gates, start: e.start, end: e.end, kind: e.kind as u32 },
+        evd_vertex { balls: v.balls, center: v.center, radius: v.radius },
+        evd_edge { gates: e.gates, start: e.start, end: e.end },
         evd_face { balls: f.balls, edges_offset: f.edges_offset, edges_count: f.edges_count },
+        evd_ball_info {
+            flags: i.flags,
+            hidden_by: i.hidden_by,
+            faces_offset: i.faces_offset,
+            faces_count: i.faces_count,
+        },
+        evd_ball { x, y, z, r: b.radius },
     )
+}
+
+pub(crate) fn c_ball_infos(b: &[BallInfo]) -> &[evd_ball_info] {
+    // SAFETY: same layout and field types (above).
+    unsafe { std::slice::from_raw_parts(b.as_ptr().cast(), b.len()) }
+}
+
+/// The caller's balls seen as the core's, in place.
+pub(crate) fn core_balls(b: &[evd_ball]) -> &[Ball] {
+    // SAFETY: same layout and field types (above); the borrow keeps the lifetime.
+    unsafe { std::slice::from_raw_parts(b.as_ptr().cast(), b.len()) }
 }
 
 pub(crate) fn c_vertices(v: &[Vertex]) -> &[evd_vertex] {
@@ -50,7 +79,7 @@ pub(crate) fn c_vertices(v: &[Vertex]) -> &[evd_vertex] {
 }
 
 pub(crate) fn c_edges(e: &[Edge]) -> &[evd_edge] {
-    // SAFETY: same layout; every `kind` holds one of the four discriminants, a valid u32.
+    // SAFETY: same layout and field types (above).
     unsafe { std::slice::from_raw_parts(e.as_ptr().cast(), e.len()) }
 }
 

@@ -165,36 +165,34 @@ fn accessors_reject_null() {
 }
 
 /// A small hand-made diagram (not a geometric one) that exercises the accessors without the
-/// tracer: two vertices, one segment, one ray, two faces, a hidden ball. The core diagram is
+/// tracer: two vertices (twins, spheres 0 and 1), one segment, one ray, one closed edge, two
+/// faces, a hidden ball. The core diagram is
 /// assembled field by field and handed to `from_core`, as `evd_build` does with a traced one.
 fn fixture() -> *mut evd_diagram {
-    use crate::{BallInfo, Edge, EdgeKind, Face, Vertex};
-    let v = |sphere| Vertex { balls: [0, 1, 2, 3], sphere, center: [1.0, 2.0, 3.0], radius: 0.5 };
-    let info = |hidden, hidden_by, faces_offset, faces_count| BallInfo {
-        hidden,
-        hidden_by,
-        bounded: false,
-        faces_offset,
-        faces_count,
-    };
+    use crate::{BallInfo, Edge, Face, Vertex};
+    let v = Vertex { balls: [0, 1, 2, 3], center: [1.0, 2.0, 3.0], radius: 0.5 };
+    let info = |hidden_by, faces_offset, faces_count| BallInfo::new(hidden_by, false, faces_offset, faces_count);
     let core = crate::Diagram {
         balls: (0..5).map(|k| crate::Ball::new([k as f64, 0.0, 0.0], 0.5)).collect(),
-        vertices: vec![v(0), v(1)],
+        vertices: vec![v, v],
+        vertex_spheres: vec![0, 1],
         edges: vec![
-            Edge { gates: [0, 1, 2], start: 0, end: 1, kind: EdgeKind::Segment },
-            Edge { gates: [0, 1, 3], start: 1, end: EVD_NONE, kind: EdgeKind::Ray },
+            Edge { gates: [0, 1, 2], start: 0, end: 1 },
+            Edge { gates: [0, 1, 3], start: 1, end: EVD_NONE },
+            Edge { gates: [0, 2, 3], start: EVD_NONE, end: EVD_NONE },
         ],
+        closed_edges: vec![2],
         faces: vec![
             Face { balls: [0, 1], edges_offset: 0, edges_count: 2 },
             Face { balls: [1, 2], edges_offset: 2, edges_count: 1 },
         ],
         face_edge_list: vec![0, 1, 0],
         ball_info: vec![
-            info(false, EVD_NONE, 0, 1),
-            info(false, EVD_NONE, 1, 2),
-            info(false, EVD_NONE, 3, 1),
-            info(false, EVD_NONE, 4, 0),
-            info(true, 0, 4, 0),
+            info(EVD_NONE, 0, 1),
+            info(EVD_NONE, 1, 2),
+            info(EVD_NONE, 3, 1),
+            info(EVD_NONE, 4, 0),
+            info(0, 4, 0),
         ],
         ball_face_list: vec![0, 0, 1, 1],
         components: 1,
@@ -224,19 +222,22 @@ fn accessors_lend_the_core_model() {
         let vs = array(d, evd_diagram_vertices);
         assert_eq!(vs.len(), 2);
         assert_eq!(
-            (vs[1].balls, vs[1].sphere, vs[1].center, vs[1].radius),
-            ([0, 1, 2, 3], 1, [1.0, 2.0, 3.0], 0.5)
+            (vs[1].balls, vs[1].center, vs[1].radius),
+            ([0, 1, 2, 3], [1.0, 2.0, 3.0], 0.5)
         );
+        assert_eq!(array(d, evd_diagram_vertex_spheres), vec![0, 1]);
         let es = array(d, evd_diagram_edges);
-        assert_eq!(
-            es[1],
-            evd_edge {
-                gates: [0, 1, 3],
-                start: 1,
-                end: EVD_NONE,
-                kind: EVD_EDGE_RAY
-            }
-        );
+        assert_eq!(es[1], evd_edge { gates: [0, 1, 3], start: 1, end: EVD_NONE });
+        let kind = |e| {
+            let mut k = u32::MAX;
+            (evd_diagram_edge_kind(d, e, &mut k), k)
+        };
+        assert_eq!(kind(0), (EVD_OK, EVD_EDGE_SEGMENT));
+        assert_eq!(kind(1), (EVD_OK, EVD_EDGE_RAY));
+        assert_eq!(kind(2), (EVD_OK, EVD_EDGE_CLOSED));
+        assert_eq!(kind(3), (EVD_ERR_INVALID_ARGUMENT, u32::MAX), "out of range, nothing written");
+        assert_eq!(evd_diagram_edge_kind(d, 0, std::ptr::null_mut()), EVD_ERR_NULL_POINTER);
+        assert_eq!(evd_diagram_edge_kind(std::ptr::null(), 0, &mut 0), EVD_ERR_NULL_POINTER);
         let fs = array(d, evd_diagram_faces);
         assert_eq!(
             fs[1],
@@ -267,7 +268,7 @@ fn accessors_lend_the_core_model() {
                 balls: 5,
                 hidden: 1,
                 vertices: 2,
-                edges: 2,
+                edges: 3,
                 faces: 2,
                 components: 1
             }
@@ -297,12 +298,15 @@ unsafe fn check_consistent(d: *const evd_diagram, n: usize) -> evd_counts {
     assert_eq!(bs.len(), n);
     for v in &vs {
         assert!(v.balls.windows(2).all(|w| w[0] < w[1]) && (v.balls[3] as usize) < n);
-        assert!(v.sphere <= 1);
     }
-    for e in &es {
+    let spheres = unsafe { array(d, evd_diagram_vertex_spheres) };
+    assert!(spheres.len() == vs.len() && spheres.iter().all(|&s| s <= 1));
+    for (k, e) in es.iter().enumerate() {
         assert!(e.gates.windows(2).all(|w| w[0] < w[1]) && (e.gates[2] as usize) < n);
         let ok = |i: u32| (i as usize) < vs.len();
-        match e.kind {
+        let mut kind = u32::MAX;
+        assert_eq!(unsafe { evd_diagram_edge_kind(d, k as u32, &mut kind) }, EVD_OK);
+        match kind {
             EVD_EDGE_SEGMENT => assert!(ok(e.start) && ok(e.end)),
             EVD_EDGE_RAY => assert!(ok(e.start) && e.end == EVD_NONE),
             EVD_EDGE_LINE | EVD_EDGE_CLOSED => assert!(e.start == EVD_NONE && e.end == EVD_NONE),

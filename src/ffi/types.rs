@@ -5,17 +5,19 @@
 
 use std::os::raw::{c_int, c_void};
 
-use crate::{Ball, BallInfo, Edge, EdgeKind, Face, Options, Progress, Stage, Vertex};
+use crate::{Ball, EdgeKind, Options, Progress, Stage};
 
 /// An absent index (an edge end at infinity, a ball that is not hidden).
 pub const EVD_NONE: u32 = 0xFFFF_FFFFu32;
-/// `evd_edge.kind`: from `start` to `end`, both vertices.
+/// Edge kind (`evd_diagram_edge_kind`): from `start` to `end`, both vertices.
 pub const EVD_EDGE_SEGMENT: u32 = 0;
-/// `evd_edge.kind`: from `start` to infinity; `end == EVD_NONE`.
+/// Edge kind (`evd_diagram_edge_kind`): from `start` to infinity; `end == EVD_NONE`.
 pub const EVD_EDGE_RAY: u32 = 1;
-/// `evd_edge.kind`: no vertex, unbounded at both ends; `start == end == EVD_NONE`.
+/// Edge kind (`evd_diagram_edge_kind`): no vertex, unbounded at both ends;
+/// `start == end == EVD_NONE`.
 pub const EVD_EDGE_LINE: u32 = 2;
-/// `evd_edge.kind`: no vertex, a closed conic (circle or ellipse); `start == end == EVD_NONE`.
+/// Edge kind (`evd_diagram_edge_kind`): no vertex, a closed conic (circle or ellipse);
+/// `start == end == EVD_NONE`.
 pub const EVD_EDGE_CLOSED: u32 = 3;
 /// `evd_ball_info.flags` bit: the ball lies inside another ball; its region is empty.
 pub const EVD_BALL_HIDDEN: u32 = 1u32;
@@ -89,14 +91,13 @@ pub struct evd_options {
 }
 
 /// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
-/// Owned by the `evd_diagram` it was read from.
+/// Owned by the `evd_diagram` it was read from. Two vertices can share their four balls (the
+/// balls' two tangent spheres); `evd_diagram_vertex_spheres` tells which sphere each is.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct evd_vertex {
     /// The four balls, ascending input indices.
     pub balls: [u32; 4],
-    /// 0 or 1: which of the two tangent spheres of these four balls this is.
-    pub sphere: u32,
     /// Centre of the tangent sphere.
     pub center: [f64; 3],
     /// Signed radius of the tangent sphere (distance from `center` to each of the four balls);
@@ -105,7 +106,9 @@ pub struct evd_vertex {
 }
 
 /// A Voronoi edge: points equidistant from three gate balls.
-/// Owned by the `evd_diagram` it was read from.
+/// Owned by the `evd_diagram` it was read from. Its kind follows from its ends: both vertices,
+/// `EVD_EDGE_SEGMENT`; `end` alone `EVD_NONE`, `EVD_EDGE_RAY`; both `EVD_NONE`, an edge without
+/// vertices, `EVD_EDGE_LINE` or `EVD_EDGE_CLOSED`, which `evd_diagram_edge_kind` tells apart.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct evd_edge {
@@ -115,8 +118,6 @@ pub struct evd_edge {
     pub start: u32,
     /// End vertex index, or `EVD_NONE` (kinds `EVD_EDGE_RAY`, `EVD_EDGE_LINE`, `EVD_EDGE_CLOSED`).
     pub end: u32,
-    /// One of `EVD_EDGE_*`.
-    pub kind: u32,
 }
 
 /// A Voronoi face: the part of the bisector sheet of two balls closer to them than to any other.
@@ -220,17 +221,6 @@ impl From<&Progress> for evd_progress {
     }
 }
 
-impl From<&Vertex> for evd_vertex {
-    fn from(v: &Vertex) -> evd_vertex {
-        evd_vertex {
-            balls: v.balls,
-            sphere: u32::from(v.sphere),
-            center: v.center,
-            radius: v.radius,
-        }
-    }
-}
-
 /// The C code of an edge kind.
 pub(crate) fn edge_kind_code(kind: EdgeKind) -> u32 {
     match kind {
@@ -238,45 +228,6 @@ pub(crate) fn edge_kind_code(kind: EdgeKind) -> u32 {
         EdgeKind::Ray => EVD_EDGE_RAY,
         EdgeKind::Line => EVD_EDGE_LINE,
         EdgeKind::Closed => EVD_EDGE_CLOSED,
-    }
-}
-
-impl From<&Edge> for evd_edge {
-    fn from(e: &Edge) -> evd_edge {
-        evd_edge {
-            gates: e.gates,
-            start: e.start,
-            end: e.end,
-            kind: edge_kind_code(e.kind),
-        }
-    }
-}
-
-impl From<&Face> for evd_face {
-    fn from(f: &Face) -> evd_face {
-        evd_face {
-            balls: f.balls,
-            edges_offset: f.edges_offset,
-            edges_count: f.edges_count,
-        }
-    }
-}
-
-impl From<&BallInfo> for evd_ball_info {
-    fn from(b: &BallInfo) -> evd_ball_info {
-        let mut flags = 0;
-        if b.hidden {
-            flags |= EVD_BALL_HIDDEN;
-        }
-        if b.bounded {
-            flags |= EVD_BALL_BOUNDED;
-        }
-        evd_ball_info {
-            flags,
-            hidden_by: b.hidden_by,
-            faces_offset: b.faces_offset,
-            faces_count: b.faces_count,
-        }
     }
 }
 
@@ -293,10 +244,9 @@ mod tests {
         assert_eq!(offset_of!(evd_options, user_data), 8 + size_of::<usize>());
         assert_eq!(size_of::<evd_progress>(), 8 + 3 * size_of::<usize>() + 8);
         assert_eq!(offset_of!(evd_progress, fraction), 8 + 3 * size_of::<usize>());
-        assert_eq!(offset_of!(evd_vertex, sphere), 16);
-        assert_eq!(offset_of!(evd_vertex, center), 24);
-        assert_eq!(size_of::<evd_vertex>(), 56);
-        assert_eq!(size_of::<evd_edge>(), 24);
+        assert_eq!(offset_of!(evd_vertex, center), 16);
+        assert_eq!(size_of::<evd_vertex>(), 48);
+        assert_eq!(size_of::<evd_edge>(), 20);
         assert_eq!(align_of::<evd_edge>(), 4);
         assert_eq!(size_of::<evd_face>(), 16);
         assert_eq!(size_of::<evd_ball_info>(), 16);
@@ -328,80 +278,17 @@ mod tests {
     }
 
     #[test]
-    fn conversions_copy_every_field() {
-        let v = Vertex {
-            balls: [0, 1, 2, 3],
-            sphere: 1,
-            center: [1.0, 2.0, 3.0],
-            radius: -0.5,
-        };
-        let cv = evd_vertex::from(&v);
-        assert_eq!(
-            (cv.balls, cv.sphere, cv.center, cv.radius),
-            (v.balls, 1, v.center, v.radius)
-        );
-        let e = Edge {
-            gates: [1, 2, 5],
-            start: 3,
-            end: crate::NONE,
-            kind: EdgeKind::Ray,
-        };
-        assert_eq!(
-            evd_edge::from(&e),
-            evd_edge {
-                gates: [1, 2, 5],
-                start: 3,
-                end: EVD_NONE,
-                kind: EVD_EDGE_RAY
-            }
-        );
-        let f = Face {
-            balls: [2, 7],
-            edges_offset: 10,
-            edges_count: 4,
-        };
-        assert_eq!(
-            evd_face::from(&f),
-            evd_face {
-                balls: [2, 7],
-                edges_offset: 10,
-                edges_count: 4
-            }
-        );
-        let b = BallInfo {
-            hidden: true,
-            hidden_by: 4,
-            bounded: true,
-            faces_offset: 0,
-            faces_count: 0,
-        };
-        assert_eq!(
-            evd_ball_info::from(&b).flags,
-            EVD_BALL_HIDDEN | EVD_BALL_BOUNDED
-        );
-        let b = BallInfo {
-            hidden: false,
-            hidden_by: crate::NONE,
-            bounded: false,
-            faces_offset: 3,
-            faces_count: 9,
-        };
-        assert_eq!(
-            evd_ball_info::from(&b),
-            evd_ball_info {
-                flags: 0,
-                hidden_by: EVD_NONE,
-                faces_offset: 3,
-                faces_count: 9
-            }
-        );
-        let ball = Ball::from(&evd_ball {
-            x: 1.0,
-            y: 2.0,
-            z: 3.0,
-            r: 4.0,
-        });
-        assert_eq!(ball, Ball::new([1.0, 2.0, 3.0], 4.0));
+    fn core_records_read_as_c() {
+        use crate::ffi::layout::{c_ball_infos, core_balls};
+        use crate::BallInfo;
+        let infos = [BallInfo::new(4, true, 0, 0), BallInfo::new(crate::NONE, false, 3, 9)];
+        let c = c_ball_infos(&infos);
+        assert_eq!(c[0].flags, EVD_BALL_HIDDEN | EVD_BALL_BOUNDED);
+        assert_eq!(c[1], evd_ball_info { flags: 0, hidden_by: EVD_NONE, faces_offset: 3, faces_count: 9 });
+        assert!(infos[0].hidden() && infos[0].bounded() && !infos[1].hidden() && !infos[1].bounded());
+        let input = [evd_ball { x: 1.0, y: 2.0, z: 3.0, r: 4.0 }];
+        assert_eq!(core_balls(&input), [Ball::new([1.0, 2.0, 3.0], 4.0)]);
+        assert_eq!(Ball::from(&input[0]), Ball::new([1.0, 2.0, 3.0], 4.0));
     }
 
     #[test]

@@ -87,7 +87,7 @@ impl EdgeCurve {
             conic,
             gates,
             gate_ids: edge.gates,
-            edge_kind: edge.kind,
+            edge_kind: d.edge_kind(e),
             from: 0.0,
             to: 0.0,
             open_from: false,
@@ -95,7 +95,7 @@ impl EdgeCurve {
             start_point: start.map(|v| DVec3::from_array(v.center)),
             end_point: end.map(|v| DVec3::from_array(v.center)),
         };
-        match edge.kind {
+        match curve.edge_kind {
             EdgeKind::Segment => curve.set_segment(d, &start?, &end?)?,
             EdgeKind::Ray => curve.set_ray(d, &start?)?,
             EdgeKind::Line => curve.set_whole_open()?,

@@ -58,7 +58,7 @@ pub fn face_boundary(
     for &e in d.face_edges(f) {
         let edge = &d.edges()[e as usize];
         let mut points: Vec<Point2> = sample(e as usize).iter().map(|&p| sheet.project(p)).collect();
-        if edge.kind == EdgeKind::Closed {
+        if d.edge_kind(e as usize) == EdgeKind::Closed {
             if points.len() > 1 && points.first() == points.last() {
                 points.pop();
             }

@@ -168,7 +168,7 @@ fn closed_boundary(
         }
         return (polylines, true);
     }
-    let both_bounded = pair.iter().all(|&i| d.ball_info()[i as usize].bounded);
+    let both_bounded = pair.iter().all(|&i| d.ball_info()[i as usize].bounded());
     let unbounded = match &rim {
         Some(_) if edgeless => true,
         Some(rim) => !both_bounded && rim.mostly_inside(&margin),

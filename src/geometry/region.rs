@@ -104,10 +104,10 @@ impl RegionSum {
         let info = &d.ball_info()[b];
         RegionSum {
             ball: b as u32,
-            hidden: info.hidden,
-            bounded: info.bounded,
+            hidden: info.hidden(),
+            bounded: info.bounded(),
             has_faces: info.faces_count > 0,
-            apex: if info.bounded { d.balls()[b].center } else { res.bound.center },
+            apex: if info.bounded() { d.balls()[b].center } else { res.bound.center },
             bound_radius: res.bound.radius,
             area: 0.0,
             six_volume: 0.0,

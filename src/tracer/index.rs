@@ -35,25 +35,32 @@ impl VertexIndex {
     /// An index that holds `vertices` vertices without growing.
     pub fn with_capacity(vertices: usize) -> VertexIndex {
         let mut index = VertexIndex::default();
-        index.resize(slots_for(vertices), &[]);
+        index.resize(slots_for(vertices), &[], &[]);
         index
     }
 
     /// The id of the vertex with these balls and label, or else records `new_id` for it (the
     /// caller then pushes that vertex, so that `vertices[new_id]` has this key).
-    pub fn find_or_insert(&mut self, balls: [u32; 4], label: u32, vertices: &[Vertex], new_id: u32) -> Option<u32> {
+    pub fn find_or_insert(
+        &mut self,
+        balls: [u32; 4],
+        label: u32,
+        vertices: &[Vertex],
+        spheres: &[u8],
+        new_id: u32,
+    ) -> Option<u32> {
         // Grow before probing, so the slot found is the one the new id goes to. Linear probing
         // stays short up to a load of 3/4.
         if 4 * (self.len + 1) > 3 * self.slots.len() {
-            self.resize((2 * self.slots.len()).max(MIN_SLOTS), vertices);
+            self.resize((2 * self.slots.len()).max(MIN_SLOTS), vertices, spheres);
         }
-        match self.probe(balls, label, vertices) {
+        match self.probe(balls, label, vertices, spheres) {
             Ok(id) => Some(id),
             // Ids are the vertices' numbers, below the count the table grows with; a larger
             // one would spill into the tag, so the table grows for it (never, as called).
             Err(_) if new_id >= self.id_mask() => {
-                self.resize(2 * self.slots.len(), vertices);
-                self.find_or_insert(balls, label, vertices, new_id)
+                self.resize(2 * self.slots.len(), vertices, spheres);
+                self.find_or_insert(balls, label, vertices, spheres, new_id)
             }
             Err((i, tag)) => {
                 self.slots[i] = new_id | tag;
@@ -64,17 +71,17 @@ impl VertexIndex {
     }
 
     /// The id of the vertex with these balls and label, if there is one.
-    pub fn find(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Option<u32> {
+    pub fn find(&self, balls: [u32; 4], label: u32, vertices: &[Vertex], spheres: &[u8]) -> Option<u32> {
         if self.slots.is_empty() {
             return None;
         }
-        self.probe(balls, label, vertices).ok()
+        self.probe(balls, label, vertices, spheres).ok()
     }
 
     /// Linear probing for the key: the id found, or the empty slot where the probe ended with
     /// the key's tag (in place above the id bits). The table must not be empty.
     #[inline]
-    fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex]) -> Result<u32, (usize, u32)> {
+    fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex], spheres: &[u8]) -> Result<u32, (usize, u32)> {
         let h = hash(balls, label);
         let mask = self.id_mask();
         let (mut i, tag) = (slot_of(h, self.slots.len()), tag_of(h, self.id_bits));
@@ -83,8 +90,7 @@ impl VertexIndex {
                 EMPTY => return Err((i, tag)),
                 slot if slot & !mask == tag => {
                     let id = slot & mask;
-                    let v = &vertices[id as usize];
-                    if v.balls == balls && v.sphere == label {
+                    if vertices[id as usize].balls == balls && u32::from(spheres[id as usize]) == label {
                         return Ok(id);
                     }
                 }
@@ -102,13 +108,12 @@ impl VertexIndex {
 
     /// Moves the entries to a table of `size` slots (the old one is freed first: its ids are
     /// all that is needed, and the keys are in `vertices`).
-    fn resize(&mut self, size: usize, vertices: &[Vertex]) {
+    fn resize(&mut self, size: usize, vertices: &[Vertex], spheres: &[u8]) {
         let old_mask = self.id_mask();
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
         self.id_bits = id_bits_for(size);
         for id in old.into_iter().filter(|&slot| slot != EMPTY).map(|slot| slot & old_mask) {
-            let v = &vertices[id as usize];
-            let h = hash(v.balls, v.sphere);
+            let h = hash(vertices[id as usize].balls, u32::from(spheres[id as usize]));
             let mut i = slot_of(h, size);
             while self.slots[i] != EMPTY {
                 i = next(i, size);
@@ -169,27 +174,28 @@ fn tag_of(h: usize, id_bits: u32) -> u32 {
 mod tests {
     use super::*;
 
-    fn vertex(balls: [u32; 4], sphere: u32) -> Vertex {
-        Vertex { balls, sphere, center: [0.0; 3], radius: 0.0 }
+    fn vertex(balls: [u32; 4]) -> Vertex {
+        Vertex { balls, center: [0.0; 3], radius: 0.0 }
     }
 
     #[test]
     fn finds_what_it_inserted_and_only_that() {
         let mut index = VertexIndex::default();
-        let mut vertices = Vec::new();
+        let (mut vertices, mut spheres) = (Vec::new(), Vec::new());
         for k in 0..5000u32 {
             let key = [k / 7, k / 7 + 1, k % 7 + 1000, 5000 + k / 2];
             let label = k % 2;
-            assert_eq!(index.find_or_insert(key, label, &vertices, k), None);
-            vertices.push(vertex(key, label));
+            assert_eq!(index.find_or_insert(key, label, &vertices, &spheres, k), None);
+            vertices.push(vertex(key));
+            spheres.push(label as u8);
         }
-        for (k, v) in vertices.iter().enumerate() {
-            assert_eq!(index.find_or_insert(v.balls, v.sphere, &vertices, NEW), Some(k as u32));
+        for (k, (v, &s)) in vertices.iter().zip(&spheres).enumerate() {
+            assert_eq!(index.find_or_insert(v.balls, u32::from(s), &vertices, &spheres, NEW), Some(k as u32));
         }
         assert_eq!(index.len, vertices.len());
-        for (k, v) in vertices.iter().enumerate() {
-            assert_eq!(index.find(v.balls, v.sphere, &vertices), Some(k as u32));
-            assert_eq!(index.find(v.balls, v.sphere + 2, &vertices), None);
+        for (k, (v, &s)) in vertices.iter().zip(&spheres).enumerate() {
+            assert_eq!(index.find(v.balls, u32::from(s), &vertices, &spheres), Some(k as u32));
+            assert_eq!(index.find(v.balls, u32::from(s) + 2, &vertices, &spheres), None);
         }
     }
 
@@ -203,12 +209,14 @@ mod tests {
         assert_eq!(tag_of(usize::MAX, 32), 0);
         // An id too large for the table's id bits makes it grow instead.
         let mut index = VertexIndex::with_capacity(10);
-        let mut vertices: Vec<Vertex> = (0..200u32).map(|k| vertex([k, k + 1, k + 2, k + 3], 0)).collect();
+        let mut vertices: Vec<Vertex> = (0..200u32).map(|k| vertex([k, k + 1, k + 2, k + 3])).collect();
+        let mut spheres = vec![0u8; 200];
         let key = [7, 8, 9, 1000];
-        assert_eq!(index.find_or_insert(key, 1, &vertices, 200), None);
-        vertices.push(vertex(key, 1));
+        assert_eq!(index.find_or_insert(key, 1, &vertices, &spheres, 200), None);
+        vertices.push(vertex(key));
+        spheres.push(1);
         assert!(index.slots.len() > 200);
-        assert_eq!(index.find(key, 1, &vertices), Some(200));
+        assert_eq!(index.find(key, 1, &vertices, &spheres), Some(200));
     }
 
     const NEW: u32 = 999_999;

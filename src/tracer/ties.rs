@@ -34,9 +34,10 @@ impl Tracer<'_, '_> {
     /// another vertex, and this one would make the graph inconsistent.
     pub(super) fn note_ties(&mut self, id: u32, near: &[u32]) -> Result<(), Error> {
         let v = self.traced.vertices[id as usize];
+        let sphere = u32::from(self.traced.spheres[id as usize]);
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        let Some(side) = predicates::sides_of_tangent_sphere(own, v.sphere) else { return Ok(()) };
+        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(()) };
         let mut tied = Vec::new();
         for &x in near {
             let ball = self.scene.ball(x);
@@ -49,7 +50,7 @@ impl Tracer<'_, '_> {
                 }
                 _ => continue,
             }
-            if predicates::perturbed_side_of_tangent_sphere(own, v.sphere, &ball) != Some(Ordering::Less) {
+            if predicates::perturbed_side_of_tangent_sphere(own, sphere, &ball) != Some(Ordering::Less) {
                 return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
             }
             tied.push(x);
@@ -191,6 +192,7 @@ impl Tracer<'_, '_> {
         }
         let Some(tied) = self.ties.get(&v) else { return Ok(None) };
         let rec = self.traced.vertices[v as usize];
+        let sphere = u32::from(self.traced.spheres[v as usize]);
         let own = rec.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let gates = omit(rec.balls, slot).map(|b| self.scene.ball(b));
@@ -201,7 +203,7 @@ impl Tracer<'_, '_> {
                 along.push(x);
                 continue;
             }
-            match predicates::tied_ball_ahead(own, rec.sphere, slot as usize, &ball) {
+            match predicates::tied_ball_ahead(own, sphere, slot as usize, &ball) {
                 Some(Ordering::Greater) => ahead.push(x),
                 Some(Ordering::Less) => passed.push(x),
                 _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),

@@ -110,17 +110,22 @@ static void check_errors(void) {
   const evd_face *fp = NULL;
   const evd_ball_info *bp = NULL;
   const uint32_t *up = NULL;
+  const uint8_t *sp = NULL;
+  uint32_t kind = 77;
   size_t len = 12345;
   evd_counts c;
   memset(&c, 0, sizeof c);
   CHECK(evd_diagram_vertices(NULL, &vp, &len) == EVD_ERR_NULL_POINTER, "vertices(NULL)");
+  CHECK(evd_diagram_vertex_spheres(NULL, &sp, &len) == EVD_ERR_NULL_POINTER, "vertex_spheres(NULL)");
   CHECK(evd_diagram_edges(NULL, &ep, &len) == EVD_ERR_NULL_POINTER, "edges(NULL)");
+  CHECK(evd_diagram_edge_kind(NULL, 0, &kind) == EVD_ERR_NULL_POINTER, "edge_kind(NULL)");
   CHECK(evd_diagram_faces(NULL, &fp, &len) == EVD_ERR_NULL_POINTER, "faces(NULL)");
   CHECK(evd_diagram_face_edges(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "face_edges(NULL)");
   CHECK(evd_diagram_balls(NULL, &bp, &len) == EVD_ERR_NULL_POINTER, "balls(NULL)");
   CHECK(evd_diagram_ball_faces(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "ball_faces(NULL)");
   CHECK(evd_diagram_counts(NULL, &c) == EVD_ERR_NULL_POINTER, "counts(NULL)");
-  CHECK(vp == NULL && ep == NULL && fp == NULL && bp == NULL && up == NULL && len == 12345,
+  CHECK(vp == NULL && ep == NULL && fp == NULL && bp == NULL && up == NULL && sp == NULL && kind == 77 &&
+            len == 12345,
         "outputs written on failure");
   printf("ok   every accessor with d = NULL -> EVD_ERR_NULL_POINTER, outputs untouched\n");
 }
@@ -134,10 +139,12 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
   const uint32_t *fe;
   const evd_ball_info *bs;
   const uint32_t *bf;
-  size_t nv, ne, nf, nfe, nb, nbf;
+  const uint8_t *spheres;
+  size_t nv, ns, ne, nf, nfe, nb, nbf;
 
   CHECK(evd_diagram_counts(d, &c) == EVD_OK, "%s: counts", what);
   CHECK(evd_diagram_vertices(d, &vs, &nv) == EVD_OK, "%s: vertices", what);
+  CHECK(evd_diagram_vertex_spheres(d, &spheres, &ns) == EVD_OK && ns == nv, "%s: vertex spheres", what);
   CHECK(evd_diagram_edges(d, &es, &ne) == EVD_OK, "%s: edges", what);
   CHECK(evd_diagram_faces(d, &fs, &nf) == EVD_OK, "%s: faces", what);
   CHECK(evd_diagram_face_edges(d, &fe, &nfe) == EVD_OK, "%s: face edges", what);
@@ -158,7 +165,7 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
     CHECK(v->balls[0] < v->balls[1] && v->balls[1] < v->balls[2] && v->balls[2] < v->balls[3] &&
               v->balls[3] < n,
           "%s: vertex %zu balls", what, i);
-    CHECK(v->sphere <= 1, "%s: vertex %zu sphere %u", what, i, (unsigned)v->sphere);
+    CHECK(spheres[i] <= 1, "%s: vertex %zu sphere %u", what, i, (unsigned)spheres[i]);
     CHECK(isfinite(v->center[0]) && isfinite(v->center[1]) && isfinite(v->center[2]) &&
               isfinite(v->radius),
           "%s: vertex %zu not finite", what, i);
@@ -167,7 +174,9 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
     const evd_edge *e = &es[i];
     CHECK(e->gates[0] < e->gates[1] && e->gates[1] < e->gates[2] && e->gates[2] < n,
           "%s: edge %zu gates", what, i);
-    switch (e->kind) {
+    uint32_t kind = 99;
+    CHECK(evd_diagram_edge_kind(d, (uint32_t)i, &kind) == EVD_OK, "%s: edge %zu kind", what, i);
+    switch (kind) {
       case EVD_EDGE_SEGMENT:
         CHECK(e->start < nv && e->end < nv, "%s: segment %zu ends", what, i);
         break;
@@ -179,7 +188,7 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
         CHECK(e->start == EVD_NONE && e->end == EVD_NONE, "%s: vertex-less edge %zu", what, i);
         break;
       default:
-        CHECK(0, "%s: edge %zu kind %u", what, i, (unsigned)e->kind);
+        CHECK(0, "%s: edge %zu kind %u", what, i, (unsigned)kind);
     }
   }
   for (size_t i = 0; i < nf; i++) {
@@ -310,18 +319,19 @@ static void check_geometry(void) {
         "accessors");
 
   for (uint32_t e = 0; e < ne; e++) {
-    uint32_t kind = 99;
+    uint32_t kind = 99, edge_kind = 99;
     evd_bezier bz[2];
     size_t count = 0, len = 0, points = 0;
     evd_bezier *arcs = NULL;
     double *xyz = NULL;
     CHECK(evd_diagram_edge_conic(d, e, &kind) == EVD_OK && kind <= EVD_CONIC_HYPERBOLA, "edge %u conic", e);
+    CHECK(evd_diagram_edge_kind(d, e, &edge_kind) == EVD_OK, "edge %u kind", e);
     evd_status s = evd_diagram_edge_bezier(d, e, bz, &count);
-    if (es[e].kind == EVD_EDGE_SEGMENT) {
+    if (edge_kind == EVD_EDGE_SEGMENT) {
       CHECK(s == EVD_OK && (count == 1 || count == 2), "edge %u bezier: %d, %zu curves", e, (int)s, count);
       segments++;
     } else {
-      CHECK(s == EVD_ERR_INVALID_ARGUMENT, "edge %u (kind %u) bezier: %d", e, (unsigned)es[e].kind, (int)s);
+      CHECK(s == EVD_ERR_INVALID_ARGUMENT, "edge %u (kind %u) bezier: %d", e, (unsigned)edge_kind, (int)s);
     }
     CHECK(evd_diagram_edge_arcs(d, e, c, bound, &arcs, &len) == EVD_OK && (len == 0) == (arcs == NULL),
           "edge %u arcs", e);
@@ -330,7 +340,7 @@ static void check_geometry(void) {
     arcs_total += len;
     CHECK(evd_diagram_edge_polyline(d, e, h, c, bound, &xyz, &points) == EVD_OK && (points == 0) == (xyz == NULL),
           "edge %u polyline", e);
-    if (es[e].kind == EVD_EDGE_SEGMENT)
+    if (edge_kind == EVD_EDGE_SEGMENT)
       CHECK(points >= 2 && memcmp(xyz, vs[es[e].start].center, sizeof vs[0].center) == 0 &&
                 memcmp(xyz + 3 * (points - 1), vs[es[e].end].center, sizeof vs[0].center) == 0,
             "segment %u polyline ends at its vertices", e);
@@ -375,6 +385,8 @@ static void check_geometry(void) {
   evd_measure m = {77.0, 77u};
   CHECK(evd_diagram_edge_conic(d, (uint32_t)ne, &kind) == EVD_ERR_INVALID_ARGUMENT, "conic: edge out of range");
   CHECK(evd_diagram_edge_conic(d, 0, NULL) == EVD_ERR_NULL_POINTER, "conic: out NULL");
+  CHECK(evd_diagram_edge_kind(d, (uint32_t)ne, &kind) == EVD_ERR_INVALID_ARGUMENT, "edge kind: edge out of range");
+  CHECK(evd_diagram_edge_kind(d, 0, NULL) == EVD_ERR_NULL_POINTER, "edge kind: out NULL");
   CHECK(evd_diagram_edge_polyline(d, 0, 0.0, c, bound, &xyz, &n) == EVD_ERR_INVALID_ARGUMENT, "polyline: h = 0");
   CHECK(evd_diagram_edge_polyline(d, 0, h, c, -1.0, &xyz, &n) == EVD_ERR_INVALID_ARGUMENT, "polyline: radius -1");
   CHECK(evd_diagram_edge_polyline(d, 0, h, c_nan, bound, &xyz, &n) == EVD_ERR_NON_FINITE, "polyline: NaN centre");

@@ -733,7 +733,7 @@ pub fn compare_with_brute_force(
         if bf.ambiguous_hidden.contains(&(i as u32)) {
             continue;
         }
-        *group_vis_crate.entry(bf.rep[i]).or_default() += !info[i].hidden as usize;
+        *group_vis_crate.entry(bf.rep[i]).or_default() += !info[i].hidden() as usize;
         *group_vis_bf.entry(bf.rep[i]).or_default() += !bf.hidden[i] as usize;
     }
     for (g, c) in &group_vis_crate {
@@ -746,14 +746,14 @@ pub fn compare_with_brute_force(
     }
     let ties: std::collections::BTreeSet<[u32; 4]> = bf.ties.iter().copied().collect();
     let mut got: BTreeMap<[u32; 4], Vec<([f64; 3], f64, u32)>> = BTreeMap::new();
-    for v in d.vertices() {
+    for (i, v) in d.vertices().iter().enumerate() {
         let k = canonical_quad(v.balls, &bf.rep);
         if ties.contains(&k) {
             continue;
         }
         got.entry(k)
             .or_default()
-            .push((v.center, v.radius, v.sphere));
+            .push((v.center, v.radius, d.vertex_sphere(i)));
     }
     let mut want: BTreeMap<[u32; 4], Vec<([f64; 3], f64)>> = BTreeMap::new();
     for v in &bf.vertices {
@@ -861,11 +861,12 @@ pub fn compare_with_brute_force(
         k
     };
     let mut got_e: BTreeMap<[u32; 3], Vec<evd::EdgeKind>> = BTreeMap::new();
-    for e in d.edges() {
-        if matches!(e.kind, evd::EdgeKind::Line | evd::EdgeKind::Closed) {
+    for (i, e) in d.edges().iter().enumerate() {
+        let kind = d.edge_kind(i);
+        if matches!(kind, evd::EdgeKind::Line | evd::EdgeKind::Closed) {
             let k = canon3(e.gates);
             if !bf.skip_triples.contains(&k) {
-                got_e.entry(k).or_default().push(e.kind);
+                got_e.entry(k).or_default().push(kind);
             }
         }
     }

@@ -210,6 +210,16 @@ class Diagram:
             ctypes.memmove(out.ctypes.data, data, n.value * out.itemsize)
         return out
 
+    def _edge_kinds(self, start, end):
+        """The kinds of the edges with these ends: the ends tell segments and rays; the library
+        tells a line from a closed conic among the (few) edges without vertices."""
+        kind = np.where(end != _ffi.NONE, _ffi.EDGE_SEGMENT, _ffi.EDGE_RAY).astype(np.uint8)
+        out = ctypes.c_uint32()
+        for e in np.flatnonzero(start == _ffi.NONE):
+            check(self._lib.evd_diagram_edge_kind(self._handle, int(e), ctypes.byref(out)))
+            kind[e] = out.value
+        return kind
+
     def _cached(self, name, make):
         with self._lock:
             value = self._cache.get(name)
@@ -236,9 +246,10 @@ class Diagram:
 
         def make():
             raw = self._copy("evd_diagram_vertices", _ffi.Vertex, np.dtype(_ffi.Vertex))
+            spheres = self._copy("evd_diagram_vertex_spheres", ctypes.c_uint8, np.dtype(np.uint8))
             return Vertices(
                 balls=_frozen(raw["balls"]).reshape(-1, 4),
-                sphere=_frozen(raw["sphere"].astype(np.uint8)),
+                sphere=_frozen(spheres),
                 center=_frozen(raw["center"]).reshape(-1, 3),
                 radius=_frozen(raw["radius"]),
             )
@@ -255,7 +266,7 @@ class Diagram:
                 gates=_frozen(raw["gates"]).reshape(-1, 3),
                 start=_frozen(raw["start"]),
                 end=_frozen(raw["end"]),
-                kind=_frozen(raw["kind"].astype(np.uint8)),
+                kind=_frozen(self._edge_kinds(raw["start"], raw["end"])),
             )
 
         return self._cached("edges", make)

@@ -48,7 +48,6 @@ class Options(ctypes.Structure):
 class Vertex(ctypes.Structure):
     _fields_ = [
         ("balls", c_u32 * 4),
-        ("sphere", c_u32),
         ("center", c_f64 * 3),
         ("radius", c_f64),
     ]
@@ -59,7 +58,6 @@ class Edge(ctypes.Structure):
         ("gates", c_u32 * 3),
         ("start", c_u32),
         ("end", c_u32),
-        ("kind", c_u32),
     ]
 
 
@@ -93,7 +91,7 @@ class Counts(ctypes.Structure):
 
 # The layouts evd.h promises (x86_64 / aarch64 alike); checked so that a header change that
 # this file missed fails at import instead of reading garbage.
-_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 56, Edge: 24, Face: 16, BallInfo: 16}
+_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 48, Edge: 20, Face: 16, BallInfo: 16}
 for _t, _size in _SIZES.items():
     if ctypes.sizeof(_t) != _size:  # pragma: no cover - only on an unexpected ABI
         raise ImportError(f"evd: ctypes layout of {_t.__name__} is {ctypes.sizeof(_t)} bytes, expected {_size}")
@@ -156,6 +154,7 @@ def _declare(lib):
     fn("evd_diagram_counts", c_status, ctypes.c_void_p, P(Counts))
     for name, t in [
         ("evd_diagram_vertices", Vertex),
+        ("evd_diagram_vertex_spheres", ctypes.c_uint8),
         ("evd_diagram_edges", Edge),
         ("evd_diagram_faces", Face),
         ("evd_diagram_face_edges", c_u32),
@@ -163,6 +162,7 @@ def _declare(lib):
         ("evd_diagram_ball_faces", c_u32),
     ]:
         fn(name, c_status, ctypes.c_void_p, P(P(t)), P(ctypes.c_size_t))
+    fn("evd_diagram_edge_kind", c_status, ctypes.c_void_p, c_u32, P(c_u32))
     fn("evd_last_error", ctypes.c_char_p)
     fn("evd_status_message", ctypes.c_char_p, c_status)
     fn("evd_version", ctypes.c_char_p)
