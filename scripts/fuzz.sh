@@ -17,10 +17,10 @@
 #   EVD_FUZZ_TARGET_DIR  cargo target directory (default fuzz/target)
 #
 # Every run starts from the committed seeds (fuzz/corpus/, read only); new entries go to a fresh
-# fuzz/target/corpus-run. The core still fails the checker on some NearDuplicates inputs (0.6 %
-# of 4,000 random ones in session 5; none of the other kinds), and libFuzzer runs are not
-# repeatable, so a strict run finds a failure within a few thousand executions;
-# scripts/test.sh runs with EVD_FUZZ_CHECKER=count. A crash is saved in
+# fuzz/target/corpus-run. The core has failed the checker on rare NearDuplicates inputs (0.6 %
+# of 4,000 random ones in session 5; one in a strict run of 3,395 executions in session 10,
+# none in 9,165 after its fix), and libFuzzer runs are not repeatable, so scripts/test.sh runs
+# with EVD_FUZZ_CHECKER=count. A crash is saved in
 # fuzz/artifacts/build_check/ and fails the script; to turn it into a regression test:
 #   EVD_FUZZ_KINDS=... cargo run --release --manifest-path fuzz/Cargo.toml --example decode -- --minimize FILE
 set -Eeuo pipefail

@@ -17,24 +17,24 @@ use crate::ball::Ball;
 use crate::exact::Dyadic;
 use std::cmp::Ordering;
 
-type Event = [Dyadic; 4];
+pub(crate) type Event = [Dyadic; 4];
 
-fn event(b: &Ball) -> Option<Event> {
+pub(crate) fn event(b: &Ball) -> Option<Event> {
     let d = Dyadic::from_f64;
     Some([d(b.center[0])?, d(b.center[1])?, d(b.center[2])?, d(-b.radius)?])
 }
 
-fn sub(a: &Event, b: &Event) -> Event {
+pub(crate) fn sub(a: &Event, b: &Event) -> Event {
     std::array::from_fn(|k| a[k].sub(&b[k]))
 }
 
 /// The Minkowski product x·y - w·w' (signature + + + -).
-fn eta(a: &Event, b: &Event) -> Dyadic {
+pub(crate) fn eta(a: &Event, b: &Event) -> Dyadic {
     let space = a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]));
     space.sub(&a[3].mul(&b[3]))
 }
 
-fn lower(v: &Event) -> Event {
+pub(crate) fn lower(v: &Event) -> Event {
     [v[0].clone(), v[1].clone(), v[2].clone(), v[3].neg()]
 }
 
@@ -50,7 +50,7 @@ fn without<'a>(rows: &'a [Event; 3], k: usize) -> [[&'a Dyadic; 3]; 3] {
 }
 
 /// n with n·x = det[r_0; r_1; r_2; x] (as `minkowski::cross4`).
-fn cross4(rows: &[Event; 3]) -> Event {
+pub(crate) fn cross4(rows: &[Event; 3]) -> Event {
     let minor = |k: usize| det3(without(rows, k));
     [minor(0).neg(), minor(1), minor(2).neg(), minor(3)]
 }

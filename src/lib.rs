@@ -32,6 +32,7 @@ mod error;
 mod exact;
 mod exact_sphere;
 mod exact_trisector;
+mod exact_twin;
 mod face_pairs;
 mod far;
 mod flat;

@@ -92,6 +92,15 @@ pub fn tied_ball_ahead(balls: [&Ball; 4], sphere: u32, start: usize, other: &Bal
     crate::perturbation::tied_ball_ahead(balls, sphere, start, other)
 }
 
+/// Whether the edge of three gates that leaves a vertex of theirs and `start` away from `start`
+/// runs towards the vertex's twin (the other tangent sphere of the four balls, `true`: it ends
+/// there unless another ball comes first) or away from it (`false`), decided exactly on the
+/// input doubles (`exact_twin.rs`). On the frames of near-duplicate gates the floating-point
+/// direction is not reliable enough to say. `None` when the exact data do not decide.
+pub fn twin_sphere_ahead(gates: [&Ball; 3], start: &Ball) -> Option<bool> {
+    crate::exact_twin::twin_is_ahead(gates, start)
+}
+
 /// Under the perturbation, whether a ball tied with three gates along their whole edge (its
 /// event in the affine plane of theirs: equal balls with cocircular centres) reaches into the
 /// edge's spheres (`Greater`: there is no such edge) or stays clear (`Less`). `None` when the

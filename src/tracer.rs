@@ -38,6 +38,7 @@ use glam::{DVec3, DVec4};
 use index::VertexIndex;
 use std::collections::HashMap;
 use ties::TieExit;
+use twins::TwinnedEdge;
 
 mod axis_walk;
 mod flat_seeds;
@@ -45,6 +46,7 @@ mod index;
 mod probes;
 mod ties;
 mod triangles;
+mod twins;
 
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
@@ -405,6 +407,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 let known = |quad| self.known_single(quad);
                 confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed), known)?
             }
+        };
+        let found = match twin {
+            Some(twin) => {
+                let edge = TwinnedEdge { vertex: v, gates, start, event, twin };
+                self.agree_with_twin(found, &mut frame, &edge)?
+            }
+            None => found,
         };
         let Some((hit, quad, end)) = found else {
             self.traced.slots[v as usize] |= 1 << slot;
