@@ -19,7 +19,7 @@ use std::cmp::Ordering;
 
 use crate::ball::Ball;
 use crate::exact::Dyadic;
-use crate::exact_sphere::{cross4, eta, event, lower, sub, Event};
+use crate::exact_sphere::{eta, event, lower, sub, Event};
 
 /// `Some(true)` when the edge of `gates` that leaves a vertex of `gates` and `start` away from
 /// `start` runs to the other tangent sphere of the four balls first among the four (no other
@@ -49,13 +49,15 @@ pub(crate) fn twin_is_ahead(gates: [&Ball; 3], start: &Ball) -> Option<bool> {
 
 /// Two independent vectors of W, the space η-orthogonal to `u1` and `u2`: of the vectors
 /// Euclidean-orthogonal to their lowered forms and to one coordinate axis, the first nonzero one
-/// and the first not parallel to it (made one at a time: two nearly always do). `None` when W
-/// has no two (u1, u2 dependent).
+/// and the first not parallel to it. `None` when W has no two (u1, u2 dependent).
 fn direction_basis(u1: &Event, u2: &Event) -> Option<(Event, Event)> {
-    let rows = [lower(u1), lower(u2)];
-    let unit = |on: bool| Dyadic::from_f64(if on { 1.0 } else { 0.0 }).unwrap();
-    let axis = |k: usize| -> Event { std::array::from_fn(|j| unit(j == k)) };
-    let mut candidates = (0..4).map(|k| cross4(&[rows[0].clone(), rows[1].clone(), axis(k)]));
+    let (a, b) = (lower(u1), lower(u2));
+    // The 2x2 minors of the two rows: each vector's coordinates are among them, up to sign.
+    let minor = |i: usize, j: usize| a[i].mul(&b[j]).sub(&a[j].mul(&b[i]));
+    // Only p_ij with i < j are read.
+    let minors: [[Dyadic; 4]; 4] =
+        std::array::from_fn(|i| std::array::from_fn(|j| if i < j { minor(i, j) } else { Dyadic::zero() }));
+    let mut candidates = (0..4).map(|k| orthogonal_with_axis(&minors, k));
     let nonzero = |v: &Event| v.iter().any(|x| x.sign() != Ordering::Equal);
     let first = candidates.find(|v| nonzero(v))?;
     let parallel = |v: &Event| {
@@ -63,6 +65,23 @@ fn direction_basis(u1: &Event, u2: &Event) -> Option<(Event, Event)> {
     };
     let second = candidates.find(|v| nonzero(v) && !parallel(v))?;
     Some((first, second))
+}
+
+/// The vector v with v·x = det[a; b; e_k; x] (`cross4` of the rows a, b and the axis e_k), from
+/// the minors p_ij = a_i b_j − a_j b_i: expanding along the axis row leaves, in coordinate m ≠ k,
+/// (−1)^(m+1) (−1)^q p_ij, with q the place of k among the coordinates other than m and i < j
+/// the two left; coordinate k is 0.
+fn orthogonal_with_axis(p: &[[Dyadic; 4]; 4], k: usize) -> Event {
+    std::array::from_fn(|m| {
+        if m == k {
+            return Dyadic::zero();
+        }
+        let others: Vec<usize> = (0..4).filter(|&c| c != m).collect();
+        let q = others.iter().position(|&c| c == k).unwrap();
+        let rest: Vec<usize> = others.into_iter().filter(|&c| c != k).collect();
+        let value = p[rest[0]][rest[1]].clone();
+        if (m + 1 + q) % 2 == 1 { value.neg() } else { value }
+    })
 }
 
 /// A timelike vector of a Lorentzian plane spanned by `w1`, `w2` with η-Gram entries g: a basis
@@ -90,6 +109,26 @@ mod tests {
     use super::*;
     use crate::diagram::{Diagram, EdgeKind, NONE};
     use crate::splitmix::SplitMix;
+
+    /// The minors' shortcut is `cross4` with an axis row, on random rows.
+    #[test]
+    fn axis_vectors_are_the_generalised_cross_products() {
+        let mut rng = SplitMix(7);
+        for _ in 0..50 {
+            let row = |rng: &mut SplitMix| -> Event { std::array::from_fn(|_| Dyadic::from_f64(rng.range(-3.0, 3.0)).unwrap()) };
+            let (a, b) = (row(&mut rng), row(&mut rng));
+            let minors: [[Dyadic; 4]; 4] =
+                std::array::from_fn(|i| std::array::from_fn(|j| a[i].mul(&b[j]).sub(&a[j].mul(&b[i]))));
+            for k in 0..4 {
+                let axis: Event = std::array::from_fn(|j| Dyadic::from_f64(if j == k { 1.0 } else { 0.0 }).unwrap());
+                let want = crate::exact_sphere::cross4(&[a.clone(), b.clone(), axis]);
+                let got = orthogonal_with_axis(&minors, k);
+                for m in 0..4 {
+                    assert_eq!(got[m].sub(&want[m]).sign(), Ordering::Equal, "k {k}, coordinate {m}");
+                }
+            }
+        }
+    }
 
     /// The edges the tracer found between twins, and its rays from twinned vertices, agree with
     /// the predicate: an edge of a vertex's gates that runs to its twin has the twin ahead, and
