@@ -45,4 +45,23 @@ impl<'a> Intruders<'a> {
         self.near.for_each_near(p, reach, &mut examine);
         w
     }
+
+    /// Whether every visible ball not in `exclude` is farther from `p` than `t` by more than
+    /// the tolerance: then `p` is a point of the diagram's piece of the excluded balls.
+    pub(super) fn is_free(&self, p: [f64; 3], t: f64, exclude: &[u32]) -> bool {
+        let ctx = self.ctx;
+        let (balls, hidden, scale, rmax) = (ctx.balls, &ctx.hidden, ctx.scale, ctx.rmax);
+        let tol = VERTEX_TOL * (scale + t.abs());
+        let reach = t + rmax + tol;
+        if !(reach > 0.0) {
+            return true;
+        }
+        let mut free = true;
+        self.near.for_each_near(p, reach, &mut |j: usize| {
+            if free && !hidden[j] && !exclude.contains(&(j as u32)) {
+                free = norm(sub(p, balls[j].center)) - balls[j].radius - t > tol;
+            }
+        });
+        free
+    }
 }

@@ -32,7 +32,11 @@
 //!
 //! * faces that must exist: when the point between two balls at equal distance from both has
 //!   every other ball farther by more than the tolerance, the two must share a face (all pairs
-//!   up to [`PAIR_ALL_LIMIT`] visible balls, else pairs closer than `4 r_max` (two grid cells for points)).
+//!   up to [`PAIR_ALL_LIMIT`] visible balls, else pairs closer than `4 r_max` (two grid cells for points));
+//! * edges that must exist: when a sampled point of the trisector of three balls (the heights
+//!   of the vertex-less pieces) has every other ball farther by more than the tolerance, the
+//!   three must be the gates of an edge (every triple up to 16 visible balls, else the triples
+//!   that share faces pairwise; skipped above 2,000 visible balls).
 //!
 //! Everything else (indices, degrees, face cycles, ball face lists, components) is exact.
 //!
@@ -47,7 +51,7 @@
 
 // `check_with_limit` runs the stages in order, each in its own file: `indices` (stage 1),
 // `vertices` (2), `balls` (3 and 6), `edges` (4), `faces` (5), `vertexless` (8), `branches` (9),
-// `required_faces` (10) and `components` (7, last). They share the `Context`, report through
+// `required_faces` (10), `required_edges` (11) and `components` (7, last). They share the `Context`, report through
 // `report`, and use the plain-`f64` helpers of `vec3`, the `grid`, the samplers `sheet` and
 // `trisector`, and the sample test of `intruder`.
 mod balls;
@@ -61,6 +65,7 @@ mod grid;
 mod indices;
 mod intruder;
 mod report;
+mod required_edges;
 mod required_faces;
 mod sheet;
 mod summary;
@@ -198,8 +203,9 @@ pub(crate) fn check_with_limit(
     let intruders = Intruders::new(&ctx);
     vertexless::check_vertexless(&ctx, &intruders, &mut r);
     branches::check_branches(&ctx, &intruders, &mut r);
-    // Stage 10: faces that must exist.
+    // Stage 10: faces that must exist; stage 11: edges that must exist.
     required_faces::check_required_faces(&ctx, &mut r);
+    required_edges::check_required_edges(&ctx, &intruders, &mut r);
     // Stage 7: components.
     let components = components::check_components(d, &mut r);
 
