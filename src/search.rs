@@ -451,13 +451,15 @@ fn search_first_touch(
     gate_twins: &[(u32, usize)],
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates; the
-    // end of another tends to lie ahead, about an origin radius along the edge's heading. The
-    // sooner the search meets the first touch, the more balls the bounds of the arc up to it
-    // rule out. (The order decides nothing else: the first touch is the least in the order of
-    // `consider_touches`, whichever order the balls come in.)
+    // end of another tends to lie ahead, about an origin radius along the edge's heading, and
+    // the ball that ends it beyond that, by the lead of the first phase's box (leading by half
+    // the largest radius rather than none was 0.5 % fewer instructions on random balls and on a
+    // protein). The sooner the search meets the first touch, the more balls the bounds of the
+    // arc up to it rule out. (The order decides nothing else: the first touch is the least in
+    // the order of `consider_touches`, whichever order the balls come in.)
     let near = match frame.is_far() {
         true => frame.gate_centroid(),
-        false => origin + frame.heading().normalize_or_zero() * frame.origin_radius().abs(),
+        false => origin + frame.heading().normalize_or_zero() * (frame.origin_radius().abs() + LEAD * scene.max_radius),
     };
     let mut v = FirstTouch {
         scene,
