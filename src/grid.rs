@@ -574,7 +574,7 @@ fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
 type CellBox = ([i64; 3], [i64; 3]);
 
 /// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
-const ROW_SPAN: usize = 6;
+const ROW_SPAN: usize = 7;
 
 /// The most cells along every axis of the rest that [`Grid::visit_small_rest`] goes over: the
 /// second phase's bounds are the triangle bounds of the arc, and most of their cells pass.
