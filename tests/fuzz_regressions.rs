@@ -927,3 +927,46 @@ fn near_duplicates_whose_twin_edge_was_traced_as_two_rays() {
     ];
     builds_valid_or_degenerate(&balls, 0.0);
 }
+
+/// Kind NearFlat, session 10 (input r02512 of the 4,000-input set): seven equal balls on two
+/// parallel lines half a step apart, a strip of a sheet turned out of the coordinate planes and
+/// rounded to 0.001, so not exactly flat. Found by the checker's stage 11 (edges that must
+/// exist) when it was added: of the five lines of the strip's planar Delaunay triangles the
+/// build has four; the one of balls 1, 2, 3 is missing with its face (1, 3), and the stages
+/// before passed it. The session-9 build gives the same diagram. Not fixed.
+#[test]
+#[ignore = "known: one line of a nearly flat strip of equal balls missing (checker stage 11)"]
+fn nearly_flat_strip_misses_a_line() {
+    let balls = [
+        Ball::new([0.0, 0.0, 0.0], 1.7),
+        Ball::new([1.82, 1.592, 0.452], 1.7),
+        Ball::new([4.152, 0.953, 0.0], 1.7),
+        Ball::new([5.972, 2.545, 0.452], 1.7),
+        Ball::new([8.304, 1.906, 0.0], 1.7),
+        Ball::new([10.124, 3.498, 0.452], 1.7),
+        Ball::new([12.456, 2.859, 0.0], 1.7),
+    ];
+    builds_valid(&balls);
+}
+
+/// Kind NearDuplicates, session 10 (input s03482 of the fresh 4,000-input set), found by the
+/// checker's stage 11 when it was added: balls 0 and 2 are copies 3e-12 apart (two more copies
+/// are hidden), and ball 3 pokes out of them. Ball 3 shares a face with ball 0 but none with
+/// ball 2, and the trisector of 0, 2, 3 has free points but no edge. Not fixed.
+#[test]
+#[ignore = "known: a face and edge of a ball beside two near copies missing (checker stage 11)"]
+fn ball_beside_two_copies_misses_a_face() {
+    let balls = [
+    Ball::new([4.061188119658214, -2.2028810591290435, 4.825676568405289], 1.1385104696825015),
+    Ball::new([3.452872570477254, 4.240259959195891, -0.3596657835632042], 0.670456267135656),
+    Ball::new([4.0611881196572135, -2.2028810591290435, 4.825676568408289], 1.1385104696815014),
+    Ball::new([4.141795972238061, -2.938228813887729, 4.821838206883568], 0.5815022873063758),
+    Ball::new([0.7949991737440367, 2.7966719418255774, -2.489303022366686], 0.5128884208610194),
+    Ball::new([4.0611881196572135, -2.2028810591290435, 4.825676568405289], 1.1385104696815014),
+    Ball::new([-0.46954429516673457, 2.9365545471628742, 2.566565832731933], 0.8614142431276959),
+    Ball::new([4.061188119659214, -2.2028810591290435, 4.825676568405289], 1.1385104696815014),
+    Ball::new([-1.6660831577386803, 2.2173109186414175, 4.218826724073404], 1.0538692787650106),
+    Ball::new([4.893532193378697, -0.8437368660021418, 1.1658106583444123], 1.8530168257896098),
+    ];
+    builds_valid(&balls);
+}

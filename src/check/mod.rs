@@ -41,7 +41,8 @@
 //! Everything else (indices, degrees, face cycles, ball face lists, components) is exact.
 //!
 //! What it cannot see: most pieces missing altogether (e.g. a vertex-less edge together with
-//! its faces, when no face that must exist is among them); the tests' brute force covers that
+//! its faces among more than 16 visible balls, when no face that must exist is among them), and
+//! free parts of trisectors between the sampled heights; the tests' brute force covers that
 //! for small inputs.
 //!
 //! Emptiness is checked by brute force over all balls for up to [`BRUTE_FORCE_LIMIT`] balls and
