@@ -25,43 +25,38 @@ impl<'a> Intruders<'a> {
     /// The visible ball not in `exclude` that is closest to `p` by more than the tolerance
     /// below `t`, with its (negative) slack; `None` when there is none.
     pub(super) fn worst(&self, p: [f64; 3], t: f64, exclude: &[u32]) -> Option<(usize, f64)> {
-        let ctx = self.ctx;
-        let (balls, hidden, scale, rmax) = (ctx.balls, &ctx.hidden, ctx.scale, ctx.rmax);
-        let tol = VERTEX_TOL * (scale + t.abs());
-        let reach = t + rmax + tol;
-        if !(reach > 0.0) {
-            return None;
-        }
         let mut w: Option<(usize, f64)> = None;
-        let mut examine = |j: usize| {
-            if hidden[j] || exclude.contains(&(j as u32)) {
-                return;
-            }
-            let slack = norm(sub(p, balls[j].center)) - balls[j].radius - t;
+        self.for_each_slack(p, t, exclude, |j, slack, tol| {
             if slack < -tol && w.map_or(true, |(_, s)| slack < s) {
                 w = Some((j, slack));
             }
-        };
-        self.near.for_each_near(p, reach, &mut examine);
+        });
         w
     }
 
     /// Whether every visible ball not in `exclude` is farther from `p` than `t` by more than
     /// the tolerance: then `p` is a point of the diagram's piece of the excluded balls.
     pub(super) fn is_free(&self, p: [f64; 3], t: f64, exclude: &[u32]) -> bool {
-        let ctx = self.ctx;
-        let (balls, hidden, scale, rmax) = (ctx.balls, &ctx.hidden, ctx.scale, ctx.rmax);
-        let tol = VERTEX_TOL * (scale + t.abs());
-        let reach = t + rmax + tol;
-        if !(reach > 0.0) {
-            return true;
-        }
         let mut free = true;
+        self.for_each_slack(p, t, exclude, |_, slack, tol| free &= slack > tol);
+        free
+    }
+
+    /// Calls `f(j, slack, tol)` for the visible balls j not in `exclude` that can come within
+    /// the tolerance `tol` of the sphere of radius `t` at `p`, with slack = |p − c_j| − r_j − t
+    /// (the others are farther than the tolerance).
+    fn for_each_slack(&self, p: [f64; 3], t: f64, exclude: &[u32], mut f: impl FnMut(usize, f64, f64)) {
+        let ctx = self.ctx;
+        let (balls, hidden) = (ctx.balls, &ctx.hidden);
+        let tol = VERTEX_TOL * (ctx.scale + t.abs());
+        let reach = t + ctx.rmax + tol;
+        if !(reach > 0.0) {
+            return;
+        }
         self.near.for_each_near(p, reach, &mut |j: usize| {
-            if free && !hidden[j] && !exclude.contains(&(j as u32)) {
-                free = norm(sub(p, balls[j].center)) - balls[j].radius - t > tol;
+            if !hidden[j] && !exclude.contains(&(j as u32)) {
+                f(j, norm(sub(p, balls[j].center)) - balls[j].radius - t, tol);
             }
         });
-        free
     }
 }
