@@ -655,6 +655,9 @@ pub(crate) enum EndVertex {
 /// finds is elsewhere (that touch is passed over; the ball's other one may end the edge). A
 /// sphere the solver puts beyond 10⁹ extents is asked exactly whether it is that root at
 /// infinity.
+// Inlined into the tracer's loop, where it was before a second call site tipped the
+// compiler's budget (0.9 % more instructions, most of it copying the result out).
+#[inline(always)]
 pub(crate) fn confirmed_end(
     scene: &Scene,
     frame: &EdgeFrame,

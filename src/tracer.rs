@@ -116,8 +116,12 @@ fn trace(
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
     tracer.discover_from_lonely_balls()?;
+    // The cross-section of a flat scene, or the neighbourhoods of lines in another, walked for
+    // lines the hull triangles did not lead to.
     if flat.is_some_and(|f| f.needs_plane_walk()) {
         tracer.complete_flat_plane()?;
+    } else if flat.is_none() {
+        tracer.complete_from_lines()?;
     }
     tracer.confirm_edgeless_faces()?;
     tracer.enter(Stage::Assembling)?;

@@ -933,10 +933,11 @@ fn near_duplicates_whose_twin_edge_was_traced_as_two_rays() {
 /// rounded to 0.001, so not exactly flat. Found by the checker's stage 11 (edges that must
 /// exist) when it was added: of the five lines of the strip's planar Delaunay triangles the
 /// build has four; the one of balls 1, 2, 3 is missing with its face (1, 3), and the stages
-/// before passed it. The session-9 build gives the same diagram. Not fixed.
+/// before passed it. The session-9 build gives the same diagram. The hull of the thin strip is
+/// not triangulated as its Delaunay triangles are, and the lines were found from hull triangles
+/// only; the neighbourhoods of lines are now walked (`Tracer::complete_from_lines`).
 #[test]
-#[ignore = "known: one line of a nearly flat strip of equal balls missing (checker stage 11)"]
-fn nearly_flat_strip_misses_a_line() {
+fn nearly_flat_strip_had_a_line_missing() {
     let balls = [
         Ball::new([0.0, 0.0, 0.0], 1.7),
         Ball::new([1.82, 1.592, 0.452], 1.7),
@@ -952,10 +953,10 @@ fn nearly_flat_strip_misses_a_line() {
 /// Kind NearDuplicates, session 10 (input s03482 of the fresh 4,000-input set), found by the
 /// checker's stage 11 when it was added: balls 0 and 2 are copies 3e-12 apart (two more copies
 /// are hidden), and ball 3 pokes out of them. Ball 3 shares a face with ball 0 but none with
-/// ball 2, and the trisector of 0, 2, 3 has free points but no edge. Not fixed.
+/// ball 2, and the trisector of 0, 2, 3 has free points but no edge. Its line (0, 3, 9) is
+/// vertex-less, and the walk from lines (`Tracer::complete_from_lines`) now finds the rest.
 #[test]
-#[ignore = "known: a face and edge of a ball beside two near copies missing (checker stage 11)"]
-fn ball_beside_two_copies_misses_a_face() {
+fn ball_beside_two_copies_had_a_face_missing() {
     let balls = [
     Ball::new([4.061188119658214, -2.2028810591290435, 4.825676568405289], 1.1385104696825015),
     Ball::new([3.452872570477254, 4.240259959195891, -0.3596657835632042], 0.670456267135656),
@@ -967,6 +968,26 @@ fn ball_beside_two_copies_misses_a_face() {
     Ball::new([4.061188119659214, -2.2028810591290435, 4.825676568405289], 1.1385104696815014),
     Ball::new([-1.6660831577386803, 2.2173109186414175, 4.218826724073404], 1.0538692787650106),
     Ball::new([4.893532193378697, -0.8437368660021418, 1.1658106583444123], 1.8530168257896098),
+    ];
+    builds_valid(&balls);
+}
+
+/// Kind NearDuplicates, session 10 (input r03168 of the 4,000-input set, 9 balls), found by the
+/// checker's stage 11: the trisector of balls 0, 5, 8 has a free point but no edge, and the
+/// walk from lines does not reach it. One of the three such inputs left in the two fuzz sets.
+#[test]
+#[ignore = "known: an edge beside near copies missing (checker stage 11)"]
+fn near_copies_miss_an_edge() {
+    let balls = [
+    Ball::new([1.0614255844769218, 0.7447110130605675, 0.6740730467376901], 1.5266881060678903),
+    Ball::new([1.9316810366148784, -2.67129760178085, 1.9837422707316055], 0.29589034672938785),
+    Ball::new([2.3865529394256404, -3.662012560178931, 3.7488793823936213], 0.16763815994357745),
+    Ball::new([2.38655293942864, -3.662012560178931, 3.7488793823936213], 0.16763815994357745),
+    Ball::new([1.9316810366148784, -2.67129760178085, 1.9837422707306054], 0.29589034672938785),
+    Ball::new([-1.1825890902728786, -2.8352487039031358, -3.119381894926354], 1.8502036419036194),
+    Ball::new([1.9316810366178785, -2.67129760178085, 1.9837422707306054], 0.29589034673238784),
+    Ball::new([-1.1825890902728786, -2.8352487039031358, -3.119381894926354], 1.8502036419026193),
+    Ball::new([1.0614255844769218, 0.7447110130615675, 0.6740730467376901], 1.5266881060678903),
     ];
     builds_valid(&balls);
 }

@@ -104,6 +104,38 @@ impl Tracer<'_, '_> {
         }
     }
 
+    /// In a scene that is not flat: from every vertex-less unbounded edge, the walk of
+    /// [`Tracer::complete_flat_plane`] in the plane of its gates' centres, until no new such edge
+    /// turns up. A sheet rounded out of flatness is traced as general input, and its lines are
+    /// found from hull triangles, but the hull of a thin sheet need not be triangulated as its
+    /// Delaunay triangles are: a strip of seven equal balls lost one of its five lines. Each
+    /// probe searches its trisector as any probe does, so a wrong guess costs time, not
+    /// correctness. Molecular input has no such edges, and this finds nothing to walk from.
+    pub(super) fn complete_from_lines(&mut self) -> Result<(), Error> {
+        let mut expanded = HashSet::new();
+        loop {
+            let fresh: Vec<[u32; 3]> =
+                self.traced.vertexless.iter().filter(|(g, closed)| !**closed && !expanded.contains(*g)).map(|(g, _)| *g).collect();
+            if fresh.is_empty() {
+                return Ok(());
+            }
+            for gates in fresh {
+                expanded.insert(gates);
+                let c = gates.map(|g| self.scene.events[g as usize].truncate());
+                let n = (c[1] - c[0]).cross(c[2] - c[0]);
+                if !(n.length_squared() > 0.0) {
+                    continue;
+                }
+                let normal = n.normalize();
+                for (a, b, c) in [(gates[0], gates[1], gates[2]), (gates[0], gates[2], gates[1]), (gates[1], gates[2], gates[0])] {
+                    for d in self.next_along_face(a, b, c, normal) {
+                        self.probe_trisector(sorted3([a, b, d]))?;
+                    }
+                }
+            }
+        }
+    }
+
     /// The first ball other than `c` to become as close as a and b along their face's curve in
     /// the plane (normal `normal`), each way from where the trisector of (a, b, c) crosses it.
     /// The curve, one branch of a planar bisector, is a graph over the in-plane direction
