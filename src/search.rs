@@ -655,8 +655,8 @@ pub(crate) enum EndVertex {
 /// finds is elsewhere (that touch is passed over; the ball's other one may end the edge). A
 /// sphere the solver puts beyond 10⁹ extents is asked exactly whether it is that root at
 /// infinity.
-// Inlined into the tracer's loop, where it was before a second call site tipped the
-// compiler's budget (0.9 % more instructions, most of it copying the result out).
+// Inlined into the tracer's loop: when the tracer grew elsewhere, the compiler stopped doing
+// so (0.9 % more instructions on random balls, most of them copying the result out).
 #[inline(always)]
 pub(crate) fn confirmed_end(
     scene: &Scene,
