@@ -85,22 +85,27 @@ fn orthogonal_with_axis(p: &[[Dyadic; 4]; 4], k: usize) -> Event {
 }
 
 /// A timelike vector of a Lorentzian plane spanned by `w1`, `w2` with η-Gram entries g: a basis
-/// vector when one is timelike, else g11 w2 − g12 w1, whose square is g11 (g11 g22 − g12²) < 0
+/// vector when one is timelike, else [`across`], whose square is g11 (g11 g22 − g12²) < 0
 /// (both basis vectors spacelike or null: g11 = 0 makes w1 itself null, hence causal).
 fn timelike_in(w1: &Event, w2: &Event, g11: &Dyadic, g12: &Dyadic, g22: &Dyadic) -> Event {
     match (g11.sign(), g22.sign()) {
         (Ordering::Less, _) | (Ordering::Equal, _) => w1.clone(),
         (_, Ordering::Less) => w2.clone(),
-        _ => std::array::from_fn(|k| g11.mul(&w2[k]).sub(&g12.mul(&w1[k]))),
+        _ => across(w1, w2, g11, g12),
     }
 }
 
 /// The null direction of a degenerate plane spanned by `w1`, `w2`: the kernel of its Gram
-/// matrix, (−g12, g11) when g11 ≠ 0, else w1 itself (then g12 = 0 too).
+/// matrix, [`across`] when g11 ≠ 0, else w1 itself (then g12 = 0 too).
 fn null_in(w1: &Event, w2: &Event, g11: &Dyadic, g12: &Dyadic) -> Event {
     if g11.sign() == Ordering::Equal {
         return w1.clone();
     }
+    across(w1, w2, g11, g12)
+}
+
+/// g11 w2 − g12 w1: the vector of the plane η-orthogonal to w1.
+fn across(w1: &Event, w2: &Event, g11: &Dyadic, g12: &Dyadic) -> Event {
     std::array::from_fn(|k| g11.mul(&w2[k]).sub(&g12.mul(&w1[k])))
 }
 

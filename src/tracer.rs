@@ -385,19 +385,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
         frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin });
-        // The start ball can end this edge only at the other tangent sphere of the same four
-        // balls (its twin), taken from the solver: the frame's own second root of the start
-        // ball is unreliable at far vertices of flat quadruples, where it lands near the start.
-        // Room for the start ball and a refuted touch or two, without growing.
-        let mut exclude = Vec::with_capacity(6);
-        exclude.extend_from_slice(&gates);
-        let start_ball = match twin {
-            Some(twin) => Some((start, twin)),
-            None => {
-                exclude.push(start);
-                None
-            }
-        };
+        let (mut exclude, start_ball) = search_start(gates, start, twin);
         let found = match self.leave_tie(v, slot)? {
             Some(TieExit::EndsAt(ball)) => Some(self.end_within_tie(gates, ball, event)?),
             tie => {
@@ -522,6 +510,20 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let solution = tangent::solve(events, true)?;
         (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
     }
+}
+
+/// The balls an end-vertex search from a vertex leaves out, and the start ball as a candidate:
+/// the start ball can end the edge only at `twin`, the other tangent sphere of the same four
+/// balls, taken from the solver (the frame's own second root of the start ball is unreliable
+/// at far vertices of flat quadruples, where it lands near the start); without one, it is left
+/// out. Room for the start ball and a refuted touch or two, without growing.
+fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>) -> (Vec<u32>, Option<(u32, DVec4)>) {
+    let mut exclude = Vec::with_capacity(6);
+    exclude.extend_from_slice(&gates);
+    if twin.is_none() {
+        exclude.push(start);
+    }
+    (exclude, twin.map(|twin| (start, twin)))
 }
 
 /// A vertex's event: its sphere's centre and signed radius, as the solver gave them.

@@ -87,21 +87,7 @@ impl Tracer<'_, '_> {
     /// which are not, have their Delaunay seeds).
     pub(super) fn complete_flat_plane(&mut self) -> Result<(), Error> {
         let Some(normal) = plane_normal(self.scene) else { return Ok(()) };
-        let mut expanded = HashSet::new();
-        loop {
-            let fresh: Vec<[u32; 3]> = self.traced.vertexless.keys().filter(|g| !expanded.contains(*g)).copied().collect();
-            if fresh.is_empty() {
-                return Ok(());
-            }
-            for gates in fresh {
-                expanded.insert(gates);
-                for (a, b, c) in [(gates[0], gates[1], gates[2]), (gates[0], gates[2], gates[1]), (gates[1], gates[2], gates[0])] {
-                    for d in self.next_along_face(a, b, c, normal) {
-                        self.probe_trisector(sorted3([a, b, d]))?;
-                    }
-                }
-            }
-        }
+        self.walk_from_vertexless(true, |_| Some(normal))
     }
 
     /// In a scene that is not flat: from every vertex-less unbounded edge, the walk of
@@ -112,21 +98,26 @@ impl Tracer<'_, '_> {
     /// probe searches its trisector as any probe does, so a wrong guess costs time, not
     /// correctness. Molecular input has no such edges, and this finds nothing to walk from.
     pub(super) fn complete_from_lines(&mut self) -> Result<(), Error> {
+        let scene = self.scene;
+        self.walk_from_vertexless(false, |gates| gates_plane_normal(scene, gates))
+    }
+
+    /// From every vertex-less edge (closed ones only with `closed_too`), along each of its
+    /// three faces' curves in the plane of normal `normal_of(gates)` both ways, to the next
+    /// third ball, whose trisector is probed; until no new such edge turns up.
+    fn walk_from_vertexless(&mut self, closed_too: bool, normal_of: impl Fn([u32; 3]) -> Option<DVec3>) -> Result<(), Error> {
         let mut expanded = HashSet::new();
         loop {
-            let fresh: Vec<[u32; 3]> =
-                self.traced.vertexless.iter().filter(|(g, closed)| !**closed && !expanded.contains(*g)).map(|(g, _)| *g).collect();
+            let fresh: Vec<[u32; 3]> = (self.traced.vertexless.iter())
+                .filter(|(g, closed)| (closed_too || !**closed) && !expanded.contains(*g))
+                .map(|(g, _)| *g)
+                .collect();
             if fresh.is_empty() {
                 return Ok(());
             }
             for gates in fresh {
                 expanded.insert(gates);
-                let c = gates.map(|g| self.scene.events[g as usize].truncate());
-                let n = (c[1] - c[0]).cross(c[2] - c[0]);
-                if !(n.length_squared() > 0.0) {
-                    continue;
-                }
-                let normal = n.normalize();
+                let Some(normal) = normal_of(gates) else { continue };
                 for (a, b, c) in [(gates[0], gates[1], gates[2]), (gates[0], gates[2], gates[1]), (gates[1], gates[2], gates[0])] {
                     for d in self.next_along_face(a, b, c, normal) {
                         self.probe_trisector(sorted3([a, b, d]))?;
@@ -177,6 +168,13 @@ fn plane_normal(scene: &Scene) -> Option<DVec3> {
     let c1 = scene.visible.iter().map(centre).max_by(|p, q| (*p - c0).length_squared().total_cmp(&(*q - c0).length_squared()))?;
     let normal = scene.visible.iter().map(|i| (c1 - c0).cross(centre(i) - c0)).max_by(|p, q| p.length_squared().total_cmp(&q.length_squared()))?;
     (normal.length_squared() > 0.0).then(|| normal.normalize())
+}
+
+/// The normal of the plane of the centres of `gates` (`None` when they are collinear).
+fn gates_plane_normal(scene: &Scene, gates: [u32; 3]) -> Option<DVec3> {
+    let c = gates.map(|g| scene.events[g as usize].truncate());
+    let n = (c[1] - c[0]).cross(c[2] - c[0]);
+    (n.length_squared() > 0.0).then(|| n.normalize())
 }
 
 /// A ball's centre in the sheet's two coordinates.

@@ -10,7 +10,7 @@
 //! and an edge that still disagrees is refused rather than kept. Only those two outcomes are
 //! checked: an end at another ball is consistent with either answer.
 
-use super::{degenerate, Tracer};
+use super::{degenerate, search_start, Tracer};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::predicates;
@@ -54,14 +54,8 @@ impl Tracer<'_, '_> {
             return Err(refused());
         }
         frame.reverse();
-        let mut exclude = edge.gates.to_vec();
         // Searched again, the twin is a candidate only if it lies ahead.
-        let start_ball = if ahead {
-            Some((edge.start, edge.twin))
-        } else {
-            exclude.push(edge.start);
-            None
-        };
+        let (mut exclude, start_ball) = search_start(edge.gates, edge.start, ahead.then_some(edge.twin));
         let known = |quad| self.known_single(quad);
         let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, &[]), known)?;
         if agrees(&again) {
