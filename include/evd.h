@@ -230,26 +230,20 @@ typedef struct evd_edge {
 
 /**
  * A Voronoi face: the part of the bisector sheet of two balls closer to them than to any other.
- * Owned by the `evd_diagram` it was read from.
+ * Owned by the `evd_diagram` it was read from. Its edges are listed by
+ * `evd_diagram_face_edges` and `evd_diagram_face_edge_offsets`.
  */
 typedef struct evd_face {
   /**
    * The two balls, ascending input indices.
    */
   uint32_t balls[2];
-  /**
-   * Start of this face's range in the flat face-edge list (`evd_diagram_face_edges`).
-   */
-  uint32_t edges_offset;
-  /**
-   * Length of that range: the number of edges bounding this face.
-   */
-  uint32_t edges_count;
 } evd_face;
 
 /**
  * What the diagram says about one input ball (one entry per input ball, in input order).
- * Owned by the `evd_diagram` it was read from.
+ * Owned by the `evd_diagram` it was read from. The faces of the ball's region are listed by
+ * `evd_diagram_ball_faces` and `evd_diagram_ball_face_offsets`.
  */
 typedef struct evd_ball_info {
   /**
@@ -260,14 +254,6 @@ typedef struct evd_ball_info {
    * A ball containing this one, or `EVD_NONE`.
    */
   uint32_t hidden_by;
-  /**
-   * Start of this ball's range in the flat ball-face list (`evd_diagram_ball_faces`).
-   */
-  uint32_t faces_offset;
-  /**
-   * Length of that range: the number of faces of this ball's region.
-   */
-  uint32_t faces_count;
 } evd_ball_info;
 
 /**
@@ -513,8 +499,9 @@ enum evd_status evd_diagram_faces(const struct evd_diagram *d,
                                   size_t *len);
 
 /**
- * The flat face-edge list of `d`: edge indices; face `f` owns entries
- * `[f.edges_offset, f.edges_offset + f.edges_count)`. Borrowed from `d` until it is freed.
+ * The flat face-edge list of `d`: edge indices, face after face, each face's ascending. Face
+ * `f` owns entries `[offsets[f], offsets[f + 1])`, with the offsets from
+ * `evd_diagram_face_edge_offsets`. Borrowed from `d` until it is freed.
  *
  * # Safety
  * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
@@ -522,6 +509,18 @@ enum evd_status evd_diagram_faces(const struct evd_diagram *d,
 enum evd_status evd_diagram_face_edges(const struct evd_diagram *d,
                                        const uint32_t **data,
                                        size_t *len);
+
+/**
+ * Where each face's range starts in the list of `evd_diagram_face_edges`: `faces + 1` entries
+ * (`evd_counts.faces`), ascending from 0; the last is the list's length. Borrowed from `d` until
+ * it is freed.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+ */
+enum evd_status evd_diagram_face_edge_offsets(const struct evd_diagram *d,
+                                              const uint32_t **data,
+                                              size_t *len);
 
 /**
  * Per-ball information of `d`, one entry per input ball in input order (`evd_counts.balls`).
@@ -535,9 +534,9 @@ enum evd_status evd_diagram_balls(const struct evd_diagram *d,
                                   size_t *len);
 
 /**
- * The flat ball-face list of `d`: face indices; ball `b` owns entries
- * `[info.faces_offset, info.faces_offset + info.faces_count)`. Borrowed from `d` until it is
- * freed.
+ * The flat ball-face list of `d`: face indices, ball after ball, each ball's ascending. Ball
+ * `b` owns entries `[offsets[b], offsets[b + 1])`, with the offsets from
+ * `evd_diagram_ball_face_offsets`. Borrowed from `d` until it is freed.
  *
  * # Safety
  * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
@@ -545,6 +544,18 @@ enum evd_status evd_diagram_balls(const struct evd_diagram *d,
 enum evd_status evd_diagram_ball_faces(const struct evd_diagram *d,
                                        const uint32_t **data,
                                        size_t *len);
+
+/**
+ * Where each ball's range starts in the list of `evd_diagram_ball_faces`: `balls + 1` entries
+ * (`evd_counts.balls`), ascending from 0; the last is the list's length. Borrowed from `d` until
+ * it is freed.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+ */
+enum evd_status evd_diagram_ball_face_offsets(const struct evd_diagram *d,
+                                              const uint32_t **data,
+                                              size_t *len);
 
 /**
  * Writes the sizes of `d` into `*out` (caller-owned; written only on success, no pointer kept).

@@ -62,9 +62,9 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
     spheres.shrink_to_fit();
     edges.shrink_to_fit();
     let components = count_components(vertices.len(), &edges);
-    let (faces, face_edge_list) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
+    let (faces, face_edges) = faces_of_pairs(balls.len(), &edges, &edgeless_faces);
     drop(edgeless_faces);
-    let (ball_info, ball_face_list) = regions(balls, hidden, &faces, &edges, &closed_edges);
+    let (ball_info, ball_faces) = regions(balls, hidden, &faces, &face_edges, &edges, &closed_edges);
     // The components' union-find array and the filing's counts were freed; the copy of the
     // balls, the last allocation, is the build's peak.
     crate::free_memory::release();
@@ -75,9 +75,9 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
         edges,
         closed_edges,
         faces,
-        face_edge_list,
+        face_edges,
         ball_info,
-        ball_face_list,
+        ball_faces,
         components,
     }
 }
@@ -89,7 +89,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
 /// twice under g0 and once under g1, and those 3 slots per edge become the face edge list in
 /// place, ball by ball: each ball's entries are sorted by (other ball, edge) in a small scratch
 /// buffer and written back. (A map from pair to a vector of edges cost a heap vector per face.)
-fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Vec<u32>) {
+fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (Vec<Face>, Flat) {
     let Flat { start, items: mut list } = file_by_lower_gates(n, edges);
     let mut scratch: Vec<(u32, u32)> = Vec::new();
     // The faces array is allocated once, for as many faces as the filed entries could make
@@ -99,6 +99,7 @@ fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (V
     // counting the faces first was a second pass over the edges in ball order, one cache
     // miss per entry at 10⁶ balls.)
     let mut faces = Vec::with_capacity(list.len() + edgeless.len());
+    let mut face_start = Vec::with_capacity(list.len() + edgeless.len() + 1);
     let mut pending = edgeless.iter().peekable();
     let mut write = 0usize;
     // Per other ball b: the ball a whose entries last named it, and b's place among a's
@@ -141,13 +142,16 @@ fn faces_of_pairs(n: usize, edges: &[Edge], edgeless: &BTreeSet<[u32; 2]>) -> (V
         }
         let mut at = offset;
         for &(b, count, _) in partners.iter() {
-            faces.push(Face { balls: [a as u32, b], edges_offset: at as u32, edges_count: count });
+            faces.push(Face { balls: [a as u32, b] });
+            face_start.push(at as u32);
             at += count as usize;
         }
     }
     debug_assert_eq!(write, list.len());
+    face_start.push(write as u32);
     faces.shrink_to_fit();
-    (faces, list)
+    face_start.shrink_to_fit();
+    (faces, Flat { start: face_start, items: list })
 }
 
 /// Ball a's (other ball, edge) entries for its faces with larger balls, edges ascending (as
@@ -206,34 +210,30 @@ fn regions(
     balls: &[Ball],
     hidden: &[(u32, u32)],
     faces: &[Face],
+    face_edges: &Flat,
     edges: &[Edge],
     closed_edges: &[u32],
-) -> (Vec<BallInfo>, Vec<u32>) {
+) -> (Vec<BallInfo>, Flat) {
     let n = balls.len();
-    let Flat { start, items: list } =
+    let ball_faces =
         Flat::file(n, || faces.iter().enumerate().flat_map(|(id, f)| f.balls.map(|b| (b, id as u32))));
-    let ends = region_ends(n, faces, edges, closed_edges);
+    let ends = region_ends(n, faces, face_edges, edges, closed_edges);
     let mut hidden = hidden.iter().peekable();
     let ball_info = (0..n)
         .map(|b| {
-            let mine = &list[start[b] as usize..start[b + 1] as usize];
             let hidden_by = hidden.next_if(|&&(h, _)| h as usize == b).map(|&(_, by)| by);
-            BallInfo::new(
-                hidden_by.unwrap_or(NONE),
-                region_is_bounded(b, mine, ends[b], faces, balls),
-                start[b],
-                mine.len() as u32,
-            )
+            let bounded = region_is_bounded(b, ball_faces.of(b), ends[b], faces, balls);
+            BallInfo::new(hidden_by.unwrap_or(NONE), bounded)
         })
         .collect();
-    (ball_info, list)
+    (ball_info, ball_faces)
 }
 
 /// What a region's edges say of its extent, per ball: some edge runs to infinity or some face
 /// has no edge (`OPEN`), some edge ends at a vertex (`CLOSED_BY_VERTEX`). The edges of a ball's
 /// faces are the edges it is a gate of, so one pass over the edges in their order finds both,
 /// without looking the edges up face by face.
-fn region_ends(n: usize, faces: &[Face], edges: &[Edge], closed: &[u32]) -> Vec<u8> {
+fn region_ends(n: usize, faces: &[Face], face_edges: &Flat, edges: &[Edge], closed: &[u32]) -> Vec<u8> {
     let mut ends = vec![0u8; n];
     for (k, e) in edges.iter().enumerate() {
         let mark = match kind_of(edges, closed, k) {
@@ -243,8 +243,8 @@ fn region_ends(n: usize, faces: &[Face], edges: &[Edge], closed: &[u32]) -> Vec<
         };
         e.gates.iter().for_each(|&g| ends[g as usize] |= mark);
     }
-    for f in faces.iter().filter(|f| f.edges_count == 0) {
-        f.balls.iter().for_each(|&b| ends[b as usize] |= OPEN);
+    for (_, face) in faces.iter().enumerate().filter(|&(f, _)| face_edges.of(f).is_empty()) {
+        face.balls.iter().for_each(|&b| ends[b as usize] |= OPEN);
     }
     ends
 }

@@ -5,6 +5,7 @@
 
 use crate::ball::Ball;
 use crate::error::Error;
+use crate::flat::Flat;
 use crate::options::Options;
 use crate::progress::{Flow, Progress, Reporter};
 
@@ -62,21 +63,19 @@ pub struct Edge {
 }
 
 /// A Voronoi face: the part of the bisector sheet of two balls that is closer to them than to
-/// any other ball.
+/// any other ball. Its edges are [`Diagram::face_edges`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub struct Face {
     /// The two balls, ascending input indices.
     pub balls: [u32; 2],
-    /// Range into [`Diagram::face_edge_list`]: the edges bounding this face.
-    pub edges_offset: u32,
-    pub edges_count: u32,
 }
 
 /// What the diagram says about one input ball.
 ///
 /// `#[repr(C)]` with the layout of `evd_ball_info`, like the arrays above: the C API lends
-/// this array too, where a converted copy cost 16 bytes per ball at the build's peak.
+/// this array too, where a converted copy cost 16 bytes per ball at the build's peak. The
+/// faces of the ball's region are [`Diagram::ball_faces`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub struct BallInfo {
@@ -84,9 +83,6 @@ pub struct BallInfo {
     pub(crate) flags: u32,
     /// A ball that contains this one, or [`NONE`].
     pub hidden_by: u32,
-    /// Range into [`Diagram::ball_face_list`]: the faces of this ball's region.
-    pub faces_offset: u32,
-    pub faces_count: u32,
 }
 
 impl BallInfo {
@@ -96,9 +92,9 @@ impl BallInfo {
     pub const BOUNDED: u32 = 2;
 
     /// A ball's record: hidden when `hidden_by` names a ball that contains it.
-    pub(crate) fn new(hidden_by: u32, bounded: bool, faces_offset: u32, faces_count: u32) -> BallInfo {
+    pub(crate) fn new(hidden_by: u32, bounded: bool) -> BallInfo {
         let flags = u32::from(hidden_by != NONE) * Self::HIDDEN | u32::from(bounded) * Self::BOUNDED;
-        BallInfo { flags, hidden_by, faces_offset, faces_count }
+        BallInfo { flags, hidden_by }
     }
     /// The ball lies inside another (internal tangency and duplicates included): its region is
     /// empty and it takes part in no vertex, edge or face.
@@ -122,9 +118,9 @@ pub struct Diagram {
     /// The edges without vertices whose conic is closed, ascending.
     pub(crate) closed_edges: Vec<u32>,
     pub(crate) faces: Vec<Face>,
-    pub(crate) face_edge_list: Vec<u32>,
+    pub(crate) face_edges: Flat,
     pub(crate) ball_info: Vec<BallInfo>,
-    pub(crate) ball_face_list: Vec<u32>,
+    pub(crate) ball_faces: Flat,
     pub(crate) components: u32,
 }
 
@@ -187,25 +183,33 @@ impl Diagram {
     pub fn ball_info(&self) -> &[BallInfo] {
         &self.ball_info
     }
-    /// Flat list of edge indices; each face owns a range of it.
+    /// The edges of all faces, face after face: face `f`'s are
+    /// `face_edge_list()[face_edge_offsets()[f]..face_edge_offsets()[f + 1]]`.
     pub fn face_edge_list(&self) -> &[u32] {
-        &self.face_edge_list
+        &self.face_edges.items
     }
-    /// Flat list of face indices; each ball owns a range of it.
+    /// Where each face's edges start in [`Diagram::face_edge_list`], one more entry than there
+    /// are faces: the last is the list's length.
+    pub fn face_edge_offsets(&self) -> &[u32] {
+        &self.face_edges.start
+    }
+    /// The faces of all balls' regions, ball after ball: ball `b`'s are
+    /// `ball_face_list()[ball_face_offsets()[b]..ball_face_offsets()[b + 1]]`.
     pub fn ball_face_list(&self) -> &[u32] {
-        &self.ball_face_list
+        &self.ball_faces.items
     }
-    /// The edges bounding face `f`.
+    /// Where each ball's faces start in [`Diagram::ball_face_list`], one more entry than there
+    /// are balls: the last is the list's length.
+    pub fn ball_face_offsets(&self) -> &[u32] {
+        &self.ball_faces.start
+    }
+    /// The edges bounding face `f`, ascending.
     pub fn face_edges(&self, f: usize) -> &[u32] {
-        let face = &self.faces[f];
-        let start = face.edges_offset as usize;
-        &self.face_edge_list[start..start + face.edges_count as usize]
+        self.face_edges.of(f)
     }
-    /// The faces of ball `b`'s region.
+    /// The faces of ball `b`'s region, ascending.
     pub fn ball_faces(&self, b: usize) -> &[u32] {
-        let info = &self.ball_info[b];
-        let start = info.faces_offset as usize;
-        &self.ball_face_list[start..start + info.faces_count as usize]
+        self.ball_faces.of(b)
     }
     /// Number of hidden balls.
     pub fn hidden_count(&self) -> usize {

@@ -2,6 +2,7 @@
 //! vector per key when there are hundreds of thousands of keys.
 
 /// Key `k` owns `items[start[k]..start[k + 1]]`.
+#[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Flat {
     pub start: Vec<u32>,
     pub items: Vec<u32>,
@@ -36,6 +37,22 @@ impl Flat {
     pub fn of(&self, k: usize) -> &[u32] {
         &self.items[self.start[k] as usize..self.start[k + 1] as usize]
     }
+
+    /// The lists `rows`, key by key (for tests that make or edit diagrams by hand).
+    #[cfg(test)]
+    pub fn from_rows(rows: &[Vec<u32>]) -> Flat {
+        let mut start = vec![0u32];
+        start.extend(rows.iter().scan(0u32, |at, row| {
+            *at += row.len() as u32;
+            Some(*at)
+        }));
+        Flat { start, items: rows.concat() }
+    }
+
+    #[cfg(test)]
+    pub fn rows(&self) -> Vec<Vec<u32>> {
+        (0..self.start.len() - 1).map(|k| self.of(k).to_vec()).collect()
+    }
 }
 
 #[cfg(test)]
@@ -50,5 +67,6 @@ mod tests {
         assert!(flat.of(1).is_empty() && flat.of(3).is_empty());
         assert_eq!(flat.of(2), &[10, 12, 13]);
         assert_eq!(flat.start, vec![0, 1, 1, 4, 4]);
+        assert_eq!(Flat::from_rows(&flat.rows()), flat);
     }
 }

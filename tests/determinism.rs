@@ -70,14 +70,15 @@ fn serialize(d: &Diagram) -> Vec<u8> {
     }
     for f in d.faces() {
         u32s(&mut out, &f.balls);
-        u32s(&mut out, &[f.edges_offset, f.edges_count]);
     }
+    u32s(&mut out, d.face_edge_offsets());
     u32s(&mut out, d.face_edge_list());
     for b in d.ball_info() {
         out.push(b.hidden() as u8);
         out.push(b.bounded() as u8);
-        u32s(&mut out, &[b.hidden_by, b.faces_offset, b.faces_count]);
+        u32s(&mut out, &[b.hidden_by]);
     }
+    u32s(&mut out, d.ball_face_offsets());
     u32s(&mut out, d.ball_face_list());
     out
 }

@@ -81,7 +81,7 @@ fn large_hexagonal_sheet_has_every_line() {
     assert_extruded_voronoi(&d, balls.len());
     // Interior points of a triangular lattice have six neighbours, so at least the balls away
     // from the rim have six faces.
-    let six = d.ball_info().iter().filter(|b| b.faces_count == 6).count();
+    let six = (0..balls.len()).filter(|&b| d.ball_faces(b).len() == 6).count();
     assert!(six >= 18 * 18, "{six} balls with six faces");
 }
 

@@ -97,7 +97,7 @@ fn duplicates_keep_the_lowest_index_and_change_nothing_else() {
         assert_eq!(info.hidden(), want != NONE, "ball {i} (base {}) hidden", order[i]);
         assert_eq!(info.hidden_by, want, "ball {i} (base {}) hidden_by", order[i]);
         if info.hidden() {
-            assert_eq!(info.faces_count, 0, "hidden ball {i} has faces");
+            assert_eq!(d.ball_faces(i).len(), 0, "hidden ball {i} has faces");
         }
     }
     // Of each group of copies the lowest index is the visible one.
@@ -371,7 +371,7 @@ fn two_balls() {
         assert_eq!(s.faces, faces, "{b:?}");
         if faces == 1 {
             assert_eq!(d.faces()[0].balls, [0, 1]);
-            assert_eq!(d.faces()[0].edges_count, 0, "the whole bisector sheet");
+            assert_eq!(d.face_edges(0).len(), 0, "the whole bisector sheet");
             assert!(!d.ball_info()[0].bounded() && !d.ball_info()[1].bounded());
         } else {
             assert!(d.ball_info()[1].hidden() && d.ball_info()[1].hidden_by == 0);

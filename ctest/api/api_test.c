@@ -69,10 +69,10 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
   const evd_vertex *v = NULL;
   const evd_edge *e = NULL;
   const evd_face *f = NULL;
-  const uint32_t *fe = NULL, *bf = NULL;
+  const uint32_t *fe = NULL, *bf = NULL, *fe_at = NULL, *bf_at = NULL;
   const uint8_t *spheres = NULL;
   const evd_ball_info *bi = NULL;
-  size_t nv = 0, ns = 0, ne = 0, nf = 0, nfe = 0, nb = 0, nbf = 0, i, k;
+  size_t nv = 0, ns = 0, ne = 0, nf = 0, nfe = 0, nfe_at = 0, nb = 0, nbf = 0, nbf_at = 0, i, k;
   evd_counts c;
   memset(&c, 0xff, sizeof c);
   CHECK(evd_diagram_counts(d, &c) == EVD_OK, "%s: counts", what);
@@ -83,6 +83,13 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
   CHECK(evd_diagram_face_edges(d, &fe, &nfe) == EVD_OK, "%s: face edges", what);
   CHECK(evd_diagram_balls(d, &bi, &nb) == EVD_OK, "%s: balls", what);
   CHECK(evd_diagram_ball_faces(d, &bf, &nbf) == EVD_OK, "%s: ball faces", what);
+  CHECK(evd_diagram_face_edge_offsets(d, &fe_at, &nfe_at) == EVD_OK && nfe_at == nf + 1 && fe_at[0] == 0 &&
+            fe_at[nf] == nfe,
+        "%s: face edge offsets", what);
+  CHECK(evd_diagram_ball_face_offsets(d, &bf_at, &nbf_at) == EVD_OK && nbf_at == nb + 1 && bf_at[0] == 0 &&
+            bf_at[nb] == nbf,
+        "%s: ball face offsets", what);
+  if (nfe_at != nf + 1 || nbf_at != nb + 1) return;
   printf("  %s: %zu balls, %zu hidden, %zu vertices, %zu edges, %zu faces, %zu components; "
          "%zu face-edge and %zu ball-face entries\n",
          what, c.balls, c.hidden, c.vertices, c.edges, c.faces, c.components, nfe, nbf);
@@ -113,9 +120,8 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
     if (!ok) break;
   }
   for (i = 0; i < nf; ++i) {
-    int ok = f[i].balls[0] < f[i].balls[1] && f[i].balls[1] < nballs &&
-             (size_t)f[i].edges_offset + f[i].edges_count <= nfe;
-    for (k = 0; ok && k < f[i].edges_count; ++k) ok = fe[f[i].edges_offset + k] < ne;
+    int ok = f[i].balls[0] < f[i].balls[1] && f[i].balls[1] < nballs && fe_at[i] <= fe_at[i + 1];
+    for (k = fe_at[i]; ok && k < fe_at[i + 1]; ++k) ok = fe[k] < ne;
     CHECK(ok, "%s: face %zu malformed", what, i);
     if (!ok) break;
   }
@@ -123,12 +129,11 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
     size_t hidden = 0;
     for (i = 0; i < nb; ++i) {
       int is_hidden = (bi[i].flags & EVD_BALL_HIDDEN) != 0;
-      int ok = (size_t)bi[i].faces_offset + bi[i].faces_count <= nbf &&
-               (bi[i].flags & ~(EVD_BALL_HIDDEN | EVD_BALL_BOUNDED)) == 0;
-      ok = ok && (is_hidden ? bi[i].hidden_by < nballs && bi[i].faces_count == 0
+      int ok = bf_at[i] <= bf_at[i + 1] && (bi[i].flags & ~(EVD_BALL_HIDDEN | EVD_BALL_BOUNDED)) == 0;
+      ok = ok && (is_hidden ? bi[i].hidden_by < nballs && bf_at[i] == bf_at[i + 1]
                             : bi[i].hidden_by == EVD_NONE);
-      for (k = 0; ok && k < bi[i].faces_count; ++k) {
-        uint32_t fi = bf[bi[i].faces_offset + k];
+      for (k = bf_at[i]; ok && k < bf_at[i + 1]; ++k) {
+        uint32_t fi = bf[k];
         ok = fi < nf && (f[fi].balls[0] == i || f[fi].balls[1] == i);
       }
       hidden += (size_t)is_hidden;
@@ -295,8 +300,8 @@ static void check_geometry(void) {
   const evd_edge *e = NULL;
   const evd_face *f = NULL;
   const evd_ball_info *bi = NULL;
-  const uint32_t *bf = NULL;
-  size_t nv = 0, ne = 0, nf = 0, nb = 0, nbf = 0, i, k;
+  const uint32_t *bf = NULL, *bf_at = NULL;
+  size_t nv = 0, ne = 0, nf = 0, nb = 0, nbf = 0, nbf_at = 0, i, k;
   double c[3] = {0, 0, 0}, bound = 0;
   /* polyline step; meshes use a coarser step, to keep api_valgrind fast (the bound is large) */
   const double h = 0.5, hm = 1.5;
@@ -315,7 +320,8 @@ static void check_geometry(void) {
   evd_diagram_faces(d, &f, &nf);
   evd_diagram_balls(d, &bi, &nb);
   evd_diagram_ball_faces(d, &bf, &nbf);
-  CHECK((bi[0].flags & EVD_BALL_BOUNDED) && bi[0].faces_count >= 6, "cage: ball 0 bounded, >= 6 faces");
+  evd_diagram_ball_face_offsets(d, &bf_at, &nbf_at);
+  CHECK((bi[0].flags & EVD_BALL_BOUNDED) && bf_at[1] - bf_at[0] >= 6, "cage: ball 0 bounded, >= 6 faces");
   CHECK((bi[9].flags & EVD_BALL_HIDDEN) && bi[9].hidden_by == 0, "cage: ball 9 hidden by ball 0");
   /* bound: around the origin, holding every ball and vertex with room to spare */
   for (i = 0; i < nb; ++i) {
@@ -433,7 +439,7 @@ static void check_geometry(void) {
     s = evd_diagram_region_measure(d, (uint32_t)i, hm, c, bound, &rm);
     CHECK(s == EVD_OK, "region %zu: %s (%s)", i, status_name(s), evd_last_error());
     if (s != EVD_OK) continue;
-    for (k = 0; k < bi[i].faces_count; ++k) sum += face_area[bf[bi[i].faces_offset + k]];
+    for (k = bf_at[i]; k < bf_at[i + 1]; ++k) sum += face_area[bf[k]];
     if (bi[i].flags & EVD_BALL_HIDDEN) {
       CHECK(rm.area == 0 && rm.volume == 0 && rm.flags == 0, "hidden ball %zu: region (%g, %g, %u)", i, rm.area,
             rm.volume, rm.flags);
@@ -601,6 +607,8 @@ int main(void) {
     evd_counts c;
     CHECK(evd_diagram_vertices(NULL, &v, &len) == EVD_ERR_NULL_POINTER, "vertices(NULL)");
     CHECK(evd_diagram_face_edges(NULL, &u, &len) == EVD_ERR_NULL_POINTER, "face_edges(NULL)");
+    CHECK(evd_diagram_face_edge_offsets(NULL, &u, &len) == EVD_ERR_NULL_POINTER, "face_edge_offsets(NULL)");
+    CHECK(evd_diagram_ball_face_offsets(NULL, &u, &len) == EVD_ERR_NULL_POINTER, "ball_face_offsets(NULL)");
     CHECK(evd_diagram_counts(NULL, &c) == EVD_ERR_NULL_POINTER, "counts(NULL)");
     evd_diagram_free(NULL); /* allowed */
   }

@@ -316,12 +316,16 @@ int main(int argc, char** argv) {
   const evd_ball_info* info = nullptr;
   const std::uint32_t* face_edges = nullptr;
   const std::uint32_t* ball_faces = nullptr;
+  const std::uint32_t* face_edge_at = nullptr;
+  const std::uint32_t* ball_face_at = nullptr;
   const evd_vertex* vertices = nullptr;
-  std::size_t nf = 0, ne = 0, nb = 0, nfe = 0, nbf = 0, nv = 0;
+  std::size_t nf = 0, ne = 0, nb = 0, nfe = 0, nbf = 0, nv = 0, nfe_at = 0, nbf_at = 0;
   const bool read = evd_diagram_faces(d, &faces, &nf) == EVD_OK && evd_diagram_edges(d, &edges, &ne) == EVD_OK &&
                     evd_diagram_balls(d, &info, &nb) == EVD_OK &&
                     evd_diagram_face_edges(d, &face_edges, &nfe) == EVD_OK &&
                     evd_diagram_ball_faces(d, &ball_faces, &nbf) == EVD_OK &&
+                    evd_diagram_face_edge_offsets(d, &face_edge_at, &nfe_at) == EVD_OK && nfe_at == nf + 1 &&
+                    evd_diagram_ball_face_offsets(d, &ball_face_at, &nbf_at) == EVD_OK && nbf_at == nb + 1 &&
                     evd_diagram_vertices(d, &vertices, &nv) == EVD_OK;
   if (!ck.check(read, "diagram accessors")) {
     evd_diagram_free(d);
@@ -356,9 +360,9 @@ int main(int argc, char** argv) {
   for (std::uint32_t f = 0; f < nf; ++f) {
     const evd_face& face = faces[f];
     bool bounded = (info[face.balls[0]].flags & EVD_BALL_BOUNDED) || (info[face.balls[1]].flags & EVD_BALL_BOUNDED);
-    for (std::uint32_t k = 0; bounded && k < face.edges_count; ++k) {
+    for (std::uint32_t k = face_edge_at[f]; bounded && k < face_edge_at[f + 1]; ++k) {
       std::uint32_t kind = 0;
-      const bool known = evd_diagram_edge_kind(d, face_edges[face.edges_offset + k], &kind) == EVD_OK;
+      const bool known = evd_diagram_edge_kind(d, face_edges[k], &kind) == EVD_OK;
       ck.check(known, "evd_diagram_edge_kind of a face's edge");
       bounded = known && (kind == EVD_EDGE_SEGMENT || kind == EVD_EDGE_CLOSED);
     }
@@ -436,8 +440,8 @@ int main(int argc, char** argv) {
     }
     double cgal = 0;
     bool all = true;
-    for (std::uint32_t k = 0; k < info[i].faces_count; ++k) {
-      const std::uint32_t f = ball_faces[info[i].faces_offset + k];
+    for (std::uint32_t k = ball_face_at[i]; k < ball_face_at[i + 1]; ++k) {
+      const std::uint32_t f = ball_faces[k];
       all = all && compared[f] && results[f].ok;
       cgal += results[f].cgal_area;
     }
@@ -450,7 +454,7 @@ int main(int argc, char** argv) {
     region_cgal += cgal;
     max_rel_region = std::max(max_rel_region, rel(cgal, rm.area));
     std::printf("  region of ball %u: %u faces, evd area %.12g, CGAL area %.12g, volume %.6g\n", i,
-                  info[i].faces_count, rm.area, cgal, rm.volume);
+                  ball_face_at[i + 1] - ball_face_at[i], rm.area, cgal, rm.volume);
   }
   ck.check(regions == want && want > 0 && region_fail == 0, "the chosen bounded regions measured and compared",
            fmt("%zu of %zu chosen, %zu bounded (%zu failed)", regions, want, bounded_balls, region_fail));

@@ -102,35 +102,42 @@ Bound bound_of(const std::vector<evd_ball> &balls) {
   return out;
 }
 
+// Per ball, its number of faces (neighbours): the length of its range in the ball-face list.
+std::vector<std::uint32_t> face_counts(const evd_diagram *d) {
+  const std::uint32_t *start = nullptr;
+  std::size_t len = 0;
+  check(evd_diagram_ball_face_offsets(d, &start, &len), "evd_diagram_ball_face_offsets");
+  std::vector<std::uint32_t> counts(len - 1);
+  for (std::size_t b = 0; b + 1 < len; ++b) counts[b] = start[b + 1] - start[b];
+  return counts;
+}
+
 // Ball indices, most faces first, then by index, so the order is reproducible.
-std::vector<std::uint32_t> by_neighbours(const evd_ball_info *info, std::size_t n) {
-  std::vector<std::uint32_t> order(n);
+std::vector<std::uint32_t> by_neighbours(const std::vector<std::uint32_t> &faces) {
+  std::vector<std::uint32_t> order(faces.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [info](std::uint32_t a, std::uint32_t b) {
-    return info[a].faces_count > info[b].faces_count;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&faces](std::uint32_t a, std::uint32_t b) { return faces[a] > faces[b]; });
   return order;
 }
 
-void print_atom(const evd_diagram *d, std::uint32_t ball, const evd_ball_info &info,
-                const Bound &bound) {
+void print_atom(const evd_diagram *d, std::uint32_t ball, std::uint32_t faces, const Bound &bound) {
   evd_region_measure m{};
   check(evd_diagram_region_measure(d, ball, MAX_EDGE_LENGTH, bound.center, bound.radius, &m),
         "evd_diagram_region_measure");
-  std::printf("%u %u %.4f %.4f %s\n", ball, info.faces_count, m.volume, m.area,
+  std::printf("%u %u %.4f %.4f %s\n", ball, faces, m.volume, m.area,
               (m.flags & EVD_CLIPPED) ? "clipped" : "bounded");
 }
 
 void report(const evd_diagram *d, const Bound &bound) {
-  const evd_ball_info *info = nullptr;
-  std::size_t n = 0;
-  check(evd_diagram_balls(d, &info, &n), "evd_diagram_balls");
   evd_counts counts{};
   check(evd_diagram_counts(d, &counts), "evd_diagram_counts");
-  const std::vector<std::uint32_t> order = by_neighbours(info, n);
-  for (std::size_t k = 0; k < std::min(TOP, n); ++k) print_atom(d, order[k], info[order[k]], bound);
+  const std::vector<std::uint32_t> faces = face_counts(d);
+  const std::size_t n = faces.size();
+  const std::vector<std::uint32_t> order = by_neighbours(faces);
+  for (std::size_t k = 0; k < std::min(TOP, n); ++k) print_atom(d, order[k], faces[order[k]], bound);
   unsigned long long sum = 0;
-  for (std::size_t i = 0; i < n; ++i) sum += info[i].faces_count;
+  for (std::size_t i = 0; i < n; ++i) sum += faces[i];
   std::printf("# balls %zu faces %zu neighbours %llu\n", n, counts.faces, sum);
 }
 

@@ -15,6 +15,7 @@
 use evd::ffi::{
     evd_ball, evd_ball_info, evd_build, evd_counts, evd_diagram, evd_diagram_ball_faces,
     evd_diagram_balls, evd_diagram_counts, evd_diagram_edges, evd_diagram_face_edges,
+    evd_diagram_face_edge_offsets, evd_diagram_ball_face_offsets,
     evd_diagram_edge_kind, evd_diagram_faces, evd_diagram_free, evd_diagram_vertex_spheres,
     evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
     evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
@@ -544,13 +545,13 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     }
     let fs: &[evd_face] = unsafe { array(c, evd_diagram_faces) };
     for (i, (a, b)) in fs.iter().zip(d.faces()).enumerate() {
-        if a.balls != b.balls || a.edges_offset != b.edges_offset || a.edges_count != b.edges_count
-        {
+        if a.balls != b.balls {
             return Err(format!("face {i}: C {a:?}, Rust {b:?}"));
         }
     }
     let fe: &[u32] = unsafe { array(c, evd_diagram_face_edges) };
-    if fe != d.face_edge_list() {
+    let fe_start: &[u32] = unsafe { array(c, evd_diagram_face_edge_offsets) };
+    if fe != d.face_edge_list() || fe_start != d.face_edge_offsets() {
         return Err("face-edge lists differ".into());
     }
     let bs: &[evd_ball_info] = unsafe { array(c, evd_diagram_balls) };
@@ -564,16 +565,13 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     for (i, (a, b)) in bs.iter().zip(d.ball_info()).enumerate() {
         let flags = if b.hidden() { EVD_BALL_HIDDEN } else { 0 }
             | if b.bounded() { EVD_BALL_BOUNDED } else { 0 };
-        if a.flags != flags
-            || a.hidden_by != b.hidden_by
-            || a.faces_offset != b.faces_offset
-            || a.faces_count != b.faces_count
-        {
+        if a.flags != flags || a.hidden_by != b.hidden_by {
             return Err(format!("ball {i}: C {a:?}, Rust {b:?}"));
         }
     }
     let bf: &[u32] = unsafe { array(c, evd_diagram_ball_faces) };
-    if bf != d.ball_face_list() {
+    let bf_start: &[u32] = unsafe { array(c, evd_diagram_ball_face_offsets) };
+    if bf != d.ball_face_list() || bf_start != d.ball_face_offsets() {
         return Err("ball-face lists differ".into());
     }
     Ok(())

@@ -45,8 +45,8 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
                 "ball {i}: the hidden_by chain never reaches a non-hidden ball"
             );
         }
-        if info.faces_count != 0 {
-            fail!(r, "ball {i}: hidden but has {} faces", info.faces_count);
+        if !d.ball_faces(i).is_empty() {
+            fail!(r, "ball {i}: hidden but has {} faces", d.ball_faces(i).len());
         }
     }
     {
@@ -143,11 +143,11 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
             }
         }
     }
-    if d.ball_face_list.len() < 2 * nf {
+    if d.ball_face_list().len() < 2 * nf {
         fail!(
             r,
             "counts: ball_face_list has {} entries, expected at least 2 x {nf}",
-            d.ball_face_list.len()
+            d.ball_face_list().len()
         );
     }
     bounded
@@ -156,6 +156,7 @@ pub(super) fn check_ball_faces(ctx: &Context, face_unbounded: &[bool], r: &mut R
 #[cfg(test)]
 mod tests {
     use crate::ball::Ball;
+    use crate::flat::Flat;
     use crate::check::fixtures::{assemble, expect_violation, tetra, tetra_with};
     use crate::diagram::{BallInfo, NONE};
 
@@ -163,13 +164,15 @@ mod tests {
     fn ball_violations_fire() {
         // Ball face list missing a face.
         let mut d = tetra();
-        d.ball_info[0].faces_count -= 1;
+        let mut rows = d.ball_faces.rows();
+        rows[0].pop();
+        d.ball_faces = Flat::from_rows(&rows);
         expect_violation(&d, "ball_faces lists 2 faces");
 
         // Ball face list naming a foreign face.
         let mut d = tetra();
-        let off = d.ball_info[3].faces_offset as usize;
-        d.ball_face_list[off] = 0; // face (0,1)
+        let off = d.ball_faces.start[3] as usize;
+        d.ball_faces.items[off] = 0; // face (0,1)
         expect_violation(&d, "which is not its");
 
         // Bounded flag on an unbounded region.

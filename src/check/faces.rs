@@ -156,6 +156,7 @@ pub(super) fn check_faces(ctx: &Context, r: &mut Report) -> FaceStats {
 #[cfg(test)]
 mod tests {
     use crate::ball::Ball;
+    use crate::flat::Flat;
     use crate::check::fixtures::{assemble, expect_ok, expect_violation, tetra};
     use crate::diagram::NONE;
 
@@ -164,25 +165,25 @@ mod tests {
         // Drop edge 0 from the face (1,2): edge 0 in only 2 faces, face (1,2) does not close.
         let mut d = tetra();
         let f = d.faces.iter().position(|f| f.balls == [1, 2]).unwrap();
-        let off = d.faces[f].edges_offset as usize;
-        let pos = d.face_edge_list[off..off + 2]
-            .iter()
-            .position(|&e| e == 0)
-            .unwrap();
-        d.face_edge_list[off + pos] = d.face_edge_list[off + 1 - pos];
+        let off = d.face_edges.start[f] as usize;
+        let list = &mut d.face_edges.items;
+        let pos = list[off..off + 2].iter().position(|&e| e == 0).unwrap();
+        list[off + pos] = list[off + 1 - pos];
         expect_violation(&d, "appears in 2 faces");
         expect_violation(&d, "of pair [1, 2]");
 
         // A face lists an edge that is not between its balls.
         let mut d = tetra();
         let f = d.faces.iter().position(|f| f.balls == [0, 1]).unwrap();
-        let off = d.faces[f].edges_offset as usize;
-        d.face_edge_list[off] = 0; // edge 0 has gates (1,2,3)
+        let off = d.face_edges.start[f] as usize;
+        d.face_edges.items[off] = 0; // edge 0 has gates (1,2,3)
         expect_violation(&d, "do not include both its balls");
 
         // An odd number of edge ends at a vertex: shorten a face to one edge.
         let mut d = tetra();
-        d.faces[0].edges_count = 1;
+        let mut rows = d.face_edges.rows();
+        rows[0].truncate(1);
+        d.face_edges = Flat::from_rows(&rows);
         expect_violation(&d, "(odd)");
 
         // Face balls not ascending.
@@ -190,10 +191,19 @@ mod tests {
         d.faces[0].balls = [1, 0];
         expect_violation(&d, "not strictly ascending");
 
-        // Face range out of bounds.
+        // Face ranges out of bounds, out of order, or one too few.
         let mut d = tetra();
-        d.faces[5].edges_count = 100;
-        expect_violation(&d, "beyond face_edge_list");
+        *d.face_edges.start.last_mut().unwrap() += 100;
+        expect_violation(&d, "not 0 to 12");
+        let mut d = tetra();
+        d.face_edges.start[3] = d.face_edges.start[4] + 1;
+        expect_violation(&d, "face 3: its edge list starts at 9 after the next, at 8");
+        let mut d = tetra();
+        d.face_edges.start.pop();
+        expect_violation(&d, "face lists: 6 starts for 6 faces");
+        let mut d = tetra();
+        d.face_edges.items[0] = 99;
+        expect_violation(&d, "edge index 99 out of range");
 
         // A duplicated edge-less face.
         let mut two = assemble(
@@ -207,10 +217,8 @@ mod tests {
         );
         expect_violation(&two, "edge-less");
         two.faces.pop();
-        two.ball_info[0].faces_count = 1;
-        two.ball_info[1].faces_offset = 1;
-        two.ball_info[1].faces_count = 1;
-        two.ball_face_list = vec![0, 0];
+        two.face_edges = Flat::from_rows(&[vec![]]);
+        two.ball_faces = Flat::from_rows(&[vec![0], vec![0]]);
         expect_ok(&two);
     }
 }

@@ -7,6 +7,7 @@
 use super::{check_with_limit, CheckSummary, BRUTE_FORCE_LIMIT};
 use crate::ball::Ball;
 use crate::diagram::{BallInfo, Diagram, Edge, Face, Vertex, NONE};
+use crate::flat::Flat;
 
 /// Assembles a diagram; ball face lists are derived from the faces, every vertex has sphere
 /// label 0 and no edge is closed.
@@ -19,27 +20,12 @@ pub(super) fn assemble(
     bounded: Vec<bool>,
     components: u32,
 ) -> Diagram {
-    let mut face_edge_list = Vec::new();
-    let mut fs = Vec::new();
-    for (pair, es) in &faces {
-        fs.push(Face {
-            balls: *pair,
-            edges_offset: face_edge_list.len() as u32,
-            edges_count: es.len() as u32,
-        });
-        face_edge_list.extend_from_slice(es);
-    }
-    let mut ball_face_list = Vec::new();
-    let mut ball_info = Vec::new();
-    for i in 0..balls.len() {
-        let off = ball_face_list.len() as u32;
-        for (f, (pair, _)) in faces.iter().enumerate() {
-            if pair.contains(&(i as u32)) {
-                ball_face_list.push(f as u32);
-            }
-        }
-        ball_info.push(BallInfo::new(hidden_by[i], bounded[i], off, ball_face_list.len() as u32 - off));
-    }
+    let fs = faces.iter().map(|(pair, _)| Face { balls: *pair }).collect();
+    let face_edges: Vec<Vec<u32>> = faces.iter().map(|(_, es)| es.clone()).collect();
+    let ball_faces: Vec<Vec<u32>> = (0..balls.len() as u32)
+        .map(|i| (0..faces.len() as u32).filter(|&f| faces[f as usize].0.contains(&i)).collect())
+        .collect();
+    let ball_info = (0..balls.len()).map(|i| BallInfo::new(hidden_by[i], bounded[i])).collect();
     Diagram {
         balls,
         vertex_spheres: vec![0; vertices.len()],
@@ -47,9 +33,9 @@ pub(super) fn assemble(
         edges,
         closed_edges: Vec::new(),
         faces: fs,
-        face_edge_list,
+        face_edges: Flat::from_rows(&face_edges),
         ball_info,
-        ball_face_list,
+        ball_faces: Flat::from_rows(&ball_faces),
         components,
     }
 }

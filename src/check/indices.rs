@@ -7,6 +7,7 @@
 
 use super::report::{fail, idx, Report};
 use crate::diagram::{Diagram, NONE};
+use crate::flat::Flat;
 
 /// Stage 1 (see the module docs). Returns false when an index is out of range (or `ball_info`
 /// has the wrong length): the check must stop there.
@@ -97,44 +98,10 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
         if f.balls[0] >= f.balls[1] {
             fail!(r, "face {k}: balls {:?} not strictly ascending", f.balls);
         }
-        let end = f.edges_offset as u64 + f.edges_count as u64;
-        if end > d.face_edge_list.len() as u64 {
-            fail!(
-                r,
-                "face {k}: edge range {}+{} beyond face_edge_list ({})",
-                f.edges_offset,
-                f.edges_count,
-                d.face_edge_list.len()
-            );
-            fatal = true;
-        } else {
-            for &e in &d.face_edge_list[f.edges_offset as usize..end as usize] {
-                if e as usize >= ne {
-                    fail!(r, "face {k}: edge index {e} out of range ({ne} edges)");
-                    fatal = true;
-                }
-            }
-        }
     }
+    fatal |= !check_lists(&d.face_edges, "face", nf, "edge", ne, r);
+    fatal |= !check_lists(&d.ball_faces, "ball", n, "face", nf, r);
     for (i, b) in d.ball_info.iter().enumerate() {
-        let end = b.faces_offset as u64 + b.faces_count as u64;
-        if end > d.ball_face_list.len() as u64 {
-            fail!(
-                r,
-                "ball {i}: face range {}+{} beyond ball_face_list ({})",
-                b.faces_offset,
-                b.faces_count,
-                d.ball_face_list.len()
-            );
-            fatal = true;
-        } else {
-            for &f in &d.ball_face_list[b.faces_offset as usize..end as usize] {
-                if f as usize >= nf {
-                    fail!(r, "ball {i}: face index {f} out of range ({nf} faces)");
-                    fatal = true;
-                }
-            }
-        }
         if b.hidden() {
             if b.hidden_by as usize >= n || b.hidden_by as usize == i {
                 fail!(
@@ -152,6 +119,33 @@ pub(super) fn check_indices(d: &Diagram, r: &mut Report) -> bool {
 }
 
 /// The closed-edge list: strictly ascending, each an edge without vertices.
+/// One list per owner (`owners` of them) in `lists`: its starts ascend from 0 to the items'
+/// length, one more than there are owners, and every item is below `items`. False when an
+/// owner's range or an item is out of bounds.
+fn check_lists(lists: &Flat, owner: &str, owners: usize, item: &str, items: usize, r: &mut Report) -> bool {
+    let start = &lists.start;
+    if start.len() != owners + 1 {
+        fail!(r, "{owner} lists: {} starts for {owners} {owner}s", start.len());
+        return false;
+    }
+    if start[0] != 0 || start[owners] as usize != lists.items.len() {
+        fail!(r, "{owner} lists: starts run from {} to {}, not 0 to {}", start[0], start[owners], lists.items.len());
+        return false;
+    }
+    if let Some(k) = (0..owners).find(|&k| start[k] > start[k + 1]) {
+        fail!(r, "{owner} {k}: its {item} list starts at {} after the next, at {}", start[k], start[k + 1]);
+        return false;
+    }
+    let mut in_range = true;
+    for k in 0..owners {
+        for &x in lists.of(k).iter().filter(|&&x| x as usize >= items) {
+            fail!(r, "{owner} {k}: {item} index {x} out of range ({items} {item}s)");
+            in_range = false;
+        }
+    }
+    in_range
+}
+
 fn check_closed_edges(d: &Diagram, r: &mut Report) {
     for (i, &e) in d.closed_edges.iter().enumerate() {
         if i > 0 && d.closed_edges[i - 1] >= e {

@@ -74,6 +74,7 @@ fn candidate_triples(ctx: &Context, vis: &[u32]) -> Vec<[u32; 3]> {
 #[cfg(test)]
 mod tests {
     use crate::check::fixtures::{expect_ok, expect_violation, triangle};
+    use crate::flat::Flat;
 
     #[test]
     fn missing_edges_fire() {
@@ -82,8 +83,7 @@ mod tests {
         let mut d = triangle(vec![]);
         expect_ok(&d);
         d.edges.clear();
-        d.face_edge_list.clear();
-        d.faces.iter_mut().for_each(|f| (f.edges_offset, f.edges_count) = (0, 0));
+        d.face_edges = Flat::from_rows(&vec![vec![]; d.faces.len()]);
         d.components = 0;
         expect_violation(&d, "triple [0, 1, 2]: the point");
     }

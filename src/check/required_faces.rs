@@ -91,6 +91,7 @@ pub(super) fn check_required_faces(ctx: &Context, r: &mut Report) {
 #[cfg(test)]
 mod tests {
     use crate::ball::Ball;
+    use crate::flat::Flat;
     use crate::check::fixtures::{assemble, expect_violation, tetra};
     use crate::diagram::NONE;
 
@@ -99,7 +100,9 @@ mod tests {
         // Drop face (0,1) of the tetrahedron (and its list entries): its midpoint is free.
         let mut d = tetra();
         let f = d.faces.iter().position(|f| f.balls == [0, 1]).unwrap();
-        d.faces[f].edges_count = 0;
+        let mut rows = d.face_edges.rows();
+        rows[f].clear();
+        d.face_edges = Flat::from_rows(&rows);
         d.faces[f].balls = [2, 3];
         expect_violation(&d, "pair [0, 1]: the point");
         // Collinear equal balls without the face between the middle two.

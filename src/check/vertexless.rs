@@ -23,7 +23,7 @@ pub(super) fn check_vertexless(ctx: &Context, intruders: &Intruders, r: &mut Rep
     // a Line or Closed edge has no vertex, so it is the whole trisector of its gates. Sample
     // points of both must have no other ball closer (same tolerance as vertices).
     for (f, face) in d.faces.iter().enumerate() {
-        if face.edges_count != 0 {
+        if !d.face_edges(f).is_empty() {
             continue;
         }
         let [a, b] = face.balls;

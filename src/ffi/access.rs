@@ -134,8 +134,9 @@ pub unsafe extern "C" fn evd_diagram_faces(
     unsafe { borrow_array("evd_diagram_faces", d, data, len, |d| c_faces(d.core.faces())) }
 }
 
-/// The flat face-edge list of `d`: edge indices; face `f` owns entries
-/// `[f.edges_offset, f.edges_offset + f.edges_count)`. Borrowed from `d` until it is freed.
+/// The flat face-edge list of `d`: edge indices, face after face, each face's ascending. Face
+/// `f` owns entries `[offsets[f], offsets[f + 1])`, with the offsets from
+/// `evd_diagram_face_edge_offsets`. Borrowed from `d` until it is freed.
 ///
 /// # Safety
 /// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
@@ -146,6 +147,21 @@ pub unsafe extern "C" fn evd_diagram_face_edges(
     len: *mut usize,
 ) -> evd_status {
     unsafe { borrow_array("evd_diagram_face_edges", d, data, len, |d| d.core.face_edge_list()) }
+}
+
+/// Where each face's range starts in the list of `evd_diagram_face_edges`: `faces + 1` entries
+/// (`evd_counts.faces`), ascending from 0; the last is the list's length. Borrowed from `d` until
+/// it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_face_edge_offsets(
+    d: *const evd_diagram,
+    data: *mut *const u32,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_face_edge_offsets", d, data, len, |d| d.core.face_edge_offsets()) }
 }
 
 /// Per-ball information of `d`, one entry per input ball in input order (`evd_counts.balls`).
@@ -162,9 +178,9 @@ pub unsafe extern "C" fn evd_diagram_balls(
     unsafe { borrow_array("evd_diagram_balls", d, data, len, |d| c_ball_infos(d.core.ball_info())) }
 }
 
-/// The flat ball-face list of `d`: face indices; ball `b` owns entries
-/// `[info.faces_offset, info.faces_offset + info.faces_count)`. Borrowed from `d` until it is
-/// freed.
+/// The flat ball-face list of `d`: face indices, ball after ball, each ball's ascending. Ball
+/// `b` owns entries `[offsets[b], offsets[b + 1])`, with the offsets from
+/// `evd_diagram_ball_face_offsets`. Borrowed from `d` until it is freed.
 ///
 /// # Safety
 /// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
@@ -175,6 +191,21 @@ pub unsafe extern "C" fn evd_diagram_ball_faces(
     len: *mut usize,
 ) -> evd_status {
     unsafe { borrow_array("evd_diagram_ball_faces", d, data, len, |d| d.core.ball_face_list()) }
+}
+
+/// Where each ball's range starts in the list of `evd_diagram_ball_faces`: `balls + 1` entries
+/// (`evd_counts.balls`), ascending from 0; the last is the list's length. Borrowed from `d` until
+/// it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_ball_face_offsets(
+    d: *const evd_diagram,
+    data: *mut *const u32,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_ball_face_offsets", d, data, len, |d| d.core.ball_face_offsets()) }
 }
 
 /// Writes the sizes of `d` into `*out` (caller-owned; written only on success, no pointer kept).

@@ -26,8 +26,8 @@ macro_rules! assert_same_layout {
 
 assert_same_layout!(Vertex, evd_vertex, balls, center, radius);
 assert_same_layout!(Edge, evd_edge, gates, start, end);
-assert_same_layout!(Face, evd_face, balls, edges_offset, edges_count);
-assert_same_layout!(BallInfo, evd_ball_info, flags, hidden_by, faces_offset, faces_count);
+assert_same_layout!(Face, evd_face, balls);
+assert_same_layout!(BallInfo, evd_ball_info, flags, hidden_by);
 const _: () = assert!(BallInfo::HIDDEN == EVD_BALL_HIDDEN && BallInfo::BOUNDED == EVD_BALL_BOUNDED);
 const _: () = {
     assert!(size_of::<Ball>() == size_of::<evd_ball>());
@@ -51,13 +51,8 @@ fn same_field_types(
     (
         evd_vertex { balls: v.balls, center: v.center, radius: v.radius },
         evd_edge { gates: e.gates, start: e.start, end: e.end },
-        evd_face { balls: f.balls, edges_offset: f.edges_offset, edges_count: f.edges_count },
-        evd_ball_info {
-            flags: i.flags,
-            hidden_by: i.hidden_by,
-            faces_offset: i.faces_offset,
-            faces_count: i.faces_count,
-        },
+        evd_face { balls: f.balls },
+        evd_ball_info { flags: i.flags, hidden_by: i.hidden_by },
         evd_ball { x, y, z, r: b.radius },
     )
 }

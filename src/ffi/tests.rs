@@ -169,9 +169,9 @@ fn accessors_reject_null() {
 /// faces, a hidden ball. The core diagram is
 /// assembled field by field and handed to `from_core`, as `evd_build` does with a traced one.
 fn fixture() -> *mut evd_diagram {
+    use crate::flat::Flat;
     use crate::{BallInfo, Edge, Face, Vertex};
     let v = Vertex { balls: [0, 1, 2, 3], center: [1.0, 2.0, 3.0], radius: 0.5 };
-    let info = |hidden_by, faces_offset, faces_count| BallInfo::new(hidden_by, false, faces_offset, faces_count);
     let core = crate::Diagram {
         balls: (0..5).map(|k| crate::Ball::new([k as f64, 0.0, 0.0], 0.5)).collect(),
         vertices: vec![v, v],
@@ -182,19 +182,10 @@ fn fixture() -> *mut evd_diagram {
             Edge { gates: [0, 2, 3], start: EVD_NONE, end: EVD_NONE },
         ],
         closed_edges: vec![2],
-        faces: vec![
-            Face { balls: [0, 1], edges_offset: 0, edges_count: 2 },
-            Face { balls: [1, 2], edges_offset: 2, edges_count: 1 },
-        ],
-        face_edge_list: vec![0, 1, 0],
-        ball_info: vec![
-            info(EVD_NONE, 0, 1),
-            info(EVD_NONE, 1, 2),
-            info(EVD_NONE, 3, 1),
-            info(EVD_NONE, 4, 0),
-            info(0, 4, 0),
-        ],
-        ball_face_list: vec![0, 0, 1, 1],
+        faces: vec![Face { balls: [0, 1] }, Face { balls: [1, 2] }],
+        face_edges: Flat { start: vec![0, 2, 3], items: vec![0, 1, 0] },
+        ball_info: [EVD_NONE, EVD_NONE, EVD_NONE, EVD_NONE, 0].map(|by| BallInfo::new(by, false)).to_vec(),
+        ball_faces: Flat { start: vec![0, 1, 3, 4, 4, 4], items: vec![0, 0, 1, 1] },
         components: 1,
     };
     Box::into_raw(Box::new(evd_diagram::from_core(core).expect("a small diagram")))
@@ -239,27 +230,14 @@ fn accessors_lend_the_core_model() {
         assert_eq!(evd_diagram_edge_kind(d, 0, std::ptr::null_mut()), EVD_ERR_NULL_POINTER);
         assert_eq!(evd_diagram_edge_kind(std::ptr::null(), 0, &mut 0), EVD_ERR_NULL_POINTER);
         let fs = array(d, evd_diagram_faces);
-        assert_eq!(
-            fs[1],
-            evd_face {
-                balls: [1, 2],
-                edges_offset: 2,
-                edges_count: 1
-            }
-        );
+        assert_eq!(fs[1], evd_face { balls: [1, 2] });
         assert_eq!(array(d, evd_diagram_face_edges), vec![0, 1, 0]);
+        assert_eq!(array(d, evd_diagram_face_edge_offsets), vec![0, 2, 3]);
         let bs = array(d, evd_diagram_balls);
         assert_eq!(bs.len(), 5);
-        assert_eq!(
-            bs[4],
-            evd_ball_info {
-                flags: EVD_BALL_HIDDEN,
-                hidden_by: 0,
-                faces_offset: 4,
-                faces_count: 0
-            }
-        );
+        assert_eq!(bs[4], evd_ball_info { flags: EVD_BALL_HIDDEN, hidden_by: 0 });
         assert_eq!(array(d, evd_diagram_ball_faces), vec![0, 0, 1, 1]);
+        assert_eq!(array(d, evd_diagram_ball_face_offsets), vec![0, 1, 3, 4, 4, 4]);
         let mut c = evd_counts::default();
         assert_eq!(evd_diagram_counts(d, &mut c), EVD_OK);
         assert_eq!(
@@ -291,6 +269,10 @@ unsafe fn check_consistent(d: *const evd_diagram, n: usize) -> evd_counts {
             array(d, evd_diagram_ball_faces),
         )
     };
+    let (fe_start, bf_start) =
+        unsafe { (array(d, evd_diagram_face_edge_offsets), array(d, evd_diagram_ball_face_offsets)) };
+    assert_eq!((fe_start.len(), bf_start.len()), (fs.len() + 1, n + 1));
+    assert_eq!((fe_start[fs.len()] as usize, bf_start[n] as usize), (fe.len(), bf.len()));
     assert_eq!(
         (c.balls, c.vertices, c.edges, c.faces),
         (n, vs.len(), es.len(), fs.len())
@@ -313,14 +295,14 @@ unsafe fn check_consistent(d: *const evd_diagram, n: usize) -> evd_counts {
             k => panic!("edge kind {k}"),
         }
     }
-    for f in &fs {
+    for (k, f) in fs.iter().enumerate() {
         assert!(f.balls[0] < f.balls[1] && (f.balls[1] as usize) < n);
-        let r = f.edges_offset as usize..(f.edges_offset + f.edges_count) as usize;
+        let r = fe_start[k] as usize..fe_start[k + 1] as usize;
         assert!(fe[r].iter().all(|&e| (e as usize) < es.len()));
     }
     for (i, b) in bs.iter().enumerate() {
         assert_eq!(b.flags & !(EVD_BALL_HIDDEN | EVD_BALL_BOUNDED), 0);
-        let r = b.faces_offset as usize..(b.faces_offset + b.faces_count) as usize;
+        let r = bf_start[i] as usize..bf_start[i + 1] as usize;
         assert!(bf[r]
             .iter()
             .all(|&f| fs[f as usize].balls.contains(&(i as u32))));

@@ -121,20 +121,18 @@ pub struct evd_edge {
 }
 
 /// A Voronoi face: the part of the bisector sheet of two balls closer to them than to any other.
-/// Owned by the `evd_diagram` it was read from.
+/// Owned by the `evd_diagram` it was read from. Its edges are listed by
+/// `evd_diagram_face_edges` and `evd_diagram_face_edge_offsets`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct evd_face {
     /// The two balls, ascending input indices.
     pub balls: [u32; 2],
-    /// Start of this face's range in the flat face-edge list (`evd_diagram_face_edges`).
-    pub edges_offset: u32,
-    /// Length of that range: the number of edges bounding this face.
-    pub edges_count: u32,
 }
 
 /// What the diagram says about one input ball (one entry per input ball, in input order).
-/// Owned by the `evd_diagram` it was read from.
+/// Owned by the `evd_diagram` it was read from. The faces of the ball's region are listed by
+/// `evd_diagram_ball_faces` and `evd_diagram_ball_face_offsets`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct evd_ball_info {
@@ -142,10 +140,6 @@ pub struct evd_ball_info {
     pub flags: u32,
     /// A ball containing this one, or `EVD_NONE`.
     pub hidden_by: u32,
-    /// Start of this ball's range in the flat ball-face list (`evd_diagram_ball_faces`).
-    pub faces_offset: u32,
-    /// Length of that range: the number of faces of this ball's region.
-    pub faces_count: u32,
 }
 
 /// Sizes of a diagram. Written by `evd_diagram_counts` into caller-owned memory.
@@ -248,8 +242,8 @@ mod tests {
         assert_eq!(size_of::<evd_vertex>(), 48);
         assert_eq!(size_of::<evd_edge>(), 20);
         assert_eq!(align_of::<evd_edge>(), 4);
-        assert_eq!(size_of::<evd_face>(), 16);
-        assert_eq!(size_of::<evd_ball_info>(), 16);
+        assert_eq!(size_of::<evd_face>(), 8);
+        assert_eq!(size_of::<evd_ball_info>(), 8);
         assert_eq!(size_of::<evd_counts>(), 6 * size_of::<usize>());
     }
 
@@ -281,10 +275,10 @@ mod tests {
     fn core_records_read_as_c() {
         use crate::ffi::layout::{c_ball_infos, core_balls};
         use crate::BallInfo;
-        let infos = [BallInfo::new(4, true, 0, 0), BallInfo::new(crate::NONE, false, 3, 9)];
+        let infos = [BallInfo::new(4, true), BallInfo::new(crate::NONE, false)];
         let c = c_ball_infos(&infos);
         assert_eq!(c[0].flags, EVD_BALL_HIDDEN | EVD_BALL_BOUNDED);
-        assert_eq!(c[1], evd_ball_info { flags: 0, hidden_by: EVD_NONE, faces_offset: 3, faces_count: 9 });
+        assert_eq!(c[1], evd_ball_info { flags: 0, hidden_by: EVD_NONE });
         assert!(infos[0].hidden() && infos[0].bounded() && !infos[1].hidden() && !infos[1].bounded());
         let input = [evd_ball { x: 1.0, y: 2.0, z: 3.0, r: 4.0 }];
         assert_eq!(core_balls(&input), [Ball::new([1.0, 2.0, 3.0], 4.0)]);

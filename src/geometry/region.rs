@@ -106,7 +106,7 @@ impl RegionSum {
             ball: b as u32,
             hidden: info.hidden(),
             bounded: info.bounded(),
-            has_faces: info.faces_count > 0,
+            has_faces: !d.ball_faces(b).is_empty(),
             apex: if info.bounded() { d.balls()[b].center } else { res.bound.center },
             bound_radius: res.bound.radius,
             area: 0.0,

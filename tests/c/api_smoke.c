@@ -123,6 +123,8 @@ static void check_errors(void) {
   CHECK(evd_diagram_face_edges(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "face_edges(NULL)");
   CHECK(evd_diagram_balls(NULL, &bp, &len) == EVD_ERR_NULL_POINTER, "balls(NULL)");
   CHECK(evd_diagram_ball_faces(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "ball_faces(NULL)");
+  CHECK(evd_diagram_face_edge_offsets(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "face_edge_offsets(NULL)");
+  CHECK(evd_diagram_ball_face_offsets(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "ball_face_offsets(NULL)");
   CHECK(evd_diagram_counts(NULL, &c) == EVD_ERR_NULL_POINTER, "counts(NULL)");
   CHECK(vp == NULL && ep == NULL && fp == NULL && bp == NULL && up == NULL && sp == NULL && kind == 77 &&
             len == 12345,
@@ -139,8 +141,9 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
   const uint32_t *fe;
   const evd_ball_info *bs;
   const uint32_t *bf;
+  const uint32_t *fe_at, *bf_at;
   const uint8_t *spheres;
-  size_t nv, ns, ne, nf, nfe, nb, nbf;
+  size_t nv, ns, ne, nf, nfe, nb, nbf, nfe_at, nbf_at;
 
   CHECK(evd_diagram_counts(d, &c) == EVD_OK, "%s: counts", what);
   CHECK(evd_diagram_vertices(d, &vs, &nv) == EVD_OK, "%s: vertices", what);
@@ -150,6 +153,11 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
   CHECK(evd_diagram_face_edges(d, &fe, &nfe) == EVD_OK, "%s: face edges", what);
   CHECK(evd_diagram_balls(d, &bs, &nb) == EVD_OK, "%s: balls", what);
   CHECK(evd_diagram_ball_faces(d, &bf, &nbf) == EVD_OK, "%s: ball faces", what);
+  CHECK(evd_diagram_face_edge_offsets(d, &fe_at, &nfe_at) == EVD_OK, "%s: face edge offsets", what);
+  CHECK(evd_diagram_ball_face_offsets(d, &bf_at, &nbf_at) == EVD_OK, "%s: ball face offsets", what);
+  CHECK(nfe_at == nf + 1 && fe_at[0] == 0 && fe_at[nf] == nfe, "%s: %zu face edge offsets", what, nfe_at);
+  CHECK(nbf_at == nb + 1 && bf_at[0] == 0 && bf_at[nb] == nbf, "%s: %zu ball face offsets", what, nbf_at);
+  if (nfe_at != nf + 1 || nbf_at != nb + 1) return c;
   CHECK(evd_diagram_vertices(d, NULL, &nv) == EVD_ERR_NULL_POINTER, "%s: data NULL", what);
   CHECK(evd_diagram_edges(d, &es, NULL) == EVD_ERR_NULL_POINTER, "%s: len NULL", what);
   CHECK(evd_diagram_counts(d, NULL) == EVD_ERR_NULL_POINTER, "%s: counts out NULL", what);
@@ -194,9 +202,9 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
   for (size_t i = 0; i < nf; i++) {
     const evd_face *f = &fs[i];
     CHECK(f->balls[0] < f->balls[1] && f->balls[1] < n, "%s: face %zu balls", what, i);
-    CHECK((size_t)f->edges_offset + f->edges_count <= nfe, "%s: face %zu range", what, i);
-    for (uint32_t k = 0; k < f->edges_count; k++)
-      CHECK(fe[f->edges_offset + k] < ne, "%s: face %zu edge entry %u", what, i, (unsigned)k);
+    CHECK(fe_at[i] <= fe_at[i + 1], "%s: face %zu range", what, i);
+    for (uint32_t k = fe_at[i]; k < fe_at[i + 1]; k++)
+      CHECK(fe[k] < ne, "%s: face %zu edge entry %u", what, i, (unsigned)k);
   }
   size_t hidden = 0, face_slots = 0;
   for (size_t i = 0; i < nb; i++) {
@@ -206,17 +214,17 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
     if (b->flags & EVD_BALL_HIDDEN) {
       hidden++;
       CHECK(b->hidden_by < n && b->hidden_by != i, "%s: ball %zu hidden_by", what, i);
-      CHECK(b->faces_count == 0, "%s: hidden ball %zu has faces", what, i);
+      CHECK(bf_at[i] == bf_at[i + 1], "%s: hidden ball %zu has faces", what, i);
     } else {
       CHECK(b->hidden_by == EVD_NONE, "%s: visible ball %zu hidden_by", what, i);
     }
-    CHECK((size_t)b->faces_offset + b->faces_count <= nbf, "%s: ball %zu range", what, i);
-    for (uint32_t k = 0; k < b->faces_count; k++) {
-      uint32_t f = bf[b->faces_offset + k];
+    CHECK(bf_at[i] <= bf_at[i + 1], "%s: ball %zu range", what, i);
+    for (uint32_t k = bf_at[i]; k < bf_at[i + 1]; k++) {
+      uint32_t f = bf[k];
       CHECK(f < nf && (fs[f].balls[0] == i || fs[f].balls[1] == i),
             "%s: ball %zu face entry %u", what, i, (unsigned)k);
     }
-    face_slots += b->faces_count;
+    face_slots += bf_at[i + 1] - bf_at[i];
   }
   CHECK(c.hidden == hidden, "%s: %zu hidden counted, %zu flagged", what, c.hidden, hidden);
   CHECK(face_slots == 2 * nf, "%s: %zu ball-face entries for %zu faces", what, face_slots, nf);

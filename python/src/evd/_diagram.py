@@ -278,10 +278,11 @@ class Diagram:
         def make():
             raw = self._copy("evd_diagram_faces", _ffi.Face, np.dtype(_ffi.Face))
             flat = self._copy("evd_diagram_face_edges", ctypes.c_uint32, np.uint32)
+            start = self._copy("evd_diagram_face_edge_offsets", ctypes.c_uint32, np.uint32)
             return Faces(
                 balls=_frozen(raw["balls"]).reshape(-1, 2),
-                edges_offset=_frozen(raw["edges_offset"]),
-                edges_count=_frozen(raw["edges_count"]),
+                edges_offset=_frozen(start[:-1]),
+                edges_count=_frozen(np.diff(start)),
                 edge_list=_frozen(flat),
             )
 
@@ -295,13 +296,14 @@ class Diagram:
         def make():
             raw = self._copy("evd_diagram_balls", _ffi.BallInfo, np.dtype(_ffi.BallInfo))
             flat = self._copy("evd_diagram_ball_faces", ctypes.c_uint32, np.uint32)
+            start = self._copy("evd_diagram_ball_face_offsets", ctypes.c_uint32, np.uint32)
             flags = raw["flags"]
             return BallInfo(
                 hidden=_frozen((flags & _ffi.BALL_HIDDEN) != 0),
                 hidden_by=_frozen(raw["hidden_by"]),
                 bounded=_frozen((flags & _ffi.BALL_BOUNDED) != 0),
-                faces_offset=_frozen(raw["faces_offset"]),
-                faces_count=_frozen(raw["faces_count"]),
+                faces_offset=_frozen(start[:-1]),
+                faces_count=_frozen(np.diff(start)),
                 face_list=_frozen(flat),
             )
 

@@ -64,8 +64,6 @@ class Edge(ctypes.Structure):
 class Face(ctypes.Structure):
     _fields_ = [
         ("balls", c_u32 * 2),
-        ("edges_offset", c_u32),
-        ("edges_count", c_u32),
     ]
 
 
@@ -73,8 +71,6 @@ class BallInfo(ctypes.Structure):
     _fields_ = [
         ("flags", c_u32),
         ("hidden_by", c_u32),
-        ("faces_offset", c_u32),
-        ("faces_count", c_u32),
     ]
 
 
@@ -91,7 +87,7 @@ class Counts(ctypes.Structure):
 
 # The layouts evd.h promises (x86_64 / aarch64 alike); checked so that a header change that
 # this file missed fails at import instead of reading garbage.
-_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 48, Edge: 20, Face: 16, BallInfo: 16}
+_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 48, Edge: 20, Face: 8, BallInfo: 8}
 for _t, _size in _SIZES.items():
     if ctypes.sizeof(_t) != _size:  # pragma: no cover - only on an unexpected ABI
         raise ImportError(f"evd: ctypes layout of {_t.__name__} is {ctypes.sizeof(_t)} bytes, expected {_size}")
@@ -158,8 +154,10 @@ def _declare(lib):
         ("evd_diagram_edges", Edge),
         ("evd_diagram_faces", Face),
         ("evd_diagram_face_edges", c_u32),
+        ("evd_diagram_face_edge_offsets", c_u32),
         ("evd_diagram_balls", BallInfo),
         ("evd_diagram_ball_faces", c_u32),
+        ("evd_diagram_ball_face_offsets", c_u32),
     ]:
         fn(name, c_status, ctypes.c_void_p, P(P(t)), P(ctypes.c_size_t))
     fn("evd_diagram_edge_kind", c_status, ctypes.c_void_p, c_u32, P(c_u32))
