@@ -13,7 +13,7 @@ use crate::far::in_plane_tangent_spheres;
 use crate::height_order::FarWalk;
 use crate::predicates;
 use crate::ray_hits::{first_along, nearest_visible};
-use crate::search::{confirmed_touch, first_touch, Scene};
+use crate::search::{confirmed_touch, first_touch, PassOver, Scene};
 use glam::{DVec3, DVec4};
 
 /// What a walk from one ball found.
@@ -120,7 +120,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Option<(u32, DVec4)
         let mirror = DVec4::new(c.x, c.y, c.z, ea.w);
         if let Some(mut frame) = EdgeFrame::new([ea, eb, mirror], y) {
             for _ in 0..2 {
-                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
+                if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, PassOver::none()) {
                     return Some((hit.ball, hit.touch.point));
                 }
                 frame.reverse();
@@ -132,7 +132,7 @@ fn first_on_face(scene: &Scene, a: u32, b: u32, y: DVec4) -> Option<(u32, DVec4)
         let virtual_event = y - lever * DVec4::new(q.x, q.y, q.z, 1.0);
         let Some(mut frame) = EdgeFrame::new([ea, eb, virtual_event], y) else { continue };
         for _ in 0..2 {
-            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, Default::default()) {
+            if let Some(hit) = first_touch(scene, &frame, y.truncate(), &[a, b], None, PassOver::none()) {
                 return Some((hit.ball, hit.touch.point));
             }
             frame.reverse();

@@ -285,21 +285,26 @@ impl EdgeFrame {
         eta(self.tangent, g).abs() <= DEPENDENT_RATES * size && eta(self.normal, g).abs() <= DEPENDENT_RATES * size
     }
 
-    /// The touches ahead of ball event `e`, a near duplicate of gate `k` (a not far frame), as
-    /// [`EdgeFrame::touches`] gives them but from the quadratic of `e` relative to that gate.
+    /// The touches ahead of ball event `e`, a near duplicate of ball event `anchor` whose cone
+    /// passes through the origin of this (not far) frame: a gate (`anchor_is_gate`), or the
+    /// start ball of an edge traced from a vertex. As [`EdgeFrame::touches`] gives them, but
+    /// from the quadratic of `e` relative to the anchor.
     ///
-    /// The gates' cones hold the whole edge, so `touch_quadratic` may measure `e` from gate k
-    /// instead of gate 0, and the origin lies on gate k's cone: with d = e − g_k, η(w, w) for
-    /// w = e − o is η(d, d) + 2 η(d, g_k − o). Every term then carries the tiny d, which the
-    /// close doubles subtract exactly, and keeps its relative digits. From gate 0 and the
-    /// origin, the coefficients of a twin's quadratic are differences of numbers 10¹² times
-    /// larger: its roots came out with no digit, and a touch right after the start went missing
-    /// (a traced vertex that a third copy reaches into).
-    pub fn touches_of_gate_twin(&self, e: DVec4, k: usize, not_before: f64, out: &mut Vec<Touch>) {
+    /// With d = e − anchor, η(w, w) for w = e − o is η(d, d) + 2 η(d, anchor − o), the anchor's
+    /// own term being 0: it carries the tiny d, which the close doubles subtract exactly, and
+    /// keeps its relative digits. The gates' cones hold the whole edge, so the rates of a gate's
+    /// twin may be measured from its gate instead of gate 0, and they are tiny too. From gate 0
+    /// and the origin, the coefficients of a twin's quadratic are differences of numbers 10¹²
+    /// times larger: its roots came out with no digit, and a touch right after the start went
+    /// missing (a traced vertex that a third copy reaches into), or the touch of the start
+    /// ball's twin where the edge leaves, behind the start, came out just ahead of it (a
+    /// traced vertex that the start ball reaches into).
+    pub fn touches_of_twin(&self, e: DVec4, anchor: DVec4, anchor_is_gate: bool, not_before: f64, out: &mut Vec<Touch>) {
         debug_assert!(self.far.is_none());
-        let g = self.gates[k] - e;
+        let d = e - anchor;
+        let c = -(eta(d, d) + 2.0 * eta(d, anchor - self.origin)) / 2.0;
+        let g = if anchor_is_gate { -d } else { self.gates[0] - e };
         let (a, b) = (eta(self.tangent, g), eta(self.normal, g));
-        let c = -(eta(g, g) - 2.0 * eta(g, self.gates[k] - self.origin)) / 2.0;
         self.push_roots(c, -2.0 * a, c * self.kappa - 2.0 * b, e, not_before, out);
     }
 

@@ -88,6 +88,11 @@ impl NearDuplicates {
         kept
     }
 
+    /// Whether no ball has a twin (nearly every scene).
+    pub fn is_empty(&self) -> bool {
+        self.partners.is_empty()
+    }
+
     /// Whether any of `balls` has a twin at all.
     pub fn any_twinned(&self, balls: &[u32]) -> bool {
         !self.partners.is_empty() && balls.iter().any(|&j| !self.twins_of(j).is_empty())
@@ -105,6 +110,9 @@ impl NearDuplicates {
 
     /// The twins of ball j (none for almost every ball).
     pub fn twins_of(&self, j: u32) -> &[u32] {
+        if self.partners.is_empty() {
+            return &[];
+        }
         self.partners.get(&j).map_or(&[], Vec::as_slice)
     }
 
@@ -118,15 +126,30 @@ impl NearDuplicates {
     }
 }
 
-/// Whether ball event `k` is closer to the centre of `y` than its twin `j`:
-/// (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
-/// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k.
+/// Whether ball event `k` is closer to the centre of `y` than its twin `j`
+/// ([`predicates::twin_reaches_in`] of [`twin_gap`]).
 fn closer_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
+    let (gap, offset) = twin_gap(k, j, y);
+    predicates::twin_reaches_in(gap, offset)
+}
+
+/// Whether ball event `k` is farther from the centre of `y` than its twin `j` by more than the
+/// rounding of [`twin_gap`] ([`predicates::twin_stays_out`]).
+pub(crate) fn clearly_farther_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
+    let (gap, offset) = twin_gap(k, j, y);
+    predicates::twin_stays_out(gap, offset)
+}
+
+/// How much farther ball event `k` is from the centre p of `y` than its twin `j`, additively
+/// weighted: (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
+/// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k; and the
+/// length of the events' offset.
+fn twin_gap(k: DVec4, j: DVec4, y: DVec4) -> (f64, f64) {
     let p = y.truncate();
     let (ck, cj) = (k.truncate(), j.truncate());
     let delta = cj - ck;
     let gap = (2.0 * delta.dot(p - cj) + delta.dot(delta)) / ((p - ck).length() + (p - cj).length()) + (k.w - j.w);
-    predicates::twin_reaches_in(gap, (j - k).length())
+    (gap, (j - k).length())
 }
 
 /// Whether ball event `k` has the larger support value c·n + r at the hull normal `n` than its

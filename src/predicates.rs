@@ -390,7 +390,29 @@ pub fn vertexless_trisector(balls: [&Ball; 3]) -> Option<(bool, bool)> {
 /// 1e-12 of it the two tie (five balls on one sphere), which is no intrusion.
 #[inline]
 pub fn twin_reaches_in(gap: f64, offset: f64) -> bool {
-    gap < -1e-12 * offset
+    gap < -TWIN_TIE * offset
+}
+
+/// Whether a near duplicate stays outside a sphere tangent to its twin by more than the
+/// rounding of `gap` (see [`twin_reaches_in`]).
+#[inline]
+pub fn twin_stays_out(gap: f64, offset: f64) -> bool {
+    gap > TWIN_TIE * offset
+}
+
+/// Within this fraction of their offset, two twins tie at a sphere (see [`twin_reaches_in`]).
+const TWIN_TIE: f64 = 1e-12;
+
+/// Whether a touch of the start ball's near duplicate at `distance` (centre and radius) from
+/// the start vertex, whose offset from the start ball has length `offset`, is the shadow of
+/// the start vertex: the root of the twin's quadratic next to the start ball's own root there,
+/// about the offset away (behind the start when the start vertex is empty), which a frame
+/// without digits puts anywhere within rounding of the start. A thousand offsets is far above
+/// that and far below the distance to the start ball's other tangent sphere, unless the two
+/// nearly coincide (a tie, which the tie handling decides).
+#[inline]
+pub fn is_twin_shadow_of_start(distance: f64, offset: f64) -> bool {
+    distance <= 1e3 * offset
 }
 
 /// Which of the two tangent spheres of four balls a point is, from its parameter `s` along the

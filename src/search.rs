@@ -107,7 +107,7 @@ impl Scene {
 }
 
 /// Touches the search passes over besides those of excluded balls.
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 pub(crate) struct PassOver<'a> {
     /// Balls that touch the origin's sphere exactly but were passed there (`tracer/ties.rs`):
     /// only their other touch counts. They must be excluded too.
@@ -120,6 +120,26 @@ pub(crate) struct PassOver<'a> {
     /// once one was met on this edge (equal balls with coplanar centres are all dependent, and
     /// finding and excluding them one search at a time took as many searches as balls).
     pub dependent: bool,
+    /// For an edge traced from a vertex, the ball it leaves there (the vertex's fourth ball,
+    /// whose cone passes through the origin), else [`NO_BALL`]: its near duplicates
+    /// (`near_duplicates.rs`) are visited by their quadratic relative to it.
+    pub leaving: u32,
+}
+
+impl PassOver<'_> {
+    /// Nothing passed over, on an edge that leaves no ball.
+    pub fn none() -> PassOver<'static> {
+        PassOver { passed: &[], touches: &[], dependent: false, leaving: NO_BALL }
+    }
+}
+
+/// The ball a near duplicate visited on its own is the twin of.
+#[derive(Clone, Copy)]
+enum TwinOf {
+    /// Gate k of the frame.
+    Gate(usize),
+    /// The start ball of an edge traced from a vertex, with its event.
+    Start(DVec4),
 }
 
 /// No ball: what pads the excluded balls and stands for a missing start ball.
@@ -331,10 +351,15 @@ impl FirstTouch<'_> {
         }
     }
 
-    /// A near duplicate of gate `k`, by its own quadratic ([`EdgeFrame::touches_of_gate_twin`]).
-    fn visit_gate_twin(&mut self, ball: u32, k: usize) {
+    /// A near duplicate of a gate or of the start ball, by its own quadratic
+    /// ([`EdgeFrame::touches_of_twin`]).
+    fn visit_twin(&mut self, ball: u32, of: TwinOf) {
+        let (anchor, is_gate) = match of {
+            TwinOf::Gate(k) => (self.frame.gates()[k], true),
+            TwinOf::Start(event) => (event, false),
+        };
         self.buf.clear();
-        self.frame.touches_of_gate_twin(self.scene.events[ball as usize], k, self.not_before, &mut self.buf);
+        self.frame.touches_of_twin(self.scene.events[ball as usize], anchor, is_gate, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
             self.consider_touches(ball);
         }
@@ -432,16 +457,22 @@ pub(crate) fn first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
-    if frame.is_far() || !scene.near.any_twinned(&exclude[..exclude.len().min(3)]) {
+    // Nearly every scene has no near duplicates: then nothing else is looked up.
+    let twinned = || {
+        let gates = &exclude[..exclude.len().min(3)];
+        scene.near.any_twinned(gates) || !scene.near.twins_of(pass_over.leaving).is_empty()
+    };
+    if frame.is_far() || scene.near.is_empty() || !twinned() {
         return search_first_touch(scene, frame, origin, exclude, start, pass_over, &[]);
     }
-    first_touch_beside_gate_twins(scene, frame, origin, exclude, start, pass_over)
+    first_touch_beside_twins(scene, frame, origin, exclude, start, pass_over)
 }
 
-/// [`first_touch`] on a frame (not far) whose gates have near duplicates: those are visited on
-/// their own, with the quadratic that keeps their digits, and kept out of the grid search.
+/// [`first_touch`] on a frame (not far) whose gates or start ball have near duplicates: those
+/// are visited on their own, with the quadratic that keeps their digits, and kept out of the
+/// grid search.
 #[inline(never)]
-fn first_touch_beside_gate_twins(
+fn first_touch_beside_twins(
     scene: &Scene,
     frame: &EdgeFrame,
     origin: DVec3,
@@ -449,9 +480,9 @@ fn first_touch_beside_gate_twins(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
-    let gate_twins = twins_of_gates(scene, frame, exclude, start);
-    let with_twins: Vec<u32> = exclude.iter().copied().chain(gate_twins.iter().map(|&(x, _)| x)).collect();
-    search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &gate_twins)
+    let twins = twins_to_visit(scene, frame, exclude, start, pass_over.leaving);
+    let with_twins: Vec<u32> = exclude.iter().copied().chain(twins.iter().map(|&(x, _)| x)).collect();
+    search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &twins)
 }
 
 /// The search of [`first_touch`], with `gate_twins` (ball, gate index; also in `exclude`)
@@ -463,7 +494,7 @@ fn search_first_touch(
     exclude: &[u32],
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
-    gate_twins: &[(u32, usize)],
+    twins: &[(u32, TwinOf)],
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates; the
     // end of another tends to lie ahead, about an origin radius along the edge's heading, and
@@ -505,8 +536,8 @@ fn search_first_touch(
     for &ball in pass_over.passed {
         v.visit_passed(ball);
     }
-    for &(ball, k) in gate_twins {
-        v.visit_gate_twin(ball, k);
+    for &(ball, of) in twins {
+        v.visit_twin(ball, of);
     }
     if frame.is_far() {
         scene.grid.search_boxes(None, None, &mut v);
@@ -517,22 +548,33 @@ fn search_first_touch(
     v.best
 }
 
-/// The near duplicates of the frame's gate balls that the search would visit (neither excluded
-/// nor the start ball), each with the index of its gate.
-fn twins_of_gates(scene: &Scene, frame: &EdgeFrame, exclude: &[u32], start: Option<(u32, DVec4)>) -> Vec<(u32, usize)> {
+/// The near duplicates of the frame's gate balls and of the ball the edge leaves that the search
+/// would visit (neither excluded nor the start ball), each with the ball it is the twin of: a
+/// gate's first.
+fn twins_to_visit(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    exclude: &[u32],
+    start: Option<(u32, DVec4)>,
+    leaving: u32,
+) -> Vec<(u32, TwinOf)> {
     let gates = &exclude[..exclude.len().min(3)];
     let start_ball = start.map(|(s, _)| s);
     let mut out = Vec::new();
+    let visit = |x: u32, of: TwinOf, out: &mut Vec<(u32, TwinOf)>| {
+        if !exclude.contains(&x) && Some(x) != start_ball && !out.iter().any(|&(y, _)| y == x) {
+            out.push((x, of));
+        }
+    };
     for (k, &g) in gates.iter().enumerate() {
         // A face walk's third gate is a virtual event, not this ball.
         if frame.gates()[k] != scene.events[g as usize] {
             continue;
         }
-        for &x in scene.near.twins_of(g) {
-            if !exclude.contains(&x) && Some(x) != start_ball && !out.iter().any(|&(y, _)| y == x) {
-                out.push((x, k));
-            }
-        }
+        scene.near.twins_of(g).iter().for_each(|&x| visit(x, TwinOf::Gate(k), &mut out));
+    }
+    for &x in scene.near.twins_of(leaving) {
+        visit(x, TwinOf::Start(scene.events[leaving as usize]), &mut out);
     }
     out
 }
@@ -629,7 +671,7 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
-    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, &[]), |_| None)?;
+    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, &[], NO_BALL), |_| None)?;
     Ok(found.map(|(hit, quad, end)| match end {
         EndVertex::Solved(solution) => (hit, quad, solution),
         EndVertex::Known(_) => unreachable!("no vertex is known here"),
@@ -664,13 +706,18 @@ pub(crate) fn confirmed_end(
     origin: DVec4,
     gates: [u32; 3],
     exclude: &mut Vec<u32>,
-    (start, passed): (Option<(u32, DVec4)>, &[u32]),
+    (start, passed, leaving): (Option<(u32, DVec4)>, &[u32], u32),
     known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
     let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, Vec::new(), false);
     while refuted < 8 {
-        let pass_over = PassOver { passed, touches: &refuted_touches, dependent: skip_dependent };
+        let pass_over = PassOver { passed, touches: &refuted_touches, dependent: skip_dependent, leaving };
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
+        if !scene.near.is_empty() && is_twin_shadow_of_start(scene, &hit, origin, gates, leaving) {
+            refuted_touches.push((hit.ball, hit.touch.m));
+            refuted += 1;
+            continue;
+        }
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
         let at_infinity = || {
@@ -714,6 +761,24 @@ pub(crate) fn confirmed_end(
         }
     }
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
+}
+
+/// Whether `hit` is a touch of a twin of the start ball (and of no gate) at the start vertex
+/// `origin` ([`predicates::is_twin_shadow_of_start`]), which the twin stays clearly outside of:
+/// then it is the root of the twin's quadratic next to the start ball's own root there, behind
+/// the start of an edge that leaves the start ball. The twins' own quadratic
+/// ([`EdgeFrame::touches_of_twin`]) puts it behind; the frames of twin gates, searched by
+/// height, can put it just ahead. (A twin of a gate too touches the edge where it crosses the
+/// two's bisector, which may well be near the start.)
+#[inline(never)]
+fn is_twin_shadow_of_start(scene: &Scene, hit: &Hit, origin: DVec4, gates: [u32; 3], leaving: u32) -> bool {
+    let ball = hit.ball;
+    if !scene.near.are_twins(leaving, ball) || gates.iter().any(|&g| scene.near.are_twins(g, ball)) {
+        return false;
+    }
+    let (e, start) = (scene.events[ball as usize], scene.events[leaving as usize]);
+    predicates::is_twin_shadow_of_start((hit.touch.point - origin).length(), (e - start).length())
+        && crate::near_duplicates::clearly_farther_than_twin(e, start, origin)
 }
 
 #[cfg(test)]

@@ -39,7 +39,7 @@ fn tied_hit(balls: &[Ball], start: DVec4) -> Option<(u32, Ordering)> {
     let scene = scene_of(balls);
     let mut frame = EdgeFrame::new([0, 1, 2].map(|i| scene.events[i]), start)?;
     for _ in 0..2 {
-        if let Some(hit) = first_touch(&scene, &frame, start.truncate(), &[0, 1, 2], None, Default::default()) {
+        if let Some(hit) = first_touch(&scene, &frame, start.truncate(), &[0, 1, 2], None, PassOver::none()) {
             if hit.touch.point.truncate().length() < 1e-6 {
                 let m = |b: usize| {
                     let mut out = Vec::new();

@@ -46,6 +46,7 @@ mod index;
 mod probes;
 mod ties;
 mod triangles;
+mod twin_probes;
 mod twins;
 
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
@@ -115,6 +116,7 @@ fn trace(
     tracer.stack = Vec::new();
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
+    tracer.probe_twins_with_neighbours()?;
     tracer.discover_from_lonely_balls()?;
     // The cross-section of a flat scene, or the neighbourhoods of lines in another, walked for
     // lines the hull triangles did not lead to.
@@ -397,7 +399,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
                     _ => Vec::new(),
                 };
                 let known = |quad| self.known_single(quad);
-                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed), known)?
+                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed, start), known)?
             }
         };
         let found = match twin {

@@ -974,9 +974,11 @@ fn ball_beside_two_copies_had_a_face_missing() {
 
 /// Kind NearDuplicates, session 10 (input r03168 of the 4,000-input set, 9 balls), found by the
 /// checker's stage 11: the trisector of balls 0, 5, 8 has a free point but no edge, and the
-/// walk from lines does not reach it. One of the three such inputs left in the two fuzz sets.
+/// walk from lines does not reach it. Balls 0 and 8 are copies 1e-12 apart, and their bisector
+/// cuts the face (0, 5) between its two rays: the edge (0, 5, 8) is a line, and the face (5, 8)
+/// has no other edge. The twins' trisectors with their neighbours are probed now
+/// (`tracer/twin_probes.rs`), which finds it.
 #[test]
-#[ignore = "known: an edge beside near copies missing (checker stage 11)"]
 fn near_copies_miss_an_edge() {
     let balls = [
     Ball::new([1.0614255844769218, 0.7447110130605675, 0.6740730467376901], 1.5266881060678903),

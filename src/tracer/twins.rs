@@ -57,7 +57,7 @@ impl Tracer<'_, '_> {
         // Searched again, the twin is a candidate only if it lies ahead.
         let (mut exclude, start_ball) = search_start(edge.gates, edge.start, ahead.then_some(edge.twin));
         let known = |quad| self.known_single(quad);
-        let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, &[]), known)?;
+        let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, &[], edge.start), known)?;
         if agrees(&again) {
             Ok(again)
         } else {
