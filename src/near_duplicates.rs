@@ -140,6 +140,14 @@ pub(crate) fn clearly_farther_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
     predicates::twin_stays_out(gap, offset)
 }
 
+/// Where ball event `k` is relative to `y`, a sphere tangent to its twin `j` computed in floating
+/// point (`Greater`: k reaches in), when [`twin_gap`] says so clearly despite the rounding of
+/// y's centre ([`predicates::twin_side_filter`]); `None` when the exact predicate must say.
+pub(crate) fn side_of_twins_sphere(k: DVec4, j: DVec4, y: DVec4) -> Option<std::cmp::Ordering> {
+    let (gap, offset) = twin_gap(k, j, y);
+    predicates::twin_side_filter(gap, offset)
+}
+
 /// How much farther ball event `k` is from the centre p of `y` than its twin `j`, additively
 /// weighted: (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
 /// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k; and the

@@ -403,6 +403,25 @@ pub fn twin_stays_out(gap: f64, offset: f64) -> bool {
 /// Within this fraction of their offset, two twins tie at a sphere (see [`twin_reaches_in`]).
 const TWIN_TIE: f64 = 1e-12;
 
+/// The side of a computed sphere tangent to a near duplicate's twin that the near duplicate is
+/// on, from `gap` and `offset` as in [`twin_reaches_in`], when it is clear (`Greater`: it
+/// reaches in): the filter before the exact predicate. The gap depends on the sphere's centre
+/// through the difference of the directions to the twins, about `offset` / distance, so an
+/// error of the centre of a relative 10⁻⁹ (10⁶ times the solver's rounding on a well-posed
+/// quadruple) moves it by less than `TWIN_FILTER · offset`.
+#[inline]
+pub fn twin_side_filter(gap: f64, offset: f64) -> Option<Ordering> {
+    if gap < -TWIN_FILTER * offset {
+        Some(Ordering::Greater)
+    } else if gap > TWIN_FILTER * offset {
+        Some(Ordering::Less)
+    } else {
+        None
+    }
+}
+
+const TWIN_FILTER: f64 = 1e-9;
+
 /// Whether a touch of the start ball's near duplicate at `distance` (centre and radius) from
 /// the start vertex, whose offset from the start ball has length `offset`, is the shadow of
 /// the start vertex: the root of the twin's quadratic next to the start ball's own root there,

@@ -431,12 +431,23 @@ impl FirstTouch<'_> {
 
     /// Where `ball` is relative to the tangent sphere of the gates and `hit`'s ball at its touch,
     /// decided exactly, exact ties by the perturbation
-    /// ([`predicates::perturbed_side_of_tangent_sphere`]); `None` without gate balls.
+    /// ([`predicates::perturbed_side_of_tangent_sphere`]); `None` without gate balls. Twins
+    /// neither of which is a gate's are compared by their offset first
+    /// ([`crate::near_duplicates::side_of_twins_sphere`]): exactly, their order cost a twinned
+    /// protein 16 times the build time of the protein alone.
     fn side_of_sphere(&self, hit: &Hit, ball: u32) -> Option<Ordering> {
         let gates = self.gate_balls()?;
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
         let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        let near = &self.scene.near;
+        let apart_from_gates = |b: u32| gates.iter().all(|&g| !near.are_twins(g, b));
+        if !solution.roots.is_empty() && near.are_twins(ball, hit.ball) && apart_from_gates(ball) && apart_from_gates(hit.ball) {
+            let (e, twin) = (self.scene.events[ball as usize], self.scene.events[hit.ball as usize]);
+            if let Some(side) = crate::near_duplicates::side_of_twins_sphere(e, twin, solution.root_near(hit.touch.point)) {
+                return Some(side);
+            }
+        }
         let four = quad.map(|b| self.scene.ball(b));
         let other = self.scene.ball(ball);
         let four = [&four[0], &four[1], &four[2], &four[3]];

@@ -9,6 +9,7 @@
 
 use super::{degenerate, omit, Tracer};
 use crate::ball::Ball;
+use crate::diagram::Vertex;
 use crate::error::Error;
 use crate::far::in_plane_tangent_spheres;
 use crate::tangent::Solution;
@@ -34,12 +35,16 @@ impl Tracer<'_, '_> {
     /// another vertex, and this one would make the graph inconsistent.
     pub(super) fn note_ties(&mut self, id: u32, near: &[u32]) -> Result<(), Error> {
         let v = self.traced.vertices[id as usize];
+        let near: Vec<u32> = near.iter().copied().filter(|&x| !self.twin_clearly_outside(&v, x)).collect();
+        if near.is_empty() {
+            return Ok(());
+        }
         let sphere = u32::from(self.traced.spheres[id as usize]);
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(()) };
         let mut tied = Vec::new();
-        for &x in near {
+        for &x in &near {
             let ball = self.scene.ball(x);
             match side(&ball) {
                 Some(Ordering::Equal) => {}
@@ -59,6 +64,23 @@ impl Tracer<'_, '_> {
             self.ties.insert(id, tied.into_boxed_slice());
         }
         Ok(())
+    }
+
+    /// Whether ball x, near vertex v's sphere, is a near duplicate of one of v's balls that stays
+    /// clearly outside it by their offset ([`crate::near_duplicates::side_of_twins_sphere`]),
+    /// so that it ties with nothing: every copy is within the tolerance of its twin's spheres,
+    /// and the exact sphere made for each of them cost a twinned protein most of its build.
+    /// Only for a copy of one of v's balls, none of whose others is a copy of that one.
+    fn twin_clearly_outside(&self, v: &Vertex, x: u32) -> bool {
+        let near = &self.scene.near;
+        let mut twins = v.balls.iter().filter(|&&j| near.are_twins(j, x));
+        let (Some(&j), None) = (twins.next(), twins.next()) else { return false };
+        if v.balls.iter().any(|&k| k != j && near.are_twins(k, j)) {
+            return false;
+        }
+        let (e, twin) = (self.scene.events[x as usize], self.scene.events[j as usize]);
+        let sphere = DVec4::new(v.center[0], v.center[1], v.center[2], v.radius);
+        crate::near_duplicates::side_of_twins_sphere(e, twin, sphere) == Some(Ordering::Less)
     }
 
     /// Whether one of `near` (balls within rounding of the sphere `label` of `quad`) is exactly
