@@ -165,7 +165,6 @@ fn balls_1e_minus_12_apart_are_both_visible_and_share_a_face() {
         balls.push(b);
         let n = balls.len() as u32 - 1;
         match Diagram::build(&balls, &Options::default()) {
-            Err(e @ Error::Degenerate { .. }) => eprintln!("note: ball {k} shifted: {e}"),
             Err(e) => panic!("ball {k} shifted: {e}"),
             Ok(d) => {
                 if let Err(m) = evd::check::check(&d) {
