@@ -20,8 +20,9 @@
 # fuzz/target/corpus-run. The core fails the checker on rare NearDuplicates and NearFlat
 # inputs (in session 10, after the twin-order fix: none in a strict run of 9,165 executions;
 # the checker's stage 11, edges that must exist, then found 2 NearFlat failures in 431 runs
-# of a 60 s counted run, before the walk from lines; 3 NearDuplicates inputs of the two
-# 4,000-input sets still fail it), and libFuzzer runs are not repeatable, so scripts/test.sh
+# of a 60 s counted run, before the walk from lines; in session 11, after the twin probes,
+# none of the two 4,000-input sets of either kind fails it), and libFuzzer runs are not
+# repeatable, so scripts/test.sh
 # runs with EVD_FUZZ_CHECKER=count. A crash is saved in
 # fuzz/artifacts/build_check/ and fails the script; to turn it into a regression test:
 #   EVD_FUZZ_KINDS=... cargo run --release --manifest-path fuzz/Cargo.toml --example decode -- --minimize FILE
