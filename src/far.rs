@@ -21,7 +21,14 @@ const HINT_MARGIN: f64 = 1e-9;
 /// The event of an empty sphere tangent to the three gates on the side of `normal`, or `None`
 /// when the gates' centres are collinear (no such sphere family) or no empty one is found.
 pub(crate) fn far_point(scene: &Scene, gates: [u32; 3], normal: DVec3, extent: f64) -> Option<DVec4> {
-    let ev = gates.map(|g| scene.events[g as usize]);
+    let mut ev = gates.map(|g| scene.events[g as usize]);
+    // Two copies among the gates make a sliver triangle, whose angle at the third ball is as
+    // small as their offset: measured from there the plane of centres has no digit left (no
+    // sphere came out at any radius). From a copy, the sides are the tiny exact offset and a
+    // long one, at an angle of about a right one.
+    if scene.near.are_twins(gates[1], gates[2]) {
+        ev.swap(0, 1);
+    }
     let mut radius = 4.0 * extent + 1.0;
     for _ in 0..MAX_DOUBLINGS {
         // Too small a radius has no tangent sphere at all (the gates' circumcircle is wider).

@@ -179,58 +179,77 @@ fn balls_1e_minus_12_apart_are_both_visible_and_share_a_face() {
 }
 
 /// Crambin with about half its atoms copied 1e-12 Å away, along one axis or in radius (as
-/// symmetry expansion or a rounding step can make them), in input order or shuffled. Every copy
-/// moved along an axis shares a face with its original; a copy with another radius hides the
-/// smaller of the two, and only that ball is hidden; the diagram passes the checker. Before the
+/// symmetry expansion or a rounding step can make them), in input order or shuffled. Before the
 /// start ball's twins were searched by their own quadratic (`EdgeFrame::touches_of_twin`) and
 /// their touch at the start vertex was recognised (`search::is_twin_shadow_of_start`), 35 of
 /// 48 such proteins (crambin, ubiquitin, 1d3z, haemoglobin) were refused as degenerate.
 #[test]
 fn crambin_with_half_its_atoms_copied_1e_minus_12_away() {
-    let base = parse_xyzr(include_str!("../data/1crn.xyzr")).unwrap();
     for seed in 1..=6u64 {
-        let mut rng = Rng::new(seed);
-        let mut balls = Vec::new();
-        let mut moved_pairs = Vec::new();
-        let mut smaller_copies = BTreeSet::new();
-        for b in &base {
-            balls.push(*b);
-            if rng.f64() < 0.5 {
-                continue;
-            }
-            let mut copy = *b;
+        builds_with_copies(seed, |rng, b| {
             let offset = 1e-12 * rng.range(1.0, 2.0) * if rng.f64() < 0.5 { -1.0 } else { 1.0 };
+            let mut copy = *b;
             match (rng.f64() * 4.0) as usize {
-                3 => {
-                    copy.radius += offset;
-                    smaller_copies.insert(balls.len() - usize::from(offset > 0.0));
-                }
-                axis => {
-                    copy.center[axis] += offset;
-                    moved_pairs.push([balls.len() as u32 - 1, balls.len() as u32]);
-                }
+                3 => copy.radius += offset,
+                axis => copy.center[axis] += offset,
             }
-            balls.push(copy);
-        }
-        // Odd seeds shuffle the balls (a fixed permutation from the same generator).
-        let mut order: Vec<usize> = (0..balls.len()).collect();
-        if seed % 2 == 1 {
-            for i in (1..order.len()).rev() {
-                order.swap(i, (rng.f64() * (i + 1) as f64) as usize);
-            }
-        }
-        let mut at = vec![0u32; balls.len()];
-        order.iter().enumerate().for_each(|(new, &old)| at[old] = new as u32);
-        let shuffled: Vec<Ball> = order.iter().map(|&old| balls[old]).collect();
-        let (d, _) = build_checked(&shuffled);
-        let hidden: BTreeSet<usize> = (0..balls.len()).filter(|&i| d.ball_info()[at[i] as usize].hidden()).collect();
-        assert_eq!(hidden, smaller_copies, "seed {seed}: the hidden balls are the smaller copies");
-        let faces: BTreeSet<[u32; 2]> = d.faces().iter().map(|f| f.balls).collect();
-        for [a, b] in moved_pairs {
-            let (a, b) = (at[a as usize], at[b as usize]);
-            assert!(faces.contains(&[a.min(b), a.max(b)]), "seed {seed}: copies {a} and {b} share no face");
+            copy
+        });
+    }
+}
+
+/// Crambin with about half its atoms copied 10⁻⁹, 10⁻⁶ and 10⁻³ Å away in random directions,
+/// as alternate locations are at larger offsets. At 10⁻⁹ every such protein was refused ("no
+/// empty far sphere on a hull triangle": the far sphere of a sliver hull triangle of two copies
+/// and a third ball was measured from the third ball, across an angle as small as the offset).
+#[test]
+fn crambin_with_half_its_atoms_copied_in_random_directions() {
+    for (seed, offset) in [(1, 1e-9), (2, 1e-9), (3, 1e-6), (4, 1e-3)] {
+        builds_with_copies(seed, |rng, b| {
+            let d = [0; 3].map(|_| rng.range(-1.0, 1.0));
+            let n = norm(d);
+            Ball::new(std::array::from_fn(|k| b.center[k] + offset * d[k] / n), b.radius)
+        });
+    }
+}
+
+/// Builds crambin with a copy (`copy`) after about half its atoms, in input order for even
+/// seeds and shuffled for odd ones, and checks it: a copy with the same centre and another
+/// radius hides the smaller of the two, and only those are hidden; any other copy shares a face
+/// with its original; the diagram passes the checker.
+fn builds_with_copies(seed: u64, mut copy: impl FnMut(&mut Rng, &Ball) -> Ball) {
+    let base = parse_xyzr(include_str!("../data/1crn.xyzr")).unwrap();
+    let mut rng = Rng::new(seed);
+    let (mut balls, mut pairs) = (Vec::new(), Vec::new());
+    for b in &base {
+        balls.push(*b);
+        if rng.f64() < 0.5 {
+            pairs.push([balls.len() - 1, balls.len()]);
+            balls.push(copy(&mut rng, b));
         }
     }
+    let mut order: Vec<usize> = (0..balls.len()).collect();
+    if seed % 2 == 1 {
+        for i in (1..order.len()).rev() {
+            order.swap(i, (rng.f64() * (i + 1) as f64) as usize);
+        }
+    }
+    let mut at = vec![0usize; balls.len()];
+    order.iter().enumerate().for_each(|(new, &old)| at[old] = new);
+    let shuffled: Vec<Ball> = order.iter().map(|&old| balls[old]).collect();
+    let (d, _) = build_checked(&shuffled);
+    let faces: BTreeSet<[u32; 2]> = d.faces().iter().map(|f| f.balls).collect();
+    let mut smaller = BTreeSet::new();
+    for [a, b] in pairs {
+        if balls[a].center == balls[b].center {
+            smaller.insert(if balls[a].radius < balls[b].radius { a } else { b });
+            continue;
+        }
+        let (a, b) = (at[a] as u32, at[b] as u32);
+        assert!(faces.contains(&[a.min(b), a.max(b)]), "seed {seed}: copies {a} and {b} share no face");
+    }
+    let hidden: BTreeSet<usize> = (0..balls.len()).filter(|&i| d.ball_info()[at[i]].hidden()).collect();
+    assert_eq!(hidden, smaller, "seed {seed}: the hidden balls are the smaller copies");
 }
 
 // ------------------------------------------------------------------------------------------
