@@ -496,7 +496,7 @@ fn first_touch_beside_twins(
     search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &twins)
 }
 
-/// The search of [`first_touch`], with `gate_twins` (ball, gate index; also in `exclude`)
+/// The search of [`first_touch`], with `twins` (ball, whose twin it is; also in `exclude`)
 /// visited first.
 fn search_first_touch(
     scene: &Scene,

@@ -70,7 +70,7 @@ impl Tracer<'_, '_> {
     /// clearly outside it by their offset ([`crate::near_duplicates::side_of_twins_sphere`]),
     /// so that it ties with nothing: every copy is within the tolerance of its twin's spheres,
     /// and the exact sphere made for each of them cost a twinned protein most of its build.
-    /// Only for a copy of one of v's balls, none of whose others is a copy of that one.
+    /// Only for a copy of exactly one of v's balls, when no other of them is a copy of that one.
     fn twin_clearly_outside(&self, v: &Vertex, x: u32) -> bool {
         let near = &self.scene.near;
         let mut twins = v.balls.iter().filter(|&&j| near.are_twins(j, x));
