@@ -1,6 +1,7 @@
 //! The spatial grid (the paper's "bucket"): ball centres hashed into cubic cells, and a search
 //! that visits cells outward from a point until no unvisited cell can hold a relevant ball.
 
+use crate::cell_span::{end_cell, first_cell};
 use glam::DVec3;
 
 /// A uniform grid of cubic cells over a set of points, in compressed (CSR) storage.
@@ -127,11 +128,11 @@ impl Grid {
     /// `None`); `None` when no cell does.
     fn cells_within(&self, within: Option<(DVec3, DVec3)>) -> Option<Cells> {
         let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
-        let (ca, cb) = (self.cell_of(a), self.cell_of(b));
+        // The corners' cells (`cell_of`) clamped to the grid, found in one step.
+        let (qa, qb) = ((a - self.min) / self.cell, (b - self.min) / self.cell);
         let d = self.dims;
-        // `max` then `min` rather than `clamp`, which checks its bounds' order on every call.
-        let lo = [ca[0].max(0).min(d[0]), ca[1].max(0).min(d[1]), ca[2].max(0).min(d[2])];
-        let hi = [(cb[0] + 1).max(0).min(d[0]), (cb[1] + 1).max(0).min(d[1]), (cb[2] + 1).max(0).min(d[2])];
+        let lo = [first_cell(qa.x, d[0]), first_cell(qa.y, d[1]), first_cell(qa.z, d[2])];
+        let hi = [end_cell(qb.x, d[0]), end_cell(qb.y, d[1]), end_cell(qb.z, d[2])];
         let cells = Cells { lo, hi };
         (!cells.is_empty()).then_some(cells)
     }
@@ -695,6 +696,43 @@ mod tests {
         for _ in 0..100_000 {
             let v = (rng.unit() - 0.5) * 10f64.powf(14.0 * rng.unit() - 2.0);
             assert_eq!(floor_clamped(v), v.floor().clamp(-limit, limit) as i64, "{v}");
+        }
+    }
+
+    /// The spans of cells that `cells_within` finds are those of the corners' cells
+    /// (`cell_of`) clamped to the grid, at the grid's boundaries, outside it, for NaN and
+    /// infinite corners.
+    #[test]
+    fn cells_within_clamps_the_corners_cells() {
+        let mut rng = crate::splitmix::SplitMix(11);
+        let pts: Vec<(u32, DVec3)> = (0..500).map(|i| (i, DVec3::new(rng.unit() * 30.0, rng.unit() * 20.0, rng.unit() * 7.0))).collect();
+        let grid = Grid::new(&pts, 0.0);
+        let (min, cell) = (grid.min, grid.cell);
+        let expected = |a: DVec3, b: DVec3| {
+            let (ca, cb, d) = (grid.cell_of(a), grid.cell_of(b), grid.dims);
+            let lo: [i64; 3] = std::array::from_fn(|k| ca[k].max(0).min(d[k]));
+            let hi: [i64; 3] = std::array::from_fn(|k| (cb[k] + 1).max(0).min(d[k]));
+            let cells = Cells { lo, hi };
+            (!cells.is_empty()).then_some(cells)
+        };
+        let special = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, -1.0, -0.5, -1e-300, 1e300, -1e300];
+        let mut coordinate = |k: usize| -> f64 {
+            let d = grid.dims[k];
+            match (rng.unit() * 6.0) as u32 {
+                0 => special[(rng.unit() * special.len() as f64) as usize % special.len()],
+                // On a cell boundary, the grid's far boundary included, and a hair either side.
+                1 | 2 => {
+                    let c = ((rng.unit() * (d + 3) as f64) as i64 - 1) as f64;
+                    let v = min[k] + c * cell;
+                    [v, v + v.abs() * f64::EPSILON, v - v.abs() * f64::EPSILON][(rng.unit() * 3.0) as usize % 3]
+                }
+                _ => min[k] + (rng.unit() * 1.4 - 0.2) * d as f64 * cell,
+            }
+        };
+        for _ in 0..200_000 {
+            let a = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
+            let b = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
+            assert_eq!(grid.cells_within(Some((a, b))), expected(a, b), "{a} {b}");
         }
     }
 

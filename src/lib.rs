@@ -23,6 +23,7 @@
 mod arc_hull;
 mod assemble;
 mod ball;
+mod cell_span;
 pub mod check;
 pub mod contacts;
 mod dependence;
