@@ -40,3 +40,16 @@ pub(crate) fn end_cell(v: f64, dims: i64) -> i64 {
         dims
     }
 }
+
+/// The cell of a point at `v` cell edges from the grid's origin along an axis with `dims`
+/// cells, clamped to the grid's cells 0..dims: `cell_of` then clamping to 0..=dims - 1.
+#[inline(always)]
+pub(crate) fn clamped_cell(v: f64, dims: i64) -> i64 {
+    // NaN and anything below zero: cell 0; the far boundary and beyond: the last cell.
+    let q = v.max(0.0);
+    if q < dims as f64 {
+        q as i64
+    } else {
+        dims - 1
+    }
+}

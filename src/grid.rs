@@ -1,7 +1,7 @@
 //! The spatial grid (the paper's "bucket"): ball centres hashed into cubic cells, and a search
 //! that visits cells outward from a point until no unvisited cell can hold a relevant ball.
 
-use crate::cell_span::{end_cell, first_cell};
+use crate::cell_span::{clamped_cell, end_cell, first_cell};
 use glam::DVec3;
 
 /// A uniform grid of cubic cells over a set of points, in compressed (CSR) storage.
@@ -433,20 +433,25 @@ impl Grid {
         // Squared distances rounded otherwise than `search`'s may drop a cell at the limit:
         // a slightly larger one keeps every cell it visits.
         let reach = limit * (1.0 + 1e-12);
-        let (lo, hi) = (self.cell_of(p - DVec3::splat(reach)), self.cell_of(p + DVec3::splat(reach)));
-        let clamp = |k: usize, c: i64| c.clamp(0, self.dims[k] - 1);
+        // The corners' cells (`cell_of`) clamped to the grid, found in one step.
+        let (qa, qb) = ((p - DVec3::splat(reach) - self.min) / self.cell, (p + DVec3::splat(reach) - self.min) / self.cell);
+        let d = self.dims;
+        let (lo, hi) = (
+            [clamped_cell(qa.x, d[0]), clamped_cell(qa.y, d[1]), clamped_cell(qa.z, d[2])],
+            [clamped_cell(qb.x, d[0]), clamped_cell(qb.y, d[1]), clamped_cell(qb.z, d[2])],
+        );
         let gap2 = |k: usize, c: i64| {
             let a = self.min[k] + c as f64 * self.cell;
             let d = (a - p[k]).max(p[k] - (a + self.cell)).max(0.0);
             d * d
         };
-        let (x0, x1) = (clamp(0, lo[0]), clamp(0, hi[0]));
-        let (y0, y1) = (clamp(1, lo[1]), clamp(1, hi[1]));
+        let (x0, x1) = (lo[0], hi[0]);
+        let (y0, y1) = (lo[1], hi[1]);
         // The gaps along x and y, which every row asks again, worked out once (the same
         // values: the same computation).
         let (gx, gy) = (Gaps::new(x0, x1, |x| gap2(0, x)), Gaps::new(y0, y1, |y| gap2(1, y)));
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
-        for z in clamp(2, lo[2])..=clamp(2, hi[2]) {
+        for z in lo[2]..=hi[2] {
             let dz2 = gap2(2, z);
             for y in y0..=y1 {
                 let room = reach * reach - dz2 - gy.at(y, |y| gap2(1, y));
@@ -700,8 +705,8 @@ mod tests {
     }
 
     /// The spans of cells that `cells_within` finds are those of the corners' cells
-    /// (`cell_of`) clamped to the grid, at the grid's boundaries, outside it, for NaN and
-    /// infinite corners.
+    /// (`cell_of`) clamped to the grid, and `clamped_cell` is a point's cell clamped to the
+    /// grid's cells: at the grid's boundaries, outside it, for NaN and infinite corners.
     #[test]
     fn cells_within_clamps_the_corners_cells() {
         let mut rng = crate::splitmix::SplitMix(11);
@@ -733,6 +738,9 @@ mod tests {
             let a = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
             let b = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
             assert_eq!(grid.cells_within(Some((a, b))), expected(a, b), "{a} {b}");
+            let q = (a - grid.min) / grid.cell;
+            let clamped = [0, 1, 2].map(|k| clamped_cell(q[k], grid.dims[k]));
+            assert_eq!(clamped, [0, 1, 2].map(|k| grid.cell_of(a)[k].clamp(0, grid.dims[k] - 1)), "{a}");
         }
     }
 
