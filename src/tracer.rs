@@ -160,6 +160,8 @@ struct Tracer<'a, 'p> {
     ties: HashMap<u32, Box<[u32]>>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
+    /// The balls the last end-vertex search from a vertex excluded: the vector is reused.
+    spare_exclude: Vec<u32>,
 }
 
 impl<'a, 'p> Tracer<'a, 'p> {
@@ -168,7 +170,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len());
         let (stack, has_face) = (Vec::new(), vec![false; n]);
         let ties = HashMap::new();
-        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, progress }
+        let spare_exclude = Vec::with_capacity(8);
+        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, progress, spare_exclude }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -385,7 +388,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
         frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin });
-        let (mut exclude, start_ball) = search_start(gates, start, twin);
+        // The excluded balls' vector is kept between edges: one allocation fewer per edge.
+        let mut exclude = std::mem::take(&mut self.spare_exclude);
+        let start_ball = search_start(gates, start, twin, &mut exclude);
         let found = match self.leave_tie(v, slot)? {
             Some(TieExit::EndsAt(ball)) => Some(self.end_within_tie(gates, ball, event)?),
             tie => {
@@ -400,6 +405,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed), known)?
             }
         };
+        self.spare_exclude = exclude;
         let found = match twin {
             Some(twin) => {
                 let edge = TwinnedEdge { vertex: v, gates, start, event, twin };
@@ -516,14 +522,14 @@ impl<'a, 'p> Tracer<'a, 'p> {
 /// the start ball can end the edge only at `twin`, the other tangent sphere of the same four
 /// balls, taken from the solver (the frame's own second root of the start ball is unreliable
 /// at far vertices of flat quadruples, where it lands near the start); without one, it is left
-/// out. Room for the start ball and a refuted touch or two, without growing.
-fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>) -> (Vec<u32>, Option<(u32, DVec4)>) {
-    let mut exclude = Vec::with_capacity(6);
+/// out. The excluded balls are put in `exclude`, emptied first.
+fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>, exclude: &mut Vec<u32>) -> Option<(u32, DVec4)> {
+    exclude.clear();
     exclude.extend_from_slice(&gates);
     if twin.is_none() {
         exclude.push(start);
     }
-    (exclude, twin.map(|twin| (start, twin)))
+    twin.map(|twin| (start, twin))
 }
 
 /// A vertex's event: its sphere's centre and signed radius, as the solver gave them.

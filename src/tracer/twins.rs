@@ -55,7 +55,8 @@ impl Tracer<'_, '_> {
         }
         frame.reverse();
         // Searched again, the twin is a candidate only if it lies ahead.
-        let (mut exclude, start_ball) = search_start(edge.gates, edge.start, ahead.then_some(edge.twin));
+        let mut exclude = Vec::with_capacity(6);
+        let start_ball = search_start(edge.gates, edge.start, ahead.then_some(edge.twin), &mut exclude);
         let known = |quad| self.known_single(quad);
         let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, &[]), known)?;
         if agrees(&again) {
