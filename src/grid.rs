@@ -11,6 +11,9 @@ pub(crate) struct Grid {
     dims: [i64; 3],
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// In a crowded grid, the x coordinate of each item's point, beside it, the items of each
+    /// cell being sorted by it (`Grid::sort_cells_by_x`); empty otherwise.
+    xs: Vec<f64>,
     /// Summed-volume table of items per cell: counts of any box of cells in O(1), so a box
     /// search skips empty space at every scale.
     prefix: Vec<u32>,
@@ -23,17 +26,22 @@ pub(crate) trait BoxVisitor {
     fn may_hold(&mut self, lo: DVec3, hi: DVec3) -> bool;
     /// Visiting order: boxes nearer this point are searched first.
     fn near(&self) -> DVec3;
+    /// Whether the items beyond `near` in x are more likely to matter than those before it.
+    fn heads_up_x(&self) -> bool {
+        true
+    }
     /// Called once for every item in a cell whose box, or a box of a few cells holding it,
     /// passed `may_hold`.
     fn visit(&mut self, item: u32);
     /// [`BoxVisitor::visit`] for each of a run of items (a cell, or a row of cells): a visitor
-    /// may hoist what every item needs out of its loop.
+    /// may hoist what every item needs out of its loop. In a grid whose rows are sorted by x
+    /// ([`Grid::rows_sorted_by_x`]), the items come by their points' x, ascending.
     fn visit_all(&mut self, items: &[u32]) {
         for &i in items {
             self.visit(i);
         }
     }
-    /// [`BoxVisitor::visit_all`] in the opposite order.
+    /// [`BoxVisitor::visit_all`] in the opposite order (x descending, when sorted).
     fn visit_all_reversed(&mut self, items: &[u32]) {
         for &i in items.iter().rev() {
             self.visit(i);
@@ -64,7 +72,7 @@ impl Grid {
         let dims = [0, 1, 2].map(|k| ((extent[k] / cell).floor() as i64 + 1).max(1));
         let ncells = (dims[0] * dims[1] * dims[2]) as usize;
         let mut grid =
-            Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new(), prefix: Vec::new() };
+            Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new(), xs: Vec::new(), prefix: Vec::new() };
         let index: Vec<usize> = points.iter().map(|(_, p)| grid.flat(grid.cell_of(*p))).collect();
         for &c in &index {
             grid.starts[c + 1] += 1;
@@ -73,13 +81,45 @@ impl Grid {
             grid.starts[c + 1] += grid.starts[c];
         }
         let mut fill = grid.starts.clone();
-        grid.items = vec![0; points.len()];
-        for (&c, (id, _)) in index.iter().zip(points) {
-            grid.items[fill[c] as usize] = *id;
+        let mut keyed = vec![(0.0, 0); points.len()];
+        for (&c, &(id, p)) in index.iter().zip(points) {
+            keyed[fill[c] as usize] = (p.x, id);
             fill[c] += 1;
         }
+        if grid.is_crowded() {
+            grid.sort_cells_by_x(&mut keyed);
+        }
+        grid.items = keyed.iter().map(|&(_, id)| id).collect();
         grid.prefix = grid.summed_counts();
         grid
+    }
+
+    /// Whether a point shares its cell with more than `CROWDED` others on average: points that
+    /// fill a fraction of their bounding box (a molecule's atoms; cells sized for two points
+    /// per cell hold about eight where the atoms are).
+    fn is_crowded(&self) -> bool {
+        let counts = self.starts.windows(2).map(|w| (w[1] - w[0]) as f64);
+        let (sum, squares) = counts.fold((0.0, 0.0), |(s, q), c| (s + c, q + c * c));
+        squares > CROWDED * sum
+    }
+
+    /// Orders each cell's items (id with x) by x, ties in the order given, and keeps the x
+    /// beside the items: a row of cells, a run of the items array, is then sorted by x, so a
+    /// search can go over it outward from a point and stop where its bounds in x end
+    /// ([`Grid::rows_sorted_by_x`]). Only crowded grids: in cells of two or three points the
+    /// order given (along a space-filling curve) served the end-vertex search better (0.4 % fewer
+    /// instructions on random balls), and there is little to skip.
+    fn sort_cells_by_x(&mut self, keyed: &mut [(f64, u32)]) {
+        for c in 0..self.starts.len() - 1 {
+            keyed[self.starts[c] as usize..self.starts[c + 1] as usize].sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        self.xs = keyed.iter().map(|&(x, _)| x).collect();
+    }
+
+    /// Whether the items of every run of cells along x come by their points' x, ascending.
+    #[inline]
+    pub fn rows_sorted_by_x(&self) -> bool {
+        !self.xs.is_empty()
     }
 
     fn summed_counts(&self) -> Vec<u32> {
@@ -219,17 +259,35 @@ impl Grid {
                 j -= 1;
             }
         }
-        // Each row from its end nearer `near`.
+        // A long row outward from `near` along x: the items from there up, then those below it
+        // down. A short one from its end nearer `near`.
         let reversed = near[0] > self.min[0] + (cells.lo[0] + cells.hi[0]) as f64 / 2.0 * self.cell;
         for &(_, start, end) in rows.iter() {
-            let items = &self.items[start as usize..end as usize];
-            if reversed {
-                visitor.visit_all_reversed(items);
+            let (start, end) = (start as usize, end as usize);
+            if end - start > SPLIT_ROWS_OVER && self.rows_sorted_by_x() {
+                self.visit_row_outward(start..end, near[0], visitor);
+            } else if reversed {
+                visitor.visit_all_reversed(&self.items[start..end]);
             } else {
-                visitor.visit_all(items);
+                visitor.visit_all(&self.items[start..end]);
             }
         }
         Some(Some(cells))
+    }
+
+    /// Visits the items of a row sorted by x outward from `x`: first those on the side the
+    /// visitor heads to, then the others.
+    #[inline(always)]
+    fn visit_row_outward<V: BoxVisitor>(&self, row: std::ops::Range<usize>, x: f64, visitor: &mut V) {
+        let split = row.start + self.xs[row.clone()].partition_point(|&v| v < x);
+        let (below, above) = (&self.items[row.start..split], &self.items[split..row.end]);
+        if visitor.heads_up_x() {
+            visitor.visit_all(above);
+            visitor.visit_all_reversed(below);
+        } else {
+            visitor.visit_all_reversed(below);
+            visitor.visit_all(above);
+        }
     }
 
     /// Visits every item in `cells` (those of a spatial box, [`Grid::cells_of`]; `None`: none)
@@ -579,6 +637,14 @@ fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
 
 type CellBox = ([i64; 3], [i64; 3]);
 
+/// Rows of more items than this are gone over outward from the visitor's `near` along x, in a
+/// grid whose rows are sorted by x (1aon: 1.9 % fewer instructions than from the nearer end).
+const SPLIT_ROWS_OVER: usize = 8;
+
+/// A grid is crowded when its points share a cell with more than this many others on average
+/// (weighted by points): 7.6 on the protein 1aon, 2.9 on random balls.
+const CROWDED: f64 = 4.0;
+
 /// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
 const ROW_SPAN: usize = 7;
 
@@ -741,6 +807,64 @@ mod tests {
             let q = (a - grid.min) / grid.cell;
             let clamped = [0, 1, 2].map(|k| clamped_cell(q[k], grid.dims[k]));
             assert_eq!(clamped, [0, 1, 2].map(|k| grid.cell_of(a)[k].clamp(0, grid.dims[k] - 1)), "{a}");
+        }
+    }
+
+    /// Gathers what `visit_small_box` hands over, checking that each run comes by x.
+    struct Runs<'a> {
+        points: &'a [(u32, DVec3)],
+        near: DVec3,
+        heads_up: bool,
+        seen: Vec<u32>,
+    }
+    impl BoxVisitor for Runs<'_> {
+        fn may_hold(&mut self, _: DVec3, _: DVec3) -> bool {
+            true
+        }
+        fn near(&self) -> DVec3 {
+            self.near
+        }
+        fn heads_up_x(&self) -> bool {
+            self.heads_up
+        }
+        fn visit(&mut self, item: u32) {
+            self.seen.push(item);
+        }
+        fn visit_all(&mut self, items: &[u32]) {
+            assert!(items.windows(2).all(|w| self.points[w[0] as usize].1.x <= self.points[w[1] as usize].1.x));
+            self.seen.extend_from_slice(items);
+        }
+        fn visit_all_reversed(&mut self, items: &[u32]) {
+            assert!(items.windows(2).all(|w| self.points[w[0] as usize].1.x <= self.points[w[1] as usize].1.x));
+            self.seen.extend(items.iter().rev());
+        }
+    }
+
+    /// Points crowded into a corner of their bounding box make a grid whose rows are sorted by
+    /// x, and a small box's search hands over every point of its cells once, in runs by x.
+    #[test]
+    fn crowded_grid_visits_its_rows_by_x() {
+        let mut rng = crate::splitmix::SplitMix(21);
+        let mut pts: Vec<(u32, DVec3)> = (0..4000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 6.0)).collect();
+        pts.push((4000, DVec3::splat(60.0)));
+        let grid = Grid::new(&pts, 0.0);
+        assert!(grid.rows_sorted_by_x());
+        assert!(!Grid::new(&pts[..4000], 0.0).rows_sorted_by_x(), "evenly spread points are not crowded");
+        for (near, heads_up) in [(DVec3::splat(3.0), true), (DVec3::new(1.0, 4.0, 2.5), false), (DVec3::splat(-1.0), true)] {
+            let within = (near - DVec3::splat(1.5), near + DVec3::splat(1.5));
+            let mut runs = Runs { points: &pts, near, heads_up, seen: Vec::new() };
+            let cells = grid.visit_small_box(within, &mut runs).expect("a small box").expect("cells");
+            let mut expected: Vec<u32> = Vec::new();
+            for z in cells.lo[2]..cells.hi[2] {
+                for y in cells.lo[1]..cells.hi[1] {
+                    for x in cells.lo[0]..cells.hi[0] {
+                        expected.extend_from_slice(grid.cell_items([x, y, z]));
+                    }
+                }
+            }
+            runs.seen.sort_unstable();
+            expected.sort_unstable();
+            assert_eq!(runs.seen, expected, "near {near}");
         }
     }
 

@@ -209,6 +209,10 @@ impl BoxVisitor for FirstTouch<'_> {
         self.near
     }
 
+    fn heads_up_x(&self) -> bool {
+        self.frame.heading().x >= 0.0
+    }
+
     fn visit(&mut self, ball: u32) {
         if self.is_excluded(ball) {
             return;
@@ -234,16 +238,20 @@ impl BoxVisitor for FirstTouch<'_> {
     fn visit_all(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().for_each(|&i| self.visit(i));
+        } else if self.scene.grid.rows_sorted_by_x() {
+            self.visit_run::<true, false>(items.iter().copied());
         } else {
-            self.visit_run(items.iter().copied());
+            self.visit_run::<false, false>(items.iter().copied());
         }
     }
 
     fn visit_all_reversed(&mut self, items: &[u32]) {
         if self.frame.is_far() {
             items.iter().rev().for_each(|&i| self.visit(i));
+        } else if self.scene.grid.rows_sorted_by_x() {
+            self.visit_run::<true, true>(items.iter().rev().copied());
         } else {
-            self.visit_run(items.iter().rev().copied());
+            self.visit_run::<false, true>(items.iter().rev().copied());
         }
     }
 }
@@ -254,8 +262,11 @@ const EVERYWHERE: (DVec3, DVec3) = (DVec3::NEG_INFINITY, DVec3::INFINITY);
 impl FirstTouch<'_> {
     /// `visit_all` on a frame that is not far: balls centred outside the current bounds are
     /// passed over first (the bounds are read again after each touch, which may narrow them).
+    /// With `SORTED` (a grid whose rows are sorted by x), the items come by x, descending when
+    /// `DESCENDING`: once one is centred past the bounds in that direction, so are the rest,
+    /// and the run ends there. (A loop for each, so that the other test is not made per item.)
     #[inline(always)]
-    fn visit_run(&mut self, items: impl Iterator<Item = u32>) {
+    fn visit_run<const SORTED: bool, const DESCENDING: bool>(&mut self, items: impl Iterator<Item = u32>) {
         let (frame, events) = (self.frame, &self.scene.events[..]);
         let (mut lo, mut hi) = self.centres_within;
         for ball in items {
@@ -264,6 +275,10 @@ impl FirstTouch<'_> {
             let e = events[ball as usize];
             let c = e.truncate();
             if !(c.cmpge(lo).all() && c.cmple(hi).all()) || self.is_excluded(ball) {
+                // The bounds only shrink, so every later item is past them too.
+                if SORTED && ((DESCENDING && c.x < lo.x) || (!DESCENDING && c.x > hi.x)) {
+                    break;
+                }
                 continue;
             }
             if ball == self.start_ball {
