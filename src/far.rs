@@ -191,6 +191,11 @@ impl<const NEAR: bool> Visitor for Intruder<'_, NEAR> {
     fn limit(&self) -> f64 {
         if self.found { -1.0 } else { self.limit }
     }
+    /// A ball farther than the limit by more than the tolerance stays outside the sphere by
+    /// more than it: neither an intruder nor a near touch.
+    fn slack(&self) -> f64 {
+        self.tolerance.abs()
+    }
     #[inline]
     fn visit(&mut self, k: u32) {
         if self.found {

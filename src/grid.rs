@@ -56,6 +56,12 @@ pub(crate) trait Visitor {
     fn limit(&self) -> f64;
     /// Called once for every item in a cell within `limit()`.
     fn visit(&mut self, item: u32);
+    /// How far beyond `limit()` from the query an item still matters: [`Grid::search_rows`]
+    /// may leave out the items of a cell centred farther than that along x. (Infinite: none is
+    /// left out.)
+    fn slack(&self) -> f64 {
+        f64::INFINITY
+    }
 }
 
 impl Grid {
@@ -509,6 +515,12 @@ impl Grid {
         // values: the same computation).
         let (gx, gy) = (Gaps::new(x0, x1, |x| gap2(0, x)), Gaps::new(y0, y1, |y| gap2(1, y)));
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
+        // In a grid whose rows are sorted by x, the items of a row centred farther than the
+        // limit and the visitor's slack from p along x, with a margin for rounding, are left
+        // out: they are farther than that from p.
+        let trim = self.rows_sorted_by_x();
+        let half = (reach + visitor.slack()) * (1.0 + 1e-9) + 1e-9 * p.x.abs();
+        let x_within = (p.x - half, p.x + half);
         for z in lo[2]..=hi[2] {
             let dz2 = gap2(2, z);
             for y in y0..=y1 {
@@ -527,7 +539,11 @@ impl Grid {
                 if a > b {
                     continue;
                 }
-                for &i in &self.items[row_start(a, y, z)..row_start(b + 1, y, z)] {
+                let (mut start, mut end) = (row_start(a, y, z), row_start(b + 1, y, z));
+                if trim {
+                    (start, end) = self.trimmed_to(start..end, x_within);
+                }
+                for &i in &self.items[start..end] {
                     visitor.visit(i);
                 }
                 if !(visitor.limit() >= 0.0) {
@@ -535,6 +551,21 @@ impl Grid {
                 }
             }
         }
+    }
+
+    /// The items of `run` (sorted by x) whose points' x is within `[lo, hi]`, given as a run
+    /// with the ends outside left off. (An infinite bound, or NaN, leaves off nothing.) Out of
+    /// line: only crowded grids trim their rows.
+    #[inline(never)]
+    fn trimmed_to(&self, run: std::ops::Range<usize>, (lo, hi): (f64, f64)) -> (usize, usize) {
+        let (mut start, mut end) = (run.start, run.end);
+        while start < end && self.xs[start] < lo {
+            start += 1;
+        }
+        while end > start && self.xs[end - 1] > hi {
+            end -= 1;
+        }
+        (start, end)
     }
 
     /// Visits the cells k steps from cell `c` in the max norm, x, then y, then z ascending.
@@ -808,6 +839,49 @@ mod tests {
             let clamped = [0, 1, 2].map(|k| clamped_cell(q[k], grid.dims[k]));
             assert_eq!(clamped, [0, 1, 2].map(|k| grid.cell_of(a)[k].clamp(0, grid.dims[k] - 1)), "{a}");
         }
+    }
+
+    /// A visitor that leaves no slack beyond its limit.
+    struct Tight(Collect);
+    impl Visitor for Tight {
+        fn limit(&self) -> f64 {
+            self.0.limit
+        }
+        fn visit(&mut self, item: u32) {
+            self.0.seen.push(item);
+        }
+        fn slack(&self) -> f64 {
+            0.0
+        }
+    }
+
+    /// In a crowded grid the row search leaves out items beyond the limit along x, and still
+    /// visits every item within it, once.
+    #[test]
+    fn trimmed_row_search_visits_every_point_within_the_limit() {
+        let mut rng = crate::splitmix::SplitMix(31);
+        let mut pts: Vec<(u32, DVec3)> = (0..3000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 8.0)).collect();
+        pts.push((3000, DVec3::splat(80.0)));
+        let grid = Grid::new(&pts, 0.0);
+        assert!(grid.rows_sorted_by_x());
+        let mut left_out = 0;
+        for q in [DVec3::splat(4.0), DVec3::new(0.5, 7.0, 3.0), DVec3::new(-2.0, 4.0, 4.0)] {
+            for limit in [0.0, 0.7, 2.5, 6.0] {
+                let mut tight = Tight(Collect { limit, seen: Vec::new() });
+                grid.search_rows(q, &mut tight);
+                let mut seen = tight.0.seen;
+                let count = seen.len();
+                seen.sort_unstable();
+                seen.dedup();
+                assert_eq!(seen.len(), count, "a point was visited twice");
+                let within: Vec<u32> = pts.iter().filter(|(_, p)| (*p - q).length() <= limit).map(|&(i, _)| i).collect();
+                assert!(within.iter().all(|i| seen.binary_search(i).is_ok()), "at {q} within {limit}");
+                let mut all = Collect { limit, seen: Vec::new() };
+                grid.search_rows(q, &mut all);
+                left_out += all.seen.len() - seen.len();
+            }
+        }
+        assert!(left_out > 0, "nothing was left out");
     }
 
     /// Gathers what `visit_small_box` hands over, checking that each run comes by x.
