@@ -1,6 +1,7 @@
 //! The spatial grid (the paper's "bucket"): ball centres hashed into cubic cells, and a search
 //! that visits cells outward from a point until no unvisited cell can hold a relevant ball.
 
+use crate::cell_span::{clamped_cell, end_cell, first_cell};
 use glam::DVec3;
 
 /// A uniform grid of cubic cells over a set of points, in compressed (CSR) storage.
@@ -10,6 +11,9 @@ pub(crate) struct Grid {
     dims: [i64; 3],
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// In a crowded grid, the x coordinate of each item's point, beside it, the items of each
+    /// cell being sorted by it (`Grid::sort_cells_by_x`); empty otherwise.
+    xs: Vec<f64>,
     /// Summed-volume table of items per cell: counts of any box of cells in O(1), so a box
     /// search skips empty space at every scale.
     prefix: Vec<u32>,
@@ -22,17 +26,22 @@ pub(crate) trait BoxVisitor {
     fn may_hold(&mut self, lo: DVec3, hi: DVec3) -> bool;
     /// Visiting order: boxes nearer this point are searched first.
     fn near(&self) -> DVec3;
+    /// Whether the items beyond `near` in x are more likely to matter than those before it.
+    fn heads_up_x(&self) -> bool {
+        true
+    }
     /// Called once for every item in a cell whose box, or a box of a few cells holding it,
     /// passed `may_hold`.
     fn visit(&mut self, item: u32);
     /// [`BoxVisitor::visit`] for each of a run of items (a cell, or a row of cells): a visitor
-    /// may hoist what every item needs out of its loop.
+    /// may hoist what every item needs out of its loop. In a grid whose rows are sorted by x
+    /// ([`Grid::rows_sorted_by_x`]), the items come by their points' x, ascending.
     fn visit_all(&mut self, items: &[u32]) {
         for &i in items {
             self.visit(i);
         }
     }
-    /// [`BoxVisitor::visit_all`] in the opposite order.
+    /// [`BoxVisitor::visit_all`] in the opposite order (x descending, when sorted).
     fn visit_all_reversed(&mut self, items: &[u32]) {
         for &i in items.iter().rev() {
             self.visit(i);
@@ -47,6 +56,12 @@ pub(crate) trait Visitor {
     fn limit(&self) -> f64;
     /// Called once for every item in a cell within `limit()`.
     fn visit(&mut self, item: u32);
+    /// How far beyond `limit()` from the query an item still matters: [`Grid::search_rows`]
+    /// may leave out the items of a cell centred farther than that along x. (Infinite: none is
+    /// left out.)
+    fn slack(&self) -> f64 {
+        f64::INFINITY
+    }
 }
 
 impl Grid {
@@ -63,7 +78,7 @@ impl Grid {
         let dims = [0, 1, 2].map(|k| ((extent[k] / cell).floor() as i64 + 1).max(1));
         let ncells = (dims[0] * dims[1] * dims[2]) as usize;
         let mut grid =
-            Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new(), prefix: Vec::new() };
+            Grid { min, cell, dims, starts: vec![0; ncells + 1], items: Vec::new(), xs: Vec::new(), prefix: Vec::new() };
         let index: Vec<usize> = points.iter().map(|(_, p)| grid.flat(grid.cell_of(*p))).collect();
         for &c in &index {
             grid.starts[c + 1] += 1;
@@ -72,13 +87,45 @@ impl Grid {
             grid.starts[c + 1] += grid.starts[c];
         }
         let mut fill = grid.starts.clone();
-        grid.items = vec![0; points.len()];
-        for (&c, (id, _)) in index.iter().zip(points) {
-            grid.items[fill[c] as usize] = *id;
+        let mut keyed = vec![(0.0, 0); points.len()];
+        for (&c, &(id, p)) in index.iter().zip(points) {
+            keyed[fill[c] as usize] = (p.x, id);
             fill[c] += 1;
         }
+        if grid.is_crowded() {
+            grid.sort_cells_by_x(&mut keyed);
+        }
+        grid.items = keyed.iter().map(|&(_, id)| id).collect();
         grid.prefix = grid.summed_counts();
         grid
+    }
+
+    /// Whether a point shares its cell with more than `CROWDED` others on average: points that
+    /// fill a fraction of their bounding box (a molecule's atoms; cells sized for two points
+    /// per cell hold about eight where the atoms are).
+    fn is_crowded(&self) -> bool {
+        let counts = self.starts.windows(2).map(|w| (w[1] - w[0]) as f64);
+        let (sum, squares) = counts.fold((0.0, 0.0), |(s, q), c| (s + c, q + c * c));
+        squares > CROWDED * sum
+    }
+
+    /// Orders each cell's items (id with x) by x, ties in the order given, and keeps the x
+    /// beside the items: a row of cells, a run of the items array, is then sorted by x, so a
+    /// search can go over it outward from a point and stop where its bounds in x end
+    /// ([`Grid::rows_sorted_by_x`]). Only crowded grids: in cells of two or three points the
+    /// order given (along a space-filling curve) served the end-vertex search better (0.4 % fewer
+    /// instructions on random balls), and there is little to skip.
+    fn sort_cells_by_x(&mut self, keyed: &mut [(f64, u32)]) {
+        for c in 0..self.starts.len() - 1 {
+            keyed[self.starts[c] as usize..self.starts[c + 1] as usize].sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        self.xs = keyed.iter().map(|&(x, _)| x).collect();
+    }
+
+    /// Whether the items of every run of cells along x come by their points' x, ascending.
+    #[inline]
+    pub fn rows_sorted_by_x(&self) -> bool {
+        !self.xs.is_empty()
     }
 
     fn summed_counts(&self) -> Vec<u32> {
@@ -127,11 +174,11 @@ impl Grid {
     /// `None`); `None` when no cell does.
     fn cells_within(&self, within: Option<(DVec3, DVec3)>) -> Option<Cells> {
         let Some((a, b)) = within else { return Some(Cells { lo: [0, 0, 0], hi: self.dims }) };
-        let (ca, cb) = (self.cell_of(a), self.cell_of(b));
+        // The corners' cells (`cell_of`) clamped to the grid, found in one step.
+        let (qa, qb) = ((a - self.min) / self.cell, (b - self.min) / self.cell);
         let d = self.dims;
-        // `max` then `min` rather than `clamp`, which checks its bounds' order on every call.
-        let lo = [ca[0].max(0).min(d[0]), ca[1].max(0).min(d[1]), ca[2].max(0).min(d[2])];
-        let hi = [(cb[0] + 1).max(0).min(d[0]), (cb[1] + 1).max(0).min(d[1]), (cb[2] + 1).max(0).min(d[2])];
+        let lo = [first_cell(qa.x, d[0]), first_cell(qa.y, d[1]), first_cell(qa.z, d[2])];
+        let hi = [end_cell(qb.x, d[0]), end_cell(qb.y, d[1]), end_cell(qb.z, d[2])];
         let cells = Cells { lo, hi };
         (!cells.is_empty()).then_some(cells)
     }
@@ -218,17 +265,35 @@ impl Grid {
                 j -= 1;
             }
         }
-        // Each row from its end nearer `near`.
+        // A long row outward from `near` along x: the items from there up, then those below it
+        // down. A short one from its end nearer `near`.
         let reversed = near[0] > self.min[0] + (cells.lo[0] + cells.hi[0]) as f64 / 2.0 * self.cell;
         for &(_, start, end) in rows.iter() {
-            let items = &self.items[start as usize..end as usize];
-            if reversed {
-                visitor.visit_all_reversed(items);
+            let (start, end) = (start as usize, end as usize);
+            if end - start > SPLIT_ROWS_OVER && self.rows_sorted_by_x() {
+                self.visit_row_outward(start..end, near[0], visitor);
+            } else if reversed {
+                visitor.visit_all_reversed(&self.items[start..end]);
             } else {
-                visitor.visit_all(items);
+                visitor.visit_all(&self.items[start..end]);
             }
         }
         Some(Some(cells))
+    }
+
+    /// Visits the items of a row sorted by x outward from `x`: first those on the side the
+    /// visitor heads to, then the others.
+    #[inline(always)]
+    fn visit_row_outward<V: BoxVisitor>(&self, row: std::ops::Range<usize>, x: f64, visitor: &mut V) {
+        let split = row.start + self.xs[row.clone()].partition_point(|&v| v < x);
+        let (below, above) = (&self.items[row.start..split], &self.items[split..row.end]);
+        if visitor.heads_up_x() {
+            visitor.visit_all(above);
+            visitor.visit_all_reversed(below);
+        } else {
+            visitor.visit_all_reversed(below);
+            visitor.visit_all(above);
+        }
     }
 
     /// Visits every item in `cells` (those of a spatial box, [`Grid::cells_of`]; `None`: none)
@@ -432,20 +497,31 @@ impl Grid {
         // Squared distances rounded otherwise than `search`'s may drop a cell at the limit:
         // a slightly larger one keeps every cell it visits.
         let reach = limit * (1.0 + 1e-12);
-        let (lo, hi) = (self.cell_of(p - DVec3::splat(reach)), self.cell_of(p + DVec3::splat(reach)));
-        let clamp = |k: usize, c: i64| c.clamp(0, self.dims[k] - 1);
+        // The corners' cells (`cell_of`) clamped to the grid, found in one step.
+        let (qa, qb) = ((p - DVec3::splat(reach) - self.min) / self.cell, (p + DVec3::splat(reach) - self.min) / self.cell);
+        let d = self.dims;
+        let (lo, hi) = (
+            [clamped_cell(qa.x, d[0]), clamped_cell(qa.y, d[1]), clamped_cell(qa.z, d[2])],
+            [clamped_cell(qb.x, d[0]), clamped_cell(qb.y, d[1]), clamped_cell(qb.z, d[2])],
+        );
         let gap2 = |k: usize, c: i64| {
             let a = self.min[k] + c as f64 * self.cell;
             let d = (a - p[k]).max(p[k] - (a + self.cell)).max(0.0);
             d * d
         };
-        let (x0, x1) = (clamp(0, lo[0]), clamp(0, hi[0]));
-        let (y0, y1) = (clamp(1, lo[1]), clamp(1, hi[1]));
+        let (x0, x1) = (lo[0], hi[0]);
+        let (y0, y1) = (lo[1], hi[1]);
         // The gaps along x and y, which every row asks again, worked out once (the same
         // values: the same computation).
         let (gx, gy) = (Gaps::new(x0, x1, |x| gap2(0, x)), Gaps::new(y0, y1, |y| gap2(1, y)));
         let row_start = |x: i64, y: i64, z: i64| self.starts[((z * self.dims[1] + y) * self.dims[0] + x) as usize] as usize;
-        for z in clamp(2, lo[2])..=clamp(2, hi[2]) {
+        // In a grid whose rows are sorted by x, the items of a row centred farther than the
+        // limit and the visitor's slack from p along x, with a margin for rounding, are left
+        // out: they are farther than that from p.
+        let trim = self.rows_sorted_by_x();
+        let half = (reach + visitor.slack()) * (1.0 + 1e-9) + 1e-9 * p.x.abs();
+        let x_within = (p.x - half, p.x + half);
+        for z in lo[2]..=hi[2] {
             let dz2 = gap2(2, z);
             for y in y0..=y1 {
                 let room = reach * reach - dz2 - gy.at(y, |y| gap2(1, y));
@@ -463,7 +539,11 @@ impl Grid {
                 if a > b {
                     continue;
                 }
-                for &i in &self.items[row_start(a, y, z)..row_start(b + 1, y, z)] {
+                let (mut start, mut end) = (row_start(a, y, z), row_start(b + 1, y, z));
+                if trim {
+                    (start, end) = self.trimmed_to(start..end, x_within);
+                }
+                for &i in &self.items[start..end] {
                     visitor.visit(i);
                 }
                 if !(visitor.limit() >= 0.0) {
@@ -471,6 +551,21 @@ impl Grid {
                 }
             }
         }
+    }
+
+    /// The items of `run` (sorted by x) whose points' x is within `[lo, hi]`, given as a run
+    /// with the ends outside left off. (An infinite bound, or NaN, leaves off nothing.) Out of
+    /// line: only crowded grids trim their rows.
+    #[inline(never)]
+    fn trimmed_to(&self, run: std::ops::Range<usize>, (lo, hi): (f64, f64)) -> (usize, usize) {
+        let (mut start, mut end) = (run.start, run.end);
+        while start < end && self.xs[start] < lo {
+            start += 1;
+        }
+        while end > start && self.xs[end - 1] > hi {
+            end -= 1;
+        }
+        (start, end)
     }
 
     /// Visits the cells k steps from cell `c` in the max norm, x, then y, then z ascending.
@@ -572,6 +667,14 @@ fn prefix_index(dims: [i64; 3], x: usize, y: usize, z: usize) -> usize {
 }
 
 type CellBox = ([i64; 3], [i64; 3]);
+
+/// Rows of more items than this are gone over outward from the visitor's `near` along x, in a
+/// grid whose rows are sorted by x (1aon: 1.9 % fewer instructions than from the nearer end).
+const SPLIT_ROWS_OVER: usize = 8;
+
+/// A grid is crowded when its points share a cell with more than this many others on average
+/// (weighted by points): 7.6 on the protein 1aon, 2.9 on random balls.
+const CROWDED: f64 = 4.0;
 
 /// The most cells along y and z of a box that [`Grid::visit_small_box`] goes over.
 const ROW_SPAN: usize = 7;
@@ -695,6 +798,147 @@ mod tests {
         for _ in 0..100_000 {
             let v = (rng.unit() - 0.5) * 10f64.powf(14.0 * rng.unit() - 2.0);
             assert_eq!(floor_clamped(v), v.floor().clamp(-limit, limit) as i64, "{v}");
+        }
+    }
+
+    /// The spans of cells that `cells_within` finds are those of the corners' cells
+    /// (`cell_of`) clamped to the grid, and `clamped_cell` is a point's cell clamped to the
+    /// grid's cells: at the grid's boundaries, outside it, for NaN and infinite corners.
+    #[test]
+    fn cells_within_clamps_the_corners_cells() {
+        let mut rng = crate::splitmix::SplitMix(11);
+        let pts: Vec<(u32, DVec3)> = (0..500).map(|i| (i, DVec3::new(rng.unit() * 30.0, rng.unit() * 20.0, rng.unit() * 7.0))).collect();
+        let grid = Grid::new(&pts, 0.0);
+        let (min, cell) = (grid.min, grid.cell);
+        let expected = |a: DVec3, b: DVec3| {
+            let (ca, cb, d) = (grid.cell_of(a), grid.cell_of(b), grid.dims);
+            let lo: [i64; 3] = std::array::from_fn(|k| ca[k].max(0).min(d[k]));
+            let hi: [i64; 3] = std::array::from_fn(|k| (cb[k] + 1).max(0).min(d[k]));
+            let cells = Cells { lo, hi };
+            (!cells.is_empty()).then_some(cells)
+        };
+        let special = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, -1.0, -0.5, -1e-300, 1e300, -1e300];
+        let mut coordinate = |k: usize| -> f64 {
+            let d = grid.dims[k];
+            match (rng.unit() * 6.0) as u32 {
+                0 => special[(rng.unit() * special.len() as f64) as usize % special.len()],
+                // On a cell boundary, the grid's far boundary included, and a hair either side.
+                1 | 2 => {
+                    let c = ((rng.unit() * (d + 3) as f64) as i64 - 1) as f64;
+                    let v = min[k] + c * cell;
+                    [v, v + v.abs() * f64::EPSILON, v - v.abs() * f64::EPSILON][(rng.unit() * 3.0) as usize % 3]
+                }
+                _ => min[k] + (rng.unit() * 1.4 - 0.2) * d as f64 * cell,
+            }
+        };
+        for _ in 0..200_000 {
+            let a = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
+            let b = DVec3::new(coordinate(0), coordinate(1), coordinate(2));
+            assert_eq!(grid.cells_within(Some((a, b))), expected(a, b), "{a} {b}");
+            let q = (a - grid.min) / grid.cell;
+            let clamped = [0, 1, 2].map(|k| clamped_cell(q[k], grid.dims[k]));
+            assert_eq!(clamped, [0, 1, 2].map(|k| grid.cell_of(a)[k].clamp(0, grid.dims[k] - 1)), "{a}");
+        }
+    }
+
+    /// A visitor that leaves no slack beyond its limit.
+    struct Tight(Collect);
+    impl Visitor for Tight {
+        fn limit(&self) -> f64 {
+            self.0.limit
+        }
+        fn visit(&mut self, item: u32) {
+            self.0.seen.push(item);
+        }
+        fn slack(&self) -> f64 {
+            0.0
+        }
+    }
+
+    /// In a crowded grid the row search leaves out items beyond the limit along x, and still
+    /// visits every item within it, once.
+    #[test]
+    fn trimmed_row_search_visits_every_point_within_the_limit() {
+        let mut rng = crate::splitmix::SplitMix(31);
+        let mut pts: Vec<(u32, DVec3)> = (0..3000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 8.0)).collect();
+        pts.push((3000, DVec3::splat(80.0)));
+        let grid = Grid::new(&pts, 0.0);
+        assert!(grid.rows_sorted_by_x());
+        let mut left_out = 0;
+        for q in [DVec3::splat(4.0), DVec3::new(0.5, 7.0, 3.0), DVec3::new(-2.0, 4.0, 4.0)] {
+            for limit in [0.0, 0.7, 2.5, 6.0] {
+                let mut tight = Tight(Collect { limit, seen: Vec::new() });
+                grid.search_rows(q, &mut tight);
+                let mut seen = tight.0.seen;
+                let count = seen.len();
+                seen.sort_unstable();
+                seen.dedup();
+                assert_eq!(seen.len(), count, "a point was visited twice");
+                let within: Vec<u32> = pts.iter().filter(|(_, p)| (*p - q).length() <= limit).map(|&(i, _)| i).collect();
+                assert!(within.iter().all(|i| seen.binary_search(i).is_ok()), "at {q} within {limit}");
+                let mut all = Collect { limit, seen: Vec::new() };
+                grid.search_rows(q, &mut all);
+                left_out += all.seen.len() - seen.len();
+            }
+        }
+        assert!(left_out > 0, "nothing was left out");
+    }
+
+    /// Gathers what `visit_small_box` hands over, checking that each run comes by x.
+    struct Runs<'a> {
+        points: &'a [(u32, DVec3)],
+        near: DVec3,
+        heads_up: bool,
+        seen: Vec<u32>,
+    }
+    impl BoxVisitor for Runs<'_> {
+        fn may_hold(&mut self, _: DVec3, _: DVec3) -> bool {
+            true
+        }
+        fn near(&self) -> DVec3 {
+            self.near
+        }
+        fn heads_up_x(&self) -> bool {
+            self.heads_up
+        }
+        fn visit(&mut self, item: u32) {
+            self.seen.push(item);
+        }
+        fn visit_all(&mut self, items: &[u32]) {
+            assert!(items.windows(2).all(|w| self.points[w[0] as usize].1.x <= self.points[w[1] as usize].1.x));
+            self.seen.extend_from_slice(items);
+        }
+        fn visit_all_reversed(&mut self, items: &[u32]) {
+            assert!(items.windows(2).all(|w| self.points[w[0] as usize].1.x <= self.points[w[1] as usize].1.x));
+            self.seen.extend(items.iter().rev());
+        }
+    }
+
+    /// Points crowded into a corner of their bounding box make a grid whose rows are sorted by
+    /// x, and a small box's search hands over every point of its cells once, in runs by x.
+    #[test]
+    fn crowded_grid_visits_its_rows_by_x() {
+        let mut rng = crate::splitmix::SplitMix(21);
+        let mut pts: Vec<(u32, DVec3)> = (0..4000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 6.0)).collect();
+        pts.push((4000, DVec3::splat(60.0)));
+        let grid = Grid::new(&pts, 0.0);
+        assert!(grid.rows_sorted_by_x());
+        assert!(!Grid::new(&pts[..4000], 0.0).rows_sorted_by_x(), "evenly spread points are not crowded");
+        for (near, heads_up) in [(DVec3::splat(3.0), true), (DVec3::new(1.0, 4.0, 2.5), false), (DVec3::splat(-1.0), true)] {
+            let within = (near - DVec3::splat(1.5), near + DVec3::splat(1.5));
+            let mut runs = Runs { points: &pts, near, heads_up, seen: Vec::new() };
+            let cells = grid.visit_small_box(within, &mut runs).expect("a small box").expect("cells");
+            let mut expected: Vec<u32> = Vec::new();
+            for z in cells.lo[2]..cells.hi[2] {
+                for y in cells.lo[1]..cells.hi[1] {
+                    for x in cells.lo[0]..cells.hi[0] {
+                        expected.extend_from_slice(grid.cell_items([x, y, z]));
+                    }
+                }
+            }
+            runs.seen.sort_unstable();
+            expected.sort_unstable();
+            assert_eq!(runs.seen, expected, "near {near}");
         }
     }
 
