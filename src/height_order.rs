@@ -30,6 +30,17 @@ pub(crate) struct HeightOrder {
     direction: f64,
 }
 
+/// How much farther the start ball is from the sphere `apex` (tangent to the gates) than the
+/// gates, where the start ball is a near duplicate of one of them: the start vertex lies on the
+/// two copies' bisector, both are within rounding of the apex's sphere, and only their offset
+/// tells which is farther ([`crate::near_duplicates::twin_gap_sign`]). `None` when the start
+/// ball is no gate's copy, or when even that does not tell.
+fn gap_beside_gate_copy(gates: [DVec4; 3], start: DVec4, apex: DVec4) -> Option<f64> {
+    let span = apex - start;
+    let gate = gates.into_iter().find(|&g| g != start && crate::minkowski::near_duplicates(start - g, span))?;
+    crate::near_duplicates::twin_gap_sign(start, gate, apex)
+}
+
 impl HeightOrder {
     /// The order on the branch through `origin`, walked along `tangent`. `None` for collinear
     /// gate centres (no plane) or a tangent parallel to the plane (the branch's lowest point).
@@ -61,10 +72,10 @@ impl HeightOrder {
         let mut order = HeightOrder::new(gates, origin, apex - origin)?;
         if let FarWalk::Leaving { start, twin } = walk {
             let d = apex.truncate() - start.truncate();
-            let gap = d.length() + start.w - apex.w;
+            let mut gap = d.length() + start.w - apex.w;
             let tolerance = 1e-9 * (d.length() + apex.w.abs());
             if gap.abs() <= tolerance || !gap.is_finite() {
-                return None;
+                gap = gap_beside_gate_copy(gates, start, apex)?;
             }
             let twin_before_apex = match twin {
                 Some(y) => {

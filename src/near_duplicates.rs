@@ -148,6 +148,20 @@ pub(crate) fn side_of_twins_sphere(k: DVec4, j: DVec4, y: DVec4) -> Option<std::
     predicates::twin_side_filter(gap, offset)
 }
 
+/// +1 when ball event `k` is clearly farther from the centre of `y` than its twin `j`, −1 when
+/// clearly closer ([`predicates::twin_stays_out`], [`predicates::twin_reaches_in`]), `None`
+/// when they tie there.
+pub(crate) fn twin_gap_sign(k: DVec4, j: DVec4, y: DVec4) -> Option<f64> {
+    let (gap, offset) = twin_gap(k, j, y);
+    if predicates::twin_stays_out(gap, offset) {
+        Some(1.0)
+    } else if predicates::twin_reaches_in(gap, offset) {
+        Some(-1.0)
+    } else {
+        None
+    }
+}
+
 /// How much farther ball event `k` is from the centre p of `y` than its twin `j`, additively
 /// weighted: (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
 /// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k; and the

@@ -993,3 +993,40 @@ fn near_copies_miss_an_edge() {
     ];
     builds_valid(&balls);
 }
+
+/// Session 11: 23 balls around a far vertex of 1aon with half its atoms copied 1–2·10⁻¹² Å
+/// along an axis or in radius (the balls within 3 Å of the vertex's four). The vertex, of
+/// radius 4,604 Å, lies on the bisector of two copies, one a gate of an edge and the other the
+/// ball that edge leaves; searched far out by height, the edge took its direction from heights
+/// that lose the copies' offset and went the wrong way, to a vertex that the copy it left
+/// reaches into ("a traced vertex that is not empty"). `HeightOrder::walking` asks the copies'
+/// offset now.
+#[test]
+fn far_vertex_on_two_copies_bisector_walked_the_wrong_way() {
+    let balls = [
+        Ball::new([107.73, -65.85, -109.869], 1.7),
+        Ball::new([107.73, -65.85, -109.86899999999811], 1.7),
+        Ball::new([107.221, -64.726, -110.775], 1.7),
+        Ball::new([107.221, -64.726, -110.775], 1.7000000000014388),
+        Ball::new([108.237, -64.274, -111.768], 1.55),
+        Ball::new([115.14, -59.298, -103.653], 1.7),
+        Ball::new([115.14, -59.298, -103.6529999999981], 1.7),
+        Ball::new([115.639, -59.492, -102.544], 1.52),
+        Ball::new([111.715, -58.887, -105.417], 1.7),
+        Ball::new([111.715, -58.887, -105.41700000000102], 1.7),
+        Ball::new([111.286, -58.07, -106.618], 1.7),
+        Ball::new([111.28599999999832, -58.07, -106.618], 1.7),
+        Ball::new([111.546, -56.847, -106.63], 1.52),
+        Ball::new([111.546, -56.847, -106.63], 1.5199999999985088),
+        Ball::new([110.682, -58.652, -107.543], 1.52),
+        Ball::new([115.817, -58.859, -104.718], 1.55),
+        Ball::new([117.252, -58.543, -104.737], 1.7),
+        Ball::new([117.252, -58.54299999999809, -104.737], 1.7),
+        Ball::new([118.111, -59.283, -103.714], 1.7),
+        Ball::new([118.11100000000191, -59.283, -103.714], 1.7),
+        Ball::new([118.841, -58.608, -102.952], 1.52),
+        Ball::new([117.452, -57.036, -104.586], 1.7),
+        Ball::new([118.062, -60.53, -103.706], 1.52),
+    ];
+    builds_valid(&balls);
+}
