@@ -243,8 +243,10 @@ fn region_ends(n: usize, faces: &[Face], face_edges: &Flat, edges: &[Edge], clos
         };
         e.gates.iter().for_each(|&g| ends[g as usize] |= mark);
     }
-    for (_, face) in faces.iter().enumerate().filter(|&(f, _)| face_edges.of(f).is_empty()) {
-        face.balls.iter().for_each(|&b| ends[b as usize] |= OPEN);
+    for (f, face) in faces.iter().enumerate() {
+        if face_edges.of(f).is_empty() {
+            face.balls.iter().for_each(|&b| ends[b as usize] |= OPEN);
+        }
     }
     ends
 }

@@ -33,12 +33,13 @@ pub(crate) struct HeightOrder {
 /// How much farther the start ball is from the sphere `apex` (tangent to the gates) than the
 /// gates, where the start ball is a near duplicate of one of them: the start vertex lies on the
 /// two copies' bisector, both are within rounding of the apex's sphere, and only their offset
-/// tells which is farther ([`crate::near_duplicates::twin_gap_sign`]). `None` when the start
-/// ball is no gate's copy, or when even that does not tell.
+/// tells which is farther ([`crate::near_duplicates::twin_side`]): its sign, ±1. `None` when
+/// the start ball is no gate's copy, or when even that does not tell.
 fn gap_beside_gate_copy(gates: [DVec4; 3], start: DVec4, apex: DVec4) -> Option<f64> {
     let span = apex - start;
     let gate = gates.into_iter().find(|&g| g != start && crate::minkowski::near_duplicates(start - g, span))?;
-    crate::near_duplicates::twin_gap_sign(start, gate, apex)
+    let farther = crate::near_duplicates::twin_side(start, gate, apex)? == std::cmp::Ordering::Less;
+    Some(if farther { 1.0 } else { -1.0 })
 }
 
 impl HeightOrder {

@@ -133,11 +133,12 @@ fn closer_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
     predicates::twin_reaches_in(gap, offset)
 }
 
-/// Whether ball event `k` is farther from the centre of `y` than its twin `j` by more than the
-/// rounding of [`twin_gap`] ([`predicates::twin_stays_out`]).
-pub(crate) fn clearly_farther_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
+/// Where ball event `k` is relative to `y`, a sphere tangent to its twin `j` (`Greater`: k is
+/// closer to its centre, `Less`: farther), by [`twin_gap`]; `None` within its rounding, where
+/// the two tie ([`predicates::twin_side`]).
+pub(crate) fn twin_side(k: DVec4, j: DVec4, y: DVec4) -> Option<std::cmp::Ordering> {
     let (gap, offset) = twin_gap(k, j, y);
-    predicates::twin_stays_out(gap, offset)
+    predicates::twin_side(gap, offset)
 }
 
 /// Where ball event `k` is relative to `y`, a sphere tangent to its twin `j` computed in floating
@@ -146,20 +147,6 @@ pub(crate) fn clearly_farther_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
 pub(crate) fn side_of_twins_sphere(k: DVec4, j: DVec4, y: DVec4) -> Option<std::cmp::Ordering> {
     let (gap, offset) = twin_gap(k, j, y);
     predicates::twin_side_filter(gap, offset)
-}
-
-/// +1 when ball event `k` is clearly farther from the centre of `y` than its twin `j`, −1 when
-/// clearly closer ([`predicates::twin_stays_out`], [`predicates::twin_reaches_in`]), `None`
-/// when they tie there.
-pub(crate) fn twin_gap_sign(k: DVec4, j: DVec4, y: DVec4) -> Option<f64> {
-    let (gap, offset) = twin_gap(k, j, y);
-    if predicates::twin_stays_out(gap, offset) {
-        Some(1.0)
-    } else if predicates::twin_reaches_in(gap, offset) {
-        Some(-1.0)
-    } else {
-        None
-    }
 }
 
 /// How much farther ball event `k` is from the centre p of `y` than its twin `j`, additively

@@ -393,34 +393,40 @@ pub fn twin_reaches_in(gap: f64, offset: f64) -> bool {
     gap < -TWIN_TIE * offset
 }
 
-/// Whether a near duplicate stays outside a sphere tangent to its twin by more than the
-/// rounding of `gap` (see [`twin_reaches_in`]).
+/// The side of a sphere tangent to a near duplicate's twin that the near duplicate is on, from
+/// `gap` and `offset` as in [`twin_reaches_in`] (`Greater`: it reaches in, `Less`: it stays
+/// out); `None` within the rounding of `gap`, where the two tie.
 #[inline]
-pub fn twin_stays_out(gap: f64, offset: f64) -> bool {
-    gap > TWIN_TIE * offset
+pub fn twin_side(gap: f64, offset: f64) -> Option<Ordering> {
+    side_beyond(gap, TWIN_TIE * offset)
 }
 
 /// Within this fraction of their offset, two twins tie at a sphere (see [`twin_reaches_in`]).
 const TWIN_TIE: f64 = 1e-12;
 
-/// The side of a computed sphere tangent to a near duplicate's twin that the near duplicate is
-/// on, from `gap` and `offset` as in [`twin_reaches_in`], when it is clear (`Greater`: it
-/// reaches in): the filter before the exact predicate. The gap depends on the sphere's centre
-/// through the difference of the directions to the twins, about `offset` / distance, so an
-/// error of the centre of a relative 10⁻⁹ (10⁶ times the solver's rounding on a well-posed
-/// quadruple) moves it by less than `TWIN_FILTER · offset`.
+/// [`twin_side`] for a sphere whose centre is a floating-point root, when it is clear: the
+/// filter before the exact predicate. The gap depends on the sphere's centre through the
+/// difference of the directions to the twins, about `offset` / distance, so an error of the
+/// centre of a relative 10⁻⁹ (10⁶ times the solver's rounding on a well-posed quadruple) moves
+/// it by less than `TWIN_FILTER · offset`.
 #[inline]
 pub fn twin_side_filter(gap: f64, offset: f64) -> Option<Ordering> {
-    if gap < -TWIN_FILTER * offset {
+    side_beyond(gap, TWIN_FILTER * offset)
+}
+
+const TWIN_FILTER: f64 = 1e-9;
+
+/// `Greater` below `-margin`, `Less` above `margin`, `None` between.
+#[inline]
+fn side_beyond(gap: f64, margin: f64) -> Option<Ordering> {
+    if gap < -margin {
         Some(Ordering::Greater)
-    } else if gap > TWIN_FILTER * offset {
+    } else if gap > margin {
         Some(Ordering::Less)
     } else {
         None
     }
 }
-
-const TWIN_FILTER: f64 = 1e-9;
 
 /// Whether a touch of the start ball's near duplicate at `distance` (centre and radius) from
 /// the start vertex, whose offset from the start ball has length `offset`, is the shadow of

@@ -804,7 +804,7 @@ fn is_twin_shadow_of_start(scene: &Scene, hit: &Hit, origin: DVec4, gates: [u32;
     }
     let (e, start) = (scene.events[ball as usize], scene.events[leaving as usize]);
     predicates::is_twin_shadow_of_start((hit.touch.point - origin).length(), (e - start).length())
-        && crate::near_duplicates::clearly_farther_than_twin(e, start, origin)
+        && crate::near_duplicates::twin_side(e, start, origin) == Some(Ordering::Less)
 }
 
 #[cfg(test)]
