@@ -244,7 +244,8 @@ impl EdgeFrame {
     #[inline]
     pub fn touches(&self, e: DVec4, is_start: bool, not_before: f64, out: &mut Vec<Touch>) {
         if let Some(order) = &self.far {
-            return far_touches(order, self.gates, e, out);
+            let passed_at = is_start.then_some(self.origin);
+            return far_touches(order, self.gates, e, passed_at, out);
         }
         if is_start {
             let g = self.gates[0] - e;
@@ -514,11 +515,20 @@ impl Rise {
     }
 }
 
-/// The touches of ball event `e` on a far frame's edge, from the four-ball solver.
+/// The touches of ball event `e` on a far frame's edge, from the four-ball solver. For a ball
+/// whose cone passes through the frame's origin (`passed_at`: a tied ball passed there), the
+/// root there is left out, as on other frames: by height it lies within rounding of the start,
+/// just ahead as often as not, and the edge ended at once at a vertex the ball it left reached
+/// into under the perturbation (8 equal balls of a jittered grid, at 0.001 Å precision, five on
+/// one far sphere: `far_tie_passed_ball_ends_no_edge`).
 #[inline(never)]
-fn far_touches(order: &HeightOrder, [g0, g1, g2]: [DVec4; 3], e: DVec4, out: &mut Vec<Touch>) {
-    if let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) {
-        for &y in solution.roots.iter() {
+fn far_touches(order: &HeightOrder, [g0, g1, g2]: [DVec4; 3], e: DVec4, passed_at: Option<DVec4>, out: &mut Vec<Touch>) {
+    let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) else { return };
+    let roots: &[DVec4] = &solution.roots;
+    let gap = |k: usize, origin: DVec4| (roots[k] - origin).length();
+    let at_origin = passed_at.and_then(|o| (0..roots.len()).min_by(|&i, &j| gap(i, o).total_cmp(&gap(j, o))));
+    for (k, &y) in roots.iter().enumerate() {
+        if Some(k) != at_origin {
             push_by_height(order, y, e, out);
         }
     }

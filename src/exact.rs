@@ -17,9 +17,10 @@ pub(crate) struct Dyadic {
 }
 
 impl Dyadic {
-    /// The exact value of a finite double (`None` for infinities and NaN).
+    /// The exact value of a finite double (`None` for infinities and NaN, and for every double
+    /// in a build with the `no-exact` feature, which measures what the exact fallbacks cost).
     pub fn from_f64(x: f64) -> Option<Dyadic> {
-        if !x.is_finite() {
+        if !x.is_finite() || cfg!(feature = "no-exact") {
             return None;
         }
         let bits = x.to_bits();

@@ -18,9 +18,15 @@ const MAX_DOUBLINGS: u32 = 40;
 /// distances that separate balls.
 const HINT_MARGIN: f64 = 1e-9;
 
-/// The event of an empty sphere tangent to the three gates on the side of `normal`, or `None`
-/// when the gates' centres are collinear (no such sphere family) or no empty one is found.
+/// The event of an empty sphere tangent to the three gates on the side of `normal`, of radius
+/// `4 extent + 1` or a power of two times that (the least that is empty), or `None` when the
+/// gates' centres are collinear (no such sphere family) or no empty one is found.
 pub(crate) fn far_point(scene: &Scene, gates: [u32; 3], normal: DVec3, extent: f64) -> Option<DVec4> {
+    far_point_from(scene, gates, normal, 4.0 * extent + 1.0)
+}
+
+/// [`far_point`], trying radii from `radius` on.
+pub(crate) fn far_point_from(scene: &Scene, gates: [u32; 3], normal: DVec3, radius: f64) -> Option<DVec4> {
     let mut ev = gates.map(|g| scene.events[g as usize]);
     // Two copies among the gates make a sliver triangle, whose angle at the third ball is as
     // small as their offset: measured from there the plane of centres has no digit left (no
@@ -29,7 +35,7 @@ pub(crate) fn far_point(scene: &Scene, gates: [u32; 3], normal: DVec3, extent: f
     if scene.near.are_twins(gates[1], gates[2]) {
         ev.swap(0, 1);
     }
-    let mut radius = 4.0 * extent + 1.0;
+    let mut radius = radius;
     for _ in 0..MAX_DOUBLINGS {
         // Too small a radius has no tangent sphere at all (the gates' circumcircle is wider).
         if let Some(y) = tangent_sphere_of_radius(ev, radius, normal) {

@@ -24,6 +24,7 @@
 //! the tracer's consistency checks and reported as `Error::Degenerate`.
 
 use crate::ball::Ball;
+use glam::DVec4;
 use std::cmp::Ordering;
 
 /// Whether ball `outer` contains ball `inner`, internal tangency included:
@@ -48,7 +49,9 @@ pub fn contains(outer: &Ball, inner: &Ball) -> bool {
     }
     match crate::exact::containment_sign((outer.center, outer.radius), (inner.center, inner.radius)) {
         Some(sign) => sign != Ordering::Less,
-        None => false,
+        // Not finite (NaN compares false), or a build without exact arithmetic: the
+        // floating-point sign.
+        None => value >= 0.0,
     }
 }
 
@@ -263,19 +266,19 @@ pub fn last_contender(m_best: f64) -> f64 {
 /// sphere, a ball inside that sphere entered before it): `side_of_b_sphere` answers that from
 /// the input doubles, as [`perturbed_side_of_tangent_sphere`] does (`Greater`: a reaches in;
 /// exact ties broken by the perturbation). It is called only when the two parameters are within
-/// a relative 1e-9 of each other, or the balls are `twins` (near duplicates, whose touches
-/// differ by about their offset, 1e-12, while each is computed with the error of the edge's
-/// frame), and the balls differ; `Equal` falls back on the ball order, `None` on floating
-/// point.
+/// a relative 1e-9 of each other, or `close` holds: the balls are twins (near duplicates, whose
+/// touches differ by about their offset, 1e-12, while each is computed with the error of the
+/// edge's frame) or their touch points are close ([`touch_points_close`]); and the balls
+/// differ. `Equal` falls back on the ball order, `None` on floating point.
 pub fn first_along_edge_near_ties(
     m_a: f64,
     ball_a: u32,
     m_b: f64,
     ball_b: u32,
-    twins: bool,
+    close: bool,
     side_of_b_sphere: impl FnOnce() -> Option<Ordering>,
 ) -> Ordering {
-    let near = twins || (m_a - m_b).abs() <= NEAR_TIE * m_a.abs().max(m_b.abs());
+    let near = close || (m_a - m_b).abs() <= NEAR_TIE * m_a.abs().max(m_b.abs());
     if ball_a == ball_b || !near {
         return first_along_edge(m_a, ball_a, m_b, ball_b);
     }
@@ -285,6 +288,18 @@ pub fn first_along_edge_near_ties(
         Some(Ordering::Equal) => ball_a.cmp(&ball_b),
         None => first_along_edge(m_a, ball_a, m_b, ball_b),
     }
+}
+
+/// Whether two touches of an edge, at spheres `a` and `b`, are within a relative 1e-9 of the
+/// scene's `extent` and the spheres' radii of each other: a near tie for
+/// [`first_along_edge_near_ties`] whatever their parameters say. On a far frame the parameter
+/// is a height over the gates' plane, near zero at the start and carrying the absolute error of
+/// a far sphere: two balls tied exactly a thousandth of an ångström after the start of an edge
+/// 18,000 Å out had heights that differed by more than the relative band, and the wrong one
+/// ended the edge (a vertex the other reached into under the perturbation).
+#[inline]
+pub fn touch_points_close(a: DVec4, b: DVec4, extent: f64) -> bool {
+    (a - b).length() <= NEAR_TIE * (extent + a.w.abs().max(b.w.abs()))
 }
 
 /// Whether the frame's tangent direction leaves the start ball's cone, i.e. moving along it makes

@@ -401,8 +401,9 @@ impl FirstTouch<'_> {
                 None => true,
                 Some(b) => {
                     let side = || self.side_of_sphere(b, ball);
-                    let twins = self.scene.near.are_twins(ball, b.ball);
-                    predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, twins, side) == Ordering::Less
+                    let close = self.scene.near.are_twins(ball, b.ball)
+                        || predicates::touch_points_close(t.point, b.touch.point, self.scene.extent);
+                    predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, close, side) == Ordering::Less
                 }
             };
             if better && !(self.skip_dependent && self.is_dependent_on_gates(ball)) {

@@ -21,7 +21,7 @@ use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
 use crate::flat_scene::{flatness, Flatness};
-use crate::far::{emptiness_and_near_touches, far_point, in_plane_tangent_spheres, is_empty};
+use crate::far::{emptiness_and_near_touches, far_point, far_point_from, in_plane_tangent_spheres, is_empty};
 use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
@@ -48,6 +48,10 @@ mod ties;
 mod triangles;
 mod twin_probes;
 mod twins;
+
+/// How many times a hull triangle's far sphere may be taken twice as far out when the vertex
+/// found inward from it is not empty ([`Tracer::enter_from_far`]).
+const FAR_RETRIES: u32 = 8;
 
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
@@ -218,9 +222,26 @@ impl<'a, 'p> Tracer<'a, 'p> {
         if self.flat.is_some() {
             return self.probe_trisector(gates);
         }
-        let Some(y) = far_point(self.scene, gates, tri.normal, self.extent) else {
-            return Err(degenerate("no empty far sphere on a hull triangle", &gates));
-        };
+        let no_far_sphere = || degenerate("no empty far sphere on a hull triangle", &gates);
+        let mut y = far_point(self.scene, gates, tri.normal, self.extent).ok_or_else(no_far_sphere)?;
+        for _ in 0..FAR_RETRIES {
+            if self.enter_from_far(tri, y, true)? {
+                return Ok(());
+            }
+            y = far_point_from(self.scene, gates, tri.normal, 2.0 * y.w).ok_or_else(no_far_sphere)?;
+        }
+        self.enter_from_far(tri, y, false).map(|_| ())
+    }
+
+    /// [`Tracer::discover_from_infinity`] from the far sphere `y`. With `may_retry`, a vertex
+    /// the inward search comes to that is not empty is left alone (false): the far sphere is
+    /// empty only to within its tolerance, 1e-12 of its radius, and a ball whose vertex with the
+    /// gates lies a little farther out reaches into it by less than that. The search, which
+    /// starts at the far sphere, cannot meet that ball's touch behind it, and the vertex it
+    /// finds lies inside that ball (a random cube of 10⁵ balls at 1e-6 Å precision: a vertex
+    /// of radius 3.384e6 beyond a far sphere of 3.352e6). A sphere farther out is beyond it.
+    fn enter_from_far(&mut self, tri: HullTriangle, y: DVec4, may_retry: bool) -> Result<bool, Error> {
+        let gates = tri.balls;
         let ev = gates.map(|g| self.scene.events[g as usize]);
         let mut frame = EdgeFrame::new(ev, y).ok_or_else(|| degenerate("an edge frame far out", &gates))?;
         if frame.radius_rate() > 0.0 {
@@ -233,14 +254,20 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let way_in_only = tri.tied || self.scene.near.any_twinned(&gates);
         match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
             Some((hit, quad, solution)) if way_in_only => self.try_component_at(quad, hit.touch.point, solution)?,
-            Some((hit, quad, solution)) => self.trace_component_at(quad, hit.touch.point, solution)?,
+            Some((hit, quad, solution)) => {
+                let emptiness = vertex_emptiness(self.scene, &quad, solution.root_near(hit.touch.point), self.extent);
+                if may_retry && !emptiness.0 {
+                    return Ok(false);
+                }
+                self.trace_component_with(quad, hit.touch.point, solution, emptiness)?
+            }
             // The triangle of a tied plane is the wrap's choice among the tied balls (or may be
             // a twin's); an edge of those three need not exist at all, so finding nothing says
             // nothing.
             None if way_in_only => {}
             None => self.vertexless_beyond(gates, frame, y)?,
         }
-        Ok(())
+        Ok(true)
     }
 
     /// The branch of a hull triangle's edge that nothing touches inward from the far sphere `y`
@@ -285,6 +312,18 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// PDB precision — the spheres found from hull triangles are 10⁵ times the sheet's size.)
     fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
         let emptiness = vertex_emptiness(self.scene, &quad, solution.root_near(y), self.extent);
+        self.trace_component_with(quad, y, solution, emptiness)
+    }
+
+    /// [`Tracer::trace_component_at`] given the emptiness of the sphere (`vertex_emptiness` at
+    /// the root nearest `y`).
+    fn trace_component_with(
+        &mut self,
+        quad: [u32; 4],
+        y: DVec4,
+        solution: tangent::Solution,
+        emptiness: (bool, Vec<u32>),
+    ) -> Result<(), Error> {
         if emptiness.0 && self.reaches_in_exactly(quad, solution.label_of(y), &emptiness.1) {
             return Ok(());
         }

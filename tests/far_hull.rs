@@ -4,6 +4,8 @@
 //! that ends at an already traced edge" (a ray traced from the far vertex that a near vertex's
 //! edge then reached). Far frames now order touches by height over the gates' plane.
 
+mod common;
+
 use evd::{Ball, Diagram, Options};
 
 fn read(name: &str) -> Vec<Ball> {
@@ -35,4 +37,78 @@ fn far_hull_vertex_a() {
 #[test]
 fn far_hull_vertex_b() {
     builds_valid("far_hull_b.xyzr");
+}
+
+/// Five balls on the side x ≈ 121.5 of a random cube of 10⁵ (coordinates to 1e-6 Å) and one far
+/// behind them, which sets the scale of the far spheres. The hull triangle of balls 1, 2 and 4
+/// has a vertex with ball 3 of radius 3.384e6, beyond the first far sphere found empty (3.341e6:
+/// ball 3 reaches into it by less than the emptiness tolerance), so the search inward from there
+/// could not meet ball 3, and the vertex it came to (radius 94) lay inside it: the build was
+/// refused. Now the far sphere is taken farther out. The vertices are the brute force's.
+#[test]
+fn vertex_just_beyond_the_first_far_sphere() {
+    let balls = [
+        Ball::new([121.070710, 1.042280, 114.659511], 1.3006),
+        Ball::new([121.518520, 16.353710, 9.442761], 1.8979),
+        Ball::new([121.401612, 107.139436, 5.763557], 1.8985),
+        Ball::new([121.500287, 40.467690, 4.769804], 1.8582),
+        Ball::new([121.566653, 119.347017, 28.877455], 1.8893),
+        Ball::new([-46.0, 60.0, 14.0], 1.5),
+    ];
+    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+    let brute = common::brute_force(&balls);
+    if let Err(report) = common::compare_with_brute_force(&d, &balls, &brute) {
+        panic!("{report}");
+    }
+    assert!(d.vertices().iter().any(|v| v.radius > 3e6), "the case lost its far vertex");
+}
+
+/// Builds `balls`, runs the checker and compares the vertices with the brute force.
+fn matches_brute_force(balls: &[Ball]) -> Diagram {
+    let d = Diagram::build(balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+    let brute = common::brute_force(balls);
+    if let Err(report) = common::compare_with_brute_force(&d, balls, &brute) {
+        panic!("{report}");
+    }
+    d
+}
+
+/// Five equal balls of a grid of spacing 3 Å jittered by 0.001 Å and rounded to 0.001: their
+/// centres lie exactly on one sphere, of radius 8,994 (the insphere determinant of the doubles
+/// is 0), so under the perturbation the tie is two vertices joined by an edge of length zero.
+/// On the far frame of that edge, the tied ball passed at its start was given its touch there,
+/// which rounding put just ahead, and the edge ended at once at a vertex the ball it left
+/// reached into under the perturbation: the build was refused.
+#[test]
+fn far_tie_passed_ball_ends_no_edge() {
+    let balls = [
+        Ball::new([0.001, 36.000, 36.001], 1.5),
+        Ball::new([0.001, 38.999, 33.001], 1.5),
+        Ball::new([-0.0, 42.000, 36.000], 1.5),
+        Ball::new([-0.0, 42.000, 39.000], 1.5),
+        Ball::new([0.001, 42.000, 41.999], 1.5),
+    ];
+    let d = matches_brute_force(&balls);
+    assert_eq!(d.vertices().len(), 2, "the tie of five balls is two vertices under the perturbation");
+}
+
+/// Seven equal balls of the same jittered grid: five of them on one sphere 18,000 Å out, met by
+/// an edge a thousandth of an ångström after its start. The heights of the two tied touches
+/// there differed by more than the relative band of near ties, so floating point chose between
+/// them, wrongly: the build was refused (a vertex a tied ball reaches into under the
+/// perturbation). Touches whose points are that close are near ties now.
+#[test]
+fn far_tie_met_just_after_the_start() {
+    let balls = [
+        Ball::new([-0.001, -0.0, 32.999], 1.5),
+        Ball::new([-0.0, 3.000, 24.000], 1.5),
+        Ball::new([-0.001, 3.001, 36.000], 1.5),
+        Ball::new([0.0, 12.000, 24.000], 1.5),
+        Ball::new([-0.0, 11.999, 33.001], 1.5),
+        Ball::new([0.001, 14.999, 30.001], 1.5),
+        Ball::new([-0.001, 15.000, 32.999], 1.5),
+    ];
+    matches_brute_force(&balls);
 }

@@ -86,6 +86,11 @@ impl Tracer<'_, '_> {
     /// Whether one of `near` (balls within rounding of the sphere `label` of `quad`) is exactly
     /// inside it.
     pub(super) fn reaches_in_exactly(&self, quad: [u32; 4], label: u32, near: &[u32]) -> bool {
+        // Making the exact sphere costs about 20 µs, asked of every vertex a hull triangle
+        // leads to: most have no ball near.
+        if near.is_empty() {
+            return false;
+        }
         let own = quad.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let Some(side) = predicates::sides_of_tangent_sphere(own, label) else { return false };
