@@ -11,7 +11,9 @@
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
 //! bound), and exact ties (five balls on one sphere) are broken by a symbolic perturbation of
 //! the radii ([`perturbed_side_of_tangent_sphere`], [`tied_ball_ahead`], `perturbation.rs`),
-//! so that a tie gives several vertices at one point that fit together. Exact too: whether a
+//! so that a tie gives several vertices at one point that fit together; a ball within rounding
+//! of a vertex's sphere, exactly outside, is put ahead of or behind each edge's start by the
+//! same exact side ([`close_sphere_at_start`]). Exact too: whether a
 //! vertex-less edge exists and is closed
 //! ([`vertexless_trisector`], big integers, asked only when one is about to be recorded).
 //! Near duplicates are compared with their twins through differences that keep their digits
@@ -288,6 +290,17 @@ pub fn first_along_edge_near_ties(
         Some(Ordering::Equal) => ball_a.cmp(&ball_b),
         None => first_along_edge(m_a, ball_a, m_b, ball_b),
     }
+}
+
+/// Whether the sphere of an edge's gates and a ball close to the edge's start sphere (within
+/// the emptiness `tolerance` of it, exactly outside), `distance` from the start sphere, is near
+/// enough that the exact side of the ball the edge leaves says whether it lies ahead or behind
+/// (`Tracer::leave_tie`): within half the tolerance, where no ball farther than the tolerance
+/// from the start sphere can touch the edge first (a gap changes no faster than twice the
+/// distance the sphere moves) and the leaving ball's gap changes one way only.
+#[inline]
+pub fn close_sphere_at_start(distance: f64, tolerance: f64) -> bool {
+    distance <= tolerance / 2.0
 }
 
 /// Whether two touches of an edge, at spheres `a` and `b`, are within a relative 1e-9 of the

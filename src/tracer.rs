@@ -164,6 +164,14 @@ struct Tracer<'a, 'p> {
     has_twin: Vec<u64>,
     /// The vertices whose sphere other balls touch exactly, with those balls (`ties.rs`).
     ties: HashMap<u32, Box<[u32]>>,
+    /// The vertices whose sphere other balls are within rounding of but exactly outside, with
+    /// those balls (`ties.rs`): on a sheet flat to within PDB rounding, the sphere of four balls
+    /// 10⁴ Å out passes 10⁻²¹ Å from a fifth.
+    close: HashMap<u32, Box<[u32]>>,
+    /// One bit per vertex: whether it is in `ties` or `close`, so that an edge from a vertex in
+    /// neither hashes nothing (random balls have a few close vertices, and two lookups for every
+    /// edge cost 1 % of the build).
+    has_near: Vec<u64>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
     /// The balls the last end-vertex search from a vertex excluded: the vector is reused.
@@ -177,7 +185,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let (stack, has_face) = (Vec::new(), vec![false; n]);
         let ties = HashMap::new();
         let spare_exclude = Vec::with_capacity(8);
-        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, progress, spare_exclude }
+        let close = HashMap::new();
+        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, close, has_near: Vec::new(), progress, spare_exclude }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -528,6 +537,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
         if id % 64 == 0 {
             self.has_twin.push(0);
+            self.has_near.push(0);
         }
         self.has_twin[id as usize / 64] |= u64::from(solution.roots.len() == 2) << (id % 64);
         self.traced.vertices.push(Vertex { balls, center: [e.x, e.y, e.z], radius: e.w });
@@ -583,7 +593,13 @@ fn event_of(v: &Vertex) -> DVec4 {
 /// Whether no ball reaches into a vertex's sphere beyond rounding, and the balls within that
 /// tolerance of it, which may touch it exactly.
 fn vertex_emptiness(scene: &Scene, own: &[u32], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
-    emptiness_and_near_touches(scene, own, y, 1e-8 * (extent + y.w.abs()))
+    emptiness_and_near_touches(scene, own, y, emptiness_tolerance(y, extent))
+}
+
+/// How close to a new vertex's sphere `y` a ball counts as touching it, for the exact test of
+/// ties.
+fn emptiness_tolerance(y: DVec4, extent: f64) -> f64 {
+    1e-8 * (extent + y.w.abs())
 }
 
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {

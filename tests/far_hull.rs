@@ -112,3 +112,34 @@ fn far_tie_met_just_after_the_start() {
     ];
     matches_brute_force(&balls);
 }
+
+/// Nine equal balls of one face of that jittered grid, within 0.001 Å of a plane. The sphere of
+/// four of them 4,497 Å out passes 8e-22 Å outside a fifth (in exact arithmetic), so the two
+/// quadruples are two vertices that close together. In floating point the fifth ball's touch of
+/// the edge between them was at the start within rounding, taken as behind it, and the edge ran
+/// on to a vertex the fifth reached into: the build was refused. A ball that close to a vertex's
+/// sphere is now put ahead of or behind each edge's start exactly.
+///
+/// The brute force is no oracle here: it skips 20 quadruples as near ties, and its
+/// floating-point sphere of balls 0, 2, 4, 6 is off by 2e-5 relative. That vertex is checked
+/// against its sphere computed with 60 digits (mpmath, on the input doubles): centre x
+/// 40534.4984999665, radius 40506.0003885057.
+#[test]
+fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
+    let balls = [
+        Ball::new([27.000, 14.999, 5.999], 1.5),
+        Ball::new([26.999, 15.000, 9.001], 1.5),
+        Ball::new([27.000, 15.000, 11.999], 1.5),
+        Ball::new([27.000, 15.000, 14.999], 1.5),
+        Ball::new([27.001, 18.000, 6.001], 1.5),
+        Ball::new([27.000, 18.000, 9.001], 1.5),
+        Ball::new([27.001, 18.000, 12.001], 1.5),
+        Ball::new([27.000, 18.000, 15.000], 1.5),
+        Ball::new([27.000, 21.000, 33.001], 1.5),
+    ];
+    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+    let far = d.vertices().iter().find(|v| v.balls == [0, 2, 4, 6]).expect("the vertex of balls 0, 2, 4, 6");
+    assert!((far.center[0] - 40534.4984999665).abs() < 1e-9 * 40534.5, "centre x {}", far.center[0]);
+    assert!((far.radius - 40506.0003885057).abs() < 1e-9 * 40506.0, "radius {}", far.radius);
+}

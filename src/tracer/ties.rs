@@ -6,6 +6,11 @@
 //! finds any vertex: each edge from one of them either ends at another within the tie or leaves
 //! it, and the perturbation says which. The floating-point search cannot: every tied ball touches
 //! the edge at its start, where rounding puts its touch just ahead or just behind at random.
+//!
+//! Balls within rounding of a vertex's sphere but exactly outside it ("close") meet the same
+//! trouble where their sphere with an edge's gates is within rounding of the start: that is
+//! another vertex, just ahead or just behind, and the exact side of the ball the edge leaves
+//! says which (`Tracer::close_ball_ahead`).
 
 use super::{degenerate, omit, Tracer};
 use crate::ball::Ball;
@@ -19,10 +24,11 @@ use std::cmp::Ordering;
 
 /// How the edge of a tied vertex's balls but one leaves the vertex.
 pub(super) enum TieExit {
-    /// The edge ends within the tie, at the vertex of the gates and this ball.
+    /// The edge ends within the tie, at the vertex of the gates and this ball (or, for a close
+    /// ball, at that vertex just after the start).
     EndsAt(u32),
-    /// It leaves the tie. The tied balls in `passed` lie just behind it, so only their other
-    /// touch can end it; those in `along` touch the whole edge (their events and the gates' are
+    /// It leaves the tie. The tied or close balls in `passed` lie just behind it, so only their
+    /// other touch can end it; those in `along` touch the whole edge (their events and the gates' are
     /// dependent: equal balls on a circle around it), so that under the perturbation they stay
     /// clear of all of it. Both are kept out of the search's own touches.
     Leaves { passed: Vec<u32>, along: Vec<u32> },
@@ -43,7 +49,7 @@ impl Tracer<'_, '_> {
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(()) };
-        let mut tied = Vec::new();
+        let (mut tied, mut close) = (Vec::new(), Vec::new());
         for &x in &near {
             let ball = self.scene.ball(x);
             match side(&ball) {
@@ -53,15 +59,25 @@ impl Tracer<'_, '_> {
                 Some(Ordering::Greater) => {
                     return Err(degenerate("a vertex a ball reaches into by less than rounding", &v.balls))
                 }
-                _ => continue,
+                Some(Ordering::Less) => {
+                    close.push(x);
+                    continue;
+                }
+                None => continue,
             }
             if predicates::perturbed_side_of_tangent_sphere(own, sphere, &ball) != Some(Ordering::Less) {
                 return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
             }
             tied.push(x);
         }
+        if !tied.is_empty() || !close.is_empty() {
+            self.has_near[id as usize / 64] |= 1 << (id % 64);
+        }
         if !tied.is_empty() {
             self.ties.insert(id, tied.into_boxed_slice());
+        }
+        if !close.is_empty() {
+            self.close.insert(id, close.into_boxed_slice());
         }
         Ok(())
     }
@@ -211,13 +227,74 @@ impl Tracer<'_, '_> {
         out
     }
 
-    /// How the edge in `slot` of vertex `v` leaves it, when v is tied; `None` when it is not.
+    /// How the edge in `slot` of vertex `v` leaves it, when v is tied or other balls are close
+    /// to its sphere; `None` when neither.
     pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
-        // Most inputs have no tie at all: then no hashing for every edge.
-        if self.ties.is_empty() {
+        // Nearly every vertex has neither: then no hashing for its edges.
+        if self.has_near[v as usize / 64] >> (v % 64) & 1 == 0 {
             return Ok(None);
         }
-        let Some(tied) = self.ties.get(&v) else { return Ok(None) };
+        let (tied, close) = (self.ties.get(&v), self.close.get(&v));
+        let (mut ahead, mut passed, along) = match tied {
+            Some(tied) => self.sort_tied(v, slot, tied)?,
+            None => Default::default(),
+        };
+        let rec = self.traced.vertices[v as usize];
+        let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
+        for &x in close.map_or(&[][..], |c| &c[..]) {
+            match self.close_ball_ahead(v, slot, x, at) {
+                Some(true) => ahead.push(x),
+                Some(false) => passed.push(x),
+                None => {}
+            }
+        }
+        if ahead.is_empty() {
+            return Ok((!passed.is_empty() || !along.is_empty() || tied.is_some()).then_some(TieExit::Leaves { passed, along }));
+        }
+        let mut first = ahead[0];
+        for &x in &ahead[1..] {
+            if self.enters_first(gates, first, x, at)? {
+                first = x;
+            }
+        }
+        Ok(Some(TieExit::EndsAt(first)))
+    }
+
+    /// Whether ball `x`, close to vertex `v`'s sphere `at` but exactly outside it, touches the
+    /// edge in `slot` just ahead (`true`) or just behind (`false`); `None` when its sphere with
+    /// the gates is not that close to `at`, and the search is left to find its touches.
+    ///
+    /// The sphere of the gates and x near `at` lies ahead exactly when the ball the edge leaves
+    /// stays clear of it, as every sphere of the edge just after the start does, and behind
+    /// when that ball reaches into it; asked only of a sphere that near
+    /// ([`predicates::close_sphere_at_start`]). In floating point the touch is at the start
+    /// within rounding, and the search took the wrong side.
+    fn close_ball_ahead(&self, v: u32, slot: u8, x: u32, at: DVec4) -> Option<bool> {
+        let rec = self.traced.vertices[v as usize];
+        let gates = omit(rec.balls, slot);
+        let mut quad = [gates[0], gates[1], gates[2], x];
+        quad.sort_unstable();
+        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        if solution.roots.is_empty() {
+            return None;
+        }
+        let sphere = solution.root_near(at);
+        if !predicates::close_sphere_at_start((sphere - at).length(), super::emptiness_tolerance(at, self.extent)) {
+            return None;
+        }
+        let balls = quad.map(|b| self.scene.ball(b));
+        let leaving = self.scene.ball(rec.balls[slot as usize]);
+        let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
+        match predicates::perturbed_side_of_tangent_sphere(four, solution.label_of(at), &leaving)? {
+            Ordering::Less => Some(true),
+            Ordering::Greater => Some(false),
+            Ordering::Equal => None,
+        }
+    }
+
+    /// The balls tied with vertex `v`, sorted for the edge in `slot`: met just ahead, passed
+    /// just behind, and tied along the whole edge.
+    fn sort_tied(&self, v: u32, slot: u8, tied: &[u32]) -> Result<(Vec<u32>, Vec<u32>, Vec<u32>), Error> {
         let rec = self.traced.vertices[v as usize];
         let sphere = u32::from(self.traced.spheres[v as usize]);
         let own = rec.balls.map(|b| self.scene.ball(b));
@@ -236,17 +313,7 @@ impl Tracer<'_, '_> {
                 _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),
             }
         }
-        if ahead.is_empty() {
-            return Ok(Some(TieExit::Leaves { passed, along }));
-        }
-        let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
-        let mut first = ahead[0];
-        for &x in &ahead[1..] {
-            if self.enters_first(gates, first, x, at)? {
-                first = x;
-            }
-        }
-        Ok(Some(TieExit::EndsAt(first)))
+        Ok((ahead, passed, along))
     }
 
     /// Whether tied ball `x` is met before tied ball `best` along the edge of `gates`: whether it
