@@ -143,3 +143,15 @@ fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
     assert!((far.center[0] - 40534.4984999665).abs() < 1e-9 * 40534.5, "centre x {}", far.center[0]);
     assert!((far.radius - 40506.0003885057).abs() < 1e-9 * 40506.0, "radius {}", far.radius);
 }
+
+/// The whole block the cases above come from: 512 balls of two radii, jittered by up to
+/// 0.005 Å and written to 0.001 Å. Its sides are sheets flat to within the jitter, whose far
+/// spheres pass within rounding of many other balls; it was refused, and 23 of 24 such blocks
+/// were (8³ to 12³, jitter 0.001 to 0.005 Å), 9 of them still are.
+#[test]
+fn jittered_lattice_block_at_pdb_precision_builds() {
+    let balls = read("jittered_block_8.xyzr");
+    assert_eq!(balls.len(), 512);
+    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+}
