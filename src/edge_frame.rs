@@ -519,8 +519,8 @@ impl Rise {
 /// whose cone passes through the frame's origin (`passed_at`: a tied ball passed there), the
 /// root there is left out, as on other frames: by height it lies within rounding of the start,
 /// just ahead as often as not, and the edge ended at once at a vertex the ball it left reached
-/// into under the perturbation (8 equal balls of a jittered grid, at 0.001 Å precision, five on
-/// one far sphere: `far_tie_passed_ball_ends_no_edge`).
+/// into under the perturbation (five equal balls of a jittered grid at 0.001 Å precision, on
+/// one sphere 8,994 Å out: `far_tie_passed_ball_ends_no_edge`).
 #[inline(never)]
 fn far_touches(order: &HeightOrder, [g0, g1, g2]: [DVec4; 3], e: DVec4, passed_at: Option<DVec4>, out: &mut Vec<Touch>) {
     let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) else { return };

@@ -51,9 +51,9 @@ pub fn contains(outer: &Ball, inner: &Ball) -> bool {
     }
     match crate::exact::containment_sign((outer.center, outer.radius), (inner.center, inner.radius)) {
         Some(sign) => sign != Ordering::Less,
-        // Not finite (NaN compares false), or a build without exact arithmetic: the
+        // Not finite (no answer: not contained), or a build without exact arithmetic: the
         // floating-point sign.
-        None => value >= 0.0,
+        None => value.is_finite() && value >= 0.0,
     }
 }
 

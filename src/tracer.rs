@@ -170,7 +170,7 @@ struct Tracer<'a, 'p> {
     close: HashMap<u32, Box<[u32]>>,
     /// One bit per vertex: whether it is in `ties` or `close`, so that an edge from a vertex in
     /// neither hashes nothing (random balls have a few close vertices, and two lookups for every
-    /// edge cost 1 % of the build).
+    /// edge cost 0.7 % of the instructions on 20,000 of them).
     has_near: Vec<u64>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
@@ -183,10 +183,10 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let traced = Traced::with_capacity(scene.visible.len());
         let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len());
         let (stack, has_face) = (Vec::new(), vec![false; n]);
-        let ties = HashMap::new();
+        let (ties, close, has_near) = (HashMap::new(), HashMap::new(), Vec::new());
         let spare_exclude = Vec::with_capacity(8);
-        let close = HashMap::new();
-        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin: Vec::new(), ties, close, has_near: Vec::new(), progress, spare_exclude }
+        let has_twin = Vec::new();
+        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin, ties, close, has_near, progress, spare_exclude }
     }
 
     /// Reports the start of `stage` with the counts so far.

@@ -28,9 +28,9 @@ pub(super) enum TieExit {
     /// ball, at that vertex just after the start).
     EndsAt(u32),
     /// It leaves the tie. The tied or close balls in `passed` lie just behind it, so only their
-    /// other touch can end it; those in `along` touch the whole edge (their events and the gates' are
-    /// dependent: equal balls on a circle around it), so that under the perturbation they stay
-    /// clear of all of it. Both are kept out of the search's own touches.
+    /// other touch can end it; those in `along` touch the whole edge (their events and the
+    /// gates' are dependent: equal balls on a circle around it), so that under the perturbation
+    /// they stay clear of all of it. Both are kept out of the search's own touches.
     Leaves { passed: Vec<u32>, along: Vec<u32> },
 }
 
