@@ -82,13 +82,20 @@ impl Visitor for Tight {
     }
 }
 
+/// `n` random points in a cube of side `side`, and one more at ten times that on the diagonal:
+/// crowded into a corner of their bounding box, they make a grid whose rows are sorted by x.
+fn crowded_points(seed: u64, n: u32, side: f64) -> Vec<(u32, DVec3)> {
+    let mut rng = crate::splitmix::SplitMix(seed);
+    let mut pts: Vec<(u32, DVec3)> = (0..n).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * side)).collect();
+    pts.push((n, DVec3::splat(10.0 * side)));
+    pts
+}
+
 /// In a crowded grid the row search leaves out items beyond the limit along x, and still
 /// visits every item within it, once.
 #[test]
 fn trimmed_row_search_visits_every_point_within_the_limit() {
-    let mut rng = crate::splitmix::SplitMix(31);
-    let mut pts: Vec<(u32, DVec3)> = (0..3000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 8.0)).collect();
-    pts.push((3000, DVec3::splat(80.0)));
+    let pts = crowded_points(31, 3000, 8.0);
     let grid = Grid::new(&pts, 0.0);
     assert!(grid.rows_sorted_by_x());
     let mut left_out = 0;
@@ -145,9 +152,7 @@ impl BoxVisitor for Runs<'_> {
 /// x, and a small box's search hands over every point of its cells once, in runs by x.
 #[test]
 fn crowded_grid_visits_its_rows_by_x() {
-    let mut rng = crate::splitmix::SplitMix(21);
-    let mut pts: Vec<(u32, DVec3)> = (0..4000).map(|i| (i, DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 6.0)).collect();
-    pts.push((4000, DVec3::splat(60.0)));
+    let pts = crowded_points(21, 4000, 6.0);
     let grid = Grid::new(&pts, 0.0);
     assert!(grid.rows_sorted_by_x());
     assert!(!Grid::new(&pts[..4000], 0.0).rows_sorted_by_x(), "evenly spread points are not crowded");

@@ -21,6 +21,23 @@ fn read(name: &str) -> Vec<Ball> {
         .collect()
 }
 
+/// Builds `balls` (a build error fails the test) and runs the checker.
+fn build_valid(balls: &[Ball]) -> Diagram {
+    let d = Diagram::build(balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+    d
+}
+
+/// [`build_valid`], and the vertices compared with the brute force.
+fn matches_brute_force(balls: &[Ball]) -> Diagram {
+    let d = build_valid(balls);
+    let brute = common::brute_force(balls);
+    if let Err(report) = common::compare_with_brute_force(&d, balls, &brute) {
+        panic!("{report}");
+    }
+    d
+}
+
 fn builds_valid(name: &str) {
     let balls = read(name);
     let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -55,24 +72,8 @@ fn vertex_just_beyond_the_first_far_sphere() {
         Ball::new([121.566653, 119.347017, 28.877455], 1.8893),
         Ball::new([-46.0, 60.0, 14.0], 1.5),
     ];
-    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
-    evd::check::assert_valid(&d);
-    let brute = common::brute_force(&balls);
-    if let Err(report) = common::compare_with_brute_force(&d, &balls, &brute) {
-        panic!("{report}");
-    }
+    let d = matches_brute_force(&balls);
     assert!(d.vertices().iter().any(|v| v.radius > 3e6), "the case lost its far vertex");
-}
-
-/// Builds `balls`, runs the checker and compares the vertices with the brute force.
-fn matches_brute_force(balls: &[Ball]) -> Diagram {
-    let d = Diagram::build(balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
-    evd::check::assert_valid(&d);
-    let brute = common::brute_force(balls);
-    if let Err(report) = common::compare_with_brute_force(&d, balls, &brute) {
-        panic!("{report}");
-    }
-    d
 }
 
 /// Five equal balls of a grid of spacing 3 Å jittered by 0.001 Å and rounded to 0.001: their
@@ -137,8 +138,7 @@ fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
         Ball::new([27.000, 18.000, 15.000], 1.5),
         Ball::new([27.000, 21.000, 33.001], 1.5),
     ];
-    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
-    evd::check::assert_valid(&d);
+    let d = build_valid(&balls);
     let far = d.vertices().iter().find(|v| v.balls == [0, 2, 4, 6]).expect("the vertex of balls 0, 2, 4, 6");
     assert!((far.center[0] - 40534.4984999665).abs() < 1e-9 * 40534.5, "centre x {}", far.center[0]);
     assert!((far.radius - 40506.0003885057).abs() < 1e-9 * 40506.0, "radius {}", far.radius);
@@ -152,6 +152,5 @@ fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
 fn jittered_lattice_block_at_pdb_precision_builds() {
     let balls = read("jittered_block_8.xyzr");
     assert_eq!(balls.len(), 512);
-    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
-    evd::check::assert_valid(&d);
+    build_valid(&balls);
 }

@@ -241,8 +241,9 @@ impl Tracer<'_, '_> {
         };
         let rec = self.traced.vertices[v as usize];
         let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
+        let leaving = rec.balls[slot as usize];
         for &x in close.map_or(&[][..], |c| &c[..]) {
-            match self.close_ball_ahead(v, slot, x, at) {
+            match self.close_ball_ahead(gates, leaving, x, at) {
                 Some(true) => ahead.push(x),
                 Some(false) => passed.push(x),
                 None => {}
@@ -260,18 +261,17 @@ impl Tracer<'_, '_> {
         Ok(Some(TieExit::EndsAt(first)))
     }
 
-    /// Whether ball `x`, close to vertex `v`'s sphere `at` but exactly outside it, touches the
-    /// edge in `slot` just ahead (`true`) or just behind (`false`); `None` when its sphere with
-    /// the gates is not that close to `at`, and the search is left to find its touches.
+    /// Whether ball `x`, close to a vertex's sphere `at` but exactly outside it, touches the
+    /// edge of `gates` that leaves ball `leaving` there just ahead (`true`) or just behind
+    /// (`false`); `None` when its sphere with the gates is not that close to `at`, and the
+    /// search is left to find its touches.
     ///
     /// The sphere of the gates and x near `at` lies ahead exactly when the ball the edge leaves
     /// stays clear of it, as every sphere of the edge just after the start does, and behind
     /// when that ball reaches into it; asked only of a sphere that near
     /// ([`predicates::close_sphere_at_start`]). In floating point the touch is at the start
     /// within rounding, and the search took the wrong side.
-    fn close_ball_ahead(&self, v: u32, slot: u8, x: u32, at: DVec4) -> Option<bool> {
-        let rec = self.traced.vertices[v as usize];
-        let gates = omit(rec.balls, slot);
+    fn close_ball_ahead(&self, gates: [u32; 3], leaving: u32, x: u32, at: DVec4) -> Option<bool> {
         let mut quad = [gates[0], gates[1], gates[2], x];
         quad.sort_unstable();
         let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
@@ -283,7 +283,7 @@ impl Tracer<'_, '_> {
             return None;
         }
         let balls = quad.map(|b| self.scene.ball(b));
-        let leaving = self.scene.ball(rec.balls[slot as usize]);
+        let leaving = self.scene.ball(leaving);
         let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
         match predicates::perturbed_side_of_tangent_sphere(four, solution.label_of(at), &leaving)? {
             Ordering::Less => Some(true),
