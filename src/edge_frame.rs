@@ -118,15 +118,36 @@ impl EdgeFrame {
     /// Turns the frame so that walking forward leaves the cone of `start`, the fourth ball of the
     /// start vertex: ahead, the gates are closer than it. `None` when the start ball's cone is
     /// tangent to the edge here (its two tangent spheres coincide: undecidable direction).
-    pub fn face_away_from(&mut self, start: DVec4) -> Option<()> {
-        let rate = eta(self.tangent, self.gates[0] - start);
-        if rate == 0.0 || !rate.is_finite() {
-            return None;
-        }
-        if !predicates::tangent_leaves_start(rate) {
+    /// `exact` gives the exact sign of the rate where rounding may have flipped it
+    /// ([`predicates::certified_leaves_start`], [`predicates::start_rate_sign`]): a start ball
+    /// nearly dependent with the gates, whose cone nearly holds the edge.
+    pub fn face_away_from(&mut self, start: DVec4, exact: impl FnOnce() -> Option<std::cmp::Ordering>) -> Option<()> {
+        let d = self.gates[0] - start;
+        let rate = eta(self.tangent, d);
+        let leaves = if predicates::rate_is_clear(rate, self.tangent.length_squared() * d.length_squared()) {
+            predicates::tangent_leaves_start(rate)
+        } else {
+            self.leaves_start_certified(d, exact)?
+        };
+        if !leaves {
             self.reverse();
         }
         Some(())
+    }
+
+    /// [`predicates::certified_leaves_start`] for the start ball's difference `d` from gate 0,
+    /// from the tangent before normalising (a positive factor), whose terms bound the rounding:
+    /// for a rate that is not clear on its own (no edge of 20,000 random balls or of the
+    /// proteins 4hhb and 1aon; 57 of 12,510 edges of a 10³ lattice block jittered at 0.001 Å).
+    #[cold]
+    #[inline(never)]
+    fn leaves_start_certified(&self, d: DVec4, exact: impl FnOnce() -> Option<std::cmp::Ordering>) -> Option<bool> {
+        let g = self.gates;
+        let (w0, g10, g20, g21) = (g[0] - self.origin, g[1] - g[0], g[2] - g[0], g[2] - g[1]);
+        let g20 = if near_duplicates(g21, g10) { g21 } else { g20 };
+        let tangent = cross4(lower(w0), lower(g10), lower(g20));
+        let size_squared = w0.length_squared() * g10.length_squared() * g20.length_squared() * d.length_squared();
+        predicates::certified_leaves_start(eta(tangent, d), size_squared, exact)
     }
 
     /// Faces the other way along the edge.
@@ -284,6 +305,21 @@ impl EdgeFrame {
         let g = self.gates[0] - e;
         let size = g.length() * (self.tangent.length() + self.normal.length());
         eta(self.tangent, g).abs() <= DEPENDENT_RATES * size && eta(self.normal, g).abs() <= DEPENDENT_RATES * size
+    }
+
+    /// The touches of ball event `e` ahead and not below `not_before`, from the exact tangent
+    /// spheres of the gates and e, rounded ([`crate::tangent::solve_exactly`]): for a ball whose
+    /// touch quadratic rounding has lost ([`crate::search::PassOver::exact`]).
+    pub fn exact_touches(&self, e: DVec4, not_before: f64, out: &mut Vec<Touch>) {
+        let [g0, g1, g2] = self.gates;
+        let Some(solution) = crate::tangent::solve_exactly([g0, g1, g2, e]) else { return };
+        for &y in solution.roots.iter() {
+            let before = out.len();
+            self.touch_at(y, e, out);
+            if out.len() > before && out[before].m < not_before {
+                out.truncate(before);
+            }
+        }
     }
 
     /// The touches ahead of ball event `e`, a near duplicate of ball event `anchor` whose cone
@@ -523,7 +559,7 @@ impl Rise {
 /// one sphere 8,994 Å out: `far_tie_passed_ball_ends_no_edge`).
 #[inline(never)]
 fn far_touches(order: &HeightOrder, [g0, g1, g2]: [DVec4; 3], e: DVec4, passed_at: Option<DVec4>, out: &mut Vec<Touch>) {
-    let Some(solution) = crate::tangent::solve([g0, g1, g2, e], false) else { return };
+    let Some(solution) = crate::tangent::solve_or_exactly([g0, g1, g2, e], false) else { return };
     let roots: &[DVec4] = &solution.roots;
     let gap = |k: usize, origin: DVec4| (roots[k] - origin).length();
     let at_origin = passed_at.and_then(|o| (0..roots.len()).min_by(|&i, &j| gap(i, o).total_cmp(&gap(j, o))));
@@ -554,6 +590,42 @@ mod tests {
             let d = y - *g;
             (d.truncate().length() - d.w).abs()
         }).fold(0.0, f64::max)
+    }
+
+    /// The exact sign that decides a start ball's rate within rounding of zero
+    /// ([`predicates::start_rate_sign`], a determinant over the vertex's balls) is the sign of
+    /// the rate itself, η(T', G_0 − S), wherever that is clear: on random balls, every slot of
+    /// every tangent sphere.
+    #[test]
+    fn exact_start_rate_has_the_sign_of_the_rate() {
+        let mut rng = crate::splitmix::SplitMix(17);
+        let mut compared = 0;
+        for _ in 0..300 {
+            let balls: [Ball; 4] = std::array::from_fn(|_| {
+                let mut c = || (rng.unit() - 0.5) * 8.0;
+                Ball::new([c(), c(), c()], 0.5 + rng.unit())
+            });
+            let events = balls.each_ref().map(event);
+            let Some(solution) = crate::tangent::solve(events, false) else { continue };
+            for (label, &y) in solution.roots.iter().enumerate() {
+                for slot in 0..4 {
+                    let order: Vec<usize> = (0..4).filter(|&k| k != slot).chain([slot]).collect();
+                    let [g0, g1, g2, s] = [0, 1, 2, 3].map(|i| events[order[i]]);
+                    let tangent = cross4(lower(g0 - y), lower(g1 - g0), lower(g2 - g0));
+                    let rate = eta(tangent, g0 - s);
+                    let size = (g0 - y).length() * (g1 - g0).length() * (g2 - g0).length() * (g0 - s).length();
+                    if rate.abs() < 1e-6 * size {
+                        continue;
+                    }
+                    let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+                    let ordered = [0, 1, 2, 3].map(|i| &balls[order[i]]);
+                    let exact = predicates::start_rate_sign(own, label as u32, ordered);
+                    assert_eq!(exact, Some(rate.partial_cmp(&0.0).unwrap()), "{balls:?} sphere {label} slot {slot}");
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 500, "{compared}");
     }
 
     #[test]

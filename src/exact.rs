@@ -68,6 +68,21 @@ impl Dyadic {
         Dyadic { mantissa: &self.mantissa * &other.mantissa, exponent: self.exponent + other.exponent }
     }
 
+    /// The value as a double, to about 2⁻⁶³ relative before the final rounding: for placing a
+    /// point whose exact coordinates decide nothing more. (Beyond the range of doubles it is
+    /// infinite or zero.)
+    pub fn approx(&self) -> f64 {
+        let (top, shift) = top_bits(&self.mantissa);
+        times_power_of_two(top, self.exponent + shift)
+    }
+
+    /// self / other as a double, to about 2⁻⁶² relative before the final rounding, with no
+    /// overflow between: the exponents are kept apart until the end. `other` must not be zero.
+    pub fn ratio(&self, other: &Dyadic) -> f64 {
+        let ((a, sa), (b, sb)) = (top_bits(&self.mantissa), top_bits(&other.mantissa));
+        times_power_of_two(a / b, self.exponent + sa - other.exponent - sb)
+    }
+
     /// The sign: `Less` below zero, `Equal` at zero, `Greater` above.
     pub fn sign(&self) -> Ordering {
         match self.mantissa.sign() {
@@ -76,6 +91,26 @@ impl Dyadic {
             Sign::Plus => Ordering::Greater,
         }
     }
+}
+
+/// The leading 64 bits of `m` as a double (rounded once), and how far they were shifted down.
+fn top_bits(m: &BigInt) -> (f64, i64) {
+    let shift = m.bits().saturating_sub(64);
+    let top = (m.magnitude() >> shift).iter_u64_digits().next().unwrap_or(0) as f64;
+    (if m.sign() == Sign::Minus { -top } else { top }, shift as i64)
+}
+
+/// x · 2^k, in steps that stay within the range of doubles.
+fn times_power_of_two(mut x: f64, mut k: i64) -> f64 {
+    while k > 1000 && x.is_finite() && x != 0.0 {
+        x *= 2f64.powi(1000);
+        k -= 1000;
+    }
+    while k < -1000 && x != 0.0 {
+        x *= 2f64.powi(-1000);
+        k += 1000;
+    }
+    x * 2f64.powi(k.clamp(-1100, 1100) as i32)
 }
 
 /// The exact sign of (r_outer - r_inner)² - |c_inner - c_outer|², given r_outer >= r_inner:
@@ -113,6 +148,23 @@ mod tests {
             assert_eq!(da.add(&db).sub(&da).sign(), db.sign());
         }
         assert!(lost_in_floats > 900, "{lost_in_floats}");
+    }
+
+    /// Products and quotients far outside the range of doubles come back to the double of
+    /// the exact result.
+    #[test]
+    fn approximations_keep_their_digits_across_the_range() {
+        let d = |x: f64| Dyadic::from_f64(x).unwrap();
+        let third = d(1.0).ratio(&d(3.0));
+        assert_eq!(third, 1.0 / 3.0);
+        let huge = d(1e300).mul(&d(3e300));
+        assert_eq!(huge.ratio(&d(1e300).mul(&d(1e300))), 3.0);
+        let tiny = d(1e-300).mul(&d(-7e-300));
+        assert_eq!(tiny.ratio(&d(1e-300).mul(&d(1e-300))), -7.0);
+        assert_eq!(d(-2.5e-310).approx(), -2.5e-310);
+        assert_eq!(d(1.0).add(&d(1e-30)).sub(&d(1.0)).approx(), 1e-30);
+        assert_eq!(huge.approx(), f64::INFINITY);
+        assert_eq!(Dyadic::zero().approx(), 0.0);
     }
 
     #[test]

@@ -15,6 +15,7 @@
 
 use crate::ball::Ball;
 use crate::exact::Dyadic;
+use glam::DVec4;
 use std::cmp::Ordering;
 
 pub(crate) type Event = [Dyadic; 4];
@@ -81,7 +82,10 @@ impl Line {
         let rows: [Event; 3] = std::array::from_fn(|i| lower(&d[i]));
         let rhs: [Dyadic; 3] = std::array::from_fn(|i| eta(&d[i], &d[i]).half());
         let n = cross4(&rows);
-        let k = (0..4).find(|&k| n[k].sign() != Ordering::Equal)?;
+        // The minor of the largest component: then Z/δ is a point of the line near the
+        // balls, which `rounded_tangent_spheres` needs (any nonzero one is exact).
+        let size = |k: usize| n[k].approx().abs();
+        let k = (0..4).filter(|&k| n[k].sign() != Ordering::Equal).max_by(|&i, &j| size(i).total_cmp(&size(j)))?;
         let delta = det3(without(&rows, k));
         let cols: Vec<usize> = (0..4).filter(|&j| j != k).collect();
         let mut z: Event = std::array::from_fn(|_| Dyadic::zero());
@@ -134,6 +138,55 @@ impl Line {
             }
         };
         roots.into_iter().filter(|&r| own.iter().all(|e| self.time_gap(e, r) != Ordering::Less)).collect()
+    }
+}
+
+/// The tangent spheres of four balls that the exact line gives, rounded to doubles, with the
+/// line itself rounded: where the floating-point solver loses the line (`tangent.rs`).
+pub(crate) struct RoundedLine {
+    /// The valid spheres' events (centre, radius) in label order.
+    pub roots: Vec<DVec4>,
+    /// E_0 + Z/δ: a point of the line.
+    pub origin: DVec4,
+    /// n, whose direction orders the labels, normalised.
+    pub direction: DVec4,
+}
+
+/// [`RoundedLine`] of `balls`; `None` when their events are dependent or not finite. Each
+/// root is E_0 + Z/δ + (σ/δ) n with σ from the stable form of the quadratic's roots, every
+/// input to the rounding being exact: a sphere placed to within rounding of its exact place,
+/// however close to dependent the four events are.
+pub(crate) fn rounded_tangent_spheres(balls: [&Ball; 4]) -> Option<RoundedLine> {
+    let line = Line::new(balls)?;
+    let own: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+    let e0 = DVec4::new(balls[0].center[0], balls[0].center[1], balls[0].center[2], -balls[0].radius);
+    let over_delta = |v: &Event| DVec4::from_array(std::array::from_fn(|k| v[k].ratio(&line.delta)));
+    let (offset, along) = (over_delta(&line.z), over_delta(&line.n));
+    let sigma = |root: Root| line.rounded_sigma(root);
+    let roots = line.labelled_roots(&own).into_iter().map(|r| e0 + offset + sigma(r) * along).collect();
+    let n = DVec4::from_array(std::array::from_fn(|k| line.n[k].approx()));
+    Some(RoundedLine { roots, origin: e0 + offset, direction: n / n.length() })
+}
+
+impl Line {
+    /// σ at `root`, in doubles from the exact coefficients: (-b ± √Δ) / a, the root that would
+    /// cancel taken as c / (a · the other).
+    fn rounded_sigma(&self, root: Root) -> f64 {
+        let (a, b, c) = (self.a.approx(), self.b.approx(), self.c.approx());
+        let plus = match root {
+            Root::Linear => return -c / (2.0 * b),
+            Root::Quadratic { plus } => plus,
+        };
+        let q = -(b + b.signum() * self.disc.approx().sqrt());
+        if q == 0.0 {
+            return 0.0;
+        }
+        // q / a is the root of the sign that does not cancel: -√Δ for b ≥ 0, +√Δ below.
+        if plus == (b < 0.0) {
+            q / a
+        } else {
+            c / q
+        }
     }
 }
 
@@ -206,6 +259,12 @@ impl ExactSphere {
             rows[k] = event(other)?;
         }
         Some(self.determinant_sign(&rows))
+    }
+
+    /// The sign of det[E_k - y] over the events of `balls`, in their order.
+    pub fn determinant_sign_over(&self, balls: [&Ball; 4]) -> Option<Ordering> {
+        let rows: Vec<Event> = balls.iter().map(|b| event(b)).collect::<Option<_>>()?;
+        Some(self.determinant_sign(&rows.try_into().ok()?))
     }
 
     /// det[F_i - y] = det[F_0 - y; F_1 - F_0; F_2 - F_0; F_3 - F_0] = -N.(F_0 - y) with N the

@@ -322,6 +322,58 @@ pub fn tangent_leaves_start(rate: f64) -> bool {
     rate > 0.0
 }
 
+/// How large, relative to the lengths of the two vectors it is made of, a start ball's rate along
+/// a frame's normalised tangent is taken as it is ([`rate_is_clear`]).
+const CLEAR_RATE: f64 = 1e-6;
+
+/// Whether a start ball's rate η(T, G_0 − S) along a frame's normalised tangent T is far from
+/// zero, relative to `size_squared` = |T|² |G_0 − S|², for its sign to stand without
+/// [`certified_leaves_start`]. Its rounding is about 1e-16 of that size times the frame's
+/// condition (how much smaller the tangent is than the product of the vectors it is the cross
+/// product of): the sign is wrong only on a frame whose tangent rounding has lost (condition
+/// 10¹⁰), where the search along it is not certified either.
+#[inline]
+pub fn rate_is_clear(rate: f64, size_squared: f64) -> bool {
+    rate * rate > CLEAR_RATE * CLEAR_RATE * size_squared
+}
+
+/// How small, relative to the product of the lengths of its four vectors, the start ball's rate
+/// along an edge's tangent at its vertex must be for [`certified_leaves_start`] to ask its
+/// exact sign: far above its rounding (a few units of 1e-16), far below the rate of any start
+/// ball whose cone is not nearly tangent to the edge.
+const LEAVING_RATE_NEAR_ZERO: f64 = 1e-10;
+
+/// [`tangent_leaves_start`] for `rate` = η(T', G_0 − S) with T' the unnormalised tangent
+/// cross4(G_0 − y, G_1 − G_0, G_2 − G_0) (lowered) at vertex y, and `size_squared` the product
+/// of the four vectors' squared lengths (a bound on every term of the determinant the rate is,
+/// squared; no square roots on every traced edge): a rate within rounding of zero is decided
+/// by `exact`, the exact sign
+/// of det[G_0 − y; G_1 − y; G_2 − y; S − y], which equals it
+/// ([`start_rate_sign`]). `None` when the exact rate is zero (the start ball's cone tangent to
+/// the edge: its two tangent spheres coincide, and the direction is undecided), or when there
+/// is no exact answer and the floating-point rate is zero.
+pub fn certified_leaves_start(rate: f64, size_squared: f64, exact: impl FnOnce() -> Option<Ordering>) -> Option<bool> {
+    if !rate.is_finite() {
+        return None;
+    }
+    if rate * rate > LEAVING_RATE_NEAR_ZERO * LEAVING_RATE_NEAR_ZERO * size_squared {
+        return Some(tangent_leaves_start(rate));
+    }
+    match exact() {
+        Some(Ordering::Equal) => None,
+        Some(sign) => Some(sign == Ordering::Greater),
+        None => (rate != 0.0).then(|| tangent_leaves_start(rate)),
+    }
+}
+
+/// The exact sign of det[E_k − y] over `order` (the gates then the start ball), y being tangent
+/// sphere `sphere` of `balls` (sorted, as a vertex holds them): the start ball's rate along the
+/// edge's tangent ([`certified_leaves_start`]). `None` when the four balls have no such sphere
+/// or infinitely many.
+pub fn start_rate_sign(balls: [&Ball; 4], sphere: u32, order: [&Ball; 4]) -> Option<Ordering> {
+    crate::exact_sphere::ExactSphere::new(balls, sphere)?.determinant_sign_over(order)
+}
+
 /// How close to zero a form number must be for [`certified_conic_form`] to ask the exact form:
 /// far above its rounding (a few units of 1e-16 on well-conditioned frames), far below the κ
 /// of any conic that is not nearly a parabola.

@@ -112,6 +112,14 @@ pub(crate) struct PassOver<'a> {
     /// Balls that touch the origin's sphere exactly but were passed there (`tracer/ties.rs`):
     /// only their other touch counts. They must be excluded too.
     pub passed: &'a [u32],
+    /// Balls within rounding of the origin's sphere but exactly outside it, whose touches are
+    /// not at the origin, and whose rates along the edge vanish to within far more than
+    /// rounding ([`EdgeFrame::rates_vanish`]; `tracer/ties.rs`). The first coefficient of such
+    /// a ball's touch quadratic is its gap at the origin, within rounding of zero, and the
+    /// others are its rates: for four equal balls coplanar and concyclic to within their last
+    /// bits all three were rounding noise. Their touches come from their exact spheres with the
+    /// gates. They must be excluded too.
+    pub exact: &'a [u32],
     /// Touches the solver refuted, by ball and parameter (the same computation gives the same
     /// parameter again): a touch at a conic's asymptote, where the ball's other touch may
     /// still end the edge.
@@ -129,7 +137,7 @@ pub(crate) struct PassOver<'a> {
 impl PassOver<'_> {
     /// Nothing passed over, on an edge that leaves no ball.
     pub fn none() -> PassOver<'static> {
-        PassOver { passed: &[], touches: &[], dependent: false, leaving: NO_BALL }
+        PassOver { passed: &[], exact: &[], touches: &[], dependent: false, leaving: NO_BALL }
     }
 }
 
@@ -380,6 +388,16 @@ impl FirstTouch<'_> {
         }
     }
 
+    /// A ball close to the origin's sphere ([`PassOver::exact`]), by its exact spheres with the
+    /// gates ([`EdgeFrame::exact_touches`]).
+    fn visit_exactly(&mut self, ball: u32) {
+        self.buf.clear();
+        self.frame.exact_touches(self.scene.events[ball as usize], self.not_before, &mut self.buf);
+        if !self.buf.is_empty() {
+            self.consider_touches(ball);
+        }
+    }
+
     /// The touches of a ball whose quadratic the cheap test did not rule out.
     #[inline(never)]
     fn visit_roots(&mut self, ball: u32, e: DVec4, [qa, qb, qc]: [f64; 3]) {
@@ -455,7 +473,7 @@ impl FirstTouch<'_> {
         let gates = self.gate_balls()?;
         let mut quad = [gates[0], gates[1], gates[2], hit.ball];
         quad.sort_unstable();
-        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        let solution = crate::tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)?;
         let near = &self.scene.near;
         let apart_from_gates = |b: u32| gates.iter().all(|&g| !near.are_twins(g, b));
         if !solution.roots.is_empty() && near.are_twins(ball, hit.ball) && apart_from_gates(ball) && apart_from_gates(hit.ball) {
@@ -562,6 +580,9 @@ fn search_first_touch(
     }
     for &ball in pass_over.passed {
         v.visit_passed(ball);
+    }
+    for &ball in pass_over.exact {
+        v.visit_exactly(ball);
     }
     for &(ball, of) in twins {
         v.visit_twin(ball, of);
@@ -698,7 +719,7 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
-    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, &[], NO_BALL), |_| None)?;
+    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, (&[], &[]), NO_BALL), |_| None)?;
     Ok(found.map(|(hit, quad, end)| match end {
         EndVertex::Solved(solution) => (hit, quad, solution),
         EndVertex::Known(_) => unreachable!("no vertex is known here"),
@@ -733,12 +754,12 @@ pub(crate) fn confirmed_end(
     origin: DVec4,
     gates: [u32; 3],
     exclude: &mut Vec<u32>,
-    (start, passed, leaving): (Option<(u32, DVec4)>, &[u32], u32),
+    (start, (passed, exact), leaving): (Option<(u32, DVec4)>, (&[u32], &[u32]), u32),
     known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
     let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, Vec::new(), false);
     while refuted < 8 {
-        let pass_over = PassOver { passed, touches: &refuted_touches, dependent: skip_dependent, leaving };
+        let pass_over = PassOver { passed, exact, touches: &refuted_touches, dependent: skip_dependent, leaving };
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
         if !scene.near.is_empty() && is_twin_shadow_of_start(scene, &hit, origin, gates, leaving) {
             refuted_touches.push((hit.ball, hit.touch.m));
@@ -775,6 +796,12 @@ pub(crate) fn confirmed_end(
                 refuted += 1;
             }
             _ => {
+                // Rounding lost the four balls' line, or their roots: their exact spheres may
+                // still be at the touch (four equal balls coplanar and concyclic to within
+                // their last bits).
+                if let Some(solution) = confirmed_exactly(events, &confirms) {
+                    return Ok(Some((hit, quad, EndVertex::Solved(solution))));
+                }
                 exclude.push(hit.ball);
                 // A ball whose event is exactly dependent with the gates' (equal balls with
                 // coplanar centres) can end no edge of theirs; a plane of a lattice holds many,
@@ -788,6 +815,14 @@ pub(crate) fn confirmed_end(
         }
     }
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
+}
+
+/// The exact spheres of four events rounded ([`crate::tangent::solve_exactly`]), if one of them
+/// `confirms` a touch. Out of line: most edges never ask.
+#[cold]
+#[inline(never)]
+fn confirmed_exactly(events: [DVec4; 4], confirms: &dyn Fn(DVec4) -> bool) -> Option<crate::tangent::Solution> {
+    crate::tangent::solve_exactly(events).filter(|s| s.roots.iter().any(|&r| confirms(r)))
 }
 
 /// Whether `hit` is a touch of a twin of the start ball (and of no gate) at the start vertex

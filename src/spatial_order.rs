@@ -123,7 +123,7 @@ impl SpatialOrder {
 /// label stays.
 fn resolve_in_input_order(v: &mut crate::diagram::Vertex, sphere: &mut u8, balls: &[Ball]) {
     let traced = DVec4::new(v.center[0], v.center[1], v.center[2], v.radius);
-    let Some(solution) = tangent::solve(v.balls.map(|b| event(&balls[b as usize])), true) else { return };
+    let Some(solution) = tangent::solve_or_exactly(v.balls.map(|b| event(&balls[b as usize])), true) else { return };
     let nearest = solution
         .roots
         .iter()

@@ -24,9 +24,12 @@ pub struct TangentSphere {
 /// The spheres externally tangent to four balls — zero, one or two — in the order of their
 /// `sphere` label (see [`crate::Diagram::vertex_sphere`]). Empty when the four balls' events are
 /// dependent (for instance four equal balls with cocircular centres: infinitely many spheres).
+/// Nearly dependent balls, which the floating-point solver cannot resolve, are solved exactly
+/// and the spheres rounded; they too give none when a sphere lies more than 10⁹ times the
+/// balls' spread away.
 pub fn tangent_spheres(balls: [&Ball; 4]) -> Vec<TangentSphere> {
     let events = balls.map(event);
-    match solve(events, false) {
+    match solve_or_exactly(events, false) {
         Some(sol) => sol
             .roots
             .iter()
@@ -119,6 +122,44 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
     }
     let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
     Some(Solution { roots, origin: e0 + z0, direction: n, midpoint })
+}
+
+/// How far out, in spreads of its four events, [`solve_exactly`] gives no sphere.
+const FAR_EXACT_SPREADS: f64 = 1e9;
+
+/// [`solve`], or where rounding loses its line (nearly dependent events, such as four equal
+/// balls whose centres are coplanar and concyclic to within their last bits, as on a lattice
+/// written to 0.001 Å), the exact line's spheres rounded ([`solve_exactly`]). `None` only for
+/// events that are exactly dependent or not finite.
+pub(crate) fn solve_or_exactly(events: [DVec4; 4], touching: bool) -> Option<Solution> {
+    solve(events, touching).or_else(|| solve_exactly(events))
+}
+
+/// The tangent spheres of four events from their exact line (`exact_sphere.rs`), rounded to
+/// doubles, labelled as [`solve`] labels them: in the order of their parameter along the
+/// generalised cross product n. Far dearer than [`solve`] (big-integer determinants); `None`
+/// when the events are exactly dependent or not finite (or in a build without exact
+/// arithmetic).
+///
+/// `None` too when a sphere lies more than [`FAR_EXACT_SPREADS`] times the events' spread
+/// from them, as the floating-point solver loses such quadruples: there the search cannot
+/// tell which of the balls within rounding of the sphere comes first (three of five jittered
+/// equal balls nearly collinear have a sphere 10¹⁹ Å out that the fourth reaches into by
+/// 0.003 Å), and on the far frames of a sheet at 0.001 Å precision such spheres 10¹⁶ to 10¹⁸ Å
+/// out, none confirmed, made the search give up. (Both spheres or neither: the labels must
+/// stay those of the exact predicates.)
+pub(crate) fn solve_exactly(events: [DVec4; 4]) -> Option<Solution> {
+    let balls = events.map(|e| Ball::new([e.x, e.y, e.z], -e.w));
+    let line = crate::exact_sphere::rounded_tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]])?;
+    let spread = events.iter().map(|&e| (e - events[0]).length()).fold(0.0, f64::max);
+    if line.roots.iter().any(|&y| !((y - events[0]).length() <= FAR_EXACT_SPREADS * spread)) {
+        return None;
+    }
+    let mut roots = Roots::default();
+    line.roots.iter().take(2).for_each(|&y| roots.push(y));
+    let along = |y: DVec4| (y - line.origin).dot(line.direction);
+    let midpoint = if roots.len == 2 { (along(roots.items[0]) + along(roots.items[1])) / 2.0 } else { 0.0 };
+    Some(Solution { roots, origin: line.origin, direction: line.direction, midpoint })
 }
 
 /// The three linear equations eta(z, D) = rhs in z = y - E_0, one per event but the first.
@@ -281,6 +322,52 @@ mod tests {
                 (d.sqrt() - b.radius - s.radius).abs()
             })
             .fold(0.0, f64::max)
+    }
+
+    fn random_events(rng: &mut crate::splitmix::SplitMix) -> [DVec4; 4] {
+        std::array::from_fn(|_| {
+            let mut c = || (rng.unit() - 0.5) * 10.0;
+            let (x, y, z) = (c(), c(), c());
+            DVec4::new(x, y, z, -(0.5 + 1.5 * rng.unit()))
+        })
+    }
+
+    /// On random balls, where the floating-point solve is well conditioned, the rounded exact
+    /// one gives the same spheres (to 1e-9 of the scene) under the same labels, and each
+    /// labels the other's roots as its own.
+    #[test]
+    fn exact_solve_agrees_with_the_floating_point_one() {
+        let mut rng = crate::splitmix::SplitMix(5);
+        let (mut compared, mut with_two) = (0, 0);
+        for _ in 0..2000 {
+            let events = random_events(&mut rng);
+            let (Some(float), Some(exact)) = (solve(events, false), solve_exactly(events)) else { continue };
+            // Near a double root the two may count roots differently; that is not this test.
+            if float.roots.len() != exact.roots.len() || (float.roots.len() == 2 && (float.roots[0] - float.roots[1]).length() < 1e-3) {
+                continue;
+            }
+            compared += 1;
+            with_two += usize::from(float.roots.len() == 2);
+            for (k, (&f, &x)) in float.roots.iter().zip(exact.roots.iter()).enumerate() {
+                assert!((f - x).length() <= 1e-9 * (1.0 + f.length()), "{events:?}: {f:?} against {x:?}");
+                assert_eq!((float.label_of(x), exact.label_of(f)), (k as u32, k as u32), "{events:?}");
+            }
+        }
+        assert!(compared > 1000 && with_two > 50, "{compared} compared, {with_two} with two roots");
+    }
+
+    /// Four equal balls whose centres are coplanar in decimal and concyclic to within rounding
+    /// (a lattice written to 0.001 Å): the floating-point solver loses their line, the exact
+    /// one places their sphere at the circle's centre (40-digit value from mpmath).
+    #[test]
+    fn exact_solve_places_the_sphere_of_a_nearly_dependent_quadruple() {
+        let events = [[6.001, 18.001, 12.001], [6.001, 20.999, 14.999], [12.0, 18.0, 12.0], [12.0, 21.0, 15.0]]
+            .map(|[x, y, z]| DVec4::new(x, y, z, -1.8));
+        assert!(solve(events, true).is_none());
+        let exact = solve_exactly(events).unwrap();
+        assert_eq!(exact.roots.len(), 1);
+        let expected = DVec4::new(9.0009999166527758, 19.5, 13.5, 1.8734182310100027);
+        assert!((exact.roots[0] - expected).length() < 1e-12, "{:?}", exact.roots[0]);
     }
 
     #[test]

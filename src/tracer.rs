@@ -436,23 +436,26 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
-        frame.face_away_from(ev(start)).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
+        let exact_rate = || self.exact_start_rate(v, &rec, slot);
+        frame.face_away_from(ev(start), exact_rate).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
         frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin });
         // The excluded balls' vector is kept between edges: one allocation fewer per edge.
         let mut exclude = std::mem::take(&mut self.spare_exclude);
         let start_ball = search_start(gates, start, twin, &mut exclude);
-        let found = match self.leave_tie(v, slot)? {
+        let tie = if self.has_near(v) { self.leave_tie(v, slot)? } else { None };
+        let found = match tie {
             Some(TieExit::EndsAt(ball)) => Some(self.end_within_tie(gates, ball, event)?),
             tie => {
-                let passed = match tie {
-                    Some(TieExit::Leaves { passed, along }) => {
-                        exclude.extend(passed.iter().chain(&along));
-                        passed
+                let (passed, exact) = match tie {
+                    Some(TieExit::Leaves { passed, along, searched }) => {
+                        let exact = self.searched_exactly(&frame, searched);
+                        exclude.extend(passed.iter().chain(&along).chain(&exact));
+                        (passed, exact)
                     }
-                    _ => Vec::new(),
+                    _ => Default::default(),
                 };
                 let known = |quad| self.known_single(quad);
-                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, &passed, start), known)?
+                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, (&passed, &exact), start), known)?
             }
         };
         self.spare_exclude = exclude;
@@ -490,7 +493,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// ([`TieExit::EndsAt`]): the vertex of the gates and that ball at the same point.
     fn end_within_tie(&self, gates: [u32; 3], ball: u32, y: DVec4) -> Result<(Hit, [u32; 4], EndVertex), Error> {
         let quad = sorted4([gates[0], gates[1], gates[2], ball]);
-        let solution = tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)
+        let solution = tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)
             .filter(|s| !s.roots.is_empty())
             .ok_or_else(|| degenerate("a vertex within a tie", &quad))?;
         let touch = Touch { m: f64::INFINITY, point: y };
@@ -502,7 +505,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn vertex_at(&mut self, balls: [u32; 4], y: DVec4) -> Result<(u32, bool), Error> {
         let balls = sorted4(balls);
         let events = balls.map(|b| self.scene.events[b as usize]);
-        let solution = tangent::solve(events, true).ok_or_else(|| degenerate("a vertex's tangent spheres", &balls))?;
+        let solution = tangent::solve_or_exactly(events, true).ok_or_else(|| degenerate("a vertex's tangent spheres", &balls))?;
         if solution.roots.is_empty() {
             return Err(degenerate("a vertex the solver does not find", &balls));
         }
@@ -555,6 +558,17 @@ impl<'a, 'p> Tracer<'a, 'p> {
         (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then(|| (id, event_of(&self.traced.vertices[id as usize])))
     }
 
+    /// The exact sign of the rate of vertex `v`'s ball in `slot` along the tangent of the edge of
+    /// its other balls there ([`crate::predicates::start_rate_sign`]), for
+    /// [`EdgeFrame::face_away_from`].
+    fn exact_start_rate(&self, v: u32, rec: &Vertex, slot: u8) -> Option<std::cmp::Ordering> {
+        let gates = omit(rec.balls, slot);
+        let own = rec.balls.map(|b| self.scene.ball(b));
+        let order = [gates[0], gates[1], gates[2], rec.balls[slot as usize]].map(|b| self.scene.ball(b));
+        let sphere = u32::from(self.traced.spheres[v as usize]);
+        crate::predicates::start_rate_sign([&own[0], &own[1], &own[2], &own[3]], sphere, [&order[0], &order[1], &order[2], &order[3]])
+    }
+
     /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
     /// solved again rather than kept (32 bytes a vertex): the solver is a pure function of the
     /// four events, so this is the very root the vertex was created beside. Only vertices
@@ -564,7 +578,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
             return None;
         }
         let events = v.balls.map(|b| self.scene.events[b as usize]);
-        let solution = tangent::solve(events, true)?;
+        let solution = tangent::solve_or_exactly(events, true)?;
         (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
     }
 }

@@ -15,6 +15,7 @@
 use super::{degenerate, omit, Tracer};
 use crate::ball::Ball;
 use crate::diagram::Vertex;
+use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::far::in_plane_tangent_spheres;
 use crate::tangent::Solution;
@@ -30,8 +31,9 @@ pub(super) enum TieExit {
     /// It leaves the tie. The tied or close balls in `passed` lie just behind it, so only their
     /// other touch can end it; those in `along` touch the whole edge (their events and the
     /// gates' are dependent: equal balls on a circle around it), so that under the perturbation
-    /// they stay clear of all of it. Both are kept out of the search's own touches.
-    Leaves { passed: Vec<u32>, along: Vec<u32> },
+    /// they stay clear of all of it. Both are kept out of the search's own touches. The close
+    /// balls in `searched` touch it elsewhere, and are left to the search.
+    Leaves { passed: Vec<u32>, along: Vec<u32>, searched: Vec<u32> },
 }
 
 impl Tracer<'_, '_> {
@@ -175,7 +177,7 @@ impl Tracer<'_, '_> {
             return None;
         }
         let quad = pick.map(|i| tie[i]);
-        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        let solution = crate::tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)?;
         if solution.roots.is_empty() {
             return None;
         }
@@ -227,11 +229,18 @@ impl Tracer<'_, '_> {
         out
     }
 
+    /// Whether vertex `v` is tied or other balls are close to its sphere. Nearly every vertex
+    /// is neither: then its edges hash nothing (and, asked before [`Tracer::leave_tie`], move
+    /// no large result about).
+    #[inline]
+    pub(super) fn has_near(&self, v: u32) -> bool {
+        self.has_near[v as usize / 64] >> (v % 64) & 1 != 0
+    }
+
     /// How the edge in `slot` of vertex `v` leaves it, when v is tied or other balls are close
     /// to its sphere; `None` when neither.
     pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
-        // Nearly every vertex has neither: then no hashing for its edges.
-        if self.has_near[v as usize / 64] >> (v % 64) & 1 == 0 {
+        if !self.has_near(v) {
             return Ok(None);
         }
         let (tied, close) = (self.ties.get(&v), self.close.get(&v));
@@ -242,15 +251,17 @@ impl Tracer<'_, '_> {
         let rec = self.traced.vertices[v as usize];
         let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
         let leaving = rec.balls[slot as usize];
+        let mut searched = Vec::new();
         for &x in close.map_or(&[][..], |c| &c[..]) {
             match self.close_ball_ahead(gates, leaving, x, at) {
                 Some(true) => ahead.push(x),
                 Some(false) => passed.push(x),
-                None => {}
+                None => searched.push(x),
             }
         }
         if ahead.is_empty() {
-            return Ok((!passed.is_empty() || !along.is_empty() || tied.is_some()).then_some(TieExit::Leaves { passed, along }));
+            let leaves = !passed.is_empty() || !along.is_empty() || !searched.is_empty() || tied.is_some();
+            return Ok(leaves.then_some(TieExit::Leaves { passed, along, searched }));
         }
         let mut first = ahead[0];
         for &x in &ahead[1..] {
@@ -259,6 +270,18 @@ impl Tracer<'_, '_> {
             }
         }
         Ok(Some(TieExit::EndsAt(first)))
+    }
+
+    /// The close balls of `searched` ([`TieExit::Leaves`]) whose touch quadratics on `frame` are
+    /// rounding noise, their rates vanishing too: the search takes their touches from their
+    /// exact spheres ([`crate::search::PassOver::exact`]). Not on a far frame, which has no
+    /// quadratics (it finds touches with the solver), nor for near duplicates, which keep the
+    /// search's own treatment of twins (treated so, 2 of 4,000 fuzz inputs made of near
+    /// duplicates that had built were refused).
+    pub(super) fn searched_exactly(&self, frame: &EdgeFrame, mut searched: Vec<u32>) -> Vec<u32> {
+        let noise = |x: u32| !self.scene.near.any_twinned(&[x]) && frame.rates_vanish(self.scene.events[x as usize]);
+        searched.retain(|&x| !frame.is_far() && noise(x));
+        searched
     }
 
     /// Whether ball `x`, close to a vertex's sphere `at` but exactly outside it, touches the
@@ -274,7 +297,7 @@ impl Tracer<'_, '_> {
     fn close_ball_ahead(&self, gates: [u32; 3], leaving: u32, x: u32, at: DVec4) -> Option<bool> {
         let mut quad = [gates[0], gates[1], gates[2], x];
         quad.sort_unstable();
-        let solution = crate::tangent::solve(quad.map(|b| self.scene.events[b as usize]), true)?;
+        let solution = crate::tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)?;
         if solution.roots.is_empty() {
             return None;
         }
@@ -324,7 +347,7 @@ impl Tracer<'_, '_> {
         quad.sort_unstable();
         let events = quad.map(|b| self.scene.events[b as usize]);
         let refused = || degenerate("the sphere of a tied vertex", &quad);
-        let solution = crate::tangent::solve(events, true).ok_or_else(refused)?;
+        let solution = crate::tangent::solve_or_exactly(events, true).ok_or_else(refused)?;
         if solution.roots.is_empty() {
             return Err(refused());
         }
