@@ -232,7 +232,12 @@ impl<'a, 'p> Tracer<'a, 'p> {
             return self.probe_trisector(gates);
         }
         let no_far_sphere = || degenerate("no empty far sphere on a hull triangle", &gates);
-        let mut y = far_point(self.scene, gates, tri.normal, self.extent).ok_or_else(no_far_sphere)?;
+        let Some(mut y) = far_point(self.scene, gates, tri.normal, self.extent) else {
+            // Three balls with no trisector at all have no edge to enter (a triangle the wrap
+            // takes where their events' plane is tangent to the light cone: balls on a 0.5 grid
+            // with radii 2, 1 and 1.5, whose sphere family has no real member of radius above -3).
+            return if self.has_no_trisector(gates) { Ok(()) } else { Err(no_far_sphere()) };
+        };
         for _ in 0..FAR_RETRIES {
             if self.enter_from_far(tri, y, true)? {
                 return Ok(());
@@ -240,6 +245,14 @@ impl<'a, 'p> Tracer<'a, 'p> {
             y = far_point_from(self.scene, gates, tri.normal, 2.0 * y.w).ok_or_else(no_far_sphere)?;
         }
         self.enter_from_far(tri, y, false).map(|_| ())
+    }
+
+    /// Whether the three balls have no trisector, no point equidistant from them, decided
+    /// exactly ([`crate::predicates::vertexless_trisector`]: every branch crosses the centres'
+    /// plane, and none has a valid point there).
+    fn has_no_trisector(&self, gates: [u32; 3]) -> bool {
+        let balls = gates.map(|g| self.scene.ball(g));
+        crate::predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]]).is_some_and(|(exists, _)| !exists)
     }
 
     /// [`Tracer::discover_from_infinity`] from the far sphere `y`. With `may_retry`, a vertex
@@ -542,12 +555,27 @@ impl<'a, 'p> Tracer<'a, 'p> {
             self.has_twin.push(0);
             self.has_near.push(0);
         }
-        self.has_twin[id as usize / 64] |= u64::from(solution.roots.len() == 2) << (id % 64);
+        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(balls, &solution, label);
+        self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
         self.traced.vertices.push(Vertex { balls, center: [e.x, e.y, e.z], radius: e.w });
         self.traced.spheres.push(label as u8);
         self.traced.slots.push(0);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         (id, true)
+    }
+
+    /// Whether the other root of a vertex's solution (`label` being the vertex's own) is a root
+    /// at infinity that rounding made finite ([`crate::predicates::far_sphere_is_at_infinity`]):
+    /// then the vertex has no twin. Four balls of a 0.5 grid with a common tangent plane gave a
+    /// second root 10¹⁶ out, and the edge that ran towards it found a sphere ball 0 is 2 Å
+    /// inside.
+    fn twin_at_infinity(&self, balls: [u32; 4], solution: &tangent::Solution, label: u32) -> bool {
+        let other = solution.roots[1 - label.min(1) as usize];
+        if !(other.length() > crate::predicates::FAR_ROOT_EXTENTS * self.extent) {
+            return false;
+        }
+        let balls = balls.map(|b| self.scene.ball(b));
+        crate::predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]])
     }
 
     /// The vertex of these (sorted) balls if it is traced and they have one external tangent

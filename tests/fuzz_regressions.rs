@@ -1030,3 +1030,52 @@ fn far_vertex_on_two_copies_bisector_walked_the_wrong_way() {
     ];
     builds_valid(&balls);
 }
+
+/// Three balls of a 0.5 grid (radii 2, 1 and 1.5) whose events span a plane tangent to the light
+/// cone: the wrap takes them as a hull triangle, but their family of tangent spheres has no
+/// real member of radius above -3, so no point is equidistant from them and no far sphere exists
+/// at any radius. That was refused ("no empty far sphere on a hull triangle", 32 of 4,000
+/// Grid05 fuzz inputs); the exact test that they have no trisector at all now skips the
+/// triangle. The three alone: two faces and nothing else; in the 7-ball input they came from,
+/// the vertices of the brute force.
+#[test]
+fn hull_triangle_of_balls_without_a_trisector_is_skipped() {
+    let three = [
+        Ball::new([3.0, 0.5, 0.5], 2.0),
+        Ball::new([2.0, 1.5, 2.0], 1.0),
+        Ball::new([4.0, 1.0, -1.0], 1.5),
+    ];
+    let (d, ..) = build_and_compare(&three);
+    assert_eq!((d.vertices().len(), d.edges().len(), d.faces().len()), (0, 0, 2));
+    let seven = [
+        Ball::new([2.0, -0.5, 2.0], 1.0),
+        three[0],
+        three[1],
+        Ball::new([1.0, -3.5, -3.0], 1.0),
+        Ball::new([-2.5, -2.0, -2.0], 2.0),
+        three[2],
+        Ball::new([-2.5, -2.0, 1.0], 0.5),
+    ];
+    let (d, ..) = build_and_compare(&seven);
+    assert_eq!(d.vertices().len(), 6);
+}
+
+/// Balls 0, 2, 3 and 4 (a 0.5 grid; ball 2 a point) have a common tangent plane: their
+/// quadratic is exactly linear, and the floating-point solver's second root, its root at
+/// infinity, came out 1.35·10¹⁶ Å away. The vertex was taken as having a twin there, the edge
+/// of 2, 3 and 4 that leaves ball 0 was searched again towards it, and found the sphere of 1, 2,
+/// 3 and 4, which ball 0 is 2.07 Å inside: refused as a traced vertex that is not empty. A root
+/// beyond 10⁹ extents that is exactly at infinity is no twin now. Reduced from a Grid05 fuzz
+/// input of 19 balls by delta debugging.
+#[test]
+fn root_at_infinity_is_no_twin() {
+    let balls = [
+        Ball::new([0.5, 2.5, -0.5], 2.0),
+        Ball::new([2.0, 1.5, 1.0], 0.5),
+        Ball::new([-2.0, 3.5, -2.5], 0.0),
+        Ball::new([-2.0, 1.0, -2.5], 2.0),
+        Ball::new([-2.5, 1.0, -2.5], 2.0),
+    ];
+    let (d, ..) = build_and_compare(&balls);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 3, 4], [0, 2, 3, 4]]);
+}
