@@ -347,8 +347,7 @@ const LEAVING_RATE_NEAR_ZERO: f64 = 1e-10;
 /// cross4(G_0 − y, G_1 − G_0, G_2 − G_0) (lowered) at vertex y, and `size_squared` the product
 /// of the four vectors' squared lengths (a bound on every term of the determinant the rate is,
 /// squared; no square roots on every traced edge): a rate within rounding of zero is decided
-/// by `exact`, the exact sign
-/// of det[G_0 − y; G_1 − y; G_2 − y; S − y], which equals it
+/// by `exact`, the exact sign of det[G_0 − y; G_1 − y; G_2 − y; S − y], which the rate equals
 /// ([`start_rate_sign`]). `None` when the exact rate is zero (the start ball's cone tangent to
 /// the edge: its two tangent spheres coincide, and the direction is undecided), or when there
 /// is no exact answer and the floating-point rate is zero.
