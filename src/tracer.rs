@@ -631,9 +631,8 @@ fn event_of(v: &Vertex) -> DVec4 {
 }
 
 /// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
-/// (1e-8 of the scene extent plus the radius).
-/// Whether no ball reaches into a vertex's sphere beyond rounding, and the balls within that
-/// tolerance of it, which may touch it exactly.
+/// (1e-8 of the scene extent plus the radius), and the balls within that tolerance of it, which
+/// may touch it exactly.
 fn vertex_emptiness(scene: &Scene, own: &[u32], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
     emptiness_and_near_touches(scene, own, y, emptiness_tolerance(y, extent))
 }

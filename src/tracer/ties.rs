@@ -230,19 +230,16 @@ impl Tracer<'_, '_> {
     }
 
     /// Whether vertex `v` is tied or other balls are close to its sphere. Nearly every vertex
-    /// is neither: then its edges hash nothing (and, asked before [`Tracer::leave_tie`], move
-    /// no large result about).
+    /// is neither: asked before [`Tracer::leave_tie`], its edges then hash nothing and move no
+    /// large result about.
     #[inline]
     pub(super) fn has_near(&self, v: u32) -> bool {
         self.has_near[v as usize / 64] >> (v % 64) & 1 != 0
     }
 
     /// How the edge in `slot` of vertex `v` leaves it, when v is tied or other balls are close
-    /// to its sphere; `None` when neither.
+    /// to its sphere ([`Tracer::has_near`], which the caller asks first); `None` when neither.
     pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
-        if !self.has_near(v) {
-            return Ok(None);
-        }
         let (tied, close) = (self.ties.get(&v), self.close.get(&v));
         let (mut ahead, mut passed, along) = match tied {
             Some(tied) => self.sort_tied(v, slot, tied)?,
