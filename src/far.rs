@@ -89,6 +89,11 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
     let r = [-ev[1].w, -ev[2].w];
     let (g00, g01, g11) = (d[0].dot(d[0]), d[0].dot(d[1]), d[1].dot(d[1]));
     let det = g00 * g11 - g01 * g01;
+    // Collinear centres span no plane (det is 0 but for rounding): their trisector is a circle
+    // about their axis, crossed by every plane through it.
+    if !(det > COLLINEAR_FILTER * g00 * g11) && centres_are_collinear(ev) {
+        return crate::axis_circle::axis_tangent_sphere(ev).into_iter().collect();
+    }
     if !(det > 0.0) {
         return Vec::new();
     }
@@ -122,6 +127,16 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
         })
         .filter(|y| y.is_finite())
         .collect()
+}
+
+/// How small the squared sine of the angle at the first of three centres must be before their
+/// collinearity is decided exactly: far above the rounding of the Gram determinant (a few units
+/// of 1e-16 relative), so that exactly collinear centres always get there.
+const COLLINEAR_FILTER: f64 = 1e-10;
+
+fn centres_are_collinear(ev: [DVec4; 3]) -> bool {
+    let [a, b, c] = ev.map(|e| crate::ball::Ball::new(e.truncate().to_array(), -e.w));
+    predicates::three_centres_are_collinear([&a, &b, &c])
 }
 
 /// Whether no visible ball but the gates reaches into the sphere (beyond rounding).

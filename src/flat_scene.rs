@@ -52,8 +52,13 @@ impl Flatness {
 
 /// The layout of the scene of `visible` balls if their events span at most a plane, decided
 /// exactly; `None` for every other scene. General inputs are told apart at the fourth ball.
+///
+/// Three events always span a plane, but three balls are a flat scene only when their centres
+/// are collinear: the general passes probe a trisector where it crosses the plane of its
+/// centres, and collinear ones span none (three near duplicates in a row kept a closed edge
+/// 1e-14 across that no probe found).
 pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
-    if visible.len() < 4 {
+    if visible.len() < 3 {
         return None;
     }
     let ball = |i: u32| &balls[i as usize];
@@ -69,7 +74,10 @@ pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
     if !visible.iter().all(|&i| in_plane(ball(i))) {
         return None;
     }
-    let centres_collinear = visible.iter().all(|&i| three_centres_collinear(b0, b1, ball(i)));
+    let centres_collinear = visible.iter().all(|&i| predicates::three_centres_are_collinear([b0, b1, ball(i)]));
+    if visible.len() == 3 && !centres_collinear {
+        return None;
+    }
     let line_axis = centres_collinear.then(|| line_axis(b0, b1));
     let equal_radii = visible.iter().all(|&i| ball(i).radius == b0.radius);
     let constant = (0..3).find(|&k| visible.iter().all(|&i| ball(i).center[k] == b0.center[k]));
@@ -82,13 +90,6 @@ pub(crate) fn flatness(balls: &[Ball], visible: &[u32]) -> Option<Flatness> {
     let in_range = |axes: [usize; 2]| visible.iter().all(|&i| axes.iter().all(|&k| spade::validate_coordinate(ball(i).center[k]).is_ok()));
     let delaunay_axes = delaunay_axes.filter(|&axes| in_range(axes));
     Some(Flatness { events_collinear: false, line_axis, delaunay_axes })
-}
-
-/// Whether three centres lie on one line, exactly: their events with the radii set to zero are
-/// collinear.
-fn three_centres_collinear(a: &Ball, b: &Ball, c: &Ball) -> bool {
-    let point = |x: &Ball| Ball::new(x.center, 0.0);
-    predicates::three_events_are_collinear([&point(a), &point(b), &point(c)]) == Some(true)
 }
 
 /// The coordinate in which two distinct centres differ most.

@@ -21,6 +21,7 @@
 //! ```
 
 mod arc_hull;
+mod axis_circle;
 mod assemble;
 mod ball;
 mod cell_span;

@@ -140,6 +140,13 @@ pub fn three_events_are_collinear(balls: [&Ball; 3]) -> Option<bool> {
     crate::exact_sphere::three_events_are_collinear(balls)
 }
 
+/// Whether three centres lie on one line, exactly: their events with the radii set to zero are
+/// collinear.
+pub fn three_centres_are_collinear(balls: [&Ball; 3]) -> bool {
+    let [a, b, c] = balls.map(|x| Ball::new(x.center, 0.0));
+    three_events_are_collinear([&a, &b, &c]) == Some(true)
+}
+
 /// Whether a tangent sphere of four balls can be the touch the end-vertex search found, from
 /// the distance between their events, how far out the touch is, and `near`, the size of the
 /// sphere and the scene (their lengths added). A touch at infinity (a conic's asymptote, where

@@ -1079,3 +1079,52 @@ fn root_at_infinity_is_no_twin() {
     let (d, ..) = build_and_compare(&balls);
     assert_eq!(vertex_quads(&d), vec![[0, 1, 3, 4], [0, 2, 3, 4]]);
 }
+
+/// The closed edges of `d`'s gate triples, and how many of its balls have bounded regions.
+fn closed_edge_gates_and_bounded(d: &Diagram) -> (Vec<[u32; 3]>, usize) {
+    let closed = d.closed_edges().iter().map(|&e| d.edges()[e as usize].gates).collect();
+    (closed, d.ball_info().iter().filter(|b| b.bounded()).count())
+}
+
+/// Three near duplicates in a row along x, all pairwise crossing (decided exactly: ball 1 is
+/// 8.9e-28 Å² short of internal tangency with ball 0). Ball 1 is contained in neither other, so
+/// its region is not empty; ball 2 beats it far out along −x and ball 0 everywhere else, so the
+/// region is bounded, by a circle about the axis 1.7e-14 Å across. Three balls were never a
+/// flat scene, and the general passes probe a trisector in the plane of its centres, which
+/// collinear ones do not span: the face of balls 0 and 1 was called edge-less and refused.
+/// Reduced from a NearDuplicates fuzz input of 7 balls by delta debugging.
+#[test]
+fn three_near_duplicates_in_a_row_bound_the_middle_one() {
+    let balls = [
+        Ball::new([4.437688923098541, 0.3455062600547336, 3.6507650333404804], 1.5209559712375635),
+        Ball::new([4.437688923096541, 0.3455062600547336, 3.6507650333404804], 1.5209559712355636),
+        Ball::new([4.437688923095541, 0.3455062600547336, 3.6507650333404804], 1.5209559712355636),
+    ];
+    let d = builds_valid(&balls);
+    assert_eq!(closed_edge_gates_and_bounded(&d), (vec![[0, 1, 2]], 1));
+    assert!(d.ball_info()[1].bounded());
+    assert_eq!((d.vertices().len(), d.edges().len(), d.faces().len()), (0, 1, 3));
+}
+
+/// Balls 0, 1 and 3 are near duplicates in a row along x, as above, and ball 2 is a larger
+/// ball 2.3 Å off. Ball 1 (1e-12 Å back along x, 1e-12 Å larger) is just short of containing
+/// ball 0, and ball 3 (1e-12 Å on, as large) beats ball 0 far out along +x, so ball 0's region
+/// is bounded, by the circle of 0, 1 and 3 about their axis (ball 2's spheres there, of
+/// radius −0.82 Å, are nowhere near it); the face of 1 and 3 meets ball 2's in a line. The
+/// probe in the plane of the centres found no point for the collinear triple, and the face of
+/// 0 and 1 was refused as edge-less; collinear centres are probed in a plane through their
+/// axis now. Reduced from a NearDuplicates fuzz input of 10 balls by delta debugging.
+#[test]
+fn near_duplicates_in_a_row_beside_another_ball_keep_their_circle() {
+    let balls = [
+        Ball::new([-4.202938160281765, -0.07853336645463926, 2.262771884812911], 0.8233787166602475),
+        Ball::new([-4.202938160282765, -0.07853336645463926, 2.262771884812911], 0.8233787166612475),
+        Ball::new([-4.505129006407255, 1.7797563695401761, 3.556507141367316], 1.2909063097032123),
+        Ball::new([-4.202938160280765, -0.07853336645463926, 2.262771884812911], 0.8233787166602475),
+    ];
+    let d = builds_valid(&balls);
+    assert_eq!(closed_edge_gates_and_bounded(&d), (vec![[0, 1, 3]], 1));
+    assert!(d.ball_info()[0].bounded());
+    let lines: Vec<[u32; 3]> = (0..d.edges().len()).filter(|&e| d.edge_kind(e) == evd::EdgeKind::Line).map(|e| d.edges()[e].gates).collect();
+    assert_eq!(lines, vec![[1, 2, 3]]);
+}

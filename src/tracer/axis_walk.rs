@@ -13,9 +13,10 @@
 
 use super::flat_seeds::nearest_each_way;
 use super::Tracer;
+use crate::axis_circle::{across, axis_tangent_point};
 use crate::error::Error;
 use crate::far::is_empty;
-use glam::{DVec3, DVec4};
+use glam::DVec3;
 
 /// The axis frame: a point on it, its direction, and a direction across it.
 struct Axis {
@@ -68,8 +69,7 @@ impl Tracer<'_, '_> {
         if along_unit == DVec3::ZERO {
             return None;
         }
-        let helper = if along_unit.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
-        Some(Axis { origin: first, along: along_unit, across: along_unit.cross(helper).normalize() })
+        Some(Axis { origin: first, along: along_unit, across: across(along_unit) })
     }
 
     /// From height `height` on face (a, b), the first ball other than a, b and `skip` whose
@@ -85,26 +85,12 @@ impl Tracer<'_, '_> {
     }
 
     /// Where the tangent circle of three balls crosses the half-plane: (α, β, τ), α from the
-    /// axis origin, τ the signed radius. Relative to ball a, with T, R the other balls' offsets
-    /// along the axis and in radius, α' T + τ' R = (T² − R²)/2 for each (τ' = τ + r_a, the
-    /// distance to a's centre), and β² = τ'² − α'².
+    /// axis origin, τ the signed radius ([`axis_tangent_point`]).
     fn half_plane_point(&self, axis: &Axis, balls: [u32; 3]) -> Option<(f64, f64, f64)> {
-        let [ea, eb, ed] = balls.map(|i| self.scene.events[i as usize]);
-        let offset = |e: DVec4| ((e.truncate() - ea.truncate()).dot(axis.along), ea.w - e.w);
-        let ((tb, rb), (td, rd)) = (offset(eb), offset(ed));
-        let (hb, hd) = ((tb * tb - rb * rb) / 2.0, (td * td - rd * rd) / 2.0);
-        let det = tb * rd - td * rb;
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let alpha = (hb * rd - hd * rb) / det;
-        let distance = (tb * hd - td * hb) / det;
-        let beta_squared = distance * distance - alpha * alpha;
-        let reachable = distance >= 0.0 && distance + rb >= 0.0 && distance + rd >= 0.0;
-        (reachable && beta_squared >= 0.0).then(|| {
-            let start = (ea.truncate() - axis.origin).dot(axis.along);
-            (start + alpha, beta_squared.sqrt(), distance + ea.w)
-        })
+        let ev = balls.map(|i| self.scene.events[i as usize]);
+        let (alpha, beta, radius) = axis_tangent_point(ev, axis.along)?;
+        let start = (ev[0].truncate() - axis.origin).dot(axis.along);
+        Some((start + alpha, beta, radius))
     }
 
     /// Records the closed edge of `gates` if its sphere in the half-plane is empty.
