@@ -53,6 +53,10 @@ mod twins;
 /// found inward from it is not empty ([`Tracer::enter_from_far`]).
 const FAR_RETRIES: u32 = 8;
 
+/// How many times a hull triangle's gate may be replaced by a twin
+/// ([`Tracer::twins_hull_triangle`]): a cluster of a few copies is crossed in as many steps.
+const MAX_TWIN_STEPS: u32 = 4;
+
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
@@ -221,6 +225,12 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
     /// nothing touches, a vertex-less unbounded edge.
     fn discover_from_infinity(&mut self, tri: HullTriangle) -> Result<(), Error> {
+        self.discover_from_infinity_at(tri, 0)
+    }
+
+    /// [`Tracer::discover_from_infinity`] for a triangle `depth` steps from the wrap's along
+    /// [`Tracer::twins_hull_triangle`].
+    fn discover_from_infinity_at(&mut self, tri: HullTriangle, depth: u32) -> Result<(), Error> {
         self.tick()?;
         let gates = tri.balls;
         if self.traced.vertexless.contains_key(&gates) {
@@ -236,7 +246,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
             // Three balls with no trisector at all have no edge to enter (a triangle the wrap
             // takes where their events' plane is tangent to the light cone: balls on a 0.5 grid
             // with radii 2, 1 and 1.5, whose sphere family has no real member of radius above -3).
-            return if self.has_no_trisector(gates) { Ok(()) } else { Err(no_far_sphere()) };
+            if self.has_no_trisector(gates) {
+                return Ok(());
+            }
+            return match self.twins_hull_triangle(tri, depth) {
+                Some(twins) => self.discover_from_infinity_at(twins, depth + 1),
+                None => Err(no_far_sphere()),
+            };
         };
         for _ in 0..FAR_RETRIES {
             if self.enter_from_far(tri, y, true)? {
@@ -245,6 +261,28 @@ impl<'a, 'p> Tracer<'a, 'p> {
             y = far_point_from(self.scene, gates, tri.normal, 2.0 * y.w).ok_or_else(no_far_sphere)?;
         }
         self.enter_from_far(tri, y, false).map(|_| ())
+    }
+
+    /// The triangle beside `tri` that a cluster of near duplicates makes the hull's, when no far
+    /// sphere on `tri` is empty: `tri` with a gate replaced by a twin of it, on whose far sphere
+    /// nothing reaches in. The wrap cannot tell which copies of a cluster a hull plane touches
+    /// (they differ by 1e-12 in front of it), and `NearDuplicates::without_shadowed`, which
+    /// replaces shadowed copies, keeps the old normal, while the tangent planes of the copies
+    /// with a far ball turn about the line to it by the angles between their offsets: three
+    /// copies offset by 1e-12 along y and along z had one triangle that the third copy reaches
+    /// in front of at every radius. A way in only (`tied`), `depth` steps from the wrap's; None
+    /// past a few, or when no gate has a twin.
+    fn twins_hull_triangle(&self, tri: HullTriangle, depth: u32) -> Option<HullTriangle> {
+        if depth >= MAX_TWIN_STEPS {
+            return None;
+        }
+        let gates = tri.balls;
+        let replaced = gates.iter().flat_map(|&j| self.scene.near.twins_of(j).iter().map(move |&k| (j, k)));
+        replaced.filter(|&(_, k)| !gates.contains(&k)).find_map(|(j, k)| {
+            let mut balls = gates.map(|b| if b == j { k } else { b });
+            balls.sort_unstable();
+            far_point(self.scene, balls, tri.normal, self.extent).map(|_| HullTriangle { balls, normal: tri.normal, tied: true })
+        })
     }
 
     /// Whether the three balls have no trisector, no point equidistant from them, decided

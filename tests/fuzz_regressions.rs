@@ -1128,3 +1128,25 @@ fn near_duplicates_in_a_row_beside_another_ball_keep_their_circle() {
     let lines: Vec<[u32; 3]> = (0..d.edges().len()).filter(|&e| d.edge_kind(e) == evd::EdgeKind::Line).map(|e| d.edges()[e].gates).collect();
     assert_eq!(lines, vec![[1, 2, 3]]);
 }
+
+/// Balls 1, 3 and 4 are copies of one ball, offset by 1e-12 Å along y (1) and z (3) from ball
+/// 4. The tangent planes of two copies and a far ball turn about the line to that ball by the
+/// angles between the copies' offsets, so which copies a hull plane touches is decided 1e-13 Å
+/// in front of it. The wrap's triangle of ball 2 with copies 1 and 4 had copy 3 in front, and
+/// its replacement, of 2, 3 and 4 under the old normal, had copy 1 in front of every far
+/// sphere tried: refused. The gate a twin reaches past is replaced by that twin now, and the
+/// triangle of 1, 2 and 3 has an empty far sphere. The four vertices are those of a brute
+/// force over all quadruples in 60-digit arithmetic (mpmath), whose centres and radii agreed
+/// with the build's to 14 digits; the floating-point brute force calls all four degenerate.
+/// Reduced from a NearDuplicates fuzz input of 12 balls by delta debugging.
+#[test]
+fn cluster_of_copies_hull_triangle_is_walked_to_its_twins() {
+    let balls = [
+        Ball::new([2.098189158337868, 1.789848039003096, -4.144361710452133], 0.959083646783236),
+        Ball::new([2.092669664775072, -2.9484637623870853, 2.147586532331802], 0.09309604818942407),
+        Ball::new([2.172213881224484, 2.7808051447311577, -0.5797141368698533], 0.6854411504389528),
+        Ball::new([2.092669664775072, -2.948463762386085, 2.1475865323328023], 0.09309604818942407),
+        Ball::new([2.092669664775072, -2.948463762386085, 2.147586532331802], 0.09309604818942407),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 4], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
+}
