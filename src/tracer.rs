@@ -522,11 +522,14 @@ impl<'a, 'p> Tracer<'a, 'p> {
             self.traced.edges.push(Edge { gates, start: v, end: NONE });
             return Ok(());
         };
-        let (w, created) = match end {
-            EndVertex::Known(w) => (w, false),
-            EndVertex::Solved(solution) => self.vertex_from(quad, hit.touch.point, solution)?,
+        let (hit_ball, quad, (w, created)) = match end {
+            EndVertex::Known(w) => (hit.ball, quad, (w, false)),
+            EndVertex::Solved(solution) => match self.checked_vertex(quad, hit.touch.point, solution)? {
+                Ok(made) => (hit.ball, quad, made),
+                Err(near) => self.end_beside(gates, &hit, quad, &near)?,
+            },
         };
-        let w_slot = quad.iter().position(|&b| b == hit.ball).unwrap() as u8;
+        let w_slot = quad.iter().position(|&b| b == hit_ball).unwrap() as u8;
         let arrival_traced = self.traced.slots[w as usize] >> w_slot & 1 != 0;
         if (w == v && w_slot == slot) || arrival_traced {
             return Err(degenerate("an edge that ends at an already traced edge", &quad));
@@ -568,38 +571,71 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
     /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
     fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
-        let (id, created) = self.vertex_entry(balls, y, solution);
-        if created {
-            let event = event_of(&self.traced.vertices[id as usize]);
-            let (empty, near) = vertex_emptiness(self.scene, &balls, event, self.extent);
-            if !empty {
-                return Err(degenerate("a traced vertex that is not empty (lost precision far out)", &balls));
-            }
-            if !near.is_empty() {
-                self.note_ties(id, &near)?;
-            }
-        }
-        Ok((id, created))
+        self.checked_vertex(balls, y, solution)?.map_err(|_| not_empty(&balls))
     }
 
-    fn vertex_entry(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> (u32, bool) {
+    /// [`Tracer::vertex_from`], but a sphere that is not empty is no error yet: nothing is
+    /// recorded, and the balls within rounding of it come back (`Err`), for
+    /// [`Tracer::end_beside`].
+    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<Result<(u32, bool), Vec<u32>>, Error> {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
-        if let Some(known) = self.index.find_or_insert(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
-            return (known, false);
+        let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
+            Ok(known) => return Ok(Ok((known, false))),
+            Err(vacancy) => vacancy,
+        };
+        let root = solution.roots[(label as usize).min(solution.roots.len() - 1)];
+        let (empty, near) = vertex_emptiness(self.scene, &balls, root, self.extent);
+        if !empty {
+            return Ok(Err(near));
         }
+        self.index.fill(vacancy, id);
+        self.push_vertex(balls, label, &solution);
+        if !near.is_empty() {
+            self.note_ties(id, &near)?;
+        }
+        Ok(Ok((id, true)))
+    }
+
+    /// The end of the edge of `gates` when the vertex its search found, of the gates and the
+    /// hit ball (`quad`), is not empty: a ball of `near`, within rounding of that sphere, whose
+    /// own vertex with the gates lies within rounding of the touch and is empty. Two touches
+    /// that close come in the order that their spheres' emptiness tells: the later sphere holds
+    /// the ball that touched first. The search cannot order them where the edge's frame has no
+    /// digits (three near duplicates as gates: κ ~ 10¹⁵ and two such touches at one m). Refused
+    /// when no ball, or more than one, is that close.
+    fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], near: &[u32]) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
+        let at = hit.touch.point;
+        let close = |k: u32| {
+            let four = sorted4([gates[0], gates[1], gates[2], k]);
+            let solution = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true)?;
+            let root = (!solution.roots.is_empty()).then(|| solution.root_near(at))?;
+            ((root - at).length() <= emptiness_tolerance(at, self.extent)).then_some((k, four, solution, root))
+        };
+        let mut candidates = near.iter().filter(|k| !quad.contains(k)).filter_map(|&k| close(k));
+        let (Some((k, four, solution, root)), None) = (candidates.next(), candidates.next()) else {
+            return Err(not_empty(&quad));
+        };
+        match self.checked_vertex(four, root, solution)? {
+            Ok(made) => Ok((k, four, made)),
+            Err(_) => Err(not_empty(&quad)),
+        }
+    }
+
+    /// Records a new vertex (its key is in the index already).
+    fn push_vertex(&mut self, balls: [u32; 4], label: u32, solution: &tangent::Solution) {
+        let id = self.traced.vertices.len() as u32;
         let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
         if id % 64 == 0 {
             self.has_twin.push(0);
             self.has_near.push(0);
         }
-        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(balls, &solution, label);
+        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(balls, solution, label);
         self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
         self.traced.vertices.push(Vertex { balls, center: [e.x, e.y, e.z], radius: e.w });
         self.traced.spheres.push(label as u8);
         self.traced.slots.push(0);
         balls.iter().for_each(|&b| self.has_face[b as usize] = true);
-        (id, true)
     }
 
     /// Whether the other root of a vertex's solution (`label` being the vertex's own) is a root
@@ -701,6 +737,11 @@ fn sorted4(mut b: [u32; 4]) -> [u32; 4] {
 fn sorted3(mut b: [u32; 3]) -> [u32; 3] {
     b.sort_unstable();
     b
+}
+
+/// A vertex the tracer came to whose sphere a ball reaches into.
+fn not_empty(balls: &[u32]) -> Error {
+    degenerate("a traced vertex that is not empty (lost precision far out)", balls)
 }
 
 fn degenerate(what: &str, balls: &[u32]) -> Error {

@@ -1150,3 +1150,23 @@ fn cluster_of_copies_hull_triangle_is_walked_to_its_twins() {
     ];
     builds_exactly(&balls, &[[0, 1, 2, 4], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
+
+/// Balls 0, 2 and 4 are copies of one ball (offsets of 1e-12 Å), and 1 and 3 of another. On
+/// the edge of the three copies, a conic whose frame has no digits (κ ~ 10¹⁵), ball 1's second
+/// touch and its twin 3's touch came out at one parameter, 2.5e-13 Å apart: the search took
+/// ball 1's, whose sphere ball 3 reaches into, and the vertex was refused as not empty. Of two
+/// touches within rounding of each other, the one whose sphere is empty comes first (the later
+/// sphere holds the ball that touched first), and that one ends the edge now. The five
+/// vertices are those of a brute force over all quadruples in 60-digit arithmetic (mpmath).
+/// Reduced from a NearDuplicates fuzz input of 15 balls by delta debugging.
+#[test]
+fn touches_within_rounding_on_the_edge_of_three_copies_are_ordered_by_emptiness() {
+    let balls = [
+        Ball::new([2.1775739653324475, 2.609623245823915, -3.2434323615223715], 0.9518038961652318),
+        Ball::new([-1.0133328426685595, 3.923271163015278, 1.760044089872653], 0.5089518067281846),
+        Ball::new([2.1775739653324475, 2.609623245824915, -3.2434323615213714], 0.9518038961652318),
+        Ball::new([-1.0133328426665595, 3.9232711630182777, 1.760044089872653], 0.5089518067301846),
+        Ball::new([2.1775739653344477, 2.609623245824915, -3.2434323615223715], 0.9518038961672317),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
+}

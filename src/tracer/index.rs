@@ -22,6 +22,12 @@ const EMPTY: u32 = u32::MAX;
 /// Smallest table, in slots.
 const MIN_SLOTS: usize = 64;
 
+/// Where a key that is not in the index goes, with its tag.
+pub(super) struct Vacancy {
+    slot: usize,
+    tag: u32,
+}
+
 #[derive(Default)]
 pub(super) struct VertexIndex {
     /// Vertex ids in the low `id_bits` bits and their keys' tags above, or EMPTY.
@@ -41,6 +47,7 @@ impl VertexIndex {
 
     /// The id of the vertex with these balls and label, or else records `new_id` for it (the
     /// caller then pushes that vertex, so that `vertices[new_id]` has this key).
+    #[cfg(test)]
     pub fn find_or_insert(
         &mut self,
         balls: [u32; 4],
@@ -49,25 +56,43 @@ impl VertexIndex {
         spheres: &[u8],
         new_id: u32,
     ) -> Option<u32> {
+        match self.lookup(balls, label, vertices, spheres, new_id) {
+            Ok(id) => Some(id),
+            Err(vacancy) => {
+                self.fill(vacancy, new_id);
+                None
+            }
+        }
+    }
+
+    /// The id of the vertex with these balls and label, or else the slot where `new_id` would
+    /// go ([`VertexIndex::fill`]), valid until the next insertion: the caller may check the new
+    /// vertex first.
+    pub fn lookup(
+        &mut self,
+        balls: [u32; 4],
+        label: u32,
+        vertices: &[Vertex],
+        spheres: &[u8],
+        new_id: u32,
+    ) -> Result<u32, Vacancy> {
         // Grow before probing, so the slot found is the one the new id goes to. Linear probing
         // stays short up to a load of 3/4.
         if 4 * (self.len + 1) > 3 * self.slots.len() {
             self.resize((2 * self.slots.len()).max(MIN_SLOTS), vertices, spheres);
         }
-        match self.probe(balls, label, vertices, spheres) {
-            Ok(id) => Some(id),
-            // Ids are the vertices' numbers, below the count the table grows with; a larger
-            // one would spill into the tag, so the table grows for it (never, as called).
-            Err(_) if new_id >= self.id_mask() => {
-                self.resize(2 * self.slots.len(), vertices, spheres);
-                self.find_or_insert(balls, label, vertices, spheres, new_id)
-            }
-            Err((i, tag)) => {
-                self.slots[i] = new_id | tag;
-                self.len += 1;
-                None
-            }
+        // Ids are the vertices' numbers, below the count the table grows with; a larger one
+        // would spill into the tag, so the table grows for it (never, as called).
+        while new_id >= self.id_mask() {
+            self.resize(2 * self.slots.len(), vertices, spheres);
         }
+        self.probe(balls, label, vertices, spheres).map_err(|(slot, tag)| Vacancy { slot, tag })
+    }
+
+    /// Records `id` in the slot [`VertexIndex::lookup`] found for it.
+    pub fn fill(&mut self, vacancy: Vacancy, id: u32) {
+        self.slots[vacancy.slot] = id | vacancy.tag;
+        self.len += 1;
     }
 
     /// The id of the vertex with these balls and label, if there is one.
