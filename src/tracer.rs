@@ -37,7 +37,7 @@ use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
 use std::collections::HashMap;
-use ties::TieExit;
+use ties::{NearTies, TieExit};
 use twins::TwinnedEdge;
 
 mod axis_walk;
@@ -52,6 +52,12 @@ mod twins;
 /// How many times a hull triangle's far sphere may be taken twice as far out when the vertex
 /// found inward from it is not empty ([`Tracer::enter_from_far`]).
 const FAR_RETRIES: u32 = 8;
+
+/// How far apart, relative to the scene's extent plus the sphere's radius, two touches of an
+/// edge may be for the end-vertex search to have ordered them by rounding alone
+/// ([`Tracer::end_beside`]): far above the rounding of a touch point on a frame with digits
+/// (1e-15), far below the spacing of distinct vertices it orders correctly.
+const TOUCH_ROUNDING: f64 = 1e-11;
 
 /// How many times a hull triangle's gate may be replaced by a twin
 /// ([`Tracer::twins_hull_triangle`]): a cluster of a few copies is crossed in as many steps.
@@ -526,7 +532,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
             EndVertex::Known(w) => (hit.ball, quad, (w, false)),
             EndVertex::Solved(solution) => match self.checked_vertex(quad, hit.touch.point, solution)? {
                 Ok(made) => (hit.ball, quad, made),
-                Err(near) => self.end_beside(gates, &hit, quad, &near)?,
+                Err(unmade) => self.end_beside(gates, &hit, quad, unmade)?,
             },
         };
         let w_slot = quad.iter().position(|&b| b == hit_ball).unwrap() as u8;
@@ -571,71 +577,93 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
     /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
     fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
-        self.checked_vertex(balls, y, solution)?.map_err(|_| not_empty(&balls))
+        self.checked_vertex(balls, y, solution)?.map_err(|unmade| degenerate(unmade.why, &balls))
     }
 
-    /// [`Tracer::vertex_from`], but a sphere that is not empty is no error yet: nothing is
-    /// recorded, and the balls within rounding of it come back (`Err`), for
+    /// [`Tracer::vertex_from`], but a sphere that a ball reaches into is no error yet: nothing
+    /// is recorded, and the balls within rounding of it come back (`Err`), for
     /// [`Tracer::end_beside`].
-    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<Result<(u32, bool), Vec<u32>>, Error> {
+    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<Result<(u32, bool), Unmade>, Error> {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
         let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
             Ok(known) => return Ok(Ok((known, false))),
             Err(vacancy) => vacancy,
         };
-        let root = solution.roots[(label as usize).min(solution.roots.len() - 1)];
-        let (empty, near) = vertex_emptiness(self.scene, &balls, root, self.extent);
-        if !empty {
-            return Ok(Err(near));
-        }
+        let vertex = vertex_of(balls, &solution, label);
+        let ties = match self.sphere_check(&vertex, label)? {
+            Ok(ties) => ties,
+            Err(unmade) => return Ok(Err(unmade)),
+        };
         self.index.fill(vacancy, id);
-        self.push_vertex(balls, label, &solution);
-        if !near.is_empty() {
-            self.note_ties(id, &near)?;
-        }
+        self.push_vertex(vertex, label, &solution);
+        self.note_ties(id, ties);
         Ok(Ok((id, true)))
     }
 
-    /// The end of the edge of `gates` when the vertex its search found, of the gates and the
-    /// hit ball (`quad`), is not empty: a ball of `near`, within rounding of that sphere, whose
-    /// own vertex with the gates lies within rounding of the touch and is empty. Two touches
-    /// that close come in the order that their spheres' emptiness tells: the later sphere holds
-    /// the ball that touched first. The search cannot order them where the edge's frame has no
-    /// digits (three near duplicates as gates: κ ~ 10¹⁵ and two such touches at one m). Refused
-    /// when no ball, or more than one, is that close.
-    fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], near: &[u32]) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
+    /// Whether no ball reaches into the sphere `label` of a vertex not yet made, with the balls
+    /// within rounding of it that touch it exactly or stay just outside (`Err`: why not, and
+    /// the balls within rounding).
+    fn sphere_check(&self, vertex: &Vertex, label: u32) -> Result<Result<NearTies, Unmade>, Error> {
+        let (empty, near) = vertex_emptiness(self.scene, &vertex.balls, event_of(vertex), self.extent);
+        if !empty {
+            return Ok(Err(Unmade { near, why: NOT_EMPTY }));
+        }
+        if near.is_empty() {
+            return Ok(Ok(NearTies::default()));
+        }
+        Ok(match self.near_ties(vertex, label, &near)? {
+            Some(ties) => Ok(ties),
+            None => Err(Unmade { near, why: "a vertex a ball reaches into by less than rounding" }),
+        })
+    }
+
+    /// The end of the edge of `gates` when a ball reaches into the sphere of the vertex its
+    /// search found, of the gates and the hit ball (`quad`): the one ball within rounding of
+    /// that sphere whose own vertex with the gates lies within rounding of the touch
+    /// ([`TOUCH_ROUNDING`]) and passes [`Tracer::sphere_check`]. Two touches that close come in
+    /// the order that their spheres' emptiness tells: the later sphere holds the ball that
+    /// touched first. The search cannot order them where the edge's frame has no digits (three
+    /// near duplicates as gates: κ ~ 10¹⁵ and two such touches at one m), or at a point where
+    /// many balls nearly tie (the centre of a cube of eight equal balls written to 0.001 Å,
+    /// where vertices 1e-11 and 1e-6 Å from the touch were both empty: the search had ordered
+    /// the second, not the first). Refused when no ball, or more than one, is such.
+    fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], unmade: Unmade) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
         let at = hit.touch.point;
-        let close = |k: u32| {
+        let mut candidates = Vec::new();
+        for &k in unmade.near.iter().filter(|k| !quad.contains(k)) {
             let four = sorted4([gates[0], gates[1], gates[2], k]);
-            let solution = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true)?;
-            let root = (!solution.roots.is_empty()).then(|| solution.root_near(at))?;
-            ((root - at).length() <= emptiness_tolerance(at, self.extent)).then_some((k, four, solution, root))
-        };
-        let mut candidates = near.iter().filter(|k| !quad.contains(k)).filter_map(|&k| close(k));
-        let (Some((k, four, solution, root)), None) = (candidates.next(), candidates.next()) else {
-            return Err(not_empty(&quad));
-        };
+            let Some(solution) = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true) else { continue };
+            if solution.roots.is_empty() {
+                continue;
+            }
+            let root = solution.root_near(at);
+            let vertex = vertex_of(four, &solution, solution.label_of(root));
+            if (root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs()) && self.sphere_check(&vertex, solution.label_of(root))?.is_ok() {
+                candidates.push((k, four, solution, root));
+            }
+        }
+        let refused = || degenerate(unmade.why, &quad);
+        let [(k, four, solution, root)] = <[_; 1]>::try_from(candidates).map_err(|_| refused())?;
         match self.checked_vertex(four, root, solution)? {
             Ok(made) => Ok((k, four, made)),
-            Err(_) => Err(not_empty(&quad)),
+            Err(_) => Err(refused()),
         }
     }
 
     /// Records a new vertex (its key is in the index already).
-    fn push_vertex(&mut self, balls: [u32; 4], label: u32, solution: &tangent::Solution) {
+    fn push_vertex(&mut self, vertex: Vertex, label: u32, solution: &tangent::Solution) {
         let id = self.traced.vertices.len() as u32;
-        let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
         if id % 64 == 0 {
             self.has_twin.push(0);
             self.has_near.push(0);
         }
-        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(balls, solution, label);
+        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(vertex.balls, solution, label);
         self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
-        self.traced.vertices.push(Vertex { balls, center: [e.x, e.y, e.z], radius: e.w });
+        vertex.balls.iter().for_each(|&b| self.has_face[b as usize] = true);
+        self.traced.vertices.push(vertex);
         self.traced.spheres.push(label as u8);
         self.traced.slots.push(0);
-        balls.iter().for_each(|&b| self.has_face[b as usize] = true);
     }
 
     /// Whether the other root of a vertex's solution (`label` being the vertex's own) is a root
@@ -699,6 +727,12 @@ fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>, exclude: &mut 
     twin.map(|twin| (start, twin))
 }
 
+/// The vertex of sphere `label` of `balls`, at the solver's root.
+fn vertex_of(balls: [u32; 4], solution: &tangent::Solution, label: u32) -> Vertex {
+    let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
+    Vertex { balls, center: [e.x, e.y, e.z], radius: e.w }
+}
+
 /// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
 fn event_of(v: &Vertex) -> DVec4 {
     DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
@@ -739,10 +773,14 @@ fn sorted3(mut b: [u32; 3]) -> [u32; 3] {
     b
 }
 
-/// A vertex the tracer came to whose sphere a ball reaches into.
-fn not_empty(balls: &[u32]) -> Error {
-    degenerate("a traced vertex that is not empty (lost precision far out)", balls)
+/// Why a vertex the tracer came to was not made ([`Tracer::checked_vertex`]), and the balls
+/// within rounding of its sphere.
+struct Unmade {
+    near: Vec<u32>,
+    why: &'static str,
 }
+
+const NOT_EMPTY: &str = "a traced vertex that is not empty (lost precision far out)";
 
 fn degenerate(what: &str, balls: &[u32]) -> Error {
     Error::Degenerate { detail: format!("{what} is degenerate"), balls: balls.to_vec() }

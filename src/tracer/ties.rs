@@ -23,6 +23,14 @@ use crate::predicates;
 use glam::DVec4;
 use std::cmp::Ordering;
 
+/// The balls within rounding of a new vertex's sphere that touch it exactly (`tied`) and that
+/// stay just outside it (`close`).
+#[derive(Default)]
+pub(super) struct NearTies {
+    tied: Vec<u32>,
+    close: Vec<u32>,
+}
+
 /// How the edge of a tied vertex's balls but one leaves the vertex.
 pub(super) enum TieExit {
     /// The edge ends within the tie, at the vertex of the gates and this ball (or, for a close
@@ -37,32 +45,28 @@ pub(super) enum TieExit {
 }
 
 impl Tracer<'_, '_> {
-    /// Records which of `near` (balls within the emptiness check's tolerance of new vertex
-    /// `id`'s sphere) touch it exactly, and refuses the vertex if one of them reaches into it,
-    /// exactly or under the perturbation: the search or the tie-breaking should have chosen
-    /// another vertex, and this one would make the graph inconsistent.
-    pub(super) fn note_ties(&mut self, id: u32, near: &[u32]) -> Result<(), Error> {
-        let v = self.traced.vertices[id as usize];
-        let near: Vec<u32> = near.iter().copied().filter(|&x| !self.twin_clearly_outside(&v, x)).collect();
+    /// Which of `near` (balls within the emptiness check's tolerance of the sphere `sphere` of
+    /// vertex `v`, not yet recorded) touch it exactly, and which stay just outside. `Ok(None)`
+    /// when one is exactly inside: the search took a wrong turn below its resolution, and the
+    /// vertex would corrupt the graph (`Tracer::end_beside` may find the right one). Refused
+    /// when a tied ball reaches in under the perturbation: the tie-breaking should have chosen
+    /// another vertex.
+    pub(super) fn near_ties(&self, v: &Vertex, sphere: u32, near: &[u32]) -> Result<Option<NearTies>, Error> {
+        let near: Vec<u32> = near.iter().copied().filter(|&x| !self.twin_clearly_outside(v, x)).collect();
         if near.is_empty() {
-            return Ok(());
+            return Ok(Some(NearTies::default()));
         }
-        let sphere = u32::from(self.traced.spheres[id as usize]);
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(()) };
-        let (mut tied, mut close) = (Vec::new(), Vec::new());
+        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(Some(NearTies::default())) };
+        let mut ties = NearTies::default();
         for &x in &near {
             let ball = self.scene.ball(x);
             match side(&ball) {
                 Some(Ordering::Equal) => {}
-                // Within the floating-point tolerance but exactly inside: the search took a
-                // wrong turn below its resolution, and the vertex would corrupt the graph.
-                Some(Ordering::Greater) => {
-                    return Err(degenerate("a vertex a ball reaches into by less than rounding", &v.balls))
-                }
+                Some(Ordering::Greater) => return Ok(None),
                 Some(Ordering::Less) => {
-                    close.push(x);
+                    ties.close.push(x);
                     continue;
                 }
                 None => continue,
@@ -70,8 +74,13 @@ impl Tracer<'_, '_> {
             if predicates::perturbed_side_of_tangent_sphere(own, sphere, &ball) != Some(Ordering::Less) {
                 return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
             }
-            tied.push(x);
+            ties.tied.push(x);
         }
+        Ok(Some(ties))
+    }
+
+    /// Records the ties [`Tracer::near_ties`] found for new vertex `id`.
+    pub(super) fn note_ties(&mut self, id: u32, NearTies { tied, close }: NearTies) {
         if !tied.is_empty() || !close.is_empty() {
             self.has_near[id as usize / 64] |= 1 << (id % 64);
         }
@@ -81,7 +90,6 @@ impl Tracer<'_, '_> {
         if !close.is_empty() {
             self.close.insert(id, close.into_boxed_slice());
         }
-        Ok(())
     }
 
     /// Whether ball x, near vertex v's sphere, is a near duplicate of one of v's balls that stays
