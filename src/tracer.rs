@@ -530,7 +530,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         };
         let (hit_ball, quad, (w, created)) = match end {
             EndVertex::Known(w) => (hit.ball, quad, (w, false)),
-            EndVertex::Solved(solution) => match self.checked_vertex(quad, hit.touch.point, solution)? {
+            EndVertex::Solved(solution) => match self.checked_vertex(quad, hit.touch.point, solution) {
                 Ok(made) => (hit.ball, quad, made),
                 Err(unmade) => self.end_beside(gates, &hit, quad, unmade)?,
             },
@@ -577,53 +577,49 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
     /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
     fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
-        self.checked_vertex(balls, y, solution)?.map_err(|unmade| degenerate(unmade.why, &balls))
+        self.checked_vertex(balls, y, solution).map_err(|unmade| degenerate(unmade.why, &balls))
     }
 
-    /// [`Tracer::vertex_from`], but a sphere that a ball reaches into is no error yet: nothing
-    /// is recorded, and the balls within rounding of it come back (`Err`), for
-    /// [`Tracer::end_beside`].
-    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<Result<(u32, bool), Unmade>, Error> {
+    /// [`Tracer::vertex_from`], but a vertex that fails [`Tracer::sphere_check`] is no error
+    /// yet: nothing is recorded, and why comes back with the balls within rounding of its
+    /// sphere (`Err`), for [`Tracer::end_beside`].
+    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Unmade> {
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
         let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
-            Ok(known) => return Ok(Ok((known, false))),
+            Ok(known) => return Ok((known, false)),
             Err(vacancy) => vacancy,
         };
         let vertex = vertex_of(balls, &solution, label);
-        let ties = match self.sphere_check(&vertex, label)? {
-            Ok(ties) => ties,
-            Err(unmade) => return Ok(Err(unmade)),
-        };
+        let ties = self.sphere_check(&vertex, label)?;
         self.index.fill(vacancy, id);
         self.push_vertex(vertex, label, &solution);
         self.note_ties(id, ties);
-        Ok(Ok((id, true)))
+        Ok((id, true))
     }
 
-    /// Whether no ball reaches into the sphere `label` of a vertex not yet made, with the balls
-    /// within rounding of it that touch it exactly or stay just outside (`Err`: why not, and
-    /// the balls within rounding).
-    fn sphere_check(&self, vertex: &Vertex, label: u32) -> Result<Result<NearTies, Unmade>, Error> {
+    /// Whether no ball reaches into the sphere `label` of a vertex not yet made, beyond rounding,
+    /// exactly, or (for a ball exactly on it) under the perturbation; with the balls within
+    /// rounding of it that touch it exactly or stay just outside (`Err`: why not, and the
+    /// balls within rounding).
+    fn sphere_check(&self, vertex: &Vertex, label: u32) -> Result<NearTies, Unmade> {
         let (empty, near) = vertex_emptiness(self.scene, &vertex.balls, event_of(vertex), self.extent);
         if !empty {
-            return Ok(Err(Unmade { near, why: NOT_EMPTY }));
+            return Err(Unmade { near, why: NOT_EMPTY });
         }
         if near.is_empty() {
-            return Ok(Ok(NearTies::default()));
+            return Ok(NearTies::default());
         }
-        Ok(match self.near_ties(vertex, label, &near)? {
-            Some(ties) => Ok(ties),
-            None => Err(Unmade { near, why: "a vertex a ball reaches into by less than rounding" }),
-        })
+        self.near_ties(vertex, label, &near).map_err(|why| Unmade { near, why })
     }
 
-    /// The end of the edge of `gates` when a ball reaches into the sphere of the vertex its
-    /// search found, of the gates and the hit ball (`quad`): the one ball within rounding of
-    /// that sphere whose own vertex with the gates lies within rounding of the touch
-    /// ([`TOUCH_ROUNDING`]) and passes [`Tracer::sphere_check`]. Two touches that close come in
-    /// the order that their spheres' emptiness tells: the later sphere holds the ball that
-    /// touched first. The search cannot order them where the edge's frame has no digits (three
+    /// The end of the edge of `gates` when the vertex its search found, of the gates and the
+    /// hit ball (`quad`), fails [`Tracer::sphere_check`]: the one ball within rounding of that
+    /// sphere whose own vertex with the gates lies within rounding of the touch
+    /// ([`TOUCH_ROUNDING`]) and passes it. Two touches that close come in the order that their
+    /// spheres' emptiness tells (the later sphere holds the ball that touched first), and two
+    /// at one point in the order the perturbation gives. The search cannot order them where
+    /// the edge's frame has no digits (three
     /// near duplicates as gates: κ ~ 10¹⁵ and two such touches at one m), or at a point where
     /// many balls nearly tie (the centre of a cube of eight equal balls written to 0.001 Å,
     /// where vertices 1e-11 and 1e-6 Å from the touch were both empty: the search had ordered
@@ -637,18 +633,16 @@ impl<'a, 'p> Tracer<'a, 'p> {
             if solution.roots.is_empty() {
                 continue;
             }
-            let root = solution.root_near(at);
-            let vertex = vertex_of(four, &solution, solution.label_of(root));
-            if (root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs()) && self.sphere_check(&vertex, solution.label_of(root))?.is_ok() {
+            let (root, label) = (solution.root_near(at), solution.label_of(at));
+            let vertex = vertex_of(four, &solution, label);
+            if (root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs()) && self.sphere_check(&vertex, label).is_ok() {
                 candidates.push((k, four, solution, root));
             }
         }
         let refused = || degenerate(unmade.why, &quad);
         let [(k, four, solution, root)] = <[_; 1]>::try_from(candidates).map_err(|_| refused())?;
-        match self.checked_vertex(four, root, solution)? {
-            Ok(made) => Ok((k, four, made)),
-            Err(_) => Err(refused()),
-        }
+        let made = self.checked_vertex(four, root, solution).map_err(|_| refused())?;
+        Ok((k, four, made))
     }
 
     /// Records a new vertex (its key is in the index already).

@@ -1170,3 +1170,58 @@ fn touches_within_rounding_on_the_edge_of_three_copies_are_ordered_by_emptiness(
     ];
     builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 4], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
+
+/// Twenty-eight equal balls of a 9×9×9 lattice block (spacing 3 Å, radius 1.5) jittered and
+/// written to 0.001 Å. Balls 6, 7, 10, 13 and 21 lie exactly on one sphere, around the cell
+/// centre (22.5, 1.5, 10.5), and the perturbation makes two vertices of the five there. The
+/// search's vertex of the tie was one that a tied ball reaches into under the perturbation:
+/// refused. Another ball's vertex with the edge's gates at the same point passes, and ends the
+/// edge (`Tracer::end_beside`). Checked here: no ball is exactly inside any vertex's sphere,
+/// and two vertices are of the tied five. (A brute force over all quadruples in 60-digit
+/// arithmetic, mpmath, gave the same 101 vertices plus the other three quadruples of the tie;
+/// the floating-point one misplaces two vertices 10⁴ Å out by 7e-9.) Reduced from the block by
+/// delta debugging.
+#[test]
+fn jittered_lattice_tie_is_ended_at_the_vertex_the_perturbation_keeps() {
+    let at = |x: f64, y: f64, z: f64| Ball::new([x, y, z], 1.5);
+    let balls = [
+        at(18.000, 18.001, 18.000),
+        at(18.001, 18.000, 21.000),
+        at(18.000, 17.999, 24.001),
+        at(18.000, 21.000, -0.001),
+        at(18.000, 21.001, 2.999),
+        at(18.000, 21.000, 5.999),
+        at(21.000, -0.001, 9.000),
+        at(21.001, -0.001, 12.000),
+        at(20.999, 2.999, 5.999),
+        at(20.999, 2.999, 8.999),
+        at(21.001, 3.000, 12.000),
+        at(21.000, 2.999, 15.001),
+        at(24.001, -0.001, 9.001),
+        at(23.999, -0.001, 12.000),
+        at(24.000, 0.001, 15.000),
+        at(24.000, -0.000, 18.001),
+        at(23.999, 0.001, 20.999),
+        at(24.000, -0.001, 24.000),
+        at(24.000, 3.001, 0.001),
+        at(24.001, 3.000, 3.000),
+        at(24.001, 3.000, 6.000),
+        at(24.000, 3.000, 9.000),
+        at(24.000, 3.000, 12.000),
+        at(24.001, 3.001, 14.999),
+        at(24.000, 3.000, 18.001),
+        at(24.000, 3.001, 21.000),
+        at(24.001, 3.001, 23.999),
+        at(24.000, 6.000, 0.000),
+    ];
+    let d = builds_valid(&balls);
+    for (i, v) in d.vertices().iter().enumerate() {
+        let four = v.balls.map(|b| &balls[b as usize]);
+        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
+            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
+            assert_ne!(side, Some(std::cmp::Ordering::Greater), "vertex {:?}: ball {k} is inside", v.balls);
+        }
+    }
+    let tied: Vec<[u32; 4]> = vertex_quads(&d).into_iter().filter(|q| q.iter().all(|b| [6, 7, 10, 13, 21].contains(b))).collect();
+    assert_eq!((d.vertices().len(), tied.len()), (101, 2), "{tied:?}");
+}

@@ -46,25 +46,25 @@ pub(super) enum TieExit {
 
 impl Tracer<'_, '_> {
     /// Which of `near` (balls within the emptiness check's tolerance of the sphere `sphere` of
-    /// vertex `v`, not yet recorded) touch it exactly, and which stay just outside. `Ok(None)`
-    /// when one is exactly inside: the search took a wrong turn below its resolution, and the
-    /// vertex would corrupt the graph (`Tracer::end_beside` may find the right one). Refused
-    /// when a tied ball reaches in under the perturbation: the tie-breaking should have chosen
-    /// another vertex.
-    pub(super) fn near_ties(&self, v: &Vertex, sphere: u32, near: &[u32]) -> Result<Option<NearTies>, Error> {
+    /// vertex `v`, not yet recorded) touch it exactly, and which stay just outside; or why the
+    /// vertex must not be made: one of them is exactly inside (the search took a wrong turn
+    /// below its resolution), or a tied one is inside under the perturbation (the search broke
+    /// the tie another way). Either would make the graph inconsistent; `Tracer::end_beside` may
+    /// find the right vertex.
+    pub(super) fn near_ties(&self, v: &Vertex, sphere: u32, near: &[u32]) -> Result<NearTies, &'static str> {
         let near: Vec<u32> = near.iter().copied().filter(|&x| !self.twin_clearly_outside(v, x)).collect();
         if near.is_empty() {
-            return Ok(Some(NearTies::default()));
+            return Ok(NearTies::default());
         }
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(Some(NearTies::default())) };
+        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(NearTies::default()) };
         let mut ties = NearTies::default();
         for &x in &near {
             let ball = self.scene.ball(x);
             match side(&ball) {
                 Some(Ordering::Equal) => {}
-                Some(Ordering::Greater) => return Ok(None),
+                Some(Ordering::Greater) => return Err("a vertex a ball reaches into by less than rounding"),
                 Some(Ordering::Less) => {
                     ties.close.push(x);
                     continue;
@@ -72,11 +72,11 @@ impl Tracer<'_, '_> {
                 None => continue,
             }
             if predicates::perturbed_side_of_tangent_sphere(own, sphere, &ball) != Some(Ordering::Less) {
-                return Err(degenerate("a vertex a tied ball reaches into under the perturbation", &v.balls));
+                return Err("a vertex a tied ball reaches into under the perturbation");
             }
             ties.tied.push(x);
         }
-        Ok(Some(ties))
+        Ok(ties)
     }
 
     /// Records the ties [`Tracer::near_ties`] found for new vertex `id`.
