@@ -48,6 +48,10 @@ pub(crate) fn far_point_from(scene: &Scene, gates: [u32; 3], normal: DVec3, radi
     None
 }
 
+/// Below this squared sine of the angle at the first of three centres, the far sphere is
+/// placed from exact arithmetic ([`crate::far_exact`]).
+const NEARLY_COLLINEAR: f64 = 1e-4;
+
 /// The sphere of radius `t` tangent to three balls whose centre lies farthest along `normal`:
 /// |p - c_i| = t + r_i is, after subtracting the first equation, a line of centres meeting a
 /// sphere.
@@ -60,7 +64,12 @@ fn tangent_sphere_of_radius(ev: [DVec4; 3], t: f64, normal: DVec3) -> Option<DVe
     let w = d[0].cross(d[1]);
     let (g00, g01, g11) = (d[0].dot(d[0]), d[0].dot(d[1]), d[1].dot(d[1]));
     let det = g00 * g11 - g01 * g01;
-    if !(w.length_squared() > 0.0) || det == 0.0 {
+    // Nearly collinear centres: the determinant's relative rounding, 1e-16 / (det / g00 g11),
+    // would misplace the sphere by more than the emptiness check's tolerance (1e-12).
+    if !(det > NEARLY_COLLINEAR * g00 * g11) {
+        return crate::far_exact::tangent_sphere_of_radius_exactly(ev, t, normal);
+    }
+    if !(w.length_squared() > 0.0) {
         return None;
     }
     let lambda = (h[0] * g11 - h[1] * g01) / det;

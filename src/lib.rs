@@ -37,6 +37,7 @@ mod exact_trisector;
 mod exact_twin;
 mod face_pairs;
 mod far;
+mod far_exact;
 mod flat;
 mod flat_scene;
 mod free_memory;

@@ -144,3 +144,28 @@ fn jittered_lattice_vertex_split_below_rounding_is_ended_by_the_empty_sphere() {
         ],
     );
 }
+
+/// Balls 0, 1 and 3 (radius 1.5, written to 0.001 Å along a lattice row, all at y = 27.002)
+/// are off one line by about 1e-6 Å over 12 Å: the spheres tangent to them pass through their
+/// circumcircle, 2.4·10⁸ Å across. Their hull triangle got no far sphere (the floating-point
+/// Gram determinant of their offsets kept no digit) and was refused; it is placed from exact
+/// arithmetic now (`far_exact.rs`), and the edge traced in from it ends at the one vertex, 2.4e8
+/// Å out. 60-digit mpmath gives its radius as 243045013.134466; the floating-point solver
+/// places it 4.7e-9 (relative) off that, checked here to 1e-8: short of the 1e-9 the
+/// solver reaches elsewhere, left so. Reduced
+/// from a jittered 10×10×10 block by delta debugging.
+#[test]
+fn nearly_collinear_row_of_a_jittered_lattice_gets_its_far_sphere() {
+    let balls = [
+        Ball::new([2.999, 27.002, 14.999], 1.5),
+        Ball::new([9.000, 27.002, 20.998], 1.5),
+        Ball::new([12.000, 3.000, 12.002], 1.5),
+        Ball::new([12.001, 27.002, 23.998], 1.5),
+    ];
+    let d = Diagram::build(&balls, &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    evd::check::assert_valid(&d);
+    assert_eq!(d.vertices().iter().map(|v| v.balls).collect::<Vec<_>>(), vec![[0, 1, 2, 3]]);
+    let radius = d.vertices()[0].radius;
+    assert!((radius / 243045013.134466 - 1.0).abs() < 1e-8, "radius {radius}");
+    assert_eq!(d.edges().len(), 4);
+}
