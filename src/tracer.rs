@@ -59,10 +59,6 @@ const FAR_RETRIES: u32 = 8;
 /// (1e-15), far below the spacing of distinct vertices it orders correctly.
 const TOUCH_ROUNDING: f64 = 1e-11;
 
-/// How many times a hull triangle's gate may be replaced by a twin
-/// ([`Tracer::twins_hull_triangle`]): a cluster of a few copies is crossed in as many steps.
-const MAX_TWIN_STEPS: u32 = 4;
-
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
@@ -231,12 +227,6 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
     /// nothing touches, a vertex-less unbounded edge.
     fn discover_from_infinity(&mut self, tri: HullTriangle) -> Result<(), Error> {
-        self.discover_from_infinity_at(tri, 0)
-    }
-
-    /// [`Tracer::discover_from_infinity`] for a triangle `depth` steps from the wrap's along
-    /// [`Tracer::twins_hull_triangle`].
-    fn discover_from_infinity_at(&mut self, tri: HullTriangle, depth: u32) -> Result<(), Error> {
         self.tick()?;
         let gates = tri.balls;
         if self.traced.vertexless.contains_key(&gates) {
@@ -255,8 +245,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
             if self.has_no_trisector(gates) {
                 return Ok(());
             }
-            return match self.twins_hull_triangle(tri, depth) {
-                Some(twins) => self.discover_from_infinity_at(twins, depth + 1),
+            // (The twins' triangle has a far sphere, so this goes no deeper.)
+            return match self.twins_hull_triangle(tri) {
+                Some(twins) => self.discover_from_infinity(twins),
                 None => Err(no_far_sphere()),
             };
         };
@@ -276,12 +267,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// replaces shadowed copies, keeps the old normal, while the tangent planes of the copies
     /// with a far ball turn about the line to it by the angles between their offsets: three
     /// copies offset by 1e-12 along y and along z had one triangle that the third copy reaches
-    /// in front of at every radius. A way in only (`tied`), `depth` steps from the wrap's; None
-    /// past a few, or when no gate has a twin.
-    fn twins_hull_triangle(&self, tri: HullTriangle, depth: u32) -> Option<HullTriangle> {
-        if depth >= MAX_TWIN_STEPS {
-            return None;
-        }
+    /// in front of at every radius. A way in only (`tied`); `None` when no such twin is found.
+    fn twins_hull_triangle(&self, tri: HullTriangle) -> Option<HullTriangle> {
         let gates = tri.balls;
         let replaced = gates.iter().flat_map(|&j| self.scene.near.twins_of(j).iter().map(move |&k| (j, k)));
         replaced.filter(|&(_, k)| !gates.contains(&k)).find_map(|(j, k)| {
@@ -619,11 +606,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// ([`TOUCH_ROUNDING`]) and passes it. Two touches that close come in the order that their
     /// spheres' emptiness tells (the later sphere holds the ball that touched first), and two
     /// at one point in the order the perturbation gives. The search cannot order them where
-    /// the edge's frame has no digits (three
-    /// near duplicates as gates: κ ~ 10¹⁵ and two such touches at one m), or at a point where
-    /// many balls nearly tie (the centre of a cube of eight equal balls written to 0.001 Å,
-    /// where vertices 1e-11 and 1e-6 Å from the touch were both empty: the search had ordered
-    /// the second, not the first). Refused when no ball, or more than one, is such.
+    /// the edge's frame has no digits (three near duplicates as gates: κ ~ 10¹⁵ and two such
+    /// touches at one m), or at a point where many balls nearly tie (the centre of a cube of
+    /// eight equal balls written to 0.001 Å, where vertices 1e-11 and 1e-6 Å from the touch
+    /// were both empty: the search had ordered the second, not the first). Refused when no
+    /// ball, or more than one, is such.
     fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], unmade: Unmade) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
         let at = hit.touch.point;
         let mut candidates = Vec::new();
