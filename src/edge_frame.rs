@@ -65,15 +65,7 @@ impl EdgeFrame {
     /// `None` when the conic degenerates at `origin` (dependent events, a null tangent).
     pub fn new(gates: [DVec4; 3], origin: DVec4) -> Option<EdgeFrame> {
         let w = gates.map(|g| g - origin);
-        // The gates' differences are taken from the gates themselves: near-duplicate balls
-        // subtract exactly, while w[1] - w[0] would keep only the digits the two long vectors
-        // share. The cross product is multilinear, so this is the same tangent. When the
-        // second and third gates are near duplicates and the first is not, the second
-        // difference is theirs (g10 ∧ g20 = g10 ∧ g21): G2 − G0 and G1 − G0 are then long
-        // and nearly equal, and their plane would keep only the digits they share.
-        let (g10, g20) = (gates[1] - gates[0], gates[2] - gates[0]);
-        let g21 = gates[2] - gates[1];
-        let g20 = if near_duplicates(g21, g10) { g21 } else { g20 };
+        let (g10, g20) = gate_span(gates);
         let tangent = cross4(lower(w[0]), lower(g10), lower(g20));
         // Only exact (or non-finite) degeneracy is refused here. Far vertices of nearly flat
         // hull quadruples make these quantities small relative to their inputs without being
@@ -142,9 +134,7 @@ impl EdgeFrame {
     #[cold]
     #[inline(never)]
     fn leaves_start_certified(&self, d: DVec4, exact: impl FnOnce() -> Option<std::cmp::Ordering>) -> Option<bool> {
-        let g = self.gates;
-        let (w0, g10, g20, g21) = (g[0] - self.origin, g[1] - g[0], g[2] - g[0], g[2] - g[1]);
-        let g20 = if near_duplicates(g21, g10) { g21 } else { g20 };
+        let (w0, (g10, g20)) = (self.gates[0] - self.origin, gate_span(self.gates));
         let tangent = cross4(lower(w0), lower(g10), lower(g20));
         let size_squared = w0.length_squared() * g10.length_squared() * g20.length_squared() * d.length_squared();
         predicates::certified_leaves_start(eta(tangent, d), size_squared, exact)
@@ -510,6 +500,19 @@ impl EdgeFrame {
         };
         predicates::quadratic_reaches_positive(c, a, c * self.kappa - 2.0 * b, lo)
     }
+}
+
+/// Two differences of the gates whose wedge with w_0 = G_0 − V is the tangent at V: G_1 − G_0,
+/// and G_2 − G_0 or G_2 − G_1. They are taken from the gates themselves: near-duplicate balls
+/// subtract exactly, while w_1 − w_0 would keep only the digits the two long vectors share
+/// (the cross product is multilinear, so this is the same tangent). When the second and third
+/// gates are near duplicates and the first is not, the second difference is theirs
+/// (g10 ∧ g20 = g10 ∧ g21): G_2 − G_0 and G_1 − G_0 are then long and nearly equal, and their
+/// plane would keep only the digits they share.
+#[inline]
+fn gate_span(gates: [DVec4; 3]) -> (DVec4, DVec4) {
+    let (g10, g20, g21) = (gates[1] - gates[0], gates[2] - gates[0], gates[2] - gates[1]);
+    (g10, if near_duplicates(g21, g10) { g21 } else { g20 })
 }
 
 /// f(m) = (2am + 2b)/(m² + κ): how far the spheres of an edge reach beyond the origin's along

@@ -37,7 +37,7 @@ pub(crate) struct PlaneCrossing {
 /// balls exactly: centre and minus the radius): `Greater` for an ellipse, `Equal` for a
 /// parabola. `None` as for [`plane_crossing`].
 pub(crate) fn form_of_events(ev: [glam::DVec4; 3]) -> Option<Ordering> {
-    let balls = ev.map(|e| Ball::new([e.x, e.y, e.z], -e.w));
+    let balls = ev.map(crate::minkowski::ball_of);
     plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
 }
 

@@ -144,7 +144,7 @@ pub(crate) fn in_plane_tangent_spheres(ev: [DVec4; 3]) -> Vec<DVec4> {
 const COLLINEAR_FILTER: f64 = 1e-10;
 
 fn centres_are_collinear(ev: [DVec4; 3]) -> bool {
-    let [a, b, c] = ev.map(|e| crate::ball::Ball::new(e.truncate().to_array(), -e.w));
+    let [a, b, c] = ev.map(crate::minkowski::ball_of);
     predicates::three_centres_are_collinear([&a, &b, &c])
 }
 

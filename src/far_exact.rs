@@ -10,9 +10,8 @@
 //! end, place the sphere as well as its size allows.
 
 use crate::exact::Dyadic;
+use crate::exact_sphere::{self, sub, Event};
 use glam::{DVec3, DVec4};
-
-type Vector = [Dyadic; 3];
 
 /// The sphere of radius `t` tangent to the three balls of `ev` whose centre lies farthest along
 /// `normal`, as `far::tangent_sphere_of_radius` gives it, from the exact offsets: with
@@ -21,16 +20,17 @@ type Vector = [Dyadic; 3];
 /// s² = ((t + r_0)² D² − |N_λ d_0 + N_μ d_1|²) / D³. `None` when the centres are exactly
 /// collinear, no sphere of that radius exists, or a value is not finite.
 pub(crate) fn tangent_sphere_of_radius_exactly(ev: [DVec4; 3], radius: f64, normal: DVec3) -> Option<DVec4> {
-    let centre = |e: DVec4| -> Option<Vector> { Some([Dyadic::from_f64(e.x)?, Dyadic::from_f64(e.y)?, Dyadic::from_f64(e.z)?]) };
-    let c = [centre(ev[0])?, centre(ev[1])?, centre(ev[2])?];
-    let r = [Dyadic::from_f64(-ev[0].w)?, Dyadic::from_f64(-ev[1].w)?, Dyadic::from_f64(-ev[2].w)?];
+    let [e0, e1, e2] = ev.map(|e| exact_sphere::event(&crate::minkowski::ball_of(e)));
+    let e0 = e0?;
     let t = Dyadic::from_f64(radius)?;
-    let d = [difference(&c[1], &c[0]), difference(&c[2], &c[0])];
-    // x·d_i = (|d_i|² − (r_i − r_0)(2t + r_i + r_0)) / 2
+    // Event differences: centre offsets d_i, and r_0 − r_i as the fourth coordinate.
+    let d = [sub(&e1?, &e0), sub(&e2?, &e0)];
+    let r0 = e0[3].neg();
+    // x·d_i = (|d_i|² − (r_i − r_0)(2t + r_i + r_0)) / 2, with r_i − r_0 = −d_i[3] and
+    // r_i + r_0 = 2 r_0 − d_i[3].
     let h = [0, 1].map(|i| {
-        let spread = r[i + 1].sub(&r[0]);
-        let sum = t.add(&t).add(&r[i + 1]).add(&r[0]);
-        dot(&d[i], &d[i]).sub(&spread.mul(&sum)).half()
+        let sum = t.add(&t).add(&r0).add(&r0).sub(&d[i][3]);
+        dot(&d[i], &d[i]).add(&d[i][3].mul(&sum)).half()
     });
     let (g00, g01, g11) = (dot(&d[0], &d[0]), dot(&d[0], &d[1]), dot(&d[1], &d[1]));
     let det = g00.mul(&g11).sub(&g01.mul(&g01));
@@ -39,8 +39,9 @@ pub(crate) fn tangent_sphere_of_radius_exactly(ev: [DVec4; 3], radius: f64, norm
     }
     let lambda = h[0].mul(&g11).sub(&h[1].mul(&g01));
     let mu = h[1].mul(&g00).sub(&h[0].mul(&g01));
-    let along: Vector = std::array::from_fn(|k| lambda.mul(&d[0][k]).add(&mu.mul(&d[1][k])));
-    let reach = t.add(&r[0]);
+    // N_λ d_0 + N_μ d_1, its fourth coordinate unused.
+    let along: Event = std::array::from_fn(|k| lambda.mul(&d[0][k]).add(&mu.mul(&d[1][k])));
+    let reach = t.add(&r0);
     let rise = reach.mul(&reach).mul(&det).mul(&det).sub(&dot(&along, &along));
     if rise.sign() == std::cmp::Ordering::Less {
         return None;
@@ -53,15 +54,13 @@ pub(crate) fn tangent_sphere_of_radius_exactly(ev: [DVec4; 3], radius: f64, norm
     p.is_finite().then(|| p.extend(radius))
 }
 
-fn difference(a: &Vector, b: &Vector) -> Vector {
-    std::array::from_fn(|k| a[k].sub(&b[k]))
-}
-
-fn dot(a: &Vector, b: &Vector) -> Dyadic {
+/// The Euclidean product of the centre parts of two events.
+fn dot(a: &Event, b: &Event) -> Dyadic {
     a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]))
 }
 
-fn cross(a: &Vector, b: &Vector) -> Vector {
+/// The cross product of the centre parts of two events.
+fn cross(a: &Event, b: &Event) -> [Dyadic; 3] {
     [
         a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
         a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),

@@ -14,6 +14,12 @@ pub(crate) fn event(b: &Ball) -> DVec4 {
     DVec4::new(b.center[0], b.center[1], b.center[2], -b.radius)
 }
 
+/// The ball of an event (the inverse of [`event`], exact): for the exact predicates, which work
+/// on balls.
+pub(crate) fn ball_of(e: DVec4) -> Ball {
+    Ball::new([e.x, e.y, e.z], -e.w)
+}
+
 /// The Minkowski inner product with signature (+, +, +, -).
 #[inline]
 pub(crate) fn eta(a: DVec4, b: DVec4) -> f64 {

@@ -169,7 +169,7 @@ fn ahead_of_twin(k: DVec4, j: DVec4, n: DVec3) -> bool {
 }
 
 /// The triangle with ball j replaced by its twin k.
-fn with_ball_replaced(t: HullTriangle, j: u32, k: u32) -> HullTriangle {
+pub(crate) fn with_ball_replaced(t: HullTriangle, j: u32, k: u32) -> HullTriangle {
     let mut balls = t.balls.map(|b| if b == j { k } else { b });
     balls.sort_unstable();
     HullTriangle { balls, normal: t.normal, tied: t.tied }

@@ -67,8 +67,7 @@ impl Scene {
     /// Ball k as given (its event holds centre and minus the radius exactly), for the exact
     /// predicates, which work on balls.
     pub fn ball(&self, k: u32) -> crate::ball::Ball {
-        let e = self.events[k as usize];
-        crate::ball::Ball::new([e.x, e.y, e.z], -e.w)
+        crate::minkowski::ball_of(self.events[k as usize])
     }
 
     /// Whether the events of these four balls are exactly dependent

@@ -10,7 +10,7 @@
 //! on a 2-plane: infinitely many or no spheres) is degenerate.
 
 use crate::ball::Ball;
-use crate::minkowski::{cross4, eta, event, lower, near_duplicates};
+use crate::minkowski::{ball_of, cross4, eta, event, lower, near_duplicates};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 
@@ -149,7 +149,7 @@ pub(crate) fn solve_or_exactly(events: [DVec4; 4], touching: bool) -> Option<Sol
 /// out, none confirmed, made the search give up. (Both spheres or neither: the labels must
 /// stay those of the exact predicates.)
 pub(crate) fn solve_exactly(events: [DVec4; 4]) -> Option<Solution> {
-    let balls = events.map(|e| Ball::new([e.x, e.y, e.z], -e.w));
+    let balls = events.map(ball_of);
     let line = crate::exact_sphere::rounded_tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]])?;
     let spread = events.iter().map(|&e| (e - events[0]).length()).fold(0.0, f64::max);
     if line.roots.iter().any(|&y| !((y - events[0]).length() <= FAR_EXACT_SPREADS * spread)) {

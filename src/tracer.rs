@@ -272,9 +272,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let gates = tri.balls;
         let replaced = gates.iter().flat_map(|&j| self.scene.near.twins_of(j).iter().map(move |&k| (j, k)));
         replaced.filter(|&(_, k)| !gates.contains(&k)).find_map(|(j, k)| {
-            let mut balls = gates.map(|b| if b == j { k } else { b });
-            balls.sort_unstable();
-            far_point(self.scene, balls, tri.normal, self.extent).map(|_| HullTriangle { balls, normal: tri.normal, tied: true })
+            let twins = HullTriangle { tied: true, ..crate::near_duplicates::with_ball_replaced(tri, j, k) };
+            far_point(self.scene, twins.balls, tri.normal, self.extent).map(|_| twins)
         })
     }
 
