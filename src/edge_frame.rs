@@ -165,7 +165,13 @@ impl EdgeFrame {
     /// from the four-ball solver, which keeps their digits.
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let origin_far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent;
-        let far = (origin_far || self.has_twin_gates()) && !self.is_closed();
+        let seen_far = origin_far || self.has_twin_gates();
+        // Seen from far, κ keeps no digit, not even its sign: whether the edge closes is asked
+        // of the gates exactly.
+        if seen_far {
+            self.kappa = predicates::conic_form_with_exact_sign(self.kappa, || crate::exact_trisector::form_of_events(self.gates));
+        }
+        let far = seen_far && !self.is_closed();
         let order = if far {
             HeightOrder::walking(self.gates, self.origin, walk)
                 .or_else(|| HeightOrder::new(self.gates, self.origin, self.tangent))

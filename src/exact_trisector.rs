@@ -36,9 +36,42 @@ pub(crate) struct PlaneCrossing {
 /// The sign of the form of the trisector of three balls given by their events (which hold the
 /// balls exactly: centre and minus the radius): `Greater` for an ellipse, `Equal` for a
 /// parabola. `None` as for [`plane_crossing`].
+///
+/// A floating-point filter answers first ([`form_by_floats`]); big integers only where it
+/// cannot.
 pub(crate) fn form_of_events(ev: [glam::DVec4; 3]) -> Option<Ordering> {
+    if let Some(form) = form_by_floats(ev) {
+        return Some(form);
+    }
     let balls = ev.map(crate::minkowski::ball_of);
     plane_crossing([&balls[0], &balls[1], &balls[2]]).map(|c| c.form)
+}
+
+/// How far above their bound on rounding, relative to the sum S of the absolute values of
+/// their terms, the form A and the Gram determinant D must be for [`form_by_floats`] to answer.
+/// Their rounding (differences of the input doubles, then products of degree four, each term's
+/// error relative to its own size) is below 50 ulp of S, about 1e-14 S.
+const FORM_FILTER: f64 = 1e-12;
+
+/// The sign of the form A (module notes) evaluated in doubles, when it and the Gram determinant
+/// are clearly away from zero; `None` otherwise (collinear or nearly collinear centres, a near
+/// parabola, values out of range), for the exact evaluation to decide. Edges seen from far ask
+/// this of every frame (`EdgeFrame::order_by_height_if_far`): in big integers, 800 of them
+/// cost 1.6 % of the instructions of a build of 20,000 random balls.
+fn form_by_floats(ev: [glam::DVec4; 3]) -> Option<Ordering> {
+    let c0 = ev[0].truncate();
+    let (d1, d2) = (ev[1].truncate() - c0, ev[2].truncate() - c0);
+    let (g11, g12, g22) = (d1.dot(d1), d1.dot(d2), d2.dot(d2));
+    // h_t,i = −(r_i − r_0), and the events hold −r.
+    let (h1, h2) = (ev[1].w - ev[0].w, ev[2].w - ev[0].w);
+    let det = g11 * g22 - g12 * g12;
+    let a = g22 * h1 * h1 - 2.0 * g12 * h1 * h2 + g11 * h2 * h2 - det;
+    // |g12| <= |d1||d2|, and rounding of g12 is relative to that bound, not to g12.
+    let cross = (g11 * g22).sqrt() * (h1 * h2).abs();
+    let size = g22 * h1 * h1 + 2.0 * cross + g11 * h2 * h2 + 2.0 * g11 * g22;
+    let in_range = size.is_finite() && size > 1e-250 && a.is_finite();
+    let clear = in_range && det > FORM_FILTER * g11 * g22 && a.abs() > FORM_FILTER * size;
+    clear.then(|| a.partial_cmp(&0.0).expect("finite"))
 }
 
 /// `None` for collinear centres (no plane) or non-finite input.
@@ -136,6 +169,50 @@ mod tests {
             }
         }
         assert!(compared > 2500 && crossing > 500 && compared - crossing > 100, "{compared} compared, {crossing} crossing");
+    }
+
+    #[test]
+    fn the_float_filter_agrees_with_the_exact_form_wherever_it_answers() {
+        // Random triples, nearly collinear ones, near duplicates and near parabolas, at scales
+        // 1e-6 to 1e6.
+        let mut rng = crate::splitmix::SplitMix(11);
+        let (mut answered, mut left, mut ellipses) = (0, 0, 0);
+        for round in 0..6000 {
+            let scale = [1e-6, 1.0, 1e6][round % 3];
+            let mut b: Vec<Ball> = (0..3).map(|_| Ball::new([rng.range(0.0, 4.0), rng.range(0.0, 4.0), rng.range(0.0, 4.0)], rng.range(0.2, 2.2))).collect();
+            match round / 3 % 4 {
+                // The third centre nearly on the line of the first two.
+                1 => {
+                    let t = rng.unit();
+                    let c = [0, 1, 2].map(|k| b[0].center[k] + t * (b[1].center[k] - b[0].center[k]) + rng.range(-1e-10, 1e-10));
+                    b[2] = Ball::new(c, b[2].radius);
+                }
+                // Near duplicates of the first ball.
+                2 => (1..3).for_each(|i| b[i] = Ball::new(b[0].center.map(|x| x + rng.range(-1e-12, 1e-12)), b[0].radius + rng.range(-1e-12, 1e-12))),
+                // Near parabolas: centres in z = 0, each ball nearly tangent to the plane y = 0
+                // (a parabola when all are), the last one off by 1e-6 to 1e-16 relative.
+                3 => {
+                    for ball in b.iter_mut() {
+                        *ball = Ball::new([ball.center[0], ball.radius, 0.0], ball.radius);
+                    }
+                    let offset = 10f64.powf(-rng.range(6.0, 16.0));
+                    b[2] = Ball::new([b[2].center[0], b[2].radius * (1.0 + offset), 0.0], b[2].radius);
+                }
+                _ => {}
+            }
+            let b: Vec<Ball> = b.iter().map(|x| Ball::new(x.center.map(|v| v * scale), x.radius * scale)).collect();
+            let ev = [&b[0], &b[1], &b[2]].map(crate::minkowski::event);
+            let exact = plane_crossing([&b[0], &b[1], &b[2]]).map(|c| c.form);
+            match form_by_floats(ev) {
+                Some(form) => {
+                    assert_eq!(Some(form), exact, "balls {b:?}");
+                    answered += 1;
+                    ellipses += usize::from(form == Ordering::Greater);
+                }
+                None => left += 1,
+            }
+        }
+        assert!(answered > 3500 && left > 2000 && ellipses > 1000, "{answered} answered, {left} left, {ellipses} ellipses");
     }
 
     #[test]

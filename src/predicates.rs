@@ -404,6 +404,15 @@ pub fn certified_conic_form(form: f64, exact_form: impl FnOnce() -> Option<Order
     if !is_near_parabola(form) {
         return form;
     }
+    conic_form_with_exact_sign(form, exact_form)
+}
+
+/// `form` with its sign set by `exact_form` (as in [`certified_conic_form`]) whatever its size:
+/// for the κ of a frame seen from far (`EdgeFrame::order_by_height_if_far`), whose digits are
+/// all lost. On a jittered lattice block, an edge traced from a vertex 3.2e9 out had κ = 2⁻¹⁰
+/// for gates whose trisector is exactly a hyperbola: read as an ellipse it was walked by m, and
+/// the vertex it ended at was not empty.
+pub fn conic_form_with_exact_sign(form: f64, exact_form: impl FnOnce() -> Option<Ordering>) -> f64 {
     match exact_form() {
         Some(Ordering::Equal) => 0.0,
         Some(Ordering::Greater) if form <= 0.0 => f64::MIN_POSITIVE,

@@ -147,7 +147,7 @@ fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
 /// The whole block the cases above come from: 512 balls of two radii, jittered by up to
 /// 0.005 Å and written to 0.001 Å. Its sides are sheets flat to within the jitter, whose far
 /// spheres pass within rounding of many other balls; it was refused, and 23 of 24 such blocks
-/// were (8³ to 12³, jitter 0.001 to 0.005 Å), 9 of them still are.
+/// were (8³ to 12³, jitter 0.001 to 0.005 Å); 2 of them still are.
 #[test]
 fn jittered_lattice_block_at_pdb_precision_builds() {
     let balls = read("jittered_block_8.xyzr");
