@@ -147,10 +147,53 @@ fn ball_8e_minus_22_outside_a_far_vertex_ends_its_edge_at_once() {
 /// The whole block the cases above come from: 512 balls of two radii, jittered by up to
 /// 0.005 Å and written to 0.001 Å. Its sides are sheets flat to within the jitter, whose far
 /// spheres pass within rounding of many other balls; it was refused, and 23 of 24 such blocks
-/// were (8³ to 12³, jitter 0.001 to 0.005 Å); 2 of them still are.
+/// were (8³ to 12³, jitter 0.001 to 0.005 Å); since session 15 none is.
 #[test]
 fn jittered_lattice_block_at_pdb_precision_builds() {
     let balls = read("jittered_block_8.xyzr");
     assert_eq!(balls.len(), 512);
     build_valid(&balls);
+}
+
+/// A simple cubic block of `side`³ balls 3 Å apart, each coordinate jittered by up to `jitter`
+/// and written to 0.001 Å (as a PDB file holds it); radius 1.5, or 1.8 and 1.2 alternating.
+fn jittered_block(rng: &mut common::Rng, side: usize, jitter: f64, two_radii: bool) -> Vec<Ball> {
+    let mut balls = Vec::with_capacity(side * side * side);
+    for i in 0..side {
+        for j in 0..side {
+            for k in 0..side {
+                let c = [i, j, k].map(|x| (((3 * x) as f64 + rng.range(-jitter, jitter)) * 1000.0).round() / 1000.0);
+                let r = match (two_radii, (i + j + k) % 2) {
+                    (false, _) => 1.5,
+                    (true, 0) => 1.8,
+                    (true, _) => 1.2,
+                };
+                balls.push(Ball::new(c, r));
+            }
+        }
+    }
+    balls
+}
+
+/// Twelve more such blocks, 8³ and 9³, jitter 0.001 to 0.005 Å, one radius or two, all built
+/// and checked. The code at the start of session 15 refused one of them (9³, jitter 0.001 Å,
+/// one radius: a traced vertex not empty).
+#[test]
+fn jittered_lattice_blocks_build() {
+    let mut rng = common::Rng::new(15);
+    let mut refused = Vec::new();
+    for side in [8, 9] {
+        for jitter in [0.001, 0.002, 0.005] {
+            for two_radii in [false, true] {
+                let balls = jittered_block(&mut rng, side, jitter, two_radii);
+                match Diagram::build(&balls, &Options::default()) {
+                    Ok(d) => {
+                        evd::check::assert_valid(&d);
+                    }
+                    Err(e) => refused.push(format!("{side}³, jitter {jitter}, two radii {two_radii}: {e}")),
+                }
+            }
+        }
+    }
+    assert!(refused.is_empty(), "{refused:#?}");
 }

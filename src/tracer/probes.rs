@@ -10,7 +10,8 @@ use crate::face_pairs::FacePairs;
 use crate::far::{in_plane_tangent_spheres, is_empty};
 use crate::predicates;
 use crate::search::confirmed_touch;
-use glam::DVec3;
+use crate::tangent;
+use glam::{DVec3, DVec4};
 
 impl Tracer<'_, '_> {
     /// Three balls that are pairwise neighbours but share no traced edge may still carry a
@@ -125,7 +126,12 @@ impl Tracer<'_, '_> {
             for _ in 0..2 {
                 let mut exclude = gates.to_vec();
                 if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-                    return self.trace_component_at(quad, hit.touch.point, solution);
+                    let at = solution.root_near(hit.touch.point);
+                    let emptiness = super::vertex_emptiness(self.scene, &quad, at, self.extent);
+                    if !emptiness.0 && self.entered_beside_probe(gates, y)? {
+                        return Ok(());
+                    }
+                    return self.trace_component_with(quad, hit.touch.point, solution, emptiness);
                 }
                 if frame.is_closed() {
                     break;
@@ -135,6 +141,35 @@ impl Tracer<'_, '_> {
             self.record_vertexless(gates, frame.is_closed());
         }
         Ok(())
+    }
+
+    /// Where the search from a probe point `y` of the trisector of `gates` ended at a sphere a
+    /// ball reaches into: when a ball touches `y` to within rounding and its vertex with the
+    /// gates lies within rounding of `y`, the component is entered there instead
+    /// (`Tracer::trace_component_at`, which settles ties exactly), and true comes back. The
+    /// search passes over touches at its origin: on a jittered lattice block, whose cube
+    /// corners are five-ball ties to within 10⁻¹⁵ Å, a probe point at a corner was searched
+    /// from, past the corner's vertex, to a sphere a ball reaches 2.3 Å into. (The probe point
+    /// is empty to within 1e-12, so the balls within rounding of it are all there are.)
+    // Out of line and cold: none of the probes of 20,000 random balls comes here.
+    #[cold]
+    #[inline(never)]
+    fn entered_beside_probe(&mut self, gates: [u32; 3], y: DVec4) -> Result<bool, Error> {
+        let (_, near) = super::vertex_emptiness(self.scene, &gates, y, self.extent);
+        let within = super::TOUCH_ROUNDING * (self.extent + y.w.abs());
+        for k in near {
+            let quad = super::sorted4([gates[0], gates[1], gates[2], k]);
+            let Some(solution) = tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true) else { continue };
+            if solution.roots.is_empty() {
+                continue;
+            }
+            let at = solution.root_near(y);
+            if (at - y).length() <= within {
+                self.trace_component_at(quad, at, solution)?;
+                return Ok(true);
+            }
+        }
+        Ok(false)
     }
 
     /// Records a vertex-less edge (once per gate triple) and marks its gates as having faces.
