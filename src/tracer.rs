@@ -42,6 +42,7 @@ use twins::TwinnedEdge;
 
 mod axis_walk;
 mod flat_seeds;
+mod hull_ends;
 mod index;
 mod probes;
 mod ties;
@@ -119,8 +120,11 @@ fn trace(
 
     // Unbounded edges with no vertex, and components no walk reached, are found from their
     // ends at infinity; walks then catch what those new components left.
+    let mut ends = hull_ends::HullEnds::new(&hull);
     for tri in hull {
-        tracer.discover_from_infinity(tri)?;
+        if !ends.leads_nowhere_new(&tri, &tracer.traced, &tracer.has_face) {
+            tracer.discover_from_infinity(tri)?;
+        }
     }
     // The stack held up to nearly one entry per vertex; its memory goes to the probes' lists.
     tracer.stack = Vec::new();
