@@ -47,6 +47,11 @@ const FAR_ORIGIN_EXTENTS: f64 = 4.0;
 /// above the rounding of their evaluation (about 1e-15), far below the size of a grid cell.
 const SUPPORT_MARGIN: f64 = 1e-9;
 
+/// How many units of rounding (2⁻⁵³) a coefficient of the touch quadratic can be off, relative
+/// to the sizes of its terms ([`EdgeFrame::root_slack`]): each is an η product of four-vectors
+/// or a sum of a few, each step rounding once.
+const ROOT_ROUNDING: f64 = 16.0 * f64::EPSILON / 2.0;
+
 /// Rates of a ball's cone along the frame smaller than this, relative to their terms, may be
 /// those of an event dependent with the gates' ([`EdgeFrame::rates_vanish`]).
 const DEPENDENT_RATES: f64 = 1e-9;
@@ -386,6 +391,27 @@ impl EdgeFrame {
         if point.is_finite() && predicates::is_future(point.w - e.w) {
             out.push(Touch { m, point });
         }
+    }
+
+    /// A bound on the error of the root `m` of ball event `e`'s touch quadratic
+    /// ([`EdgeFrame::touch_quadratic`]) from the rounding of its coefficients, on a frame that
+    /// is not far: each is a sum of products whose error is a few ulp of the sizes of its
+    /// terms, and a root moves by the change of the quadratic over its slope there. Small for
+    /// nearly every ball; large for a ball nearly on the origin's sphere whose rates are small
+    /// too, whose three coefficients are differences of terms 10⁶ times their size: on a
+    /// jittered lattice block such a ball's root was at least 8.9e-10 off (1.1e-9 relative),
+    /// beyond the band of near ties, and the ball whose touch came 4e-9 Å before it was never
+    /// computed.
+    pub fn root_slack(&self, m: f64, e: DVec4) -> f64 {
+        let (g, w) = (self.gates[0] - e, e - self.origin);
+        // Σ|x_i y_i| <= max|y_i| Σ|x_i|: looser, and half the work (this runs at every new
+        // best touch).
+        let g_max = g.abs().max_element();
+        let (size_a, size_b) = (g_max * self.tangent.abs().element_sum(), g_max * self.normal.abs().element_sum());
+        let size_c = w.length_squared() / 2.0;
+        let change = ROOT_ROUNDING * (size_c * (m * m + self.kappa.abs()) + 2.0 * (size_a * m.abs() + size_b));
+        let slope = 2.0 * (eta(w, w) / 2.0 * m + eta(self.tangent, g)).abs();
+        change / slope
     }
 
     /// The bounds of the union of the tangent spheres of the edge from the origin up to the point

@@ -426,6 +426,11 @@ impl FirstTouch<'_> {
             if better && !(self.skip_dependent && self.is_dependent_on_gates(ball)) {
                 self.best = Some(Hit { ball, touch: *t });
                 self.not_before = predicates::last_contender(t.m);
+                if !self.frame.is_far() {
+                    // A touch with a smaller parameter may still come first within the rounding
+                    // of this one's.
+                    self.not_before -= self.frame.root_slack(t.m, self.scene.events[ball as usize]);
+                }
                 self.clearly_after = self.not_before.max(self.first_ahead);
                 // The arc only shrinks, so an older hull still holds it when no new one is made.
                 if self.frame.is_far() {

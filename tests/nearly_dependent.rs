@@ -169,3 +169,46 @@ fn nearly_collinear_row_of_a_jittered_lattice_gets_its_far_sphere() {
     assert!((radius / 243045013.134466 - 1.0).abs() < 1e-8, "radius {radius}");
     assert_eq!(d.edges().len(), 4);
 }
+
+/// Nine equal balls of a simple cubic block jittered at 0.001 Å (reduced from 1,000 by delta
+/// debugging). The edge of balls 1, 3 and 6, traced from the vertex of 1, 2, 3, 6 towards
+/// the cube centre at (7.5, 16.5, 4.5), is touched there by ball 0 and, 4e-9 Å later, by
+/// ball 5. Ball 5 nearly touches the start sphere and its rates along the edge are small: the
+/// three coefficients of its quadratic were 10⁻⁶ to 10⁻¹⁴, and its root came out at least
+/// 8.9e-10 too early (1.1e-9 relative, just beyond the band of near ties), so ball 0's root
+/// was never computed, and the sphere of 1, 3, 5, 6, which ball 0 reaches 4.6e-9 Å into, was
+/// refused. The band below a new best touch now
+/// widens by a bound on the rounding of its root (`EdgeFrame::root_slack`). The expected
+/// vertices are those of the 60-digit brute force.
+#[test]
+fn ill_conditioned_touch_does_not_hide_the_touch_just_before_it() {
+    let at = |x: f64, y: f64, z: f64| Ball::new([x, y, z], 1.5);
+    let balls = [
+        at(6.001, 15.000, 3.000),
+        at(6.000, 15.000, 5.999),
+        at(6.001, 15.000, 9.000),
+        at(6.001, 18.000, 6.000),
+        at(9.000, 15.000, 2.999),
+        at(9.000, 15.000, 5.999),
+        at(9.000, 17.999, 6.000),
+        at(9.000, 18.000, 8.999),
+        at(9.001, 17.999, 12.001),
+    ];
+    builds_exactly(
+        &balls,
+        &[
+            ([0, 1, 3, 6], [7.4999999999999996, 16.5, 4.5], 1.0974989894127),
+            ([0, 1, 5, 6], [7.5, 16.5, 4.5], 1.0974989894127),
+            ([0, 3, 4, 6], [7.5005001667222409, 17.999999999999999, 3.0000000000000007], 1.8538784638087325),
+            ([0, 4, 5, 6], [7.5010000000000001, 16.500000333444481, 4.4989999999999999], 1.0974991819697563),
+            ([1, 2, 3, 6], [7.4999996666666662, 16.499000333333333, 7.499000333333333], 1.0974991817772849),
+            ([1, 2, 5, 6], [7.5, 16.498999999888888, 7.4990003332222589], 1.0974991817773062),
+            ([2, 3, 6, 7], [7.4999999999999996, 16.500000000000001, 7.5000000000000009], 1.0974989894127),
+            ([2, 3, 7, 8], [4.4979996666666664, 19.502000333333333, 10.502000333333333], 3.4782549155971311),
+            ([2, 5, 6, 7], [7.5010006672226311, 16.498999666444295, 7.5000003335557047], 1.0974989896054712),
+            ([2, 5, 7, 8], [10.501001332223627, 13.500998335441967, 10.498001664558033], 3.4740352800699765),
+            ([4, 5, 6, 8], [27022.502000014968, 16.500000333444481, 4.4989999999999999], 27012.002083306668),
+            ([5, 6, 7, 8], [9013.4989983372042, 16.498999666444295, 7.5000003335557047], 9002.9992482124021),
+        ],
+    );
+}
