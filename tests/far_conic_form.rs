@@ -9,19 +9,8 @@
 
 mod common;
 
-use common::{build_and_compare, build_checked, vertex_quads};
-use evd::{Ball, Diagram};
-
-/// Asserts that no ball is inside the sphere of any vertex of `d`, decided exactly.
-fn no_ball_inside_a_vertex(d: &Diagram, balls: &[Ball]) {
-    for (i, v) in d.vertices().iter().enumerate() {
-        let four = v.balls.map(|b| &balls[b as usize]);
-        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
-            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
-            assert_ne!(side, Some(std::cmp::Ordering::Greater), "vertex {:?}: ball {k} is inside", v.balls);
-        }
-    }
-}
+use common::{assert_no_ball_inside_a_vertex, build_and_compare, build_checked, vertex_quads};
+use evd::Ball;
 
 /// Six balls of a jittered lattice block (3 Å spacing, coordinates to 0.001 Å; reduced from a
 /// block of 1,000 by delta debugging). The edge of balls 1, 3, 4 traced from the vertex of
@@ -37,7 +26,7 @@ fn edge_from_a_vertex_3e9_out_is_walked_as_the_hyperbola_it_is() {
         Ball::new([27.001, 26.999, 24.001], 1.8),
     ];
     let (d, ..) = build_and_compare(&balls);
-    no_ball_inside_a_vertex(&d, &balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
     let expected = vec![[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 5], [0, 3, 4, 5], [1, 2, 3, 4], [2, 3, 4, 5]];
     assert_eq!(vertex_quads(&d), expected);
     let far = d.vertices().iter().find(|v| v.balls == [1, 2, 3, 4]).expect("the vertex of balls 1, 2, 3, 4");
@@ -60,7 +49,7 @@ fn edge_from_a_vertex_3e12_out_finds_its_end() {
         Ball::new([2.999, 21.000, 24.001], 1.8),
     ];
     let (d, _) = build_checked(&balls);
-    no_ball_inside_a_vertex(&d, &balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
     let expected = vec![
         [0, 1, 2, 3],
         [0, 1, 2, 4],
@@ -81,8 +70,8 @@ fn edge_from_a_vertex_3e12_out_finds_its_end() {
 
 /// Three near duplicates (balls 1, 2, 3: offsets of 1e-12 and 3e-12 Å) and two other balls
 /// (reduced from a NearDuplicates fuzz input). Seen from the vertex of 0, 1, 2, 3, the edge of
-/// the three copies had κ = 2⁵³, an ellipse, for a hyperbola; the edge was walked by its parameter and the vertex it ended
-/// at was not empty.
+/// the three copies had κ = 2⁵³, an ellipse, for a hyperbola; it was walked by its parameter,
+/// and the vertex it ended at was not empty.
 #[test]
 fn edge_along_three_copies_is_walked_as_the_hyperbola_it_is() {
     let balls = [
@@ -93,6 +82,6 @@ fn edge_along_three_copies_is_walked_as_the_hyperbola_it_is() {
         Ball::new([2.1739824034053967e0, -3.1679091786160143e0, 4.609071563590545e0], 7.917521976606721e-1),
     ];
     let (d, _) = build_checked(&balls);
-    no_ball_inside_a_vertex(&d, &balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
     assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3], [0, 1, 2, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }

@@ -1215,13 +1215,7 @@ fn jittered_lattice_tie_is_ended_at_the_vertex_the_perturbation_keeps() {
         at(24.000, 6.000, 0.000),
     ];
     let d = builds_valid(&balls);
-    for (i, v) in d.vertices().iter().enumerate() {
-        let four = v.balls.map(|b| &balls[b as usize]);
-        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
-            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
-            assert_ne!(side, Some(std::cmp::Ordering::Greater), "vertex {:?}: ball {k} is inside", v.balls);
-        }
-    }
+    assert_no_ball_inside_a_vertex(&d, &balls);
     let tied: Vec<[u32; 4]> = vertex_quads(&d).into_iter().filter(|q| q.iter().all(|b| [6, 7, 10, 13, 21].contains(b))).collect();
     assert_eq!((d.vertices().len(), tied.len()), (101, 2), "{tied:?}");
 }

@@ -10,19 +10,8 @@
 
 mod common;
 
-use common::{build_checked, vertex_quads};
-use evd::{Ball, Diagram};
-
-/// Asserts that no ball is inside the sphere of any vertex of `d`, decided exactly.
-fn no_ball_inside_a_vertex(d: &Diagram, balls: &[Ball]) {
-    for (i, v) in d.vertices().iter().enumerate() {
-        let four = v.balls.map(|b| &balls[b as usize]);
-        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
-            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
-            assert_ne!(side, Some(std::cmp::Ordering::Greater), "vertex {:?}: ball {k} is inside", v.balls);
-        }
-    }
-}
+use common::{assert_no_ball_inside_a_vertex, build_checked, vertex_quads};
+use evd::Ball;
 
 fn at(x: f64, y: f64, z: f64) -> Ball {
     Ball::new([x, y, z], 1.5)
@@ -45,7 +34,7 @@ fn probe_at_a_near_tie_enters_at_its_vertex() {
         at(12.001, 12.001, 0.000),
     ];
     let (d, _) = build_checked(&balls);
-    no_ball_inside_a_vertex(&d, &balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
     let expected = vec![
         [0, 1, 2, 3],
         [0, 1, 3, 7],
@@ -81,7 +70,7 @@ fn probe_at_an_exact_tie_enters_at_a_vertex_the_perturbation_keeps() {
         at(11.999, 15.000, 18.000),
     ];
     let (d, _) = build_checked(&balls);
-    no_ball_inside_a_vertex(&d, &balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
     let tie = [0, 1, 2, 3, 5];
     let (tied, apart): (Vec<[u32; 4]>, Vec<[u32; 4]>) = vertex_quads(&d).into_iter().partition(|q| q.iter().all(|b| tie.contains(b)));
     assert_eq!(apart, vec![[0, 1, 4, 5], [0, 2, 4, 5], [2, 3, 4, 5]]);

@@ -716,6 +716,18 @@ pub fn vertex_quads(d: &Diagram) -> Vec<[u32; 4]> {
     v
 }
 
+/// Asserts that no ball is inside the sphere of any vertex of `d` (built from `balls`), decided
+/// exactly on the input doubles: an oracle where the floating-point brute force loses digits.
+pub fn assert_no_ball_inside_a_vertex(d: &Diagram, balls: &[Ball]) {
+    for (i, v) in d.vertices().iter().enumerate() {
+        let four = v.balls.map(|b| &balls[b as usize]);
+        for (k, other) in balls.iter().enumerate().filter(|(k, _)| !v.balls.contains(&(*k as u32))) {
+            let side = evd::predicates::side_of_tangent_sphere(four, d.vertex_sphere(i), other);
+            assert_ne!(side, Some(std::cmp::Ordering::Greater), "vertex {:?}: ball {k} is inside", v.balls);
+        }
+    }
+}
+
 /// Compares the diagram's vertices and hidden flags with the brute force. On mismatch returns
 /// a readable report (which includes the balls for n ≤ 60).
 pub fn compare_with_brute_force(
