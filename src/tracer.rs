@@ -618,14 +618,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let at = hit.touch.point;
         let mut candidates = Vec::new();
         for &k in unmade.near.iter().filter(|k| !quad.contains(k)) {
-            let four = sorted4([gates[0], gates[1], gates[2], k]);
-            let Some(solution) = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true) else { continue };
-            if solution.roots.is_empty() {
-                continue;
-            }
-            let (root, label) = (solution.root_near(at), solution.label_of(at));
-            let vertex = vertex_of(four, &solution, label);
-            if (root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs()) && self.sphere_check(&vertex, label).is_ok() {
+            let Some((four, solution, root)) = self.vertex_beside(gates, k, at) else { continue };
+            let label = solution.label_of(at);
+            if self.sphere_check(&vertex_of(four, &solution, label), label).is_ok() {
                 candidates.push((k, four, solution, root));
             }
         }
@@ -633,6 +628,18 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let [(k, four, solution, root)] = <[_; 1]>::try_from(candidates).map_err(|_| refused())?;
         let made = self.checked_vertex(four, root, solution).map_err(|_| refused())?;
         Ok((k, four, made))
+    }
+
+    /// The vertex of `gates` and ball `k` nearest `at`, if it lies within rounding of `at`
+    /// ([`TOUCH_ROUNDING`]): its balls (sorted), the solver's answer and the root.
+    fn vertex_beside(&self, gates: [u32; 3], k: u32, at: DVec4) -> Option<([u32; 4], tangent::Solution, DVec4)> {
+        let four = sorted4([gates[0], gates[1], gates[2], k]);
+        let solution = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true)?;
+        if solution.roots.is_empty() {
+            return None;
+        }
+        let root = solution.root_near(at);
+        ((root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs())).then_some((four, solution, root))
     }
 
     /// Records a new vertex (its key is in the index already).

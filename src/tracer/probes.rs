@@ -10,7 +10,6 @@ use crate::face_pairs::FacePairs;
 use crate::far::{in_plane_tangent_spheres, is_empty};
 use crate::predicates;
 use crate::search::confirmed_touch;
-use crate::tangent;
 use glam::{DVec3, DVec4};
 
 impl Tracer<'_, '_> {
@@ -156,20 +155,9 @@ impl Tracer<'_, '_> {
     #[inline(never)]
     fn entered_beside_probe(&mut self, gates: [u32; 3], y: DVec4) -> Result<bool, Error> {
         let (_, near) = super::vertex_emptiness(self.scene, &gates, y, self.extent);
-        let within = super::TOUCH_ROUNDING * (self.extent + y.w.abs());
-        for k in near {
-            let quad = super::sorted4([gates[0], gates[1], gates[2], k]);
-            let Some(solution) = tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true) else { continue };
-            if solution.roots.is_empty() {
-                continue;
-            }
-            let at = solution.root_near(y);
-            if (at - y).length() <= within {
-                self.trace_component_at(quad, at, solution)?;
-                return Ok(true);
-            }
-        }
-        Ok(false)
+        let Some((quad, solution, at)) = near.into_iter().find_map(|k| self.vertex_beside(gates, k, y)) else { return Ok(false) };
+        self.trace_component_at(quad, at, solution)?;
+        Ok(true)
     }
 
     /// Records a vertex-less edge (once per gate triple) and marks its gates as having faces.
