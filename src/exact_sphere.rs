@@ -286,6 +286,14 @@ pub(crate) fn quadratic_is_linear(balls: [&Ball; 4]) -> Option<bool> {
     Some(Line::new(balls)?.a.sign() == Ordering::Equal)
 }
 
+/// Whether four balls have exactly one tangent sphere of multiplicity two: their quadratic is
+/// not linear and its discriminant is exactly zero (whether that sphere is external is not
+/// asked). `None` when the events are dependent or not finite.
+pub(crate) fn has_double_root(balls: [&Ball; 4]) -> Option<bool> {
+    let line = Line::new(balls)?;
+    Some(line.a.sign() != Ordering::Equal && line.disc.sign() == Ordering::Equal)
+}
+
 /// Whether four balls' events are dependent (the line of their tangent-sphere events is not
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {

@@ -126,6 +126,16 @@ pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
     crate::exact_sphere::quadratic_is_linear(balls) == Some(true)
 }
 
+/// Whether the one tangent sphere of four balls is a double root, decided exactly: their two
+/// spheres coincide. Such a sphere is no vertex (README, "Exact ties"): the rule is that of the
+/// balls perturbed so that the two part into none. Along the trisector of any three of the
+/// balls the fourth's gap has its one zero there, a double one, so it keeps one sign on the
+/// whole branch: where that is an edge it passes through the point, the fourth ball only
+/// touching it, and otherwise there is no edge of the three near it.
+pub fn is_double_tangent_sphere(balls: [&Ball; 4]) -> bool {
+    crate::exact_sphere::has_double_root(balls) == Some(true)
+}
+
 /// Whether the events of four balls are dependent, decided exactly: their tangent spheres are
 /// none or infinitely many (four equal balls with coplanar centres, whose trisectors coincide).
 /// A floating-point filter with Shewchuk's orient3d bound answers first (`dependence.rs`).

@@ -790,7 +790,17 @@ pub(crate) fn confirmed_end(
             continue;
         }
         let events = quad.map(|b| scene.events[b as usize]);
+        let is_double = |quad: [u32; 4]| {
+            let balls = quad.map(|b| scene.ball(b));
+            predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]])
+        };
         match crate::tangent::solve(events, true) {
+            // A double root is no vertex (`predicates::is_double_tangent_sphere`): the ball
+            // only touches the edge there, at one or two rounded roots, each passed over.
+            Some(solution) if solution.may_be_double && is_double(quad) => {
+                refuted_touches.push((hit.ball, hit.touch.m));
+                refuted += 1;
+            }
             Some(solution) if solution.roots.iter().any(|&r| confirms(r)) => {
                 return Ok(Some((hit, quad, EndVertex::Solved(solution))));
             }

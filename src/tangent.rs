@@ -43,6 +43,9 @@ pub fn tangent_spheres(balls: [&Ball; 4]) -> Vec<TangentSphere> {
 /// label another point on the same solution line.
 pub(crate) struct Solution {
     pub roots: Roots,
+    /// Whether the two roots may be one double root ([`DOUBLE_ROOT_FILTER`]), which
+    /// [`predicates::is_double_tangent_sphere`] decides: no vertex.
+    pub may_be_double: bool,
     origin: DVec4,
     direction: DVec4,
     midpoint: f64,
@@ -121,8 +124,23 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
         }
     }
     let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
-    Some(Solution { roots, origin: e0 + z0, direction: n, midpoint })
+    let may_be_double = a != 0.0
+        && match count {
+            2 => {
+                let scale = d.iter().map(|v| v.length()).fold(0.0, f64::max) + (z0 + params[0] * n).length();
+                params[1] - params[0] <= DOUBLE_ROOT_FILTER * scale
+            }
+            count => count == 1,
+        };
+    Some(Solution { roots, may_be_double, origin: e0 + z0, direction: n, midpoint })
 }
+
+/// How close the solver's two roots must be, relative to the spread of the four events and the
+/// roots' distance from them, to be asked whether they are exactly one double root. Rounding
+/// moves a double root by about the square root of the rounding of the discriminant, 1e-8
+/// relative on a well-conditioned solve (10⁻⁷ on a 0.5 grid where the two came out of the
+/// solver 1.2·10⁻⁷ Å apart); this is far above that, and random input rarely comes so close.
+const DOUBLE_ROOT_FILTER: f64 = 1e-5;
 
 /// How far out, in spreads of its four events, [`solve_exactly`] gives no sphere.
 const FAR_EXACT_SPREADS: f64 = 1e9;
@@ -159,7 +177,8 @@ pub(crate) fn solve_exactly(events: [DVec4; 4]) -> Option<Solution> {
     line.roots.iter().take(2).for_each(|&y| roots.push(y));
     let along = |y: DVec4| (y - line.origin).dot(line.direction);
     let midpoint = if roots.len == 2 { (along(roots.items[0]) + along(roots.items[1])) / 2.0 } else { 0.0 };
-    Some(Solution { roots, origin: line.origin, direction: line.direction, midpoint })
+    // Rare and dear already: the exact predicate may as well be asked.
+    Some(Solution { roots, may_be_double: true, origin: line.origin, direction: line.direction, midpoint })
 }
 
 /// The three linear equations eta(z, D) = rhs in z = y - E_0, one per event but the first.

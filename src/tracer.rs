@@ -115,7 +115,7 @@ fn trace(
     if let Some(flat) = flat {
         tracer.seed_flat_scene(flat)?;
     }
-    tracer.discover_from_lonely_balls()?;
+    tracer.discover_from_lonely_balls(WrongTurn::GiveUp)?;
     tracer.enter(Stage::Completing)?;
 
     // Unbounded edges with no vertex, and components no walk reached, are found from their
@@ -131,7 +131,7 @@ fn trace(
     let face_pairs = tracer.probe_untraced_triangles()?;
     tracer.discover_missing_faces(face_pairs)?;
     tracer.probe_twins_with_neighbours()?;
-    tracer.discover_from_lonely_balls()?;
+    tracer.discover_from_lonely_balls(WrongTurn::Refuse)?;
     // The cross-section of a flat scene, or the neighbourhoods of lines in another, walked for
     // lines the hull triangles did not lead to.
     if flat.is_some_and(|f| f.needs_plane_walk()) {
@@ -217,10 +217,10 @@ impl<'a, 'p> Tracer<'a, 'p> {
     }
 
     /// Walks from every visible ball that has no face yet.
-    fn discover_from_lonely_balls(&mut self) -> Result<(), Error> {
+    fn discover_from_lonely_balls(&mut self, wrong_turn: WrongTurn) -> Result<(), Error> {
         for &b in &self.scene.visible {
             if !self.has_face[b as usize] {
-                self.discover_from(b)?;
+                self.discover_from(b, wrong_turn)?;
                 self.tick()?;
             }
         }
@@ -400,22 +400,25 @@ impl<'a, 'p> Tracer<'a, 'p> {
             known.note(&self.traced);
             if !known.contains(a, b) {
                 let found = walk_from_face(self.scene, a, b, y, self.flat.is_none())?;
-                self.take_found(a, found)?;
+                self.take_found(a, found, WrongTurn::Refuse)?;
                 self.tick()?;
             }
         }
         Ok(())
     }
 
-    fn discover_from(&mut self, b: u32) -> Result<(), Error> {
+    fn discover_from(&mut self, b: u32, wrong_turn: WrongTurn) -> Result<(), Error> {
         let found = walk(self.scene, b, self.flat.is_none())?;
-        self.take_found(b, found)
+        self.take_found(b, found, wrong_turn)
     }
 
     /// Records what a walk from ball `b` found, tracing a new component from a vertex.
-    fn take_found(&mut self, b: u32, found: Found) -> Result<(), Error> {
+    fn take_found(&mut self, b: u32, found: Found, wrong_turn: WrongTurn) -> Result<(), Error> {
         match found {
             Found::Vertex(balls, y) => {
+                if wrong_turn == WrongTurn::GiveUp && !self.walk_end_is_empty(balls, y) {
+                    return Ok(());
+                }
                 let (id, _) = self.vertex_at(balls, y)?;
                 self.stack.push(id);
                 self.run()
@@ -548,6 +551,14 @@ impl<'a, 'p> Tracer<'a, 'p> {
             .ok_or_else(|| degenerate("a vertex within a tie", &quad))?;
         let touch = Touch { m: f64::INFINITY, point: y };
         Ok((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
+    }
+
+    /// Whether no ball reaches beyond rounding into the sphere of these four balls nearest `y`,
+    /// where a walk ended (`false` too when the solver finds none).
+    fn walk_end_is_empty(&self, balls: [u32; 4], y: DVec4) -> bool {
+        let balls = sorted4(balls);
+        let solution = tangent::solve_or_exactly(balls.map(|b| self.scene.events[b as usize]), true);
+        solution.filter(|s| !s.roots.is_empty()).is_some_and(|s| vertex_emptiness(self.scene, &balls, s.root_near(y), self.extent).0)
     }
 
     /// The vertex of these four balls nearest to `y`: found in the index, or created at the
@@ -702,6 +713,17 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let solution = tangent::solve_or_exactly(events, true)?;
         (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
     }
+}
+
+/// What a walk from a ball does when it ends at a sphere a ball reaches into: a turn taken
+/// wrongly below the resolution of the frame far out, where a walk can go (a face running to
+/// infinity, with a ball tangent to its far spheres in the limit: four balls with a common
+/// tangent plane). The first walks give such a way in up, as the probes and hull triangles do:
+/// every later pass can still enter the component. The last walks refuse the input.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum WrongTurn {
+    GiveUp,
+    Refuse,
 }
 
 /// The balls an end-vertex search from a vertex leaves out, and the start ball as a candidate:

@@ -1,0 +1,115 @@
+//! Exact double roots. Four balls whose two tangent spheres coincide exactly have one sphere
+//! of multiplicity two; when it is empty, the trisector of any three of them passes through
+//! its centre with the fourth ball only touching it there (its gap keeps one sign along the
+//! whole branch). The rule (README, "Exact ties"): such a sphere is no vertex, as if the balls
+//! were perturbed so that the two spheres part into none; the edges through it pass through.
+//! Before, the search ended an edge there, and tracing from that vertex failed, its edges'
+//! directions being undecided. Reduced by delta debugging from a fuzz input on a grid of 0.5
+//! (radii 0 to 2), where 9 of the 17 refused inputs of 4,000 were of this kind.
+
+mod common;
+
+use common::{assert_no_ball_inside_a_vertex, build_checked, dist, vertex_quads};
+use evd::Ball;
+
+fn ball(x: f64, y: f64, z: f64, r: f64) -> Ball {
+    Ball::new([x, y, z], r)
+}
+
+fn seven_balls() -> [Ball; 7] {
+    [
+        ball(1.5, 2.5, -0.5, 0.5),
+        ball(4.0, -1.0, -1.0, 1.0),
+        ball(2.5, 1.5, 2.0, 0.0),
+        ball(-0.5, 0.5, 1.0, 1.0),
+        ball(-1.0, -3.0, 2.5, 1.5),
+        ball(3.5, 3.5, 0.5, 1.5),
+        ball(0.5, 2.5, 3.5, 1.0),
+    ]
+}
+
+/// Balls 0, 2, 3 and 5 have the one tangent sphere centred at (1.75, 1.25, 0.875) with radius
+/// 1.375: the discriminant of their quadratic is exactly zero (in rational arithmetic on the
+/// input). No other ball reaches into it. The vertices are those of a brute force over all
+/// quadruples in 60-digit arithmetic (mpmath), which rounds that discriminant below zero and
+/// finds no sphere there: the rule gives the same diagram.
+#[test]
+fn empty_double_tangent_sphere_is_no_vertex() {
+    let balls = seven_balls();
+    let double = [0usize, 2, 3, 5];
+    let center = [1.75, 1.25, 0.875];
+    let radius = 1.375;
+    for &k in &double {
+        let gap = dist(center, balls[k].center) - balls[k].radius - radius;
+        assert!(gap.abs() < 1e-12, "ball {k} is not tangent to the double sphere: gap {gap}");
+    }
+    for k in (0..balls.len()).filter(|k| !double.contains(k)) {
+        let gap = dist(center, balls[k].center) - balls[k].radius - radius;
+        assert!(gap > 0.1, "ball {k} reaches the double sphere: gap {gap}");
+    }
+    let (d, _) = build_checked(&balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
+    let expected = vec![
+        [0, 1, 3, 5],
+        [0, 3, 5, 6],
+        [0, 3, 5, 6],
+        [1, 2, 3, 4],
+        [1, 2, 3, 5],
+        [1, 2, 4, 6],
+        [1, 2, 5, 6],
+        [1, 4, 5, 6],
+        [2, 3, 4, 6],
+        [2, 3, 5, 6],
+    ];
+    assert_eq!(vertex_quads(&d), expected);
+    for v in d.vertices() {
+        let off = dist(v.center, center);
+        assert!(off > 0.01, "vertex {:?} at the double sphere ({off} from its centre)", v.balls);
+    }
+}
+
+/// The same under relabelling and a translation by whole numbers (the discriminant stays
+/// exactly zero): the same diagram.
+#[test]
+fn double_tangent_sphere_rule_does_not_depend_on_order_or_place() {
+    let balls: Vec<Ball> =
+        seven_balls().iter().rev().map(|b| ball(b.center[0] + 8.0, b.center[1] - 16.0, b.center[2] + 4.0, b.radius)).collect();
+    let (d, _) = build_checked(&balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
+    let relabel = |q: [u32; 4]| {
+        let mut q = q.map(|i| 6 - i);
+        q.sort_unstable();
+        q
+    };
+    let mut quads: Vec<[u32; 4]> = vertex_quads(&d).into_iter().map(relabel).collect();
+    quads.sort_unstable();
+    let (original, _) = build_checked(&seven_balls());
+    assert_eq!(quads, vertex_quads(&original));
+}
+
+/// Balls 0, 2, 4 and 5 have one double tangent sphere, centred at (0.5, −65/24, −2.5) with
+/// radius 1/24, which no other ball reaches; the floating-point solver puts its two roots
+/// 1.2·10⁻⁷ Å apart (a filter on the discriminant relative to its terms missed it; the filter
+/// is on the roots' distance now). The search ended an edge there, the two rounded roots became
+/// two vertices joined by an edge, and an edge from the second ran back into the one that had
+/// arrived: refused. The only vertices are the two empty spheres of 1, 2, 4 and 5 (60-digit
+/// brute force). Reduced from a Grid05 fuzz input of 59 balls.
+#[test]
+fn double_sphere_the_solver_splits_into_two_close_roots_is_no_vertex() {
+    let balls = [
+        ball(0.0, -2.5, -2.5, 0.5),
+        ball(-3.0, -0.5, 2.5, 0.5),
+        ball(-0.5, -1.0, -3.0, 2.0),
+        ball(-3.5, 1.5, 0.0, 0.5),
+        ball(1.0, -4.0, -4.0, 2.0),
+        ball(-0.5, -3.0, -2.5, 1.0),
+    ];
+    let center = [0.5, -65.0 / 24.0, -2.5];
+    for k in [0usize, 2, 4, 5] {
+        let gap = dist(center, balls[k].center) - balls[k].radius - 1.0 / 24.0;
+        assert!(gap.abs() < 1e-12, "ball {k} is not tangent to the double sphere: gap {gap}");
+    }
+    let (d, _) = build_checked(&balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
+    assert_eq!(vertex_quads(&d), vec![[1, 2, 4, 5], [1, 2, 4, 5]]);
+}
