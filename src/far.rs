@@ -171,6 +171,19 @@ pub(crate) fn emptiness_and_near_touches(scene: &Scene, own: &[u32], y: DVec4, t
     (empty, probe.near_touches)
 }
 
+/// Whether no visible ball but the vertex's own reaches into its sphere `y` by more than
+/// rounding ([`emptiness_tolerance`] in a scene of size `extent`), and the balls within that
+/// tolerance of it, which may touch it exactly.
+pub(crate) fn vertex_emptiness(scene: &Scene, own: &[u32], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
+    emptiness_and_near_touches(scene, own, y, emptiness_tolerance(y, extent))
+}
+
+/// How close to a new vertex's sphere `y` a ball counts as touching it, for the exact test of
+/// ties.
+pub(crate) fn emptiness_tolerance(y: DVec4, extent: f64) -> f64 {
+    1e-8 * (extent + y.w.abs())
+}
+
 /// One of the visible balls `hints` that reaches into the sphere `y` as
 /// [`no_ball_reaches_into`] counts, and that its grid search would surely meet (well within its
 /// limit): when there is one, that answer is false; cheaper when a hint is likely to reach in.

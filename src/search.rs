@@ -790,14 +790,10 @@ pub(crate) fn confirmed_end(
             continue;
         }
         let events = quad.map(|b| scene.events[b as usize]);
-        let is_double = |quad: [u32; 4]| {
-            let balls = quad.map(|b| scene.ball(b));
-            predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]])
-        };
         match crate::tangent::solve(events, true) {
             // A double root is no vertex (`predicates::is_double_tangent_sphere`): the ball
             // only touches the edge there, at one or two rounded roots, each passed over.
-            Some(solution) if solution.may_be_double && is_double(quad) => {
+            Some(solution) if solution.may_be_double && is_untied_double_root(scene, quad, &solution, hit.touch.point) => {
                 refuted_touches.push((hit.ball, hit.touch.m));
                 refuted += 1;
             }
@@ -829,6 +825,29 @@ pub(crate) fn confirmed_end(
         }
     }
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
+}
+
+/// Whether the tangent sphere of `quad` that `solution` has near `at` is a double root that no
+/// fifth ball touches exactly. (At a tie the perturbation of the radii decides whether the
+/// double root parts into two spheres or none; that is not this rule's, and such a touch is
+/// left to the tracer, which refuses what it cannot decide.) Out of line: most edges never
+/// ask.
+#[cold]
+#[inline(never)]
+fn is_untied_double_root(scene: &Scene, quad: [u32; 4], solution: &crate::tangent::Solution, at: DVec4) -> bool {
+    let balls = quad.map(|b| scene.ball(b));
+    let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
+    if solution.roots.is_empty() || !predicates::is_double_tangent_sphere(four) {
+        return false;
+    }
+    let y = solution.root_near(at);
+    let (_, near) = crate::far::vertex_emptiness(scene, &quad, y, scene.extent);
+    if near.is_empty() {
+        return true;
+    }
+    // A double root has one sphere: label 0.
+    let Some(side) = predicates::sides_of_tangent_sphere(four, 0) else { return false };
+    !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal))
 }
 
 /// The exact spheres of four events rounded ([`crate::tangent::solve_exactly`]), if one of them

@@ -21,7 +21,7 @@ use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
 use crate::flat_scene::{flatness, Flatness};
-use crate::far::{emptiness_and_near_touches, far_point, far_point_from, in_plane_tangent_spheres, is_empty};
+use crate::far::{emptiness_tolerance, far_point, far_point_from, in_plane_tangent_spheres, is_empty, vertex_emptiness};
 use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
@@ -751,18 +751,6 @@ fn event_of(v: &Vertex) -> DVec4 {
     DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
 }
 
-/// Whether no visible ball but the vertex's own reaches into its sphere by more than rounding
-/// (1e-8 of the scene extent plus the radius), and the balls within that tolerance of it, which
-/// may touch it exactly.
-fn vertex_emptiness(scene: &Scene, own: &[u32], y: DVec4, extent: f64) -> (bool, Vec<u32>) {
-    emptiness_and_near_touches(scene, own, y, emptiness_tolerance(y, extent))
-}
-
-/// How close to a new vertex's sphere `y` a ball counts as touching it, for the exact test of
-/// ties.
-fn emptiness_tolerance(y: DVec4, extent: f64) -> f64 {
-    1e-8 * (extent + y.w.abs())
-}
 
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {
     let mut out = [0; 3];
