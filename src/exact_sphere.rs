@@ -294,6 +294,19 @@ pub(crate) fn has_double_root(balls: [&Ball; 4]) -> Option<bool> {
     Some(line.a.sign() != Ordering::Equal && line.disc.sign() == Ordering::Equal)
 }
 
+/// The double tangent sphere of four balls as a scaled event: (N, s) with the sphere's event
+/// y = N / s, all exact. At Δ = 0 the root is σ = -b / a, so y = E_0 + (Z + σ n) / δ =
+/// (aδ E_0 + a Z - b n) / (aδ). `None` unless the quadratic has a double root.
+pub(crate) fn scaled_double_root(balls: [&Ball; 4]) -> Option<(Event, Dyadic)> {
+    let line = Line::new(balls)?;
+    if line.a.sign() == Ordering::Equal || line.disc.sign() != Ordering::Equal {
+        return None;
+    }
+    let s = line.a.mul(&line.delta);
+    let y = std::array::from_fn(|k| s.mul(&line.e0[k]).add(&line.a.mul(&line.z[k])).sub(&line.b.mul(&line.n[k])));
+    Some((y, s))
+}
+
 /// Whether four balls' events are dependent (the line of their tangent-sphere events is not
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {

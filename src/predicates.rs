@@ -97,6 +97,16 @@ pub fn tied_ball_ahead(balls: [&Ball; 4], sphere: u32, start: usize, other: &Bal
     crate::perturbation::tied_ball_ahead(balls, sphere, start, other)
 }
 
+/// For a ball tied with a vertex where [`tied_ball_ahead`] is `Equal`: its gap along the edge
+/// of `gates` has a double zero there (it and the gates have a double tangent sphere), and this
+/// is the sign of the gap's curvature along the edge, decided exactly (`exact_curvature.rs`):
+/// `Greater` when the ball stays clear on both sides, so that it ends the edge nowhere (its
+/// only touch is that one), `Less` when it reaches in on both sides. `None` when the four
+/// balls have no double root or the curvature is zero.
+pub fn gap_curvature_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
+    crate::exact_curvature::gap_curvature_at_double_root(gates, other)
+}
+
 /// Whether the edge of three gates that leaves a vertex of theirs and `start` away from `start`
 /// runs towards the vertex's twin (the other tangent sphere of the four balls, `true`: it ends
 /// there unless another ball comes first) or away from it (`false`), decided exactly on the

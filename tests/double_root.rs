@@ -113,3 +113,40 @@ fn double_sphere_the_solver_splits_into_two_close_roots_is_no_vertex() {
     assert_no_ball_inside_a_vertex(&d, &balls);
     assert_eq!(vertex_quads(&d), vec![[1, 2, 4, 5], [1, 2, 4, 5]]);
 }
+
+/// Five balls of an integer grid touch the sphere centred at (2, 1.75, 5) with radius 0.25
+/// exactly, a tie; balls 0, 2, 3 and 4 have it as a double root. On the edge of 0, 3 and 4
+/// leaving ball 1 there, ball 2's touching direction lies in the plane of the gates' (and ball
+/// 3's on the edge of 0, 2 and 4), where the first-order perturbation does not say whether it
+/// is met ahead or was passed; its gap along the edge has a double zero and curves up
+/// (`predicates::gap_curvature_at_double_root`; 3e-13 Å at 10⁻⁶ along the curve either way in
+/// 50-digit arithmetic), so it ends the edge nowhere, and the search leaves it out. Refused
+/// before. The tie is the two
+/// vertices of 0, 1, 2, 4 and 0, 1, 3, 4 at that point (the 60-digit brute force finds these
+/// and no other empty quadruple there but the double one), and both quadruples have a second
+/// empty sphere. Reduced from the grid 0..5 with radii drawn from {0.5, 1, 1.5, 2}.
+#[test]
+fn tied_ball_that_only_touches_an_edge_leaving_the_tie_is_passed_over() {
+    let balls = [
+        ball(1.0, 0.0, 4.0, 2.0),
+        ball(1.0, 2.0, 3.0, 2.0),
+        ball(2.0, 1.0, 4.0, 1.0),
+        ball(2.0, 1.0, 5.0, 0.5),
+        ball(3.0, 0.0, 4.0, 2.0),
+    ];
+    let (d, _) = build_checked(&balls);
+    assert_no_ball_inside_a_vertex(&d, &balls);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 4], [0, 1, 2, 4], [0, 1, 3, 4], [0, 1, 3, 4]]);
+    let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+    let (r, _) = build_checked(&reversed);
+    let mut relabelled: Vec<[u32; 4]> = vertex_quads(&r)
+        .into_iter()
+        .map(|q| {
+            let mut q = q.map(|i| 4 - i);
+            q.sort_unstable();
+            q
+        })
+        .collect();
+    relabelled.sort_unstable();
+    assert_eq!(relabelled, vertex_quads(&d));
+}

@@ -338,6 +338,16 @@ impl Tracer<'_, '_> {
             match predicates::tied_ball_ahead(own, sphere, slot as usize, &ball) {
                 Some(Ordering::Greater) => ahead.push(x),
                 Some(Ordering::Less) => passed.push(x),
+                // Its direction in the plane of the gates': it only touches the edge here. When
+                // it stays clear on both sides it ends the edge nowhere, and the search leaves
+                // it out, as a ball tied along the whole edge. When it reaches in on both sides,
+                // the edge ends just ahead where the perturbation parts its double sphere with
+                // the gates in two, which is not decided yet.
+                _ if predicates::gap_curvature_at_double_root([&gates[0], &gates[1], &gates[2]], &ball)
+                    == Some(Ordering::Greater) =>
+                {
+                    along.push(x)
+                }
                 _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),
             }
         }
