@@ -169,6 +169,11 @@ pub(crate) fn rounded_tangent_spheres(balls: [&Ball; 4]) -> Option<RoundedLine> 
 }
 
 impl Line {
+    /// Whether the quadratic is not linear and its discriminant is zero: one double root.
+    fn has_double_root(&self) -> bool {
+        self.a.sign() != Ordering::Equal && self.disc.sign() == Ordering::Equal
+    }
+
     /// σ at `root`, in doubles from the exact coefficients: (-b ± √Δ) / a, the root that would
     /// cancel taken as c / (a · the other).
     fn rounded_sigma(&self, root: Root) -> f64 {
@@ -290,18 +295,14 @@ pub(crate) fn quadratic_is_linear(balls: [&Ball; 4]) -> Option<bool> {
 /// not linear and its discriminant is exactly zero (whether that sphere is external is not
 /// asked). `None` when the events are dependent or not finite.
 pub(crate) fn has_double_root(balls: [&Ball; 4]) -> Option<bool> {
-    let line = Line::new(balls)?;
-    Some(line.a.sign() != Ordering::Equal && line.disc.sign() == Ordering::Equal)
+    Some(Line::new(balls)?.has_double_root())
 }
 
 /// The double tangent sphere of four balls as a scaled event: (N, s) with the sphere's event
 /// y = N / s, all exact. At Δ = 0 the root is σ = -b / a, so y = E_0 + (Z + σ n) / δ =
 /// (aδ E_0 + a Z - b n) / (aδ). `None` unless the quadratic has a double root.
 pub(crate) fn scaled_double_root(balls: [&Ball; 4]) -> Option<(Event, Dyadic)> {
-    let line = Line::new(balls)?;
-    if line.a.sign() == Ordering::Equal || line.disc.sign() != Ordering::Equal {
-        return None;
-    }
+    let line = Line::new(balls).filter(Line::has_double_root)?;
     let s = line.a.mul(&line.delta);
     let y = std::array::from_fn(|k| s.mul(&line.e0[k]).add(&line.a.mul(&line.z[k])).sub(&line.b.mul(&line.n[k])));
     Some((y, s))

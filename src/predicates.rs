@@ -137,7 +137,7 @@ pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
 }
 
 /// Whether the one tangent sphere of four balls is a double root, decided exactly: their two
-/// spheres coincide. Such a sphere is no vertex (README, "Exact ties"): the rule is that of the
+/// spheres coincide. Such a sphere is no vertex (README, "Double roots"): the rule is that of the
 /// balls perturbed so that the two part into none. Along the trisector of any three of the
 /// balls the fourth's gap has its one zero there, a double one, so it keeps one sign on the
 /// whole branch: where that is an edge it passes through the point, the fourth ball only

@@ -139,7 +139,8 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
 /// roots' distance from them, to be asked whether they are exactly one double root. Rounding
 /// moves a double root by about the square root of the rounding of the discriminant, 1e-8
 /// relative on a well-conditioned solve (10⁻⁷ on a 0.5 grid where the two came out of the
-/// solver 1.2·10⁻⁷ Å apart); this is far above that, and random input rarely comes so close.
+/// solver 1.2·10⁻⁷ Å apart); this is far above that, and no touch the search confirmed on 10⁵
+/// random balls or the five proteins came so close.
 const DOUBLE_ROOT_FILTER: f64 = 1e-5;
 
 /// How far out, in spreads of its four events, [`solve_exactly`] gives no sphere.

@@ -558,7 +558,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn walk_end_is_empty(&self, balls: [u32; 4], y: DVec4) -> bool {
         let balls = sorted4(balls);
         let solution = tangent::solve_or_exactly(balls.map(|b| self.scene.events[b as usize]), true);
-        solution.filter(|s| !s.roots.is_empty()).is_some_and(|s| vertex_emptiness(self.scene, &balls, s.root_near(y), self.extent).0)
+        let Some(solution) = solution.filter(|s| !s.roots.is_empty()) else { return false };
+        vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent).0
     }
 
     /// The vertex of these four balls nearest to `y`: found in the index, or created at the

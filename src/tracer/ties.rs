@@ -343,8 +343,9 @@ impl Tracer<'_, '_> {
                 // it out, as a ball tied along the whole edge. When it reaches in on both sides,
                 // the edge ends just ahead where the perturbation parts its double sphere with
                 // the gates in two, which is not decided yet.
-                _ if predicates::gap_curvature_at_double_root([&gates[0], &gates[1], &gates[2]], &ball)
-                    == Some(Ordering::Greater) =>
+                Some(Ordering::Equal)
+                    if predicates::gap_curvature_at_double_root([&gates[0], &gates[1], &gates[2]], &ball)
+                        == Some(Ordering::Greater) =>
                 {
                     along.push(x)
                 }
