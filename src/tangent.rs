@@ -123,6 +123,12 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
             roots.push(polish(y, &events));
         }
     }
+    if roots.len == 2 {
+        let spread = d.iter().map(|v| v.length()).fold(0.0, f64::max);
+        if roots.items.iter().any(|&y| (y - e0).length() > FAR_EXACT_SPREADS * spread) {
+            drop_root_at_infinity(&mut roots, &events);
+        }
+    }
     let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
     let may_be_double = a != 0.0
         && match count {
@@ -142,6 +148,24 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
 /// solver 1.2·10⁻⁷ Å apart); this is far above that, and no touch the search confirmed on 10⁵
 /// random balls or the five proteins came so close.
 const DOUBLE_ROOT_FILTER: f64 = 1e-5;
+
+/// Of two roots, one beyond [`FAR_EXACT_SPREADS`] spreads of the events may be a root at
+/// infinity that rounding made finite: four balls with a common tangent plane, whose quadratic
+/// is exactly linear ([`predicates::far_sphere_is_at_infinity`]). It is dropped then, so that
+/// the finite root has label 0, as the exact predicates number it (`exact_sphere.rs`): as label
+/// 1 of a 0.5 grid's tied vertex it had no exact sphere, the tie went unseen, and an edge from
+/// the vertex ended at a sphere a tied ball is 1.1 Å inside. Out of line: rare.
+#[cold]
+#[inline(never)]
+fn drop_root_at_infinity(roots: &mut Roots, events: &[DVec4; 4]) {
+    let balls = events.map(ball_of);
+    if !predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]]) {
+        return;
+    }
+    let near = |y: DVec4| (y - events[0]).length();
+    let keep = if near(roots.items[0]) <= near(roots.items[1]) { 0 } else { 1 };
+    *roots = Roots { items: [roots.items[keep], DVec4::ZERO], len: 1 };
+}
 
 /// How far out, in spreads of its four events, [`solve_exactly`] gives no sphere.
 const FAR_EXACT_SPREADS: f64 = 1e9;
