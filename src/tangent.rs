@@ -123,19 +123,16 @@ pub(crate) fn solve(events: [DVec4; 4], touching: bool) -> Option<Solution> {
             roots.push(polish(y, &events));
         }
     }
-    if roots.len == 2 {
-        let spread = d.iter().map(|v| v.length()).fold(0.0, f64::max);
-        if roots.items.iter().any(|&y| (y - e0).length() > FAR_EXACT_SPREADS * spread) {
-            drop_root_at_infinity(&mut roots, &events);
-        }
+    // The events' spread, which both tests on two roots below measure by (a valid root is a
+    // root of the quadratic, so two valid roots mean two roots of it).
+    let spread = if count == 2 { d.iter().map(|v| v.length()).fold(0.0, f64::max) } else { 0.0 };
+    if roots.len == 2 && roots.items.iter().any(|&y| (y - e0).length() > FAR_EXACT_SPREADS * spread) {
+        drop_root_at_infinity(&mut roots, &events);
     }
     let midpoint = if a != 0.0 { -b / (2.0 * a) } else { 0.0 };
     let may_be_double = a != 0.0
         && match count {
-            2 => {
-                let scale = d.iter().map(|v| v.length()).fold(0.0, f64::max) + (z0 + params[0] * n).length();
-                params[1] - params[0] <= DOUBLE_ROOT_FILTER * scale
-            }
+            2 => params[1] - params[0] <= DOUBLE_ROOT_FILTER * (spread + (z0 + params[0] * n).length()),
             count => count == 1,
         };
     Some(Solution { roots, may_be_double, origin: e0 + z0, direction: n, midpoint })

@@ -416,10 +416,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     fn take_found(&mut self, b: u32, found: Found, wrong_turn: WrongTurn) -> Result<(), Error> {
         match found {
             Found::Vertex(balls, y) => {
-                if wrong_turn == WrongTurn::GiveUp && !self.walk_end_is_empty(balls, y) {
-                    return Ok(());
-                }
-                let (id, _) = self.vertex_at(balls, y)?;
+                let Some(id) = self.vertex_at(balls, y, wrong_turn)? else { return Ok(()) };
                 self.stack.push(id);
                 self.run()
             }
@@ -553,25 +550,25 @@ impl<'a, 'p> Tracer<'a, 'p> {
         Ok((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
     }
 
-    /// Whether no ball reaches beyond rounding into the sphere of these four balls nearest `y`,
-    /// where a walk ended (`false` too when the solver finds none).
-    fn walk_end_is_empty(&self, balls: [u32; 4], y: DVec4) -> bool {
-        let balls = sorted4(balls);
-        let solution = tangent::solve_or_exactly(balls.map(|b| self.scene.events[b as usize]), true);
-        let Some(solution) = solution.filter(|s| !s.roots.is_empty()) else { return false };
-        vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent).0
-    }
-
-    /// The vertex of these four balls nearest to `y`: found in the index, or created at the
-    /// solver's root (so that a vertex's position does not depend on which edge reached it).
-    fn vertex_at(&mut self, balls: [u32; 4], y: DVec4) -> Result<(u32, bool), Error> {
+    /// The vertex of these four balls nearest to `y`, where a walk ended: found in the index, or
+    /// created at the solver's root (so that a vertex's position does not depend on which edge
+    /// reached it). With [`WrongTurn::GiveUp`], `None` when the solver finds no sphere or a ball
+    /// reaches beyond rounding into it.
+    fn vertex_at(&mut self, balls: [u32; 4], y: DVec4, wrong_turn: WrongTurn) -> Result<Option<u32>, Error> {
         let balls = sorted4(balls);
         let events = balls.map(|b| self.scene.events[b as usize]);
-        let solution = tangent::solve_or_exactly(events, true).ok_or_else(|| degenerate("a vertex's tangent spheres", &balls))?;
-        if solution.roots.is_empty() {
-            return Err(degenerate("a vertex the solver does not find", &balls));
+        let give_up = wrong_turn == WrongTurn::GiveUp;
+        let solution = match tangent::solve_or_exactly(events, true) {
+            Some(solution) if !solution.roots.is_empty() => solution,
+            _ if give_up => return Ok(None),
+            None => return Err(degenerate("a vertex's tangent spheres", &balls)),
+            Some(_) => return Err(degenerate("a vertex the solver does not find", &balls)),
+        };
+        let emptiness = vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
+        if give_up && !emptiness.0 {
+            return Ok(None);
         }
-        self.entry_vertex(balls, y, solution)
+        Ok(Some(self.entry_vertex_with(balls, y, solution, emptiness)?.0))
     }
 
     /// The vertex for a confirmed touch: found in the index, or created — after checking that no

@@ -16,6 +16,21 @@ fn ball(x: f64, y: f64, z: f64, r: f64) -> Ball {
     Ball::new([x, y, z], r)
 }
 
+/// The vertex quadruples of `d`, built from `n` balls in reversed order, in the numbering of
+/// the original order, sorted as [`vertex_quads`] sorts them.
+fn quads_of_reversed_input(d: &evd::Diagram, n: usize) -> Vec<[u32; 4]> {
+    let mut quads: Vec<[u32; 4]> = vertex_quads(d)
+        .into_iter()
+        .map(|q| {
+            let mut q = q.map(|i| n as u32 - 1 - i);
+            q.sort_unstable();
+            q
+        })
+        .collect();
+    quads.sort_unstable();
+    quads
+}
+
 fn seven_balls() -> [Ball; 7] {
     [
         ball(1.5, 2.5, -0.5, 0.5),
@@ -76,15 +91,8 @@ fn double_tangent_sphere_rule_does_not_depend_on_order_or_place() {
         seven_balls().iter().rev().map(|b| ball(b.center[0] + 8.0, b.center[1] - 16.0, b.center[2] + 4.0, b.radius)).collect();
     let (d, _) = build_checked(&balls);
     assert_no_ball_inside_a_vertex(&d, &balls);
-    let relabel = |q: [u32; 4]| {
-        let mut q = q.map(|i| 6 - i);
-        q.sort_unstable();
-        q
-    };
-    let mut quads: Vec<[u32; 4]> = vertex_quads(&d).into_iter().map(relabel).collect();
-    quads.sort_unstable();
     let (original, _) = build_checked(&seven_balls());
-    assert_eq!(quads, vertex_quads(&original));
+    assert_eq!(quads_of_reversed_input(&d, balls.len()), vertex_quads(&original));
 }
 
 /// Balls 0, 2, 4 and 5 have one double tangent sphere, centred at (0.5, −65/24, −2.5) with
@@ -139,14 +147,5 @@ fn tied_ball_that_only_touches_an_edge_leaving_the_tie_is_passed_over() {
     assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 4], [0, 1, 2, 4], [0, 1, 3, 4], [0, 1, 3, 4]]);
     let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
     let (r, _) = build_checked(&reversed);
-    let mut relabelled: Vec<[u32; 4]> = vertex_quads(&r)
-        .into_iter()
-        .map(|q| {
-            let mut q = q.map(|i| 4 - i);
-            q.sort_unstable();
-            q
-        })
-        .collect();
-    relabelled.sort_unstable();
-    assert_eq!(relabelled, vertex_quads(&d));
+    assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d));
 }

@@ -126,14 +126,8 @@ impl Tracer<'_, '_> {
     /// The vertex a walk, a probe or a far sphere came upon, where tracing a component starts:
     /// when other balls touch its sphere exactly, a vertex of the tie under the perturbation
     /// (the search that found this one broke the tie by floating point, and any vertex of the
-    /// component will do to start from).
-    pub(super) fn entry_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: Solution) -> Result<(u32, bool), Error> {
-        let emptiness = super::vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
-        self.entry_vertex_with(balls, y, solution, emptiness)
-    }
-
-    /// [`Tracer::entry_vertex`] given the emptiness of its sphere (`vertex_emptiness` at the
-    /// root nearest `y`), which the caller has already asked.
+    /// component will do to start from). `emptiness` is that of its sphere (`vertex_emptiness`
+    /// at the root nearest `y`), which the caller has already asked.
     pub(super) fn entry_vertex_with(
         &mut self,
         balls: [u32; 4],
