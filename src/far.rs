@@ -158,7 +158,7 @@ pub(crate) fn is_empty(scene: &Scene, gates: &[u32; 3], y: DVec4) -> bool {
 pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> bool {
     let mut probe = Intruder::<false>::new(scene, own, y, tolerance);
     scene.grid.search_rows(y.truncate(), &mut probe);
-    !probe.found && !scene.near.reaches_into(&scene.events, own, y)
+    !probe.found && !scene.near.reaches_into(&scene.events, own, y, None)
 }
 
 /// [`no_ball_reaches_into`], and the visible balls outside `own` that stay within `tolerance` of
@@ -167,7 +167,8 @@ pub(crate) fn no_ball_reaches_into(scene: &Scene, own: &[u32], y: DVec4, toleran
 pub(crate) fn emptiness_and_near_touches(scene: &Scene, own: &[u32], y: DVec4, tolerance: f64) -> (bool, Vec<u32>) {
     let mut probe = Intruder::<true>::new(scene, own, y, tolerance);
     scene.grid.search_rows(y.truncate(), &mut probe);
-    let empty = !probe.found && !scene.near.reaches_into(&scene.events, own, y);
+    // A twin the rounding of y's centre leaves open is near, for the exact test.
+    let empty = !probe.found && !scene.near.reaches_into(&scene.events, own, y, Some(&mut probe.near_touches));
     (empty, probe.near_touches)
 }
 

@@ -45,17 +45,28 @@ impl NearDuplicates {
 
     /// Whether a twin of one of the `own` balls (the balls the sphere `y` is tangent to), itself
     /// not one of them, is closer to y's centre than that ball: then it reaches into the sphere.
+    /// A twin for which the rounding of y's centre leaves that open goes to `unsure` (once), for
+    /// the exact test; without `unsure` it reaches in when its rounded gap says so.
     #[inline]
-    pub fn reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4) -> bool {
-        !self.partners.is_empty() && self.twin_reaches_into(events, own, y)
+    pub fn reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4, unsure: Option<&mut Vec<u32>>) -> bool {
+        !self.partners.is_empty() && self.twin_reaches_into(events, own, y, unsure)
     }
 
     /// Out of line: every emptiness check passes here, and almost no scene has a near duplicate.
     #[inline(never)]
-    fn twin_reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4) -> bool {
-        own.iter().any(|&j| {
-            self.twins_of(j).iter().any(|&k| !own.contains(&k) && closer_than_twin(events[k as usize], events[j as usize], y))
-        })
+    fn twin_reaches_into(&self, events: &[DVec4], own: &[u32], y: DVec4, mut unsure: Option<&mut Vec<u32>>) -> bool {
+        for &j in own {
+            for &k in self.twins_of(j).iter().filter(|k| !own.contains(k)) {
+                let (e, twin) = (events[k as usize], events[j as usize]);
+                match (closer_than_twin(e, twin, y), unsure.as_deref_mut()) {
+                    (Some(true), _) => return true,
+                    (None, Some(list)) if !list.contains(&k) => list.push(k),
+                    (None, None) if leans_in(e, twin, y) => return true,
+                    _ => {}
+                }
+            }
+        }
+        false
     }
 
     /// `tris` without the hull triangles that a twin of one of their balls is in front of, and
@@ -127,10 +138,18 @@ impl NearDuplicates {
 }
 
 /// Whether ball event `k` is closer to the centre of `y` than its twin `j`
-/// ([`predicates::twin_reaches_in`] of [`twin_gap`]).
-fn closer_than_twin(k: DVec4, j: DVec4, y: DVec4) -> bool {
+/// ([`predicates::twin_reaches_in`] of [`twin_gap`]); `None` when the rounding of y's centre
+/// leaves it open.
+fn closer_than_twin(k: DVec4, j: DVec4, y: DVec4) -> Option<bool> {
     let (gap, offset) = twin_gap(k, j, y);
-    predicates::twin_reaches_in(gap, offset)
+    predicates::twin_reaches_in(gap, offset, centre_rounding(k, j, y))
+}
+
+/// Whether [`twin_gap`], as rounded, has ball event `k` closer to the centre of `y` than its
+/// twin `j` ([`predicates::twin_leans_in`]), when the rounding of y's centre leaves it open.
+fn leans_in(k: DVec4, j: DVec4, y: DVec4) -> bool {
+    let (gap, offset) = twin_gap(k, j, y);
+    predicates::twin_leans_in(gap, offset)
 }
 
 /// Where ball event `k` is relative to `y`, a sphere tangent to its twin `j` (`Greater`: k is
@@ -146,7 +165,7 @@ pub(crate) fn twin_side(k: DVec4, j: DVec4, y: DVec4) -> Option<std::cmp::Orderi
 /// y's centre ([`predicates::twin_side_filter`]); `None` when the exact predicate must say.
 pub(crate) fn side_of_twins_sphere(k: DVec4, j: DVec4, y: DVec4) -> Option<std::cmp::Ordering> {
     let (gap, offset) = twin_gap(k, j, y);
-    predicates::twin_side_filter(gap, offset)
+    predicates::twin_side_filter(gap, offset, centre_rounding(k, j, y))
 }
 
 /// How much farther ball event `k` is from the centre p of `y` than its twin `j`, additively
@@ -160,6 +179,24 @@ fn twin_gap(k: DVec4, j: DVec4, y: DVec4) -> (f64, f64) {
     let gap = (2.0 * delta.dot(p - cj) + delta.dot(delta)) / ((p - ck).length() + (p - cj).length()) + (k.w - j.w);
     (gap, (j - k).length())
 }
+
+/// How far [`twin_gap`] may be moved by the rounding of y's centre, a few units in the last
+/// place of its coordinates: the gap's gradient in the centre is the difference of the unit
+/// vectors to the two centres, about `offset` / distance (at most 2). Negligible against the
+/// offset unless the centre lies within a few offsets of the twins (a tangent radius near
+/// minus theirs, inside a cluster of copies), where a centre rounded to 1e-15 of coordinates
+/// near 4 keeps three digits of a distance of 1e-12.
+fn centre_rounding(k: DVec4, j: DVec4, y: DVec4) -> f64 {
+    let p = y.truncate();
+    let distance = (p - k.truncate()).length().min((p - j.truncate()).length());
+    let slope = ((j - k).length() / distance).min(2.0);
+    slope * CENTRE_ULPS * f64::EPSILON * p.abs().max_element()
+}
+
+/// The rounding of a computed sphere centre, in units in the last place of its coordinates:
+/// the solver subtracts the balls' events exactly and adds its offset to one of them at the
+/// end, and within a cluster the offset's own error is of its size times the conditioning.
+const CENTRE_ULPS: f64 = 64.0;
 
 /// Whether ball event `k` has the larger support value c·n + r at the hull normal `n` than its
 /// twin `j`: (c_k − c_j)·n + r_k − r_j, from the exact offset.
@@ -188,11 +225,32 @@ mod tests {
         let events = [j, towards, away];
         let near = NearDuplicates::find(&events, &[0, 1, 2], 10.0);
         let y = DVec4::new(0.0, 0.0, 0.0, 1.0);
-        assert!(near.reaches_into(&events, &[0], y));
-        assert!(!near.reaches_into(&events, &[1], y));
-        assert!(!closer_than_twin(away, j, y));
+        let mut unsure = Vec::new();
+        assert!(near.reaches_into(&events, &[0], y, Some(&mut unsure)));
+        assert!(!near.reaches_into(&events, &[1], y, Some(&mut unsure)));
+        assert_eq!(closer_than_twin(away, j, y), Some(false));
         // Sideways (perpendicular to the direction of the sphere's centre) the two tie.
-        assert!(!closer_than_twin(DVec4::new(2.0, 1e-12, 0.0, -1.0), j, y));
+        assert_eq!(closer_than_twin(DVec4::new(2.0, 1e-12, 0.0, -1.0), j, y), Some(false));
+        assert!(unsure.is_empty());
+    }
+
+    #[test]
+    fn a_twin_of_a_sphere_centred_among_the_copies_is_left_to_the_exact_test() {
+        // A sphere centred 1.4e-12 from both copies of a ball at x = 4 (radius about minus
+        // theirs): its centre, rounded to 1e-15, moves their gap by about that much, far more
+        // than the gap itself. A sphere of normal size decides the same offset.
+        let j = DVec4::new(4.0, 0.0, 0.0, -1.0);
+        let k = DVec4::new(4.0, 2e-12, 0.0, -1.0);
+        let inside = DVec4::new(4.0 + 1e-12, 1e-12, 0.0, -1.0 + 1.4e-12);
+        assert_eq!(closer_than_twin(k, j, inside), None);
+        let events = [j, k];
+        let near = NearDuplicates::find(&events, &[0, 1], 10.0);
+        let mut unsure = Vec::new();
+        assert!(!near.reaches_into(&events, &[0], inside, Some(&mut unsure)));
+        assert_eq!(unsure, [1]);
+        let normal = DVec4::new(4.0, 3.0, 0.0, 2.0);
+        assert_eq!(closer_than_twin(k, j, normal), Some(true));
+        assert!(centre_rounding(k, j, normal) < 1e-24);
     }
 
     #[test]
@@ -223,6 +281,6 @@ mod tests {
         let events = [DVec4::new(0.0, 0.0, 0.0, -1.0), DVec4::new(1e-3, 0.0, 0.0, -1.0)];
         let near = NearDuplicates::find(&events, &[0, 1], 10.0);
         assert!(near.partners.is_empty());
-        assert!(!near.reaches_into(&events, &[0], DVec4::new(5.0, 0.0, 0.0, 3.0)));
+        assert!(!near.reaches_into(&events, &[0], DVec4::new(5.0, 0.0, 0.0, 3.0), None));
     }
 }

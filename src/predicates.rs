@@ -18,7 +18,9 @@
 //! ([`vertexless_trisector`], big integers, asked only when one is about to be recorded).
 //! Near duplicates are compared with their twins through differences that keep their digits
 //! ([`twin_reaches_in`], [`support_exceeds`]: floating point with a bound relative to the
-//! twins' offset); touches of two twins along an edge are always ordered exactly. Whether a
+//! twins' offset, and to the rounding of a sphere's centre among them, beyond which the exact
+//! side decides); touches of two twins along an edge are ordered exactly, but for two twins of
+//! a gate whose touches lie clearly apart ([`clearly_first_along_edge`]). Whether a
 //! face can be edge-less is asked of every other ball far out on its sheet
 //! ([`beats_pair_at_infinity`], floating point with an error bound that makes no claim near a
 //! tie). The other decisions are plain floating-point signs, with ties broken
@@ -281,6 +283,13 @@ pub fn first_along_edge(m_a: f64, ball_a: u32, m_b: f64, ball_b: u32) -> Orderin
 /// molecular input. It is a filter chosen by those scales, not a proven bound on the error of m.
 const NEAR_TIE: f64 = 1e-9;
 
+/// Whether a touch at parameter `m_a` comes before one at `m_b` by more than the band of near
+/// ties of [`first_along_edge_near_ties`].
+#[inline]
+pub fn clearly_first_along_edge(m_a: f64, m_b: f64) -> bool {
+    m_a - m_b > NEAR_TIE * m_a.abs().max(m_b.abs())
+}
+
 /// A parameter below which no touch can come before, or tie with, a touch at `m_best`: the
 /// end-vertex search may skip computing such touches. Lowered by the band of
 /// [`first_along_edge_near_ties`], whose exact answer can put a touch with a slightly smaller
@@ -502,9 +511,22 @@ pub fn vertexless_trisector(balls: [&Ball; 3]) -> Option<(bool, bool)> {
 /// farther it is from the sphere's centre than the twin (additively weighted), computed from
 /// their exact offset (`near_duplicates.rs`), and `offset`, the length of that offset (centre
 /// and radius). The rounding of `gap` is a few units in the last place of `offset`; within
-/// 1e-12 of it the two tie (five balls on one sphere), which is no intrusion.
+/// 1e-12 of it the two tie (five balls on one sphere), which is no intrusion. The sphere's
+/// centre, a floating-point root, moves `gap` by up to `centre_rounding`; where that is the
+/// larger and `gap` is within it, the answer is open (`None`) and left to the exact test.
 #[inline]
-pub fn twin_reaches_in(gap: f64, offset: f64) -> bool {
+pub fn twin_reaches_in(gap: f64, offset: f64, centre_rounding: f64) -> Option<bool> {
+    let tie = TWIN_TIE * offset;
+    if centre_rounding > tie && gap.abs() <= centre_rounding {
+        return None;
+    }
+    Some(gap < -tie.max(centre_rounding))
+}
+
+/// [`twin_reaches_in`] as if the sphere's centre were exact: what a test that has no exact
+/// fallback takes where the rounding of the centre leaves it open.
+#[inline]
+pub fn twin_leans_in(gap: f64, offset: f64) -> bool {
     gap < -TWIN_TIE * offset
 }
 
@@ -523,10 +545,11 @@ const TWIN_TIE: f64 = 1e-12;
 /// filter before the exact predicate. The gap depends on the sphere's centre through the
 /// difference of the directions to the twins, about `offset` / distance, so an error of the
 /// centre of a relative 10⁻⁹ (10⁶ times the solver's rounding on a well-posed quadruple) moves
-/// it by less than `TWIN_FILTER · offset`.
+/// it by less than `TWIN_FILTER · offset`; the rounding of the centre's coordinates themselves
+/// by up to `centre_rounding` more.
 #[inline]
-pub fn twin_side_filter(gap: f64, offset: f64) -> Option<Ordering> {
-    side_beyond(gap, TWIN_FILTER * offset)
+pub fn twin_side_filter(gap: f64, offset: f64, centre_rounding: f64) -> Option<Ordering> {
+    side_beyond(gap, TWIN_FILTER * offset + centre_rounding)
 }
 
 const TWIN_FILTER: f64 = 1e-9;

@@ -418,7 +418,7 @@ impl FirstTouch<'_> {
                 None => true,
                 Some(b) => {
                     let side = || self.side_of_sphere(b, ball);
-                    let close = self.scene.near.are_twins(ball, b.ball)
+                    let close = (self.scene.near.are_twins(ball, b.ball) && !self.enters_and_leaves_before(ball, b))
                         || predicates::touch_points_close(t.point, b.touch.point, self.scene.extent);
                     predicates::first_along_edge_near_ties(t.m, ball, b.touch.m, b.ball, close, side) == Ordering::Less
                 }
@@ -445,6 +445,21 @@ impl FirstTouch<'_> {
                 }
             }
         }
+    }
+
+    /// Whether `ball` and the best one are twins of a gate and both touches of `ball` in the
+    /// buffer come clearly before the best: then it enters the sphere of the edge and leaves it
+    /// again before the best touch, and is outside the best sphere though it comes first. Twins
+    /// are otherwise ordered by that side, their touches being within their offset of each
+    /// other; but the gap of a gate's twin along the edge is itself of the size of its offset,
+    /// and its touches lie wherever the direction to the gate turns across the offset (their
+    /// parameters keep their digits: [`EdgeFrame::touches_of_twin`]).
+    fn enters_and_leaves_before(&self, ball: u32, best: &Hit) -> bool {
+        let twins_of_a_gate = || {
+            let near = &self.scene.near;
+            self.gate_balls().is_some_and(|gates| gates.iter().any(|&g| near.are_twins(g, ball) && near.are_twins(g, best.ball)))
+        };
+        self.buf.len() == 2 && self.buf.iter().all(|t| predicates::clearly_first_along_edge(t.m, best.touch.m)) && twins_of_a_gate()
     }
 
     /// Whether the ball's event is exactly dependent with the gate balls': it can end no edge of

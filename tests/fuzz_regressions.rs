@@ -1219,3 +1219,66 @@ fn jittered_lattice_tie_is_ended_at_the_vertex_the_perturbation_keeps() {
     let tied: Vec<[u32; 4]> = vertex_quads(&d).into_iter().filter(|q| q.iter().all(|b| [6, 7, 10, 13, 21].contains(b))).collect();
     assert_eq!((d.vertices().len(), tied.len()), (101, 2), "{tied:?}");
 }
+
+/// Kind NearDuplicates, session 17: copies of one ball 1e-12 to 3e-12 apart, whose vertices lie
+/// within 1e-12 of each other inside the copies (tangent radius about minus theirs), where a
+/// sphere centre rounded to 1e-15 keeps three digits of its distance to them. All three were
+/// refused: "an edge that ends at an already traced edge" (the first two), "a traced vertex
+/// that is not empty" (the third).
+/// - Five equal copies: a copy 5e-17 outside the second vertex's sphere was taken to reach in,
+///   its offset-based gap being off by 1e-15 with the rounding of the centre.
+/// - Five copies, one vertex with two spheres: a copy close to it was put just ahead on an edge
+///   leaving it, where its sphere lies beyond the vertex's twin sphere, also within 1e-12.
+/// - Five copies and another ball: a close copy whose only sphere with the gates lies just
+///   behind was searched for its other touch, which rounding made up.
+/// The expected quadruples are those of a 60-digit brute force over all quadruples.
+#[test]
+fn near_duplicate_copies_whose_vertices_lie_within_their_offsets() {
+    let equal_copies = [
+        Ball::new([-4.087566305142522, 3.5280747712608282, -1.425951249753358], 1.6253436028611752),
+        Ball::new([-4.087566305142522, 3.528074771263828, -1.425951249750358], 1.6253436028611752),
+        Ball::new([-4.0875663051405215, 3.528074771263828, -1.425951249753358], 1.6253436028611752),
+        Ball::new([-4.0875663051395215, 3.528074771263828, -1.425951249753358], 1.6253436028611752),
+        Ball::new([-4.087566305142522, 3.528074771263828, -1.425951249751358], 1.6253436028611752),
+    ];
+    builds_exactly(&equal_copies, &[[0, 1, 2, 3], [0, 1, 2, 4]]);
+    let copies_with_twin_vertex = [
+        Ball::new([0.5650950191280266, 3.9147623951811656, 3.589726343414574], 0.48792307317012185),
+        Ball::new([0.5650950191300266, 3.9147623951821657, 3.589726343414574], 0.48792307317212186),
+        Ball::new([0.5650950191280266, 3.9147623951821657, 3.589726343414574], 0.4879230731711218),
+        Ball::new([0.5650950191280266, 3.9147623951801656, 3.589726343414574], 0.48792307317012185),
+        Ball::new([0.5650950191280266, 3.9147623951821657, 3.5897263434175737], 0.48792307317012185),
+    ];
+    builds_exactly(&copies_with_twin_vertex, &[[0, 1, 2, 3], [0, 1, 2, 3], [1, 2, 3, 4]]);
+    let copies_and_a_ball = [
+        Ball::new([-1.3327045018258883, -1.8392074630450272, 0.5029832316475495], 0.6685163256421145),
+        Ball::new([-1.3327045018278882, -1.8392074630460273, 0.5029832316475495], 0.6685163256401145),
+        Ball::new([-1.3327045018278882, -1.8392074630450272, 0.5029832316505496], 0.6685163256401145),
+        Ball::new([-1.3327045018278882, -1.8392074630450272, 0.5029832316485495], 0.6685163256401145),
+        Ball::new([-1.3327045018278882, -1.8392074630470272, 0.5029832316475495], 0.6685163256401145),
+        Ball::new([-0.8888655363177236, -1.129774129863215, -0.718236919301031], 1.0054648873586007),
+    ];
+    builds_exactly(&copies_and_a_ball, &[[0, 1, 3, 4], [0, 2, 3, 4]]);
+}
+
+/// Kind NearDuplicates, session 17 (random input 1400, minimized from 15 balls to 6): three
+/// copies of a ball and three others. The edge of two other balls and one copy meets the two
+/// other copies, whose gaps along it are of the size of their offset: one touches it twice, at
+/// tangent radii 5.24 and 2.04, before the other touches it once, at 2.90. Taken for twins
+/// whose touches lie within their offset of each other, the two were ordered by whether the
+/// first reaches into the second's sphere, which it had entered and left again; the edge ended
+/// at a vertex whose edge was traced ("an edge that ends at an already traced edge"). The
+/// expected quadruples are those of a 60-digit brute force.
+#[test]
+fn twins_of_a_gate_are_ordered_by_their_touches() {
+    let balls = [
+        Ball::new([1.1451458632931821, 1.700400435577631, -1.2186243895652682], 1.104389111950499),
+        Ball::new([-1.4874258575578203, 1.0098233821679017, 0.07213580288975763], 1.640203913027157),
+        Ball::new([-4.372502238834351, 0.9625548389135459, -0.5300668293853459], 0.8106450877852511),
+        Ball::new([-4.372502238832351, 0.9625548389165459, -0.5300668293853459], 0.8106450877852511),
+        Ball::new([-4.372502238834351, 0.9625548389165459, -0.5300668293853459], 0.8106450877852511),
+        Ball::new([-1.8356950161377772, 4.5398626598984055, 3.52885024148895], 1.7711351524444214),
+    ];
+    let expected = [[0, 1, 2, 3], [0, 1, 3, 4], [0, 1, 4, 5], [0, 2, 3, 4], [1, 2, 3, 4], [1, 2, 4, 5], [1, 3, 4, 5], [1, 3, 4, 5]];
+    builds_exactly(&balls, &expected);
+}

@@ -37,11 +37,22 @@ pub(super) enum TieExit {
     /// ball, at that vertex just after the start).
     EndsAt(u32),
     /// It leaves the tie. The tied or close balls in `passed` lie just behind it, so only their
-    /// other touch can end it; those in `along` touch the whole edge (their events and the
-    /// gates' are dependent: equal balls on a circle around it), so that under the perturbation
-    /// they stay clear of all of it. Both are kept out of the search's own touches. The close
-    /// balls in `searched` touch it elsewhere, and are left to the search.
+    /// other touch can end it; those in `along` end it nowhere: tied along the whole edge
+    /// (their events and the gates' are dependent: equal balls on a circle around it), so that
+    /// under the perturbation they stay clear of all of it, tied at a double zero of their gap
+    /// where it curves up, or close with their only sphere with the gates just behind. Both are
+    /// kept out of the search's own touches. The close balls in `searched` touch it elsewhere,
+    /// and are left to the search.
     Leaves { passed: Vec<u32>, along: Vec<u32>, searched: Vec<u32> },
+}
+
+/// Where a close ball's sphere with an edge's gates lies, near the edge's start
+/// ([`Tracer::close_ball_ahead`]).
+enum CloseSide {
+    Ahead,
+    Behind,
+    /// Behind, and the gates and the ball have no other sphere.
+    OnlyBehind,
 }
 
 impl Tracer<'_, '_> {
@@ -243,7 +254,7 @@ impl Tracer<'_, '_> {
     /// to its sphere ([`Tracer::has_near`], which the caller asks first); `None` when neither.
     pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
         let (tied, close) = (self.ties.get(&v), self.close.get(&v));
-        let (mut ahead, mut passed, along) = match tied {
+        let (mut ahead, mut passed, mut along) = match tied {
             Some(tied) => self.sort_tied(v, slot, tied)?,
             None => Default::default(),
         };
@@ -251,10 +262,20 @@ impl Tracer<'_, '_> {
         let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
         let leaving = rec.balls[slot as usize];
         let mut searched = Vec::new();
-        for &x in close.map_or(&[][..], |c| &c[..]) {
+        let close = close.map_or(&[][..], |c| &c[..]);
+        // Where the vertex's twin sphere is that close too, the leaving ball's gap changes sign
+        // twice within it (copies 1e-12 apart, all their vertices within 1e-12 of each other):
+        // which side of the twin a close ball's sphere is on, the search says.
+        let twin_close = !close.is_empty() && self.twin_of(v, &rec).is_some_and(|twin| self.is_close_to(twin, at));
+        for &x in close {
+            if twin_close {
+                searched.push(x);
+                continue;
+            }
             match self.close_ball_ahead(gates, leaving, x, at) {
-                Some(true) => ahead.push(x),
-                Some(false) => passed.push(x),
+                Some(CloseSide::Ahead) => ahead.push(x),
+                Some(CloseSide::Behind) => passed.push(x),
+                Some(CloseSide::OnlyBehind) => along.push(x),
                 None => searched.push(x),
             }
         }
@@ -284,34 +305,46 @@ impl Tracer<'_, '_> {
     }
 
     /// Whether ball `x`, close to a vertex's sphere `at` but exactly outside it, touches the
-    /// edge of `gates` that leaves ball `leaving` there just ahead (`true`) or just behind
-    /// (`false`); `None` when its sphere with the gates is not that close to `at`, and the
-    /// search is left to find its touches.
+    /// edge of `gates` that leaves ball `leaving` there just ahead or just behind; `None` when
+    /// its sphere with the gates is not that close to `at`, and the search is left to find its
+    /// touches.
     ///
     /// The sphere of the gates and x near `at` lies ahead exactly when the ball the edge leaves
     /// stays clear of it, as every sphere of the edge just after the start does, and behind
     /// when that ball reaches into it; asked only of a sphere that near
     /// ([`predicates::close_sphere_at_start`]). In floating point the touch is at the start
     /// within rounding, and the search took the wrong side.
-    fn close_ball_ahead(&self, gates: [u32; 3], leaving: u32, x: u32, at: DVec4) -> Option<bool> {
+    fn close_ball_ahead(&self, gates: [u32; 3], leaving: u32, x: u32, at: DVec4) -> Option<CloseSide> {
         let mut quad = [gates[0], gates[1], gates[2], x];
         quad.sort_unstable();
         let solution = crate::tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)?;
         if solution.roots.is_empty() {
             return None;
         }
-        let sphere = solution.root_near(at);
-        if !predicates::close_sphere_at_start((sphere - at).length(), super::emptiness_tolerance(at, self.extent)) {
+        if !self.is_close_to(solution.root_near(at), at) {
+            return None;
+        }
+        // With both of its spheres with the gates that close, which one the edge meets first
+        // and which it passed, the search says.
+        if solution.roots.len() == 2 && solution.roots.iter().all(|&root| self.is_close_to(root, at)) {
             return None;
         }
         let balls = quad.map(|b| self.scene.ball(b));
         let leaving = self.scene.ball(leaving);
         let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
         match predicates::perturbed_side_of_tangent_sphere(four, solution.label_of(at), &leaving)? {
-            Ordering::Less => Some(true),
-            Ordering::Greater => Some(false),
+            Ordering::Less => Some(CloseSide::Ahead),
+            // The search would look for its other touch, and make one up from rounding.
+            Ordering::Greater if solution.roots.len() == 1 => Some(CloseSide::OnlyBehind),
+            Ordering::Greater => Some(CloseSide::Behind),
             Ordering::Equal => None,
         }
+    }
+
+    /// Whether `sphere` is close enough to the start `at` of an edge for the exact side of the
+    /// ball the edge leaves to say whether it lies ahead ([`predicates::close_sphere_at_start`]).
+    fn is_close_to(&self, sphere: DVec4, at: DVec4) -> bool {
+        predicates::close_sphere_at_start((sphere - at).length(), super::emptiness_tolerance(at, self.extent))
     }
 
     /// The balls tied with vertex `v`, sorted for the edge in `slot`: met just ahead, passed
