@@ -271,14 +271,25 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// replaces shadowed copies, keeps the old normal, while the tangent planes of the copies
     /// with a far ball turn about the line to it by the angles between their offsets: three
     /// copies offset by 1e-12 along y and along z had one triangle that the third copy reaches
-    /// in front of at every radius. A way in only (`tied`); `None` when no such twin is found.
+    /// in front of at every radius. Where the triangle holds balls of two clusters, the right
+    /// one may differ from it in a copy of each: one gate replaced is tried first, then two. A
+    /// way in only (`tied`); `None` when no such twin is found.
     fn twins_hull_triangle(&self, tri: HullTriangle) -> Option<HullTriangle> {
         let gates = tri.balls;
-        let replaced = gates.iter().flat_map(|&j| self.scene.near.twins_of(j).iter().map(move |&k| (j, k)));
-        replaced.filter(|&(_, k)| !gates.contains(&k)).find_map(|(j, k)| {
-            let twins = HullTriangle { tied: true, ..crate::near_duplicates::with_ball_replaced(tri, j, k) };
-            far_point(self.scene, twins.balls, tri.normal, self.extent).map(|_| twins)
-        })
+        let near = &self.scene.near;
+        let replaced = gates.iter().flat_map(|&j| near.twins_of(j).iter().map(move |&k| (j, k)));
+        let replaced: Vec<(u32, u32)> = replaced.filter(|&(_, k)| !gates.contains(&k)).collect();
+        let with_far_point = |balls: [u32; 3]| {
+            let twins = HullTriangle { balls, normal: tri.normal, tied: true };
+            far_point(self.scene, balls, tri.normal, self.extent).map(|_| twins)
+        };
+        let one = replaced.iter().map(|&(j, k)| crate::near_duplicates::with_ball_replaced(tri, j, k).balls);
+        let two = replaced.iter().enumerate().flat_map(|(i, &(j, k))| {
+            replaced[i + 1..].iter().filter(move |&&(l, m)| l != j && m != k).map(move |&(l, m)| {
+                crate::near_duplicates::with_ball_replaced(crate::near_duplicates::with_ball_replaced(tri, j, k), l, m).balls
+            })
+        });
+        one.chain(two).find_map(with_far_point)
     }
 
     /// Whether the three balls have no trisector, no point equidistant from them, decided

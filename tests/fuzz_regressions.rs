@@ -1282,3 +1282,39 @@ fn twins_of_a_gate_are_ordered_by_their_touches() {
     let expected = [[0, 1, 2, 3], [0, 1, 3, 4], [0, 1, 4, 5], [0, 2, 3, 4], [1, 2, 3, 4], [1, 2, 4, 5], [1, 3, 4, 5], [1, 3, 4, 5]];
     builds_exactly(&balls, &expected);
 }
+
+/// Copies moved along one axis by 1e-12 to 3e-12 (session 17; a random set of 31 balls,
+/// minimized to 9): three clusters of two or three copies and a ball. The hull triangle of two
+/// copies of one cluster and a copy of another had no empty far sphere, nor had any triangle
+/// with one of its balls replaced by a twin: the hull's own triangle there differs from it in
+/// a copy of each cluster ("no empty far sphere on a hull triangle"). The expected quadruples
+/// are those of a 60-digit brute force.
+#[test]
+fn hull_triangle_of_two_clusters_is_found_with_two_copies_replaced() {
+    let balls = [
+        Ball::new([4.0819129439034025, 3.9564510705830624, -4.84723059266037], 0.8937525939847613),
+        Ball::new([2.6114069427676014, -2.9905524663349157, 4.428153797049706], 1.459586590539399),
+        Ball::new([-4.104720291775131, -0.03260534152575367, 1.1589804956678948], 1.4619344959054275),
+        Ball::new([-4.104720291775131, -0.03260534152575367, 1.1589804956668948], 1.4619344959054275),
+        Ball::new([-4.104720291775131, -0.03260534152775367, 1.1589804956668948], 1.4619344959054275),
+        Ball::new([2.6114069427676014, -2.9905524663329155, 4.428153797049706], 1.459586590539399),
+        Ball::new([2.541388819773476, 1.447084065028065, 2.0525601750442304], 1.785480405970061),
+        Ball::new([4.0819129439024024, 3.9564510705830624, -4.84723059265937], 0.8937525939847613),
+        Ball::new([2.6114069427696016, -2.9905524663329155, 4.428153797049706], 1.459586590539399),
+    ];
+    let expected = [
+        [0, 1, 4, 7],
+        [0, 1, 6, 7],
+        [0, 1, 6, 8],
+        [0, 3, 4, 7],
+        [1, 2, 4, 5],
+        [1, 4, 5, 6],
+        [1, 4, 6, 7],
+        [1, 5, 6, 8],
+        [2, 3, 4, 6],
+        [2, 3, 6, 7],
+        [2, 4, 5, 6],
+        [3, 4, 6, 7],
+    ];
+    builds_exactly(&balls, &expected);
+}
