@@ -1318,3 +1318,23 @@ fn hull_triangle_of_two_clusters_is_found_with_two_copies_replaced() {
     ];
     builds_exactly(&balls, &expected);
 }
+
+/// Copies moved along one axis (session 17; a random set of 40 balls, minimized to 5): three
+/// equal copies on one line, 2e-12 and 1e-12 apart, and two other balls. The middle copy's
+/// region is a slab between the outer two, which it keeps from sharing a face: the trisector of
+/// the outer copies and a ball, probed because they are twins, crosses the plane of the centres
+/// at a sphere the middle copy reaches into by 1e-24 (second order in the offsets, below what
+/// the twins' comparison tells from a tie). The search from there ended at a sphere the middle
+/// copy is inside, and the build was refused ("a traced vertex that is not empty"); such a
+/// probe is now given up. The expected quadruples are those of a 60-digit brute force.
+#[test]
+fn probe_of_two_copies_with_a_third_between_them_is_given_up() {
+    let balls = [
+        Ball::new([-1.7660617062250306, -3.3553628578031556, -3.7528597237488057], 1.1094953394495022),
+        Ball::new([-1.7660617062250306, -3.355362857801156, -3.7528597237488057], 1.1094953394495022),
+        Ball::new([-2.063071025430383, -4.820111580912214, -3.6615918451204132], 1.7947945815874848),
+        Ball::new([-2.8725263198877373, -4.318766818889164, -3.6609255828752856], 1.5418216780207321),
+        Ball::new([-1.7660617062250306, -3.3553628578001558, -3.7528597237488057], 1.1094953394495022),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 3], [1, 2, 3, 4], [1, 2, 3, 4]]);
+}

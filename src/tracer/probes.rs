@@ -2,7 +2,7 @@
 //! cross the plane of their centres (closed conics around a small ball, lines), and the
 //! records of vertex-less edges, whose existence and closedness are decided exactly.
 
-use super::{sorted3, triangles, Tracer};
+use super::{sorted3, triangles, Tracer, WrongTurn};
 use crate::ray_hits::first_along;
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
@@ -107,6 +107,12 @@ impl Tracer<'_, '_> {
     /// empty sphere there is on an edge, traced to its vertices or recorded as vertex-less. In a
     /// flat scene it is vertex-less without a search (`flat_scene.rs`).
     pub(super) fn probe_trisector(&mut self, gates: [u32; 3]) -> Result<(), Error> {
+        self.probe_trisector_with(gates, WrongTurn::Refuse)
+    }
+
+    /// [`Tracer::probe_trisector`]; with [`WrongTurn::GiveUp`], a probe whose search ends at a
+    /// sphere a ball reaches into, with no vertex beside it, is given up rather than refused.
+    pub(super) fn probe_trisector_with(&mut self, gates: [u32; 3], wrong_turn: WrongTurn) -> Result<(), Error> {
         self.tick()?;
         // Collinear centres span no plane, and the points rounding makes up for one are no probe.
         if self.flat.is_some_and(|f| f.centres_collinear()) {
@@ -127,7 +133,7 @@ impl Tracer<'_, '_> {
                 if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
                     let at = solution.root_near(hit.touch.point);
                     let emptiness = super::vertex_emptiness(self.scene, &quad, at, self.extent);
-                    if !emptiness.0 && self.entered_beside_probe(gates, y)? {
+                    if !emptiness.0 && (self.entered_beside_probe(gates, y)? || wrong_turn == WrongTurn::GiveUp) {
                         return Ok(());
                     }
                     return self.trace_component_with(quad, hit.touch.point, solution, emptiness);

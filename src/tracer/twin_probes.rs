@@ -10,7 +10,7 @@
 
 use std::collections::BTreeSet;
 
-use super::{sorted3, Tracer};
+use super::{sorted3, Tracer, WrongTurn};
 use crate::error::Error;
 
 impl Tracer<'_, '_> {
@@ -30,8 +30,12 @@ impl Tracer<'_, '_> {
                 }
             }
         }
+        // A guess at an edge that nothing traced leads to: where the probe point of a pair of
+        // copies is empty only to within their second-order ties (a third copy between them on
+        // one line is 10⁻²⁴ inside it), the search from it ends at a sphere that copy reaches
+        // into, and the guess is given up.
         for gates in triples.into_iter().filter(|g| !edges.contains(g)) {
-            self.probe_trisector(gates)?;
+            self.probe_trisector_with(gates, WrongTurn::GiveUp)?;
         }
         Ok(())
     }
