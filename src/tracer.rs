@@ -564,7 +564,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
     /// The vertex of these four balls nearest to `y`, where a walk ended: found in the index, or
     /// created at the solver's root (so that a vertex's position does not depend on which edge
     /// reached it). With [`WrongTurn::GiveUp`], `None` when the solver finds no sphere or a ball
-    /// reaches beyond rounding into it.
+    /// reaches into it, beyond rounding or, within rounding, exactly.
     fn vertex_at(&mut self, balls: [u32; 4], y: DVec4, wrong_turn: WrongTurn) -> Result<Option<u32>, Error> {
         let balls = sorted4(balls);
         let events = balls.map(|b| self.scene.events[b as usize]);
@@ -576,7 +576,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
             Some(_) => return Err(degenerate("a vertex the solver does not find", &balls)),
         };
         let emptiness = vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
-        if give_up && !emptiness.0 {
+        if give_up && (!emptiness.0 || self.reaches_in_exactly(balls, solution.label_of(y), &emptiness.1)) {
             return Ok(None);
         }
         Ok(Some(self.entry_vertex_with(balls, y, solution, emptiness)?.0))

@@ -1338,3 +1338,21 @@ fn probe_of_two_copies_with_a_third_between_them_is_given_up() {
     ];
     builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 2, 3], [1, 2, 3, 4], [1, 2, 3, 4]]);
 }
+
+/// Copies moved along one axis (session 17; a fresh random set of 44 balls, minimized to 5):
+/// five equal copies of one ball, 1e-12 to 3e-12 apart. The first walk from a ball ended at a
+/// sphere that a copy within rounding of it is exactly inside (by 4e-17), and the build was
+/// refused ("a vertex a ball reaches into by less than rounding"); a first walk gives that
+/// way in up now, as it gives up one a ball reaches into beyond rounding. The expected
+/// quadruples are those of a 60-digit brute force.
+#[test]
+fn first_walk_gives_up_a_sphere_a_copy_is_exactly_inside() {
+    let balls = [
+        Ball::new([-4.395942097028314, 3.6316780295713595, -0.9715753096457966], 0.44708015177762384),
+        Ball::new([-4.395942097030314, 3.6316780295693594, -0.9715753096457966], 0.44708015177762384),
+        Ball::new([-4.395942097030314, 3.6316780295683597, -0.9715753096457966], 0.44708015177762384),
+        Ball::new([-4.395942097027314, 3.6316780295713595, -0.9715753096457966], 0.44708015177762384),
+        Ball::new([-4.395942097030314, 3.6316780295713595, -0.9715753096437967], 0.44708015177762384),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 4], [0, 2, 3, 4]]);
+}
