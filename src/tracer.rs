@@ -727,8 +727,9 @@ impl<'a, 'p> Tracer<'a, 'p> {
 /// What a walk from a ball does when it ends at a sphere a ball reaches into: a turn taken
 /// wrongly below the resolution of the frame far out, where a walk can go (a face running to
 /// infinity, with a ball tangent to its far spheres in the limit: four balls with a common
-/// tangent plane). The first walks give such a way in up, as the probes and hull triangles do:
-/// every later pass can still enter the component. The last walks refuse the input.
+/// tangent plane). The first walks give such a way in up, as the hull triangles and the probes
+/// of twins do: every later pass can still enter the component. The last walks, and the other
+/// probes where no vertex lies beside the sphere, refuse the input.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum WrongTurn {
     GiveUp,
