@@ -32,6 +32,7 @@ mod diagram;
 mod discovery;
 mod error;
 mod exact;
+mod exact_axis_circle;
 mod exact_curvature;
 mod exact_sphere;
 mod exact_trisector;

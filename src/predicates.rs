@@ -501,10 +501,14 @@ pub fn beats_pair_at_infinity(a: &Ball, b: &Ball, k: &Ball) -> bool {
 /// closed))` where the centres span a plane, which every branch of a trisector crosses. It
 /// exists when a point of it there is valid (t + r_i >= 0 for the three balls), and it is
 /// closed when it is an ellipse (an ellipse lies on one nappe, so those points decide it
-/// whole). `None` for collinear centres.
+/// whole). Collinear centres have a circle about their axis or nothing, closed either way, and
+/// whether it exists is decided exactly too (`exact_axis_circle.rs`). `None` where neither
+/// decides (concentric balls, non-finite input).
 pub fn vertexless_trisector(balls: [&Ball; 3]) -> Option<(bool, bool)> {
-    let crossing = crate::exact_trisector::plane_crossing(balls)?;
-    Some((crossing.crosses, crossing.form == Ordering::Greater))
+    match crate::exact_trisector::plane_crossing(balls) {
+        Some(crossing) => Some((crossing.crosses, crossing.form == Ordering::Greater)),
+        None => crate::exact_axis_circle::axis_circle_exists(balls).map(|exists| (exists, true)),
+    }
 }
 
 /// Whether a near duplicate reaches into a sphere tangent to its twin, from `gap`, how much

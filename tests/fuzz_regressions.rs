@@ -1356,3 +1356,38 @@ fn first_walk_gives_up_a_sphere_a_copy_is_exactly_inside() {
     ];
     builds_exactly(&balls, &[[0, 1, 2, 4], [0, 2, 3, 4]]);
 }
+
+/// Kind NearDuplicates, session 18 (random inputs 2363 and 1094 of a fresh 4,000-input set,
+/// minimized to 4 and 5 balls): three copies of a ball moved along x and in radius by 1e-12, on
+/// one line, and a ball far off (and in the second, a fourth copy moved in y). The middle copy
+/// pokes out of the outer two by about 1e-16, and its region is a sliver around its centre,
+/// bounded by the three copies' trisector: a circle about their axis about 1e-16 across, where
+/// the probe's edge frame has no digits left. It was never recorded, and the build was refused
+/// ("an edge-less face that a ball cuts far out"); such a circle is now recorded as a closed
+/// vertex-less edge when every ball is clear of all of it, and exists by the exact predicate
+/// of `exact_axis_circle.rs`. The vertices are those of a 100-digit brute force (none, and one).
+#[test]
+fn circle_of_three_copies_on_one_axis_below_rounding() {
+    let three_copies = [
+        Ball::new([0.9710716312214647, -0.6880580480851659, 4.015429083621884], 1.8856036719489002),
+        Ball::new([0.7074911053052853, -1.2297464207094047, -4.9873901647391445], 0.4455924900278747),
+        Ball::new([0.9710716312224646, -0.6880580480851659, 4.015429083621884], 1.8856036719479004),
+        Ball::new([0.9710716312234646, -0.6880580480851659, 4.015429083621884], 1.8856036719489002),
+    ];
+    let four_copies = [
+        Ball::new([-2.1235500365657902, -1.1935926896659774, 3.0117508176770453], 0.12229579801335459),
+        Ball::new([-2.12355003656479, -1.1935926896659774, 3.0117508176770453], 0.1222957980123546),
+        Ball::new([-2.12355003656379, -1.1935926896659774, 3.0117508176770453], 0.12229579801335459),
+        Ball::new([-2.1235500365657902, -1.1935926896689775, 3.0117508176770453], 0.1222957980113546),
+        Ball::new([1.5386350433204745, 0.8239353290498865, -4.9256300672715225], 1.5515154996304408),
+    ];
+    for (balls, circle, expected) in [(&three_copies[..], [0, 2, 3], &[][..]), (&four_copies[..], [0, 1, 2], &[[0, 2, 3, 4]][..])] {
+        builds_exactly(balls, expected);
+        let d = builds_valid(balls);
+        let closed: Vec<[u32; 3]> =
+            (0..d.edges().len()).filter(|&e| d.edge_kind(e) == evd::EdgeKind::Closed).map(|e| d.edges()[e].gates).collect();
+        assert_eq!(closed, [circle]);
+        let middle = circle[1] as usize;
+        assert!(d.ball_info()[middle].bounded() && !d.ball_info()[middle].hidden(), "{:?}", d.ball_info()[middle]);
+    }
+}

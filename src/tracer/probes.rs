@@ -7,7 +7,7 @@ use crate::ray_hits::first_along;
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::face_pairs::FacePairs;
-use crate::far::{in_plane_tangent_spheres, is_empty};
+use crate::far::{emptiness_and_near_touches, emptiness_tolerance, in_plane_tangent_spheres, is_empty};
 use crate::predicates;
 use crate::search::confirmed_touch;
 use glam::{DVec3, DVec4};
@@ -123,7 +123,10 @@ impl Tracer<'_, '_> {
             if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
                 continue;
             }
-            let Some(mut frame) = EdgeFrame::new(ev, y) else { continue };
+            let Some(mut frame) = EdgeFrame::new(ev, y) else {
+                self.record_circle_below_rounding(gates, ev, y);
+                continue;
+            };
             if self.flat.is_some() {
                 self.record_vertexless(gates, frame.is_closed());
                 continue;
@@ -146,6 +149,39 @@ impl Tracer<'_, '_> {
             self.record_vertexless(gates, frame.is_closed());
         }
         Ok(())
+    }
+
+    /// The trisector of gates with collinear centres whose edge frame at the probe point `y`
+    /// has no digits left: a circle about their axis so small that all of it lies within the
+    /// emptiness tolerance of `y` (copies of one ball moved along one axis and in radius by
+    /// 1e-12, whose circle, 1e-16 across, lies around a copy the other two nearly contain).
+    /// Every sphere of the circle has y's radius, and its centre is within `spread` of y's,
+    /// so a ball farther than that from y's sphere (with a margin for the rounding of y and of
+    /// the gap) touches none of them: a fourth copy of the ball 4e-12 away does not, nor does a
+    /// ball beyond the tolerance, twice the spread. When every ball is clear so, the circle is a
+    /// vertex-less closed edge, if it exists exactly (`Tracer::record_vertexless`). Otherwise it
+    /// is left, as before, to the checks that refuse what is not traced.
+    fn record_circle_below_rounding(&mut self, gates: [u32; 3], ev: [DVec4; 3], y: DVec4) {
+        let balls = gates.map(|g| self.scene.ball(g));
+        if !predicates::three_centres_are_collinear([&balls[0], &balls[1], &balls[2]]) {
+            return;
+        }
+        // Every point of the circle is y.w + r_i from gate i's centre, as y is, to rounding.
+        let spread = ev.iter().map(|e| (y.w - e.w).abs() + (y.truncate() - e.truncate()).length()).fold(f64::INFINITY, f64::min);
+        let tolerance = emptiness_tolerance(y, self.extent);
+        if !(2.0 * spread < tolerance) {
+            return;
+        }
+        let (empty, near) = emptiness_and_near_touches(self.scene, &gates, y, tolerance);
+        let clear = |k: &u32| {
+            let e = self.scene.events[*k as usize];
+            let gap = (y.truncate() - e.truncate()).length() + e.w - y.w;
+            let rounding = 8.0 * f64::EPSILON * (y.truncate().length() + e.truncate().length() + y.w.abs() + e.w.abs());
+            gap > spread + rounding
+        };
+        if empty && near.iter().all(clear) {
+            self.record_vertexless(gates, true);
+        }
     }
 
     /// Where the search from a probe point `y` of the trisector of `gates` ended at a sphere a
