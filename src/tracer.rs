@@ -328,10 +328,13 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 }
                 self.trace_component_with(quad, hit.touch.point, solution, emptiness)?
             }
-            // The triangle of a tied plane is the wrap's choice among the tied balls (or may be
-            // a twin's); an edge of those three need not exist at all, so finding nothing says
-            // nothing.
-            None if way_in_only => {}
+            // The triangle of a tied plane is the wrap's choice among the tied balls; an edge of
+            // those three need not exist at all, so finding nothing says nothing. One with a
+            // twin may be the twin's too, but its vertex-less line is recorded only where its
+            // in-plane sphere is empty, which the twins' exact offsets decide: skipping it lost
+            // the line of a ball, a small one and a copy pair's ball whenever the wrap chose
+            // that copy (the pair's face went missing, session 18).
+            None if tri.tied => {}
             None => self.vertexless_beyond(gates, frame, y)?,
         }
         Ok(true)

@@ -1391,3 +1391,28 @@ fn circle_of_three_copies_on_one_axis_below_rounding() {
         assert!(d.ball_info()[middle].bounded() && !d.ball_info()[middle].hidden(), "{:?}", d.ball_info()[middle]);
     }
 }
+
+/// Kind NearDuplicates, session 18 (random input 533 of a fresh 8,000-input set, minimized
+/// from 20 balls to 6): a ball and a copy of it moved 2e-12 along x and 2e-12 smaller, a small
+/// ball, and three others; one vertex. The line of the ball, the small one and a third is
+/// unbounded both ways, and its hull triangle, as the wrap chose it, held the copy: a way in
+/// only, whose inward search finding nothing was taken to say nothing. The line was never
+/// recorded, and the small ball and the third lost their face, which the checker found (a free
+/// point between them) in a diagram returned as valid. The vertex is that of a 100-digit brute
+/// force.
+#[test]
+fn line_of_a_hull_triangle_with_a_copy_is_recorded() {
+    let balls = [
+        Ball::new([-2.789006941264728, 0.18391766148672417, 3.7326251350914426], 1.6191982251523165),
+        Ball::new([-2.789006941262728, 0.18391766148672417, 3.7326251350914426], 1.6191982251503165),
+        Ball::new([2.74685994273071, -0.029546131074073934, -0.7768069709101972], 1.076238553684072),
+        Ball::new([0.5490364364411606, 0.49947688095891607, 3.8593556055231577], 0.22933031826635775),
+        Ball::new([-4.529623700603799, 1.2635195957212277, -3.6434562470420992], 1.4568895656791971),
+        Ball::new([-4.643512003048822, -4.398628258210073, 1.1046201447524149], 0.3642311520280701),
+    ];
+    builds_exactly(&balls, &[[0, 2, 4, 5]]);
+    let d = builds_valid(&balls);
+    assert!(d.faces().iter().any(|f| f.balls == [2, 3]), "faces {:?}", d.faces());
+    let lines: Vec<[u32; 3]> = (0..d.edges().len()).filter(|&e| d.edge_kind(e) == evd::EdgeKind::Line).map(|e| d.edges()[e].gates).collect();
+    assert_eq!(lines, [[0, 2, 3]]);
+}
