@@ -20,10 +20,11 @@
 
 use crate::arc_hull::ArcHull;
 use crate::height_order::{FarWalk, HeightOrder};
-use crate::minkowski::{cross4, eta, lower, near_duplicates};
+use crate::minkowski::{cross4, eta, lower, near_duplicates, NEAR_DUPLICATE};
 use crate::predicates;
 use glam::{DVec3, DVec4};
 
+#[derive(Clone)]
 pub(crate) struct EdgeFrame {
     origin: DVec4,
     tangent: DVec4,
@@ -170,7 +171,26 @@ impl EdgeFrame {
     /// from the four-ball solver, which keeps their digits.
     pub fn order_by_height_if_far(&mut self, extent: f64, walk: FarWalk) {
         let origin_far = self.origin.w.abs() > FAR_ORIGIN_EXTENTS * extent;
-        let seen_far = origin_far || self.has_twin_gates();
+        self.order_by_height(origin_far || self.has_twin_gates(), walk);
+    }
+
+    /// [`EdgeFrame::order_by_height_if_far`] as if the origin were far, for gates that are copies
+    /// of one ball ([`EdgeFrame::gates_are_one_cluster`]) seen from within their cluster: at the
+    /// copies' own vertex, 1e-11 from them, the frame's parameters carry the rounding of that
+    /// vertex's centre, about 1e-5 of its distance to them, and the conic they give can miss a
+    /// ball tens of Å out that the trisector meets. The four-ball solver keeps those touches.
+    pub fn order_by_height_as_cluster(&mut self, walk: FarWalk) {
+        self.order_by_height(true, walk);
+    }
+
+    /// Whether the three gates lie within a millionth of the scene's size `extent` of each
+    /// other: copies of one ball.
+    pub fn gates_are_one_cluster(&self, extent: f64) -> bool {
+        let g = self.gates;
+        [(1, 0), (2, 0), (2, 1)].iter().all(|&(i, j)| (g[i] - g[j]).length() < NEAR_DUPLICATE * extent)
+    }
+
+    fn order_by_height(&mut self, seen_far: bool, walk: FarWalk) {
         // Seen from far, κ keeps no digit, not even its sign: whether the edge closes is asked
         // of the gates exactly.
         if seen_far {

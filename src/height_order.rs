@@ -22,6 +22,7 @@ pub(crate) enum FarWalk {
     Inward,
 }
 
+#[derive(Clone)]
 pub(crate) struct HeightOrder {
     base: DVec3,
     normal: DVec3,

@@ -499,7 +499,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
         let exact_rate = || self.exact_start_rate(v, &rec, slot);
         frame.face_away_from(ev(start), exact_rate).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
-        frame.order_by_height_if_far(self.extent, FarWalk::Leaving { start: ev(start), twin });
+        let walk = FarWalk::Leaving { start: ev(start), twin };
+        frame.order_by_height_if_far(self.extent, walk);
         // The excluded balls' vector is kept between edges: one allocation fewer per edge.
         let mut exclude = std::mem::take(&mut self.spare_exclude);
         let start_ball = search_start(gates, start, twin, &mut exclude);
@@ -515,8 +516,17 @@ impl<'a, 'p> Tracer<'a, 'p> {
                     }
                     _ => Default::default(),
                 };
-                let known = |quad| self.known_single(quad);
-                confirmed_end(self.scene, &frame, event, gates, &mut exclude, (start_ball, (&passed, &exact), start), known)?
+                let search = |frame: &EdgeFrame, exclude: &mut Vec<u32>| {
+                    let known = |quad| self.known_single(quad);
+                    confirmed_end(self.scene, frame, event, gates, exclude, (start_ball, (&passed, &exact), start), known)
+                };
+                match search(&frame, &mut exclude)? {
+                    None => end_seen_as_cluster(&frame, self.extent, walk, &mut exclude, search)?.map(|(seen_far, found)| {
+                        frame = seen_far;
+                        found
+                    }),
+                    found => found,
+                }
             }
         };
         self.spare_exclude = exclude;
@@ -751,6 +761,29 @@ fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>, exclude: &mut 
         exclude.push(start);
     }
     twin.map(|twin| (start, twin))
+}
+
+/// An edge's end as [`confirmed_end`] finds it: the first touch, its quadruple and vertex.
+type End = (Hit, [u32; 4], EndVertex);
+
+/// Where the search on `frame` found no end and its gates are copies of one ball seen from
+/// within their cluster, the end that `search` finds on the frame in the height order
+/// ([`EdgeFrame::order_by_height_as_cluster`]), with that frame: from the copies' own vertex,
+/// an edge of three of them went to infinity past the vertex of the three and a ball 25 Å out,
+/// whose edge then came back to a traced slot (four copies and a ball).
+fn end_seen_as_cluster<S>(frame: &EdgeFrame, extent: f64, walk: FarWalk, exclude: &mut Vec<u32>, search: S) -> Result<Option<(EdgeFrame, End)>, Error>
+where
+    S: Fn(&EdgeFrame, &mut Vec<u32>) -> Result<Option<End>, Error>,
+{
+    if frame.is_far() || !frame.gates_are_one_cluster(extent) {
+        return Ok(None);
+    }
+    let mut seen_far = frame.clone();
+    seen_far.order_by_height_as_cluster(walk);
+    if !seen_far.is_far() {
+        return Ok(None);
+    }
+    Ok(search(&seen_far, exclude)?.map(|found| (seen_far, found)))
 }
 
 /// The vertex of sphere `label` of `balls`, at the solver's root.

@@ -1416,3 +1416,32 @@ fn line_of_a_hull_triangle_with_a_copy_is_recorded() {
     let lines: Vec<[u32; 3]> = (0..d.edges().len()).filter(|&e| d.edge_kind(e) == evd::EdgeKind::Line).map(|e| d.edges()[e].gates).collect();
     assert_eq!(lines, [[0, 2, 3]]);
 }
+
+/// Kind NearDuplicates, session 18 (random inputs 1170 and 2136 of a fresh 4,000-input set,
+/// minimized to 5 balls): four copies of a ball, 1e-12 to 3e-12 apart, and one ball 8 or 9 Å
+/// away. From the copies' own vertex (tangent radius about minus theirs, 1e-11 from them) an
+/// edge of three copies went to infinity: its frame's conic, made from that vertex's centre
+/// to 1e-5 of its distance to them, missed the far ball's touch 25 Å out. The edge of the same
+/// three from the vertex with the far ball, ordered by height, came back to the copies' vertex
+/// and found its slot traced, and the build was refused ("an edge that ends at an already
+/// traced edge"). Such an edge is searched again in the height order now. The expected
+/// quadruples are those of a 100-digit brute force.
+#[test]
+fn edge_of_three_copies_from_their_own_vertex_meets_a_far_ball() {
+    let copies_and_a_ball = [
+        Ball::new([1.7563822604167036, -2.410188950793881, 4.850151625032593], 1.3513493530661695),
+        Ball::new([1.7563822604167036, -2.410188950796881, 4.850151625032593], 1.3513493530641696),
+        Ball::new([1.7563822604197037, -2.410188950793881, 4.850151625032593], 1.3513493530671696),
+        Ball::new([1.7563822604167036, -2.410188950793881, 4.850151625035593], 1.3513493530641696),
+        Ball::new([-2.436025795318826, 2.541525436951721, 0.40195632985129937], 1.5272675442649901),
+    ];
+    builds_exactly(&copies_and_a_ball, &[[0, 1, 2, 3], [0, 1, 2, 4], [0, 2, 3, 4]]);
+    let a_ball_and_copies = [
+        Ball::new([3.760779393615335, 4.474548086519839, -1.0279880003975017], 0.44074678098386716),
+        Ball::new([-2.9705668432687493, -1.801643386408045, -2.8259670211925467], 0.015695487338338053),
+        Ball::new([3.760779393612335, 4.474548086519839, -1.0279880003945017], 0.44074678098086717),
+        Ball::new([3.760779393612335, 4.4745480865168386, -1.0279880003975017], 0.44074678098086717),
+        Ball::new([3.760779393612335, 4.474548086519839, -1.0279880003975017], 0.4407467809828672),
+    ];
+    builds_exactly(&a_ball_and_copies, &[[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
+}
