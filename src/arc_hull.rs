@@ -18,6 +18,7 @@
 //! corners and does not decrease along its rays. Written with y - G and G - E, no term is much
 //! larger than what it multiplies, even when y is a sphere a million times the scene's size.
 
+use crate::edge_frame::gate_span;
 use crate::minkowski::{cross4, eta, lower};
 use glam::{DVec3, DVec4};
 
@@ -203,8 +204,13 @@ struct PlaneBasis {
 }
 
 impl PlaneBasis {
+    /// The plane of the edge of `gates`, from the differences [`gate_span`] takes: with two
+    /// copies among the gates and the third ball far, G_1 − G_0 and G_2 − G_0 are long and
+    /// nearly equal, and the plane they gave turned by 10⁻³ (an edge of a ball and two copies
+    /// 10⁻¹² apart, whose cone then left out the ball that ends it 4·10⁴ Å out).
     fn new(gates: [DVec4; 3]) -> Option<PlaneBasis> {
-        let (l1, l2) = (lower(gates[1] - gates[0]), lower(gates[2] - gates[0]));
+        let (d1, d2) = gate_span(gates);
+        let (l1, l2) = (lower(d1), lower(d2));
         let unit = |k: usize| DVec4::from_array(std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }));
         let first = (0..4).map(|k| cross4(l1, l2, unit(k))).max_by(|p, q| p.length().total_cmp(&q.length()))?;
         let first = first.try_normalize()?;

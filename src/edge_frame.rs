@@ -562,7 +562,7 @@ impl EdgeFrame {
 /// (g10 ∧ g20 = g10 ∧ g21): G_2 − G_0 and G_1 − G_0 are then long and nearly equal, and their
 /// plane would keep only the digits they share.
 #[inline]
-fn gate_span(gates: [DVec4; 3]) -> (DVec4, DVec4) {
+pub(crate) fn gate_span(gates: [DVec4; 3]) -> (DVec4, DVec4) {
     let (g10, g20, g21) = (gates[1] - gates[0], gates[2] - gates[0], gates[2] - gates[1]);
     (g10, if near_duplicates(g21, g10) { g21 } else { g20 })
 }

@@ -1445,3 +1445,26 @@ fn edge_of_three_copies_from_their_own_vertex_meets_a_far_ball() {
     ];
     builds_exactly(&a_ball_and_copies, &[[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]]);
 }
+
+/// Haemoglobin (4hhb) with half its atoms copied once, 1–2e-12 Å off in one coordinate or the
+/// radius (session 18, seed 2; minimized from 6,839 balls to 6): an atom and its copy 1e-12 Å
+/// apart in y, and four neighbours. The edge of a neighbour and the two copies, followed from
+/// its vertex near them, ran to infinity past the vertex of the three with a fourth ball
+/// 4·10⁴ Å out: the cone that bounds a far frame's arc was made in a plane taken from the two
+/// long, nearly equal differences of the neighbour to the copies, which had turned by 10⁻³,
+/// and it left that ball out. The edge from the far vertex came back to a traced slot, and
+/// the build was refused ("an edge that ends at an already traced edge"). The plane is taken
+/// from the copies' own difference now. The expected quadruples are those of a 100-digit
+/// brute force.
+#[test]
+fn cone_of_an_edge_of_two_copies_keeps_a_far_ball() {
+    let balls = [
+        Ball::new([-18.563, -15.544, 0.54], 1.7),
+        Ball::new([-29.658, -8.823, -14.484], 1.55),
+        Ball::new([-22.522, -0.927, -25.62], 1.7),
+        Ball::new([-25.073, -0.202, -19.53], 1.7),
+        Ball::new([-26.116, 0.022, -20.15], 1.55),
+        Ball::new([-26.116, 0.022000000000999997, -20.15], 1.55),
+    ];
+    builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 3, 5], [1, 2, 3, 4], [1, 2, 4, 5], [1, 3, 4, 5], [2, 3, 4, 5]]);
+}
