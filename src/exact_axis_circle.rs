@@ -25,32 +25,30 @@ use std::cmp::Ordering;
 
 use crate::ball::Ball;
 use crate::exact::Dyadic;
-use crate::exact_sphere::times;
-
-type Vector = [Dyadic; 3];
+use crate::exact_sphere::{event, sub, times, Event};
 
 /// Whether the three balls, with collinear centres, have a trisector (a circle about their
-/// axis). `None` when their centres are not collinear exactly, when the circle is not fixed by
-/// them (two concentric balls, or equations that leave D free), or for non-finite input (and in
-/// a build without exact arithmetic).
+/// axis). `None` when their centres are not collinear exactly
+/// ([`crate::predicates::three_centres_are_collinear`]), when the circle is not fixed by them
+/// (two concentric balls, or equations that leave D free), or for non-finite input (and in a
+/// build without exact arithmetic).
 pub(crate) fn axis_circle_exists(balls: [&Ball; 3]) -> Option<bool> {
-    let radius = |b: &Ball| Dyadic::from_f64(b.radius);
-    let (ca, ra) = (centre(balls[0])?, radius(balls[0])?);
-    let offset = |b: &Ball| -> Option<(Vector, Dyadic)> {
-        let c = centre(b)?;
-        Some(([0, 1, 2].map(|k| c[k].sub(&ca[k])), radius(b)?.sub(&ra)))
-    };
-    let (mut b, mut d) = (offset(balls[1])?, offset(balls[2])?);
-    if dot(&b.0, &b.0).sign() == Ordering::Equal {
-        std::mem::swap(&mut b, &mut d);
-    }
-    if dot(&b.0, &b.0).sign() == Ordering::Equal || !parallel(&b.0, &d.0) {
+    if !crate::predicates::three_centres_are_collinear(balls) {
         return None;
     }
-    let ((vb, rho_b), (vd, rho_d)) = (b, d);
-    let (s, p) = (dot(&vb, &vb), dot(&vb, &vd));
-    let h = |v: &Vector, rho: &Dyadic| dot(v, v).sub(&rho.mul(rho)).half();
-    let (hb, hd) = (h(&vb, &rho_b), h(&vd, &rho_d));
+    let a = event(balls[0])?;
+    // Offsets from ball a: the centres' in the first three places, minus the radii's in the last.
+    let (mut b, mut d) = (sub(&event(balls[1])?, &a), sub(&event(balls[2])?, &a));
+    if dot(&b, &b).sign() == Ordering::Equal {
+        std::mem::swap(&mut b, &mut d);
+    }
+    if dot(&b, &b).sign() == Ordering::Equal {
+        return None;
+    }
+    let (rho_b, rho_d) = (b[3].neg(), d[3].neg());
+    let (s, p) = (dot(&b, &b), dot(&b, &d));
+    let h = |v: &Event| dot(v, v).sub(&v[3].mul(&v[3])).half();
+    let (hb, hd) = (h(&b), h(&d));
     let q = s.mul(&rho_d).sub(&p.mul(&rho_b));
     let n = s.mul(&hd).sub(&p.mul(&hb));
     match (q.sign(), n.sign()) {
@@ -67,19 +65,9 @@ pub(crate) fn axis_circle_exists(balls: [&Ball; 3]) -> Option<bool> {
     Some(n.mul(&n).mul(&s).sub(&a.mul(&a)).sign() == Ordering::Greater)
 }
 
-fn centre(b: &Ball) -> Option<Vector> {
-    let [x, y, z] = b.center.map(Dyadic::from_f64);
-    Some([x?, y?, z?])
-}
-
-fn dot(a: &Vector, b: &Vector) -> Dyadic {
-    (1..3).fold(a[0].mul(&b[0]), |sum, k| sum.add(&a[k].mul(&b[k])))
-}
-
-/// Whether `u × v = 0` exactly.
-fn parallel(u: &Vector, v: &Vector) -> bool {
-    let minor = |i: usize, j: usize| u[i].mul(&v[j]).sub(&u[j].mul(&v[i]));
-    [(0, 1), (0, 2), (1, 2)].iter().all(|&(i, j)| minor(i, j).sign() == Ordering::Equal)
+/// The dot product of the centres' parts of two offsets.
+fn dot(u: &Event, v: &Event) -> Dyadic {
+    (1..3).fold(u[0].mul(&v[0]), |sum, k| sum.add(&u[k].mul(&v[k])))
 }
 
 #[cfg(test)]

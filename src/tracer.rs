@@ -565,7 +565,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     /// The end of an edge that ends within the tie at its start `y`, at tied ball `ball`
     /// ([`TieExit::EndsAt`]): the vertex of the gates and that ball at the same point.
-    fn end_within_tie(&self, gates: [u32; 3], ball: u32, y: DVec4) -> Result<(Hit, [u32; 4], EndVertex), Error> {
+    fn end_within_tie(&self, gates: [u32; 3], ball: u32, y: DVec4) -> Result<End, Error> {
         let quad = sorted4([gates[0], gates[1], gates[2], ball]);
         let solution = tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)
             .filter(|s| !s.roots.is_empty())
