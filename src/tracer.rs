@@ -191,7 +191,7 @@ struct Tracer<'a, 'p> {
 impl<'a, 'p> Tracer<'a, 'p> {
     fn new(scene: &'a Scene, flat: Option<Flatness>, n: usize, extent: f64, progress: &'a mut Reporter<'p>) -> Self {
         let traced = Traced::with_capacity(scene.visible.len());
-        let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len());
+        let index = VertexIndex::with_capacity(VERTICES_PER_BALL * scene.visible.len(), scene.events.len());
         let (stack, has_face) = (Vec::new(), vec![false; n]);
         let (ties, close, has_near) = (HashMap::new(), HashMap::new(), Vec::new());
         let spare_exclude = Vec::with_capacity(8);

@@ -12,9 +12,14 @@
 //! the tags cost a byte a slot and a second cache miss per lookup at 10⁶ balls.
 //!
 //! The table is made at the size the expected vertex count needs and grows only beyond it; its
-//! length need not be a power of two (the slot is the hash's high bits scaled to the length).
-//! Doubling from a small table ended, at 6.5 million vertices (1e6 balls), one step past the
-//! 3/4 load, at 16.8 million slots: 84 of the build's 1,240 bytes per ball.
+//! length need not be a power of two. Doubling from a small table ended, at 6.5 million
+//! vertices (1e6 balls), one step past the 3/4 load, at 16.8 million slots: 84 of the build's
+//! 1,240 bytes per ball.
+//!
+//! A key's probe starts at the share of the table its lowest ball has (balls are numbered along
+//! a Morton curve, so neighbours have near numbers), plus a hash of the key within that share:
+//! the tracer works on one neighbourhood at a time, and the slots its lookups read are then a
+//! few cache lines that it has just read, instead of one miss per lookup across the table.
 
 use crate::diagram::Vertex;
 
@@ -35,12 +40,18 @@ pub(super) struct VertexIndex {
     /// Bits that hold every id below the table's length (ids stay below 3/4 of it).
     id_bits: u32,
     len: usize,
+    /// The number of balls whose numbers the keys hold, or 0 when unknown (then a probe starts
+    /// where the hash alone says).
+    balls: usize,
+    /// Slots per ball: the table's length over `balls`.
+    slots_per_ball: f64,
 }
 
 impl VertexIndex {
-    /// An index that holds `vertices` vertices without growing.
-    pub fn with_capacity(vertices: usize) -> VertexIndex {
-        let mut index = VertexIndex::default();
+    /// An index that holds `vertices` vertices without growing, of keys whose ball numbers are
+    /// below `balls` and follow a space-filling order.
+    pub fn with_capacity(vertices: usize, balls: usize) -> VertexIndex {
+        let mut index = VertexIndex { balls, ..VertexIndex::default() };
         index.resize(slots_for(vertices), &[], &[]);
         index
     }
@@ -109,7 +120,7 @@ impl VertexIndex {
     fn probe(&self, balls: [u32; 4], label: u32, vertices: &[Vertex], spheres: &[u8]) -> Result<u32, (usize, u32)> {
         let h = hash(balls, label);
         let mask = self.id_mask();
-        let (mut i, tag) = (slot_of(h, self.slots.len()), tag_of(h, self.id_bits));
+        let (mut i, tag) = (self.start(h, balls), tag_of(h, self.id_bits));
         loop {
             match self.slots[i] {
                 EMPTY => return Err((i, tag)),
@@ -125,6 +136,19 @@ impl VertexIndex {
         }
     }
 
+    /// Where the probe for a key of hash `h` starts: in the share of the table of the key's
+    /// lowest ball, at the fraction of it the hash's high bits give (the hash alone when the
+    /// ball count is unknown).
+    #[inline]
+    fn start(&self, h: usize, balls: [u32; 4]) -> usize {
+        if self.balls == 0 {
+            return slot_of(h, self.slots.len());
+        }
+        let lowest = balls.into_iter().min().unwrap_or(0) as f64;
+        let within = (h as u64 >> 32) as f64 / 4_294_967_296.0;
+        (((lowest + within) * self.slots_per_ball) as usize).min(self.slots.len() - 1)
+    }
+
     /// The low `id_bits` bits, which hold a slot's id.
     #[inline]
     fn id_mask(&self) -> u32 {
@@ -137,9 +161,11 @@ impl VertexIndex {
         let old_mask = self.id_mask();
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
         self.id_bits = id_bits_for(size);
+        self.slots_per_ball = if self.balls > 0 { size as f64 / self.balls as f64 } else { 0.0 };
         for id in old.into_iter().filter(|&slot| slot != EMPTY).map(|slot| slot & old_mask) {
-            let h = hash(vertices[id as usize].balls, u32::from(spheres[id as usize]));
-            let mut i = slot_of(h, size);
+            let key = vertices[id as usize].balls;
+            let h = hash(key, u32::from(spheres[id as usize]));
+            let mut i = self.start(h, key);
             while self.slots[i] != EMPTY {
                 i = next(i, size);
             }
@@ -205,7 +231,17 @@ mod tests {
 
     #[test]
     fn finds_what_it_inserted_and_only_that() {
-        let mut index = VertexIndex::default();
+        finds_what_it_inserted_in(VertexIndex::default());
+    }
+
+    /// With the ball count known, probes start by the lowest ball (here up to 714 of 8,000
+    /// balls, so that every key crowds into the table's first tenth and the runs grow long).
+    #[test]
+    fn finds_what_it_inserted_when_starting_by_the_lowest_ball() {
+        finds_what_it_inserted_in(VertexIndex::with_capacity(100, 8000));
+    }
+
+    fn finds_what_it_inserted_in(mut index: VertexIndex) {
         let (mut vertices, mut spheres) = (Vec::new(), Vec::new());
         for k in 0..5000u32 {
             let key = [k / 7, k / 7 + 1, k % 7 + 1000, 5000 + k / 2];
@@ -233,7 +269,7 @@ mod tests {
         assert_ne!(47 | tag_of(usize::MAX, id_bits_for(64)), EMPTY);
         assert_eq!(tag_of(usize::MAX, 32), 0);
         // An id too large for the table's id bits makes it grow instead.
-        let mut index = VertexIndex::with_capacity(10);
+        let mut index = VertexIndex::with_capacity(10, 0);
         let mut vertices: Vec<Vertex> = (0..200u32).map(|k| vertex([k, k + 1, k + 2, k + 3])).collect();
         let mut spheres = vec![0u8; 200];
         let key = [7, 8, 9, 1000];
