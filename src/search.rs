@@ -738,7 +738,7 @@ pub(crate) fn confirmed_touch(
     exclude: &mut Vec<u32>,
     start: Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
-    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, (&[], &[]), NO_BALL), |_| None)?;
+    let found = confirmed_end(scene, frame, origin, gates, exclude, (start, (&[], &[], &[]), NO_BALL), |_| None)?;
     Ok(found.map(|(hit, quad, end)| match end {
         EndVertex::Solved(solution) => (hit, quad, solution),
         EndVertex::Known(_) => unreachable!("no vertex is known here"),
@@ -753,7 +753,8 @@ pub(crate) enum EndVertex {
     Known(u32),
 }
 
-/// [`confirmed_touch`], with the balls passed at the origin (as [`first_touch`] takes them) and
+/// [`confirmed_touch`], with the balls passed at the origin (as [`first_touch`] takes them),
+/// touches refuted before the search (by ball and parameter, [`PassOver::touches`]) and
 /// `known` giving the vertex (and its event) of a quadruple (sorted) that is already traced
 /// with a single tangent sphere, whose solve is then skipped.
 ///
@@ -773,10 +774,10 @@ pub(crate) fn confirmed_end(
     origin: DVec4,
     gates: [u32; 3],
     exclude: &mut Vec<u32>,
-    (start, (passed, exact), leaving): (Option<(u32, DVec4)>, (&[u32], &[u32]), u32),
+    (start, (passed, exact, refuted_before), leaving): (Option<(u32, DVec4)>, (&[u32], &[u32], &[(u32, f64)]), u32),
     known: impl Fn([u32; 4]) -> Option<(u32, DVec4)>,
 ) -> Result<Option<(Hit, [u32; 4], EndVertex)>, crate::error::Error> {
-    let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, Vec::new(), false);
+    let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, refuted_before.to_vec(), false);
     while refuted < 8 {
         let pass_over = PassOver { passed, exact, touches: &refuted_touches, dependent: skip_dependent, leaving };
         let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };

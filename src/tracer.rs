@@ -45,6 +45,7 @@ mod flat_seeds;
 mod hull_ends;
 mod index;
 mod probes;
+mod refuted_ends;
 mod ties;
 mod triangles;
 mod twin_probes;
@@ -516,16 +517,16 @@ impl<'a, 'p> Tracer<'a, 'p> {
                     }
                     _ => Default::default(),
                 };
-                let search = |frame: &EdgeFrame, exclude: &mut Vec<u32>| {
+                let search = |frame: &EdgeFrame, exclude: &mut Vec<u32>, refuted: &[(u32, f64)]| {
                     let known = |quad| self.known_single(quad);
-                    confirmed_end(self.scene, frame, event, gates, exclude, (start_ball, (&passed, &exact), start), known)
+                    confirmed_end(self.scene, frame, event, gates, exclude, (start_ball, (&passed, &exact, refuted), start), known)
                 };
-                match search(&frame, &mut exclude)? {
-                    None => end_seen_as_cluster(&frame, self.extent, walk, &mut exclude, search)?.map(|(seen_far, found)| {
+                match search(&frame, &mut exclude, &[])? {
+                    None => end_seen_as_cluster(&frame, self.extent, walk, &mut exclude, |f, e| search(f, e, &[]))?.map(|(seen_far, found)| {
                         frame = seen_far;
                         found
                     }),
-                    found => found,
+                    Some(found) => Some(self.end_before_refuted_touch(found, start, &frame, &mut exclude, search)?),
                 }
             }
         };

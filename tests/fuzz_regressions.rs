@@ -1468,3 +1468,63 @@ fn cone_of_an_edge_of_two_copies_keeps_a_far_ball() {
     ];
     builds_exactly(&balls, &[[0, 1, 2, 3], [0, 1, 3, 5], [1, 2, 3, 4], [1, 2, 4, 5], [1, 3, 4, 5], [2, 3, 4, 5]]);
 }
+
+/// Kind NearDuplicates, session 19 (random inputs 1679 and 3082 of the 4,000-input set of
+/// session 18, minimized to 6 balls): two copies of one ball and four of another, 1e-12 to
+/// 3e-12 apart. Leaving the vertex of a ball and three of the four copies, the edge of those
+/// three copies ended, by its frame's order, at that vertex's own twin 7e-6 Å away, which a
+/// fourth copy reaches into: the build was refused ("a traced vertex that is not empty"). The
+/// twin is no vertex then, and the edge cannot pass it, so it ends at another ball's touch
+/// before it; searched again without the start ball, it ends at the copies' own vertex 5 Å on.
+/// The expected quadruples are those of a 100-digit brute force.
+#[test]
+fn edge_of_three_copies_ends_before_a_twin_a_copy_reaches_into() {
+    let two_and_four_copies = [
+        Ball::new([-2.8962732318743822, 0.9177697322730296, -3.938385417793304], 1.2588483051015336),
+        Ball::new([-2.896273231877382, 0.9177697322720296, -3.938385417793304], 1.2588483050985335),
+        Ball::new([1.1949713977013126, 3.0291614330288255, -0.980665321262703], 1.1545535801400049),
+        Ball::new([1.1949713977043126, 3.0291614330288255, -0.980665321264703], 1.154553580143005),
+        Ball::new([1.1949713977013126, 3.0291614330268253, -0.980665321264703], 1.1545535801400049),
+        Ball::new([1.1949713977013126, 3.0291614330288255, -0.9806653212617029], 1.1545535801400049),
+    ];
+    builds_exactly(&two_and_four_copies, &[[0, 2, 3, 4], [0, 2, 3, 5], [0, 2, 4, 5], [0, 3, 4, 5], [2, 3, 4, 5]]);
+    let four_and_two_copies = [
+        Ball::new([-1.7906664553155824, 1.5739416422248542, -3.3253439897235566], 1.1033985755453906),
+        Ball::new([-1.7906664553155824, 1.5739416422228543, -3.325343989725557], 1.1033985755453906),
+        Ball::new([-1.7906664553155824, 1.5739416422218542, -3.325343989725557], 1.1033985755453906),
+        Ball::new([-3.643828877470839, 3.3810380042853776, -3.11162760480162], 1.9820790180152374),
+        Ball::new([-1.7906664553125824, 1.5739416422248542, -3.325343989725557], 1.1033985755483906),
+        Ball::new([-3.643828877468839, 3.3810380042863777, -3.11162760480162], 1.9820790180172374),
+    ];
+    builds_exactly(&four_and_two_copies, &[[0, 1, 2, 4], [0, 1, 2, 5], [0, 1, 4, 5], [0, 2, 4, 5], [1, 2, 4, 5]]);
+}
+
+/// Kind NearDuplicates, session 19 (random input 2544 of the 4,000-input set of session 18,
+/// minimized to 10 balls): four copies of a ball, two pairs of copies and two other balls.
+/// An edge of three of the balls 0, 2, 4 and 6 ended, by its frame's order, at the fourth
+/// one's touch, on a sphere of radius 64 that a copy of that ball reaches into, and the build
+/// was refused ("a traced vertex that is not empty"). The edge cannot pass that touch, so it
+/// ends before it: the touch is refuted and the edge searched again, until an end no ball
+/// reaches into. The expected quadruples (one of them twice, with both its spheres) are those
+/// of a 100-digit brute force.
+#[test]
+fn edge_ends_before_a_touch_a_copy_reaches_into() {
+    let copies_and_others = [
+        Ball::new([-2.30674292872895, -1.5478179199331388, 2.334365438309688], 1.7474379865093055),
+        Ball::new([-3.5227879291462685, 2.899504527160328, -4.925661660706981], 1.0916978627328446),
+        Ball::new([-3.5227879291452684, 2.899504527160328, -4.925661660706981], 1.0916978627328446),
+        Ball::new([-3.009033041671889, -3.5306247463462848, -4.283607238130881], 0.40146943940673907),
+        Ball::new([-2.30674292872995, -1.5478179199341389, 2.334365438309688], 1.7474379865083054),
+        Ball::new([-2.958112722193792, -2.108897668443065, 0.6781809874819569], 0.6928668445619519),
+        Ball::new([-2.30674292872995, -1.5478179199351387, 2.334365438309688], 1.7474379865083054),
+        Ball::new([-2.30674292872995, -1.5478179199331388, 2.3343654383116883], 1.7474379865083054),
+        Ball::new([-2.9581127221947923, -2.1088976684450653, 0.6781809874819569], 0.6928668445619519),
+        Ball::new([-0.18883989252376576, 3.741873073428369, 4.3350093786224], 0.7719866099790513),
+    ];
+    let expected = [
+        [0, 1, 2, 5], [0, 1, 2, 9], [0, 1, 4, 6], [0, 1, 4, 7], [0, 1, 5, 8], [0, 1, 6, 8], [0, 1, 7, 9],
+        [0, 2, 3, 5], [0, 2, 3, 9], [0, 3, 5, 8], [0, 3, 6, 8], [0, 4, 6, 7], [0, 5, 6, 8], [0, 5, 6, 8],
+        [1, 2, 3, 5], [1, 3, 5, 8], [1, 3, 6, 8], [1, 4, 6, 7],
+    ];
+    builds_exactly(&copies_and_others, &expected);
+}

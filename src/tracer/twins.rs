@@ -58,7 +58,7 @@ impl Tracer<'_, '_> {
         let mut exclude = Vec::with_capacity(6);
         let start_ball = search_start(edge.gates, edge.start, ahead.then_some(edge.twin), &mut exclude);
         let known = |quad| self.known_single(quad);
-        let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, (&[], &[]), edge.start), known)?;
+        let again = confirmed_end(self.scene, frame, edge.event, edge.gates, &mut exclude, (start_ball, (&[], &[], &[]), edge.start), known)?;
         if agrees(&again) {
             Ok(again)
         } else {
