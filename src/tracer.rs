@@ -21,7 +21,7 @@ use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::grid::Grid;
 use crate::flat_scene::{flatness, Flatness};
-use crate::far::{emptiness_tolerance, far_point, far_point_from, in_plane_tangent_spheres, is_empty, vertex_emptiness};
+use crate::far::{emptiness_tolerance, in_plane_tangent_spheres, is_empty, vertex_emptiness};
 use crate::height_order::FarWalk;
 use crate::hidden::find_hidden;
 use crate::infinity::{hull_triangles, HullTriangle};
@@ -31,17 +31,19 @@ use crate::near_duplicates::NearDuplicates;
 use crate::options::Options;
 use crate::progress::{Reporter, Stage};
 use crate::edge_frame::Touch;
-use crate::search::{confirmed_end, confirmed_touch, EndVertex, Hit, Scene};
+use crate::search::{confirmed_end, EndVertex, Hit, Scene};
 use crate::spatial_order::SpatialOrder;
 use crate::tangent;
 use glam::{DVec3, DVec4};
 use index::VertexIndex;
 use std::collections::HashMap;
-use ties::{NearTies, TieExit};
+use ties::TieExit;
 use twins::TwinnedEdge;
+use vertices::{event_of, vertex_of};
 
 mod axis_walk;
 mod flat_seeds;
+mod from_infinity;
 mod hull_ends;
 mod index;
 mod probes;
@@ -50,16 +52,7 @@ mod ties;
 mod triangles;
 mod twin_probes;
 mod twins;
-
-/// How many times a hull triangle's far sphere may be taken twice as far out when the vertex
-/// found inward from it is not empty ([`Tracer::enter_from_far`]).
-const FAR_RETRIES: u32 = 8;
-
-/// How far apart, relative to the scene's extent plus the sphere's radius, two touches of an
-/// edge may be for the end-vertex search to have ordered them by rounding alone
-/// ([`Tracer::end_beside`]): far above the rounding of a touch point on a frame with digits
-/// (1e-15), far below the spacing of distinct vertices it orders correctly.
-const TOUCH_ROUNDING: f64 = 1e-11;
+mod vertices;
 
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
@@ -224,184 +217,6 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 self.discover_from(b, wrong_turn)?;
                 self.tick()?;
             }
-        }
-        Ok(())
-    }
-
-    /// Traces the edge of a hull triangle inward from a far empty sphere on it: to a vertex
-    /// (new: its component is traced; known: nothing to do, that end is a traced ray) or, when
-    /// nothing touches, a vertex-less unbounded edge.
-    fn discover_from_infinity(&mut self, tri: HullTriangle) -> Result<(), Error> {
-        self.tick()?;
-        let gates = tri.balls;
-        if self.traced.vertexless.contains_key(&gates) {
-            return Ok(());
-        }
-        // A flat scene's edge is a whole trisector, present when it is empty where it crosses
-        // the centres' plane: no far sphere is needed.
-        if self.flat.is_some() {
-            return self.probe_trisector(gates);
-        }
-        let no_far_sphere = || degenerate("no empty far sphere on a hull triangle", &gates);
-        let Some(mut y) = far_point(self.scene, gates, tri.normal, self.extent) else {
-            // Three balls with no trisector at all have no edge to enter (a triangle the wrap
-            // takes where their events' plane is tangent to the light cone: balls on a 0.5 grid
-            // with radii 2, 1 and 1.5, whose sphere family has no real member of radius above -3).
-            if self.has_no_trisector(gates) {
-                return Ok(());
-            }
-            // (The twins' triangle has a far sphere, so this goes no deeper.)
-            return match self.twins_hull_triangle(tri) {
-                Some(twins) => self.discover_from_infinity(twins),
-                None => Err(no_far_sphere()),
-            };
-        };
-        for _ in 0..FAR_RETRIES {
-            if self.enter_from_far(tri, y, true)? {
-                return Ok(());
-            }
-            y = far_point_from(self.scene, gates, tri.normal, 2.0 * y.w).ok_or_else(no_far_sphere)?;
-        }
-        self.enter_from_far(tri, y, false).map(|_| ())
-    }
-
-    /// The triangle beside `tri` that a cluster of near duplicates makes the hull's, when no far
-    /// sphere on `tri` is empty: `tri` with a gate replaced by a twin of it, on whose far sphere
-    /// nothing reaches in. The wrap cannot tell which copies of a cluster a hull plane touches
-    /// (they differ by 1e-12 in front of it), and `NearDuplicates::without_shadowed`, which
-    /// replaces shadowed copies, keeps the old normal, while the tangent planes of the copies
-    /// with a far ball turn about the line to it by the angles between their offsets: three
-    /// copies offset by 1e-12 along y and along z had one triangle that the third copy reaches
-    /// in front of at every radius. Where the triangle holds balls of two clusters, the right
-    /// one may differ from it in a copy of each: one gate replaced is tried first, then two. A
-    /// way in only (`tied`); `None` when no such twin is found.
-    fn twins_hull_triangle(&self, tri: HullTriangle) -> Option<HullTriangle> {
-        let gates = tri.balls;
-        let near = &self.scene.near;
-        let replaced = gates.iter().flat_map(|&j| near.twins_of(j).iter().map(move |&k| (j, k)));
-        let replaced: Vec<(u32, u32)> = replaced.filter(|&(_, k)| !gates.contains(&k)).collect();
-        let with_far_point = |balls: [u32; 3]| {
-            let twins = HullTriangle { balls, normal: tri.normal, tied: true };
-            far_point(self.scene, balls, tri.normal, self.extent).map(|_| twins)
-        };
-        let one = replaced.iter().map(|&(j, k)| crate::near_duplicates::with_ball_replaced(tri, j, k).balls);
-        let two = replaced.iter().enumerate().flat_map(|(i, &(j, k))| {
-            replaced[i + 1..].iter().filter(move |&&(l, m)| l != j && m != k).map(move |&(l, m)| {
-                crate::near_duplicates::with_ball_replaced(crate::near_duplicates::with_ball_replaced(tri, j, k), l, m).balls
-            })
-        });
-        one.chain(two).find_map(with_far_point)
-    }
-
-    /// Whether the three balls have no trisector, no point equidistant from them, decided
-    /// exactly ([`crate::predicates::vertexless_trisector`]: every branch crosses the centres'
-    /// plane, and none has a valid point there).
-    fn has_no_trisector(&self, gates: [u32; 3]) -> bool {
-        let balls = gates.map(|g| self.scene.ball(g));
-        crate::predicates::vertexless_trisector([&balls[0], &balls[1], &balls[2]]).is_some_and(|(exists, _)| !exists)
-    }
-
-    /// [`Tracer::discover_from_infinity`] from the far sphere `y`. With `may_retry`, a vertex
-    /// the inward search comes to that is not empty is left alone (false): the far sphere is
-    /// empty only to within its tolerance, 1e-12 of its radius, and a ball whose vertex with the
-    /// gates lies a little farther out reaches into it by less than that. The search, which
-    /// starts at the far sphere, cannot meet that ball's touch behind it, and the vertex it
-    /// finds lies inside that ball (a random cube of 10⁵ balls at 1e-6 Å precision: a vertex
-    /// of radius 3.384e6 beyond a far sphere of 3.352e6). A sphere farther out is beyond it.
-    fn enter_from_far(&mut self, tri: HullTriangle, y: DVec4, may_retry: bool) -> Result<bool, Error> {
-        let gates = tri.balls;
-        let ev = gates.map(|g| self.scene.events[g as usize]);
-        let mut frame = EdgeFrame::new(ev, y).ok_or_else(|| degenerate("an edge frame far out", &gates))?;
-        if frame.radius_rate() > 0.0 {
-            frame.reverse();
-        }
-        frame.order_by_height_if_far(self.extent, FarWalk::Inward);
-        let mut exclude = gates.to_vec();
-        // A triangle of a ball with a twin may be the twin's, where the two tie at the normal
-        // (equal copies moved along it): a way in only, as a tied one.
-        let way_in_only = tri.tied || self.scene.near.any_twinned(&gates);
-        match confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-            Some((hit, quad, solution)) if way_in_only => self.try_component_at(quad, hit.touch.point, solution)?,
-            Some((hit, quad, solution)) => {
-                let emptiness = vertex_emptiness(self.scene, &quad, solution.root_near(hit.touch.point), self.extent);
-                if may_retry && !emptiness.0 {
-                    return Ok(false);
-                }
-                self.trace_component_with(quad, hit.touch.point, solution, emptiness)?
-            }
-            // The triangle of a tied plane is the wrap's choice among the tied balls; an edge of
-            // those three need not exist at all, so finding nothing says nothing. One with a
-            // twin may be the twin's too, but its vertex-less line is recorded only where its
-            // in-plane sphere is empty, which the twins' exact offsets decide: skipping it lost
-            // the line of a ball, a small one and a copy pair's ball whenever the wrap chose
-            // that copy (the pair's face went missing, session 18).
-            None if tri.tied => {}
-            None => self.vertexless_beyond(gates, frame, y)?,
-        }
-        Ok(true)
-    }
-
-    /// The branch of a hull triangle's edge that nothing touches inward from the far sphere `y`
-    /// (its frame facing inward): vertex-less if nothing touches it outward either. The far
-    /// sphere is only a few scene sizes out, and the vertices of four balls with a common
-    /// tangent plane can lie farther (fuzz case `grid05_vertexless_line_beside_two_far_vertices`,
-    /// t = 105 and 190 against 36): then the edge is traced from the first of them. A vertex-less
-    /// edge is empty everywhere, the points where it crosses the centres' plane included; a far
-    /// sphere that passed only because the intrusion of a ball fades like 1/t at large radii
-    /// (exactly flat, equal balls) fails there, and is no edge.
-    fn vertexless_beyond(&mut self, gates: [u32; 3], mut frame: EdgeFrame, y: DVec4) -> Result<(), Error> {
-        frame.reverse();
-        let mut exclude = gates.to_vec();
-        if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-            return self.trace_component_at(quad, hit.touch.point, solution);
-        }
-        let ev = gates.map(|g| self.scene.events[g as usize]);
-        if in_plane_tangent_spheres(ev).iter().all(|&p| is_empty(self.scene, &gates, p)) {
-            self.record_vertexless(gates, false);
-        }
-        Ok(())
-    }
-
-    /// [`Tracer::trace_component_at`] for a vertex found from a tied hull triangle: where every
-    /// tied ball is nearly tangent to the far spheres, the inward search can stop at a sphere
-    /// that is not empty, and then this way in is given up (the component is entered
-    /// elsewhere: from its balls' walks, or from another triangle).
-    fn try_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
-        let at = solution.root_near(y);
-        if !vertex_emptiness(self.scene, &quad, at, self.extent).0 {
-            return Ok(());
-        }
-        self.trace_component_at(quad, y, solution)
-    }
-
-    /// Traces the component of a vertex found by a probe or from infinity, if it is new (a known
-    /// vertex means its component, this edge included, is traced already).
-    ///
-    /// A sphere that a ball within rounding of it is exactly inside is no vertex: the search
-    /// that came upon it took a wrong turn below its resolution. That way in is given up, the
-    /// component entered elsewhere. (On nearly flat sheets — a rotated graphene-like sheet at
-    /// PDB precision — the spheres found from hull triangles are 10⁵ times the sheet's size.)
-    fn trace_component_at(&mut self, quad: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(), Error> {
-        let emptiness = vertex_emptiness(self.scene, &quad, solution.root_near(y), self.extent);
-        self.trace_component_with(quad, y, solution, emptiness)
-    }
-
-    /// [`Tracer::trace_component_at`] given the emptiness of the sphere (`vertex_emptiness` at
-    /// the root nearest `y`).
-    fn trace_component_with(
-        &mut self,
-        quad: [u32; 4],
-        y: DVec4,
-        solution: tangent::Solution,
-        emptiness: (bool, Vec<u32>),
-    ) -> Result<(), Error> {
-        if emptiness.0 && self.reaches_in_exactly(quad, solution.label_of(y), &emptiness.1) {
-            return Ok(());
-        }
-        let (id, created) = self.entry_vertex_with(quad, y, solution, emptiness)?;
-        if created {
-            self.stack.push(id);
-            self.run()?;
         }
         Ok(())
     }
@@ -575,144 +390,6 @@ impl<'a, 'p> Tracer<'a, 'p> {
         Ok((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
     }
 
-    /// The vertex of these four balls nearest to `y`, where a walk ended: found in the index, or
-    /// created at the solver's root (so that a vertex's position does not depend on which edge
-    /// reached it). With [`WrongTurn::GiveUp`], `None` when the solver finds no sphere or a ball
-    /// reaches into it, beyond rounding or, within rounding, exactly.
-    fn vertex_at(&mut self, balls: [u32; 4], y: DVec4, wrong_turn: WrongTurn) -> Result<Option<u32>, Error> {
-        let balls = sorted4(balls);
-        let events = balls.map(|b| self.scene.events[b as usize]);
-        let give_up = wrong_turn == WrongTurn::GiveUp;
-        let solution = match tangent::solve_or_exactly(events, true) {
-            Some(solution) if !solution.roots.is_empty() => solution,
-            _ if give_up => return Ok(None),
-            None => return Err(degenerate("a vertex's tangent spheres", &balls)),
-            Some(_) => return Err(degenerate("a vertex the solver does not find", &balls)),
-        };
-        let emptiness = vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
-        if give_up && (!emptiness.0 || self.reaches_in_exactly(balls, solution.label_of(y), &emptiness.1)) {
-            return Ok(None);
-        }
-        Ok(Some(self.entry_vertex_with(balls, y, solution, emptiness)?.0))
-    }
-
-    /// The vertex for a confirmed touch: found in the index, or created — after checking that no
-    /// ball reaches into its sphere. The end-vertex search guarantees that in exact arithmetic; at
-    /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
-    /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
-    fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
-        self.checked_vertex(balls, y, solution).map_err(|unmade| degenerate(unmade.why, &balls))
-    }
-
-    /// [`Tracer::vertex_from`], but a vertex that fails [`Tracer::sphere_check`] is no error
-    /// yet: nothing is recorded, and why comes back with the balls within rounding of its
-    /// sphere (`Err`), for [`Tracer::end_beside`].
-    fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Unmade> {
-        let label = solution.label_of(y);
-        let id = self.traced.vertices.len() as u32;
-        let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
-            Ok(known) => return Ok((known, false)),
-            Err(vacancy) => vacancy,
-        };
-        let vertex = vertex_of(balls, &solution, label);
-        let ties = self.sphere_check(&vertex, label)?;
-        self.index.fill(vacancy, id);
-        self.push_vertex(vertex, label, &solution);
-        self.note_ties(id, ties);
-        Ok((id, true))
-    }
-
-    /// Whether no ball reaches into the sphere `label` of a vertex not yet made, beyond rounding,
-    /// exactly, or (for a ball exactly on it) under the perturbation; with the balls within
-    /// rounding of it that touch it exactly or stay just outside (`Err`: why not, and the
-    /// balls within rounding).
-    fn sphere_check(&self, vertex: &Vertex, label: u32) -> Result<NearTies, Unmade> {
-        let (empty, near) = vertex_emptiness(self.scene, &vertex.balls, event_of(vertex), self.extent);
-        if !empty {
-            return Err(Unmade { near, why: NOT_EMPTY });
-        }
-        if near.is_empty() {
-            return Ok(NearTies::default());
-        }
-        self.near_ties(vertex, label, &near).map_err(|why| Unmade { near, why })
-    }
-
-    /// The end of the edge of `gates` when the vertex its search found, of the gates and the
-    /// hit ball (`quad`), fails [`Tracer::sphere_check`]: the one ball within rounding of that
-    /// sphere whose own vertex with the gates lies within rounding of the touch
-    /// ([`TOUCH_ROUNDING`]) and passes it. Two touches that close come in the order that their
-    /// spheres' emptiness tells (the later sphere holds the ball that touched first), and two
-    /// at one point in the order the perturbation gives. The search cannot order them where
-    /// the edge's frame has no digits (three near duplicates as gates: κ ~ 10¹⁵ and two such
-    /// touches at one m), or at a point where many balls nearly tie (the centre of a cube of
-    /// eight equal balls written to 0.001 Å, where vertices 1e-11 and 1e-6 Å from the touch
-    /// were both empty: the search had ordered the second, not the first). Refused when no
-    /// ball, or more than one, is such.
-    fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], unmade: Unmade) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
-        let at = hit.touch.point;
-        let mut candidates = Vec::new();
-        for &k in unmade.near.iter().filter(|k| !quad.contains(k)) {
-            let Some((four, solution, root)) = self.vertex_beside(gates, k, at) else { continue };
-            let label = solution.label_of(at);
-            if self.sphere_check(&vertex_of(four, &solution, label), label).is_ok() {
-                candidates.push((k, four, solution, root));
-            }
-        }
-        let refused = || degenerate(unmade.why, &quad);
-        let [(k, four, solution, root)] = <[_; 1]>::try_from(candidates).map_err(|_| refused())?;
-        let made = self.checked_vertex(four, root, solution).map_err(|_| refused())?;
-        Ok((k, four, made))
-    }
-
-    /// The vertex of `gates` and ball `k` nearest `at`, if it lies within rounding of `at`
-    /// ([`TOUCH_ROUNDING`]): its balls (sorted), the solver's answer and the root.
-    fn vertex_beside(&self, gates: [u32; 3], k: u32, at: DVec4) -> Option<([u32; 4], tangent::Solution, DVec4)> {
-        let four = sorted4([gates[0], gates[1], gates[2], k]);
-        let solution = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true)?;
-        if solution.roots.is_empty() {
-            return None;
-        }
-        let root = solution.root_near(at);
-        ((root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs())).then_some((four, solution, root))
-    }
-
-    /// Records a new vertex (its key is in the index already).
-    fn push_vertex(&mut self, vertex: Vertex, label: u32, solution: &tangent::Solution) {
-        let id = self.traced.vertices.len() as u32;
-        if id % 64 == 0 {
-            self.has_twin.push(0);
-            self.has_near.push(0);
-        }
-        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(vertex.balls, solution, label);
-        self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
-        vertex.balls.iter().for_each(|&b| self.has_face[b as usize] = true);
-        self.traced.vertices.push(vertex);
-        self.traced.spheres.push(label as u8);
-        self.traced.slots.push(0);
-    }
-
-    /// Whether the other root of a vertex's solution (`label` being the vertex's own) is a root
-    /// at infinity that rounding made finite ([`crate::predicates::far_sphere_is_at_infinity`]):
-    /// then the vertex has no twin. Four balls of a 0.5 grid with a common tangent plane gave a
-    /// second root 10¹⁶ out, and the edge that ran towards it found a sphere ball 0 is 2 Å
-    /// inside.
-    fn twin_at_infinity(&self, balls: [u32; 4], solution: &tangent::Solution, label: u32) -> bool {
-        let other = solution.roots[1 - label.min(1) as usize];
-        if !(other.length() > crate::predicates::FAR_ROOT_EXTENTS * self.extent) {
-            return false;
-        }
-        let balls = balls.map(|b| self.scene.ball(b));
-        crate::predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]])
-    }
-
-    /// The vertex of these (sorted) balls if it is traced and they have one external tangent
-    /// sphere only, with its event: then any point on it has label 0, and solving them again is
-    /// not needed.
-    fn known_single(&self, balls: [u32; 4]) -> Option<(u32, DVec4)> {
-        let id = self.index.find(balls, 0, &self.traced.vertices, &self.traced.spheres)?;
-        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then(|| (id, event_of(&self.traced.vertices[id as usize])))
-    }
-
     /// The exact sign of the rate of vertex `v`'s ball in `slot` along the tangent of the edge of
     /// its other balls there ([`crate::predicates::start_rate_sign`]), for
     /// [`EdgeFrame::face_away_from`].
@@ -724,18 +401,6 @@ impl<'a, 'p> Tracer<'a, 'p> {
         crate::predicates::start_rate_sign([&own[0], &own[1], &own[2], &own[3]], sphere, [&order[0], &order[1], &order[2], &order[3]])
     }
 
-    /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
-    /// solved again rather than kept (32 bytes a vertex): the solver is a pure function of the
-    /// four events, so this is the very root the vertex was created beside. Only vertices
-    /// whose creating solve found two roots are solved.
-    fn twin_of(&self, id: u32, v: &Vertex) -> Option<DVec4> {
-        if self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0 {
-            return None;
-        }
-        let events = v.balls.map(|b| self.scene.events[b as usize]);
-        let solution = tangent::solve_or_exactly(events, true)?;
-        (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
-    }
 }
 
 /// What a walk from a ball does when it ends at a sphere a ball reaches into: a turn taken
@@ -787,18 +452,6 @@ where
     Ok(search(&seen_far, exclude)?.map(|found| (seen_far, found)))
 }
 
-/// The vertex of sphere `label` of `balls`, at the solver's root.
-fn vertex_of(balls: [u32; 4], solution: &tangent::Solution, label: u32) -> Vertex {
-    let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
-    Vertex { balls, center: [e.x, e.y, e.z], radius: e.w }
-}
-
-/// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
-fn event_of(v: &Vertex) -> DVec4 {
-    DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
-}
-
-
 fn omit(balls: [u32; 4], slot: u8) -> [u32; 3] {
     let mut out = [0; 3];
     let mut j = 0;
@@ -820,15 +473,6 @@ fn sorted3(mut b: [u32; 3]) -> [u32; 3] {
     b.sort_unstable();
     b
 }
-
-/// Why a vertex the tracer came to was not made ([`Tracer::checked_vertex`]), and the balls
-/// within rounding of its sphere.
-struct Unmade {
-    near: Vec<u32>,
-    why: &'static str,
-}
-
-const NOT_EMPTY: &str = "a traced vertex that is not empty (lost precision far out)";
 
 fn degenerate(what: &str, balls: &[u32]) -> Error {
     Error::Degenerate { detail: format!("{what} is degenerate"), balls: balls.to_vec() }

@@ -1,0 +1,192 @@
+//! The tracer's vertices: found in the index or made, each after checking that no ball reaches
+//! into its sphere (and with the balls within rounding of it, for the exact test of ties), and
+//! the ends that rounding alone can have put beside the right one.
+
+use super::ties::NearTies;
+use super::{degenerate, sorted4, Tracer, WrongTurn};
+use crate::diagram::Vertex;
+use crate::error::Error;
+use crate::far::vertex_emptiness;
+use crate::search::Hit;
+use crate::tangent;
+use glam::DVec4;
+
+/// How far apart, relative to the scene's extent plus the sphere's radius, two touches of an
+/// edge may be for the end-vertex search to have ordered them by rounding alone
+/// ([`Tracer::end_beside`]): far above the rounding of a touch point on a frame with digits
+/// (1e-15), far below the spacing of distinct vertices it orders correctly.
+const TOUCH_ROUNDING: f64 = 1e-11;
+
+impl Tracer<'_, '_> {
+    /// The vertex of these four balls nearest to `y`, where a walk ended: found in the index, or
+    /// created at the solver's root (so that a vertex's position does not depend on which edge
+    /// reached it). With [`WrongTurn::GiveUp`], `None` when the solver finds no sphere or a ball
+    /// reaches into it, beyond rounding or, within rounding, exactly.
+    pub(super) fn vertex_at(&mut self, balls: [u32; 4], y: DVec4, wrong_turn: WrongTurn) -> Result<Option<u32>, Error> {
+        let balls = sorted4(balls);
+        let events = balls.map(|b| self.scene.events[b as usize]);
+        let give_up = wrong_turn == WrongTurn::GiveUp;
+        let solution = match tangent::solve_or_exactly(events, true) {
+            Some(solution) if !solution.roots.is_empty() => solution,
+            _ if give_up => return Ok(None),
+            None => return Err(degenerate("a vertex's tangent spheres", &balls)),
+            Some(_) => return Err(degenerate("a vertex the solver does not find", &balls)),
+        };
+        let emptiness = vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
+        if give_up && (!emptiness.0 || self.reaches_in_exactly(balls, solution.label_of(y), &emptiness.1)) {
+            return Ok(None);
+        }
+        Ok(Some(self.entry_vertex_with(balls, y, solution, emptiness)?.0))
+    }
+
+    /// The vertex for a confirmed touch: found in the index, or created — after checking that no
+    /// ball reaches into its sphere. The end-vertex search guarantees that in exact arithmetic; at
+    /// far vertices of flat hull quadruples its floating-point frame can miss the true first touch,
+    /// and a vertex that is not empty would corrupt the graph, so it is refused as degenerate.
+    pub(super) fn vertex_from(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Error> {
+        self.checked_vertex(balls, y, solution).map_err(|unmade| degenerate(unmade.why, &balls))
+    }
+
+    /// [`Tracer::vertex_from`], but a vertex that fails [`Tracer::sphere_check`] is no error
+    /// yet: nothing is recorded, and why comes back with the balls within rounding of its
+    /// sphere (`Err`), for [`Tracer::end_beside`].
+    pub(super) fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Unmade> {
+        let label = solution.label_of(y);
+        let id = self.traced.vertices.len() as u32;
+        let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
+            Ok(known) => return Ok((known, false)),
+            Err(vacancy) => vacancy,
+        };
+        let vertex = vertex_of(balls, &solution, label);
+        let ties = self.sphere_check(&vertex, label)?;
+        self.index.fill(vacancy, id);
+        self.push_vertex(vertex, label, &solution);
+        self.note_ties(id, ties);
+        Ok((id, true))
+    }
+
+    /// Whether no ball reaches into the sphere `label` of a vertex not yet made, beyond rounding,
+    /// exactly, or (for a ball exactly on it) under the perturbation; with the balls within
+    /// rounding of it that touch it exactly or stay just outside (`Err`: why not, and the
+    /// balls within rounding).
+    pub(super) fn sphere_check(&self, vertex: &Vertex, label: u32) -> Result<NearTies, Unmade> {
+        let (empty, near) = vertex_emptiness(self.scene, &vertex.balls, event_of(vertex), self.extent);
+        if !empty {
+            return Err(Unmade { near, why: NOT_EMPTY });
+        }
+        if near.is_empty() {
+            return Ok(NearTies::default());
+        }
+        self.near_ties(vertex, label, &near).map_err(|why| Unmade { near, why })
+    }
+
+    /// The end of the edge of `gates` when the vertex its search found, of the gates and the
+    /// hit ball (`quad`), fails [`Tracer::sphere_check`]: the one ball within rounding of that
+    /// sphere whose own vertex with the gates lies within rounding of the touch
+    /// ([`TOUCH_ROUNDING`]) and passes it. Two touches that close come in the order that their
+    /// spheres' emptiness tells (the later sphere holds the ball that touched first), and two
+    /// at one point in the order the perturbation gives. The search cannot order them where
+    /// the edge's frame has no digits (three near duplicates as gates: κ ~ 10¹⁵ and two such
+    /// touches at one m), or at a point where many balls nearly tie (the centre of a cube of
+    /// eight equal balls written to 0.001 Å, where vertices 1e-11 and 1e-6 Å from the touch
+    /// were both empty: the search had ordered the second, not the first). Refused when no
+    /// ball, or more than one, is such.
+    pub(super) fn end_beside(&mut self, gates: [u32; 3], hit: &Hit, quad: [u32; 4], unmade: Unmade) -> Result<(u32, [u32; 4], (u32, bool)), Error> {
+        let at = hit.touch.point;
+        let mut candidates = Vec::new();
+        for &k in unmade.near.iter().filter(|k| !quad.contains(k)) {
+            let Some((four, solution, root)) = self.vertex_beside(gates, k, at) else { continue };
+            let label = solution.label_of(at);
+            if self.sphere_check(&vertex_of(four, &solution, label), label).is_ok() {
+                candidates.push((k, four, solution, root));
+            }
+        }
+        let refused = || degenerate(unmade.why, &quad);
+        let [(k, four, solution, root)] = <[_; 1]>::try_from(candidates).map_err(|_| refused())?;
+        let made = self.checked_vertex(four, root, solution).map_err(|_| refused())?;
+        Ok((k, four, made))
+    }
+
+    /// The vertex of `gates` and ball `k` nearest `at`, if it lies within rounding of `at`
+    /// ([`TOUCH_ROUNDING`]): its balls (sorted), the solver's answer and the root.
+    pub(super) fn vertex_beside(&self, gates: [u32; 3], k: u32, at: DVec4) -> Option<([u32; 4], tangent::Solution, DVec4)> {
+        let four = sorted4([gates[0], gates[1], gates[2], k]);
+        let solution = tangent::solve_or_exactly(four.map(|b| self.scene.events[b as usize]), true)?;
+        if solution.roots.is_empty() {
+            return None;
+        }
+        let root = solution.root_near(at);
+        ((root - at).length() <= TOUCH_ROUNDING * (self.extent + at.w.abs())).then_some((four, solution, root))
+    }
+
+    /// Records a new vertex (its key is in the index already).
+    pub(super) fn push_vertex(&mut self, vertex: Vertex, label: u32, solution: &tangent::Solution) {
+        let id = self.traced.vertices.len() as u32;
+        if id % 64 == 0 {
+            self.has_twin.push(0);
+            self.has_near.push(0);
+        }
+        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(vertex.balls, solution, label);
+        self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
+        vertex.balls.iter().for_each(|&b| self.has_face[b as usize] = true);
+        self.traced.vertices.push(vertex);
+        self.traced.spheres.push(label as u8);
+        self.traced.slots.push(0);
+    }
+
+    /// Whether the other root of a vertex's solution (`label` being the vertex's own) is a root
+    /// at infinity that rounding made finite ([`crate::predicates::far_sphere_is_at_infinity`]):
+    /// then the vertex has no twin. Four balls of a 0.5 grid with a common tangent plane gave a
+    /// second root 10¹⁶ out, and the edge that ran towards it found a sphere ball 0 is 2 Å
+    /// inside.
+    pub(super) fn twin_at_infinity(&self, balls: [u32; 4], solution: &tangent::Solution, label: u32) -> bool {
+        let other = solution.roots[1 - label.min(1) as usize];
+        if !(other.length() > crate::predicates::FAR_ROOT_EXTENTS * self.extent) {
+            return false;
+        }
+        let balls = balls.map(|b| self.scene.ball(b));
+        crate::predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]])
+    }
+
+    /// The vertex of these (sorted) balls if it is traced and they have one external tangent
+    /// sphere only, with its event: then any point on it has label 0, and solving them again is
+    /// not needed.
+    pub(super) fn known_single(&self, balls: [u32; 4]) -> Option<(u32, DVec4)> {
+        let id = self.index.find(balls, 0, &self.traced.vertices, &self.traced.spheres)?;
+        (self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0).then(|| (id, event_of(&self.traced.vertices[id as usize])))
+    }
+
+    /// The other external tangent sphere of vertex `id`'s four balls, if there is one. It is
+    /// solved again rather than kept (32 bytes a vertex): the solver is a pure function of the
+    /// four events, so this is the very root the vertex was created beside. Only vertices
+    /// whose creating solve found two roots are solved.
+    pub(super) fn twin_of(&self, id: u32, v: &Vertex) -> Option<DVec4> {
+        if self.has_twin[id as usize / 64] >> (id % 64) & 1 == 0 {
+            return None;
+        }
+        let events = v.balls.map(|b| self.scene.events[b as usize]);
+        let solution = tangent::solve_or_exactly(events, true)?;
+        (solution.roots.len() == 2).then(|| solution.roots[1 - self.traced.spheres[id as usize] as usize])
+    }
+}
+
+/// The vertex of sphere `label` of `balls`, at the solver's root.
+pub(super) fn vertex_of(balls: [u32; 4], solution: &tangent::Solution, label: u32) -> Vertex {
+    let e = solution.roots[(label as usize).min(solution.roots.len() - 1)];
+    Vertex { balls, center: [e.x, e.y, e.z], radius: e.w }
+}
+
+/// A vertex's event: its sphere's centre and signed radius, as the solver gave them.
+pub(super) fn event_of(v: &Vertex) -> DVec4 {
+    DVec4::new(v.center[0], v.center[1], v.center[2], v.radius)
+}
+
+/// Why a vertex the tracer came to was not made ([`Tracer::checked_vertex`]), and the balls
+/// within rounding of its sphere.
+pub(super) struct Unmade {
+    pub(super) near: Vec<u32>,
+    pub(super) why: &'static str,
+}
+
+pub(super) const NOT_EMPTY: &str = "a traced vertex that is not empty (lost precision far out)";
+
