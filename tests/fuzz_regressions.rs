@@ -1506,7 +1506,9 @@ fn edge_of_three_copies_ends_before_a_twin_a_copy_reaches_into() {
 /// was refused ("a traced vertex that is not empty"). The edge cannot pass that touch, so it
 /// ends before it: the touch is refuted and the edge searched again, until an end no ball
 /// reaches into. The expected quadruples (one of them twice, with both its spheres) are those
-/// of a 100-digit brute force.
+/// of a 100-digit brute force. The second set (random input 7642 of the 8,000-input set,
+/// minimized to 10 balls: five copies of each of two balls) needs five touches refuted on one
+/// edge, one more than the first bound of four allowed.
 #[test]
 fn edge_ends_before_a_touch_a_copy_reaches_into() {
     let copies_and_others = [
@@ -1527,4 +1529,20 @@ fn edge_ends_before_a_touch_a_copy_reaches_into() {
         [1, 2, 3, 5], [1, 3, 5, 8], [1, 3, 6, 8], [1, 4, 6, 7],
     ];
     builds_exactly(&copies_and_others, &expected);
+    let five_and_five_copies = [
+        Ball::new([0.6543715802706398, -4.347793049659857, -2.3859102136632737], 0.8711145694107616),
+        Ball::new([0.6543715802706398, -4.347793049661857, -2.3859102136632737], 0.8711145694107616),
+        Ball::new([0.6543715802706398, -4.347793049660857, -2.3859102136632737], 0.8711145694107616),
+        Ball::new([0.6543715802706398, -4.347793049658857, -2.385910213660274], 0.8711145694107616),
+        Ball::new([-0.7067082790629042, 2.4372556120162914, -3.740647340397909], 0.9557488825615188),
+        Ball::new([-0.7067082790629042, 2.437255612014291, -3.740647340400909], 0.9557488825615188),
+        Ball::new([0.6543715802736398, -4.347793049658857, -2.3859102136632737], 0.8711145694137616),
+        Ball::new([-0.7067082790599042, 2.4372556120162914, -3.740647340400909], 0.9557488825615188),
+        Ball::new([-0.7067082790629042, 2.4372556120162914, -3.7406473403989087], 0.9557488825615188),
+        Ball::new([-0.7067082790629042, 2.4372556120162914, -3.740647340400909], 0.9557488825635188),
+    ];
+    let expected = [
+        [0, 2, 3, 6], [0, 2, 3, 9], [0, 2, 6, 9], [0, 3, 6, 9], [1, 2, 3, 6], [1, 2, 3, 9], [1, 2, 6, 9], [3, 4, 6, 9], [4, 6, 7, 9],
+    ];
+    builds_exactly(&five_and_five_copies, &expected);
 }

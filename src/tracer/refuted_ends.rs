@@ -15,7 +15,7 @@ use crate::search::EndVertex;
 
 /// How many ends a ball reaches into one edge's search may refute before it gives up
 /// ([`Tracer::end_before_refuted_touch`]).
-const REFUTED_ENDS: usize = 4;
+const REFUTED_ENDS: usize = 8;
 
 impl Tracer<'_, '_> {
     /// `found`, unless a ball reaches into its sphere beyond rounding: then that touch is
