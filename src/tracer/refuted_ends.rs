@@ -26,13 +26,14 @@ impl Tracer<'_, '_> {
     /// copies was ordered to end at that vertex's twin 7e-6 Å away, which a fourth copy reaches
     /// into, before the copies' own vertex 5 Å on, which is the end.
     ///
-    /// Only scenes with near duplicates are asked: elsewhere the search keeps its digits, and
-    /// the emptiness check made here would be made twice for each new vertex (9 % of a build).
+    /// Only ends whose four balls include a near duplicate are asked: elsewhere the search
+    /// keeps its digits, and the emptiness check made here is made again when the vertex is
+    /// (9 % of a build, were every new vertex asked).
     pub(super) fn end_before_refuted_touch<S>(&self, found: End, start: u32, frame: &EdgeFrame, exclude: &mut Vec<u32>, search: S) -> Result<End, Error>
     where
         S: Fn(&EdgeFrame, &mut Vec<u32>, &[(u32, f64)]) -> Result<Option<End>, Error>,
     {
-        if self.scene.near.is_empty() || self.solved_end_is_empty(&found) {
+        if !self.scene.near.any_twinned(&found.1) || self.solved_end_is_empty(&found) {
             return Ok(found);
         }
         let (mut hit, mut refuted) = (found.0, Vec::new());
