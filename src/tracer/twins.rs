@@ -10,16 +10,15 @@
 //! and an edge that still disagrees is refused rather than kept. Only those two outcomes are
 //! checked: an end at another ball is consistent with either answer.
 
-use super::{degenerate, search_start, Tracer};
+use super::{degenerate, search_start, End, Tracer};
 use crate::edge_frame::EdgeFrame;
 use crate::error::Error;
 use crate::predicates;
-use crate::search::{confirmed_end, EndVertex, Hit};
+use crate::search::confirmed_end;
 use glam::DVec4;
 
-/// What the end-vertex search found: the touching ball, the sorted quadruple and its vertex, or
-/// nothing (the edge runs to infinity).
-pub(super) type Found = Option<(Hit, [u32; 4], EndVertex)>;
+/// What the end-vertex search found ([`End`]), or nothing (the edge runs to infinity).
+pub(super) type Found = Option<End>;
 
 /// The edge being traced: its gates, the start vertex's fourth ball and event, and its twin.
 pub(super) struct TwinnedEdge {
