@@ -475,6 +475,19 @@ enum evd_status evd_diagram_vertex_spheres(const struct evd_diagram *d,
                                            size_t *len);
 
 /**
+ * The vertices of `d` whose emptiness the build did not prove, ascending vertex indices
+ * (usually none, and then `*len` is 0). Every other vertex's sphere is proven empty: the balls
+ * near it placed by exact arithmetic, the rest by floating-point gaps with a proven error
+ * bound. Borrowed from `d` until it is freed.
+ *
+ * # Safety
+ * `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+ */
+enum evd_status evd_diagram_unproven_vertices(const struct evd_diagram *d,
+                                              const uint32_t **data,
+                                              size_t *len);
+
+/**
  * Writes the kind of edge `edge` of `d` (one of `EVD_EDGE_*`) into `*out_kind`: what its ends
  * say, and for an edge without vertices whether it is a line or a closed conic.
  *

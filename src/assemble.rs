@@ -23,6 +23,8 @@ pub(crate) struct Traced {
     pub vertexless: BTreeMap<[u32; 3], bool>,
     /// Faces on which no edge was found, by sorted ball pair.
     pub edgeless_faces: BTreeSet<[u32; 2]>,
+    /// The vertices whose emptiness is not proven ([`Diagram::unproven_vertices`]), ascending.
+    pub unproven: Vec<u32>,
 }
 
 /// Vertices and edges per visible ball reserved up front: molecular inputs have 6.4–6.8
@@ -48,7 +50,7 @@ impl Traced {
 /// ball that contains each). Each step frees what the next does not need, so that the peak
 /// stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) -> Diagram {
-    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces } = traced;
+    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven } = traced;
     drop(slots);
     edges.reserve_exact(vertexless.len());
     let mut closed_edges = Vec::new();
@@ -79,6 +81,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
         ball_info,
         ball_faces,
         components,
+        unproven_vertices: unproven,
     }
 }
 

@@ -122,6 +122,8 @@ pub struct Diagram {
     pub(crate) ball_info: Vec<BallInfo>,
     pub(crate) ball_faces: Flat,
     pub(crate) components: u32,
+    /// The vertices whose emptiness is not proven, ascending ([`Diagram::unproven_vertices`]).
+    pub(crate) unproven_vertices: Vec<u32>,
 }
 
 impl Diagram {
@@ -160,6 +162,23 @@ impl Diagram {
     /// [`crate::tangent_spheres`]).
     pub fn vertex_sphere(&self, v: usize) -> u32 {
         u32::from(self.vertex_spheres[v])
+    }
+    /// The vertices whose emptiness the build did not prove, ascending; empty on the proteins,
+    /// random sets and lattices of the tests. For every other vertex, no ball reaches into its
+    /// sphere, proven: each ball near it was placed by the exact side
+    /// ([`crate::predicates::side_of_tangent_sphere`]) of a sphere shown to be the vertex's,
+    /// and every other by a floating-point gap whose error a contraction (Krawczyk) test on
+    /// the vertex's tangency equations bounds below the gap (`sphere_proof.rs`). Where the four
+    /// balls' tangency is too ill-conditioned for that test (some clusters of near duplicates, a
+    /// sphere 10⁶ times farther out than the balls are apart), where the exact test had no
+    /// sphere to judge a near ball by, or where a near duplicate of one of the vertex's balls
+    /// placed by its offset is not proven outside by it, the vertex is listed here: its
+    /// emptiness rests on the floating-point answer. That the diagram has every vertex is not
+    /// what this proves.
+    /// Measured: 3.6 % of the vertices of the NearDuplicates fuzz inputs, 0.06 % of 1aon's
+    /// with half of its atoms copied 10⁻¹² Å off; none of the proteins' and random sets'.
+    pub fn unproven_vertices(&self) -> &[u32] {
+        &self.unproven_vertices
     }
     /// The sphere labels of all vertices, in vertex order (see [`Diagram::vertex_sphere`]).
     pub fn vertex_spheres(&self) -> &[u8] {

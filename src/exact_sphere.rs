@@ -253,6 +253,23 @@ impl ExactSphere {
         })
     }
 
+    /// Whether the sphere's centre lies in the box from `lo` to `hi` (closed), exactly: for each
+    /// coordinate k, the signs of y_k - b = (δ (E_0k - b) + Z_k + σ n_k) / δ at both bounds b.
+    /// `None` for a bound that is not finite.
+    pub fn centre_within(&self, lo: [f64; 3], hi: [f64; 3]) -> Option<bool> {
+        let line = &self.line;
+        let above = |k: usize, b: f64| -> Option<Ordering> {
+            let p = line.delta.mul(&line.e0[k].sub(&Dyadic::from_f64(b)?)).add(&line.z[k]);
+            Some(times(line.delta.sign(), line.sign_at(&p, &line.n[k], self.root)))
+        };
+        for k in 0..3 {
+            if above(k, lo[k])? == Ordering::Less || above(k, hi[k])? == Ordering::Greater {
+                return Some(false);
+            }
+        }
+        Some(true)
+    }
+
     /// The sign of det[E_k - y] over the sphere's own four events with the one in `slot`
     /// replaced by `other`'s (`None`: none replaced), y being the sphere's event. Dividing by
     /// the positive time gaps turns the rows into (u_k, -1) with u_k the unit vector from the
@@ -376,6 +393,12 @@ fn dot(a: &Event, b: &Event) -> Dyadic {
 /// `None` when the four balls have no such sphere or infinitely many.
 pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball) -> Option<Ordering> {
     ExactSphere::new(balls, label)?.side(other)
+}
+
+/// Whether the centre of tangent sphere `label` of `balls` lies in the box from `lo` to `hi`;
+/// `None` when there is no such sphere (or infinitely many) or a bound is not finite.
+pub(crate) fn tangent_sphere_centre_within(balls: [&Ball; 4], label: u32, lo: [f64; 3], hi: [f64; 3]) -> Option<bool> {
+    ExactSphere::new(balls, label)?.centre_within(lo, hi)
 }
 
 /// [`side_of_tangent_sphere`] for many balls against one sphere: the sphere's exact form, most

@@ -61,6 +61,7 @@ mod progress;
 mod ray_hits;
 mod search;
 mod spatial_order;
+mod sphere_proof;
 mod splitmix;
 mod tangent;
 mod edge_frame;

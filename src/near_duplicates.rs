@@ -172,12 +172,37 @@ pub(crate) fn side_of_twins_sphere(k: DVec4, j: DVec4, y: DVec4) -> Option<std::
 /// weighted: (|p − c_k| − r_k) − (|p − c_j| − r_j), with |p − c_k| − |p − c_j| written as
 /// (2 δ·(p − c_j) + δ·δ) / (|p − c_k| + |p − c_j|) for the exact offset δ = c_j − c_k; and the
 /// length of the events' offset.
-fn twin_gap(k: DVec4, j: DVec4, y: DVec4) -> (f64, f64) {
+pub(crate) fn twin_gap(k: DVec4, j: DVec4, y: DVec4) -> (f64, f64) {
     let p = y.truncate();
     let (ck, cj) = (k.truncate(), j.truncate());
     let delta = cj - ck;
     let gap = (2.0 * delta.dot(p - cj) + delta.dot(delta)) / ((p - ck).length() + (p - cj).length()) + (k.w - j.w);
     (gap, (j - k).length())
+}
+
+/// A bound on how far the true gap of ball event `k` to the true sphere near `y` (tangent to
+/// `k`'s twin `j`, and whose centre is within `moved` of y's) can be from [`twin_gap`] at y:
+/// the rounding of [`twin_gap`] itself, and the gap's change as the centre moves. The gap is
+/// G(x) = |x - c_k| - |x - c_j| + w_k - w_j, exactly the twin's gap to a sphere tangent to j;
+/// its gradient u_k - u_j (unit vectors from the centres) has length at most
+/// 2 |c_j - c_k| / |x - c_j| (|a/|a| - b/|b|| <= 2 |a - b| / |a|). The rounding: the offset δ
+/// and p - c_j within u each (relative), the numerator 2 δ·(p - c_j) + δ·δ within 8u of its
+/// terms' magnitudes, the two lengths of the denominator within 9u, the quotient and the two
+/// sums after it within u each. `None` when the box may reach c_j.
+pub(crate) fn twin_gap_error(k: DVec4, j: DVec4, y: DVec4, moved: f64) -> Option<f64> {
+    const U: f64 = f64::EPSILON / 2.0;
+    let p = y.truncate();
+    let (ck, cj) = (k.truncate(), j.truncate());
+    let delta = (cj - ck).length();
+    let (to_k, to_j) = ((p - ck).length(), (p - cj).length());
+    let near = to_j * (1.0 - 16.0 * U) - moved;
+    // Beyond the offset, the box cannot reach c_k either, where G has no gradient.
+    if !(near > delta * (1.0 + 4.0 * U)) {
+        return None;
+    }
+    let quotient = (2.0 * delta * to_j + delta * delta) / (to_k + to_j);
+    let rounding = 24.0 * U * (quotient + (k.w - j.w).abs());
+    Some((rounding + 2.0 * delta * (1.0 + 4.0 * U) * moved / near) * (1.0 + 1e-10))
 }
 
 /// How far [`twin_gap`] may be moved by the rounding of y's centre, a few units in the last

@@ -5,8 +5,12 @@
 //! function below turns such numbers into a discrete answer. Keeping the answers in one module
 //! means a certified version (error bounds with an exact fallback) can replace this one without
 //! touching the tracer. Certified so far: [`contains`] (which balls are hidden), from the input
-//! doubles, with a floating-point filter and an exact fallback (`exact.rs`), and
-//! [`events_are_dependent`] (Shewchuk's orient3d bound, then big integers). The exact
+//! doubles, with a floating-point filter and an exact fallback (`exact.rs`),
+//! [`events_are_dependent`] (Shewchuk's orient3d bound, then big integers), and, after the
+//! fact, the emptiness of each new vertex's sphere: the floating-point answers outside the
+//! tie band are proven by [`proven_emptiness_box`] (a contraction test, `sphere_proof.rs`),
+//! the balls inside it are placed exactly, and the vertices where that fails are listed
+//! ([`crate::Diagram::unproven_vertices`]). The exact
 //! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
 //! bound), and exact ties (five balls on one sphere) are broken by a symbolic perturbation of
@@ -74,6 +78,59 @@ const CONTAINMENT_ERROR: f64 = 16.0 * f64::EPSILON / 2.0;
 /// the vertices of four 40-ball diagrams took 0.38 s).
 pub fn side_of_tangent_sphere(balls: [&Ball; 4], sphere: u32, other: &Ball) -> Option<Ordering> {
     crate::exact_sphere::side_of_tangent_sphere(balls, sphere, other)
+}
+
+/// Whether the floating-point answers of a vertex's emptiness test are proven right for every
+/// ball whose computed gap to the sphere `y` of `events` is more than `tolerance` either way
+/// (the balls within it are asked of the exact side): if so, the half-width w of a box around
+/// y's centre that holds the centre of exactly one tangent sphere of the four balls. A ball's
+/// true gap differs from the computed one by at most how far the true sphere is from y,
+/// |p* - p| + |t* - t|, which a contraction test proves (`sphere_proof.rs`, on a box of a fifth
+/// of the tolerance, then of 1/80 and 1/1280, which a sphere far out, whose Jacobian varies
+/// fast across the box, may need), plus the rounding of the computed gap |p - c| - r - t: at
+/// most 4 ε (|p - c| + r + |t|), for every ball that can come near the sphere (|p - c| up to
+/// twice |t| + `max_radius` + tolerance; one farther away is far outside either way) at most
+/// 4 ε (3 |t| + 3 max_radius + 2 tolerance). Proven when the two add up to no more than the
+/// tolerance. `None` proves nothing, and is every answer in a build with the `no-exact`
+/// feature, whose cost is what the certification costs.
+pub(crate) fn proven_emptiness_box(events: &[DVec4; 4], y: DVec4, tolerance: f64, max_radius: f64) -> Option<ProvenBox> {
+    if cfg!(feature = "no-exact") {
+        return None;
+    }
+    let gap_rounding = 4.0 * f64::EPSILON * (3.0 * y.w.abs() + 3.0 * max_radius + 2.0 * tolerance);
+    [5.0, 80.0, 1280.0].iter().find_map(|&part| {
+        let w = tolerance / part;
+        let moved = crate::sphere_proof::sphere_moves_at_most(events, y, w)?;
+        (moved + gap_rounding <= tolerance).then_some(ProvenBox { w, moved })
+    })
+}
+
+/// What [`proven_emptiness_box`] proves: exactly one tangent sphere has its centre within `w`
+/// of y's in each coordinate, and it is within `moved` of y (|p* - p| + |t* - t|).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ProvenBox {
+    pub w: f64,
+    pub moved: f64,
+}
+
+/// Whether near duplicate `k` of a vertex's ball `j` is proven outside the vertex's true
+/// sphere, which is within `moved` of `y`: its gap from the exact offset
+/// ([`crate::near_duplicates::twin_gap`]) exceeds that gap's rounding and how far the sphere
+/// can have moved it ([`crate::near_duplicates::twin_gap_error`]). What the tracer's offset
+/// filter decided for the copy is then proven, without the exact sphere.
+pub(crate) fn twin_outside_is_proven(k: DVec4, j: DVec4, y: DVec4, moved: f64) -> bool {
+    let (gap, _) = crate::near_duplicates::twin_gap(k, j, y);
+    crate::near_duplicates::twin_gap_error(k, j, y, moved).is_some_and(|error| gap > error)
+}
+
+/// Whether the exact sphere `sphere` of `balls`, the one the exact side judged the balls near a
+/// vertex's sphere by, is the one [`proven_emptiness_box`] found within `w` of the centre `y`:
+/// its centre is in the box of half-width w/2 (inside that box, whatever the rounding of its
+/// bounds), decided exactly. A label the floating-point solver got wrong fails here.
+pub(crate) fn sphere_label_is_proven(balls: [&Ball; 4], sphere: u32, y: DVec4, w: f64) -> bool {
+    let centre = y.truncate().to_array();
+    let (lo, hi) = (centre.map(|c| c - w / 2.0), centre.map(|c| c + w / 2.0));
+    crate::exact_sphere::tangent_sphere_centre_within(balls, sphere, lo, hi) == Some(true)
 }
 
 /// [`side_of_tangent_sphere`] of one sphere for many balls, made once: `None` when the four

@@ -89,7 +89,7 @@ impl SpatialOrder {
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
-        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces } = traced;
+        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven } = traced;
         drop(slots);
         let mut vertices = vertices;
         for (v, sphere) in vertices.iter_mut().zip(&mut spheres) {
@@ -111,6 +111,7 @@ impl SpatialOrder {
             edges,
             vertexless: vertexless.into_iter().map(|(g, closed)| (sorted(g.map(|b| self.input(b))), closed)).collect(),
             edgeless_faces: edgeless_faces.into_iter().map(|p| sorted(p.map(|b| self.input(b)))).collect(),
+            unproven,
         }
     }
 }

@@ -618,6 +618,9 @@ fn check_lattice_diagram(
     if let Err(m) = evd::check::check(d) {
         panic!("{name}: checker: {} violation(s):\n  {}", m.len(), m.iter().take(10).cloned().collect::<Vec<_>>().join("\n  "));
     }
+    // Exact ties everywhere: the balls on each vertex's sphere are placed exactly, and the rest
+    // with a proven bound, so every vertex is proven empty.
+    assert_eq!(d.unproven_vertices(), &[] as &[u32], "{name}: vertices whose emptiness is not proven");
     let scale = scene_scale(balls);
     let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
     let mut checked = 0;

@@ -284,6 +284,7 @@ struct Tally {
     degenerate_quads: usize,
     max_center_err: f64,
     max_radius_err: f64,
+    unproven: usize,
     failures: Vec<String>,
 }
 
@@ -292,8 +293,9 @@ impl Tally {
         self.scenes += 1;
         let res = catch_unwind(AssertUnwindSafe(|| build_and_compare(balls)));
         match res {
-            Ok((_, summary, bf, cmp)) => {
+            Ok((d, summary, bf, cmp)) => {
                 self.vertices += cmp.matched;
+                self.unproven += d.unproven_vertices().len();
                 self.skipped += cmp.skipped_quads;
                 self.degenerate_quads += bf.degenerate_quads;
                 self.max_center_err = self.max_center_err.max(cmp.max_center_err);
@@ -321,13 +323,14 @@ impl Tally {
     fn finish(self, what: &str) {
         println!(
             "{what}: {} scenes, {} vertices matched, {} tie quadruples skipped, {} degenerate quadruples, \
-             max centre error {:.2e}, max radius error {:.2e} (relative to L + |t|)",
-            self.scenes, self.vertices, self.skipped, self.degenerate_quads, self.max_center_err, self.max_radius_err
+             max centre error {:.2e}, max radius error {:.2e} (relative to L + |t|), {} unproven vertices",
+            self.scenes, self.vertices, self.skipped, self.degenerate_quads, self.max_center_err, self.max_radius_err, self.unproven
         );
         assert_eq!(
             self.degenerate_quads, 0,
             "random input produced rank-deficient quadruples"
         );
+        assert_eq!(self.unproven, 0, "{what}: vertices of random balls whose emptiness is not proven");
         if !self.failures.is_empty() {
             panic!(
                 "{what}: {} of {} scenes failed; first ones:\n{}",

@@ -64,6 +64,8 @@ fn run_file(path: &Path) -> String {
         ),
     };
     let t_check = t1.elapsed();
+    // Molecular input is well conditioned: every vertex's emptiness is proven.
+    assert_eq!(d.unproven_vertices(), &[] as &[u32], "{name}: vertices whose emptiness is not proven");
     // Protein sanity: every visible atom has a face; Euler-like count 4V = 2S + R is checked.
     let line = format!(
         "{name}: {} balls, build {:.3} s, check {:.3} s: {s}",

@@ -83,6 +83,7 @@ pub fn stats_object(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> j
         .int("faces", d.faces().len() as u64)
         .int("bounded_regions", bounded as u64)
         .int("components", u64::from(d.components()))
+        .int("unproven_vertices", d.unproven_vertices().len() as u64)
         .float("seconds", seconds);
     match molecule {
         None => object,

@@ -37,6 +37,7 @@ pub(super) fn assemble(
         ball_info,
         ball_faces: Flat::from_rows(&ball_faces),
         components,
+        unproven_vertices: Vec::new(),
     }
 }
 

@@ -92,6 +92,22 @@ pub unsafe extern "C" fn evd_diagram_vertex_spheres(
     unsafe { borrow_array("evd_diagram_vertex_spheres", d, data, len, |d| d.core.vertex_spheres()) }
 }
 
+/// The vertices of `d` whose emptiness the build did not prove, ascending vertex indices
+/// (usually none, and then `*len` is 0). Every other vertex's sphere is proven empty: the balls
+/// near it placed by exact arithmetic, the rest by floating-point gaps with a proven error
+/// bound. Borrowed from `d` until it is freed.
+///
+/// # Safety
+/// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn evd_diagram_unproven_vertices(
+    d: *const evd_diagram,
+    data: *mut *const u32,
+    len: *mut usize,
+) -> evd_status {
+    unsafe { borrow_array("evd_diagram_unproven_vertices", d, data, len, |d| d.core.unproven_vertices()) }
+}
+
 /// Writes the kind of edge `edge` of `d` (one of `EVD_EDGE_*`) into `*out_kind`: what its ends
 /// say, and for an edge without vertices whether it is a line or a closed conic.
 ///

@@ -45,7 +45,8 @@ mod tests;
 pub use access::{
     evd_diagram_ball_face_offsets, evd_diagram_ball_faces, evd_diagram_balls, evd_diagram_counts,
     evd_diagram_edge_kind, evd_diagram_edges, evd_diagram_face_edge_offsets, evd_diagram_face_edges,
-    evd_diagram_faces, evd_diagram_vertex_spheres, evd_diagram_vertices,
+    evd_diagram_faces, evd_diagram_unproven_vertices, evd_diagram_vertex_spheres,
+    evd_diagram_vertices,
 };
 pub use build::{evd_build, evd_diagram, evd_diagram_free, evd_options_default};
 pub use contacts::{

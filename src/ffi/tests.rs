@@ -187,6 +187,7 @@ fn fixture() -> *mut evd_diagram {
         ball_info: [EVD_NONE, EVD_NONE, EVD_NONE, EVD_NONE, 0].map(|by| BallInfo::new(by, false)).to_vec(),
         ball_faces: Flat { start: vec![0, 1, 3, 4, 4, 4], items: vec![0, 0, 1, 1] },
         components: 1,
+        unproven_vertices: Vec::new(),
     };
     Box::into_raw(Box::new(evd_diagram::from_core(core).expect("a small diagram")))
 }

@@ -24,11 +24,18 @@ use glam::DVec4;
 use std::cmp::Ordering;
 
 /// The balls within rounding of a new vertex's sphere that touch it exactly (`tied`) and that
-/// stay just outside it (`close`).
+/// stay just outside it (`close`), and for the proof of its emptiness: the near duplicates of
+/// its balls left outside by their offset, without the exact side (`by_offset`); whether any
+/// other ball was left outside undecided (`undecided`: four balls the exact test has no sphere
+/// for), so that the emptiness is not proven; and whether the exact side was asked
+/// (`exact_sides`), so that the sphere it judged by must be shown to be the vertex's.
 #[derive(Default)]
 pub(super) struct NearTies {
     tied: Vec<u32>,
     close: Vec<u32>,
+    pub(super) by_offset: Vec<u32>,
+    pub(super) undecided: bool,
+    pub(super) exact_sides: bool,
 }
 
 /// How the edge of a tied vertex's balls but one leaves the vertex.
@@ -63,14 +70,16 @@ impl Tracer<'_, '_> {
     /// the tie another way). Either would make the graph inconsistent; `Tracer::end_beside` may
     /// find the right vertex.
     pub(super) fn near_ties(&self, v: &Vertex, sphere: u32, near: &[u32]) -> Result<NearTies, &'static str> {
-        let near: Vec<u32> = near.iter().copied().filter(|&x| !self.twin_clearly_outside(v, x)).collect();
+        let (by_offset, near): (Vec<u32>, Vec<u32>) = near.iter().partition(|&&x| self.twin_clearly_outside(v, x));
         if near.is_empty() {
-            return Ok(NearTies::default());
+            return Ok(NearTies { by_offset, ..NearTies::default() });
         }
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else { return Ok(NearTies::default()) };
-        let mut ties = NearTies::default();
+        let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else {
+            return Ok(NearTies { by_offset, undecided: true, ..NearTies::default() });
+        };
+        let mut ties = NearTies { by_offset, exact_sides: true, ..NearTies::default() };
         for &x in &near {
             let ball = self.scene.ball(x);
             match side(&ball) {
@@ -80,7 +89,10 @@ impl Tracer<'_, '_> {
                     ties.close.push(x);
                     continue;
                 }
-                None => continue,
+                None => {
+                    ties.undecided = true;
+                    continue;
+                }
             }
             if predicates::perturbed_side_of_tangent_sphere(own, sphere, &ball) != Some(Ordering::Less) {
                 return Err("a vertex a tied ball reaches into under the perturbation");
@@ -91,7 +103,7 @@ impl Tracer<'_, '_> {
     }
 
     /// Records the ties [`Tracer::near_ties`] found for new vertex `id`.
-    pub(super) fn note_ties(&mut self, id: u32, NearTies { tied, close }: NearTies) {
+    pub(super) fn note_ties(&mut self, id: u32, NearTies { tied, close, .. }: NearTies) {
         if !tied.is_empty() || !close.is_empty() {
             self.has_near[id as usize / 64] |= 1 << (id % 64);
         }

@@ -59,6 +59,9 @@ impl Tracer<'_, '_> {
         };
         let vertex = vertex_of(balls, &solution, label);
         let ties = self.sphere_check(&vertex, label)?;
+        if !self.emptiness_is_proven(&vertex, label, &ties) {
+            self.traced.unproven.push(id);
+        }
         self.index.fill(vacancy, id);
         self.push_vertex(vertex, label, &solution);
         self.note_ties(id, ties);
@@ -146,6 +149,30 @@ impl Tracer<'_, '_> {
         }
         let balls = balls.map(|b| self.scene.ball(b));
         crate::predicates::far_sphere_is_at_infinity([&balls[0], &balls[1], &balls[2], &balls[3]])
+    }
+
+    /// Whether [`Tracer::sphere_check`] proved the new vertex empty: every ball within the
+    /// tolerance of [`vertex_emptiness`] (the same for every check of its sphere) was placed by
+    /// the exact side of the vertex's own sphere `label`, or is a near duplicate of one of its
+    /// balls proven outside by their offset, and the floating-point answers for the others are
+    /// proven ([`crate::predicates::proven_emptiness_box`]).
+    fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies) -> bool {
+        if ties.undecided {
+            return false;
+        }
+        let y = event_of(vertex);
+        let events = vertex.balls.map(|b| self.scene.events[b as usize]);
+        let tolerance = crate::far::emptiness_tolerance(y, self.extent);
+        let Some(proven) = crate::predicates::proven_emptiness_box(&events, y, tolerance, self.scene.max_radius) else { return false };
+        let twin_is_outside = |&x: &u32| {
+            let Some(&j) = vertex.balls.iter().find(|&&j| self.scene.near.are_twins(j, x)) else { return false };
+            crate::predicates::twin_outside_is_proven(self.scene.events[x as usize], self.scene.events[j as usize], y, proven.moved)
+        };
+        if !ties.by_offset.iter().all(twin_is_outside) {
+            return false;
+        }
+        let own = vertex.balls.map(|b| self.scene.ball(b));
+        !ties.exact_sides || crate::predicates::sphere_label_is_proven([&own[0], &own[1], &own[2], &own[3]], label, y, proven.w)
     }
 
     /// The vertex of these (sorted) balls if it is traced and they have one external tangent

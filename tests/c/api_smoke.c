@@ -117,6 +117,7 @@ static void check_errors(void) {
   memset(&c, 0, sizeof c);
   CHECK(evd_diagram_vertices(NULL, &vp, &len) == EVD_ERR_NULL_POINTER, "vertices(NULL)");
   CHECK(evd_diagram_vertex_spheres(NULL, &sp, &len) == EVD_ERR_NULL_POINTER, "vertex_spheres(NULL)");
+  CHECK(evd_diagram_unproven_vertices(NULL, &up, &len) == EVD_ERR_NULL_POINTER, "unproven_vertices(NULL)");
   CHECK(evd_diagram_edges(NULL, &ep, &len) == EVD_ERR_NULL_POINTER, "edges(NULL)");
   CHECK(evd_diagram_edge_kind(NULL, 0, &kind) == EVD_ERR_NULL_POINTER, "edge_kind(NULL)");
   CHECK(evd_diagram_faces(NULL, &fp, &len) == EVD_ERR_NULL_POINTER, "faces(NULL)");
@@ -143,11 +144,16 @@ static evd_counts check_diagram(const evd_diagram *d, size_t n, const char *what
   const uint32_t *bf;
   const uint32_t *fe_at, *bf_at;
   const uint8_t *spheres;
-  size_t nv, ns, ne, nf, nfe, nb, nbf, nfe_at, nbf_at;
+  const uint32_t *unproven;
+  size_t nv, ns, nu, ne, nf, nfe, nb, nbf, nfe_at, nbf_at;
 
   CHECK(evd_diagram_counts(d, &c) == EVD_OK, "%s: counts", what);
   CHECK(evd_diagram_vertices(d, &vs, &nv) == EVD_OK, "%s: vertices", what);
   CHECK(evd_diagram_vertex_spheres(d, &spheres, &ns) == EVD_OK && ns == nv, "%s: vertex spheres", what);
+  CHECK(evd_diagram_unproven_vertices(d, &unproven, &nu) == EVD_OK && nu <= nv, "%s: unproven vertices", what);
+  for (size_t i = 0; i < nu; i++) {
+    CHECK(unproven[i] < nv && (i == 0 || unproven[i - 1] < unproven[i]), "%s: unproven vertex %zu", what, i);
+  }
   CHECK(evd_diagram_edges(d, &es, &ne) == EVD_OK, "%s: edges", what);
   CHECK(evd_diagram_faces(d, &fs, &nf) == EVD_OK, "%s: faces", what);
   CHECK(evd_diagram_face_edges(d, &fe, &nfe) == EVD_OK, "%s: face edges", what);

@@ -1,0 +1,216 @@
+//! A proof that a floating-point tangent sphere lies close to a true one, and how close: a
+//! contraction test on the tangency equations with error bounds for every rounding in it.
+//!
+//! A sphere (p, t) (centre, signed radius) is tangent to the balls of events e_i = (c_i, w_i),
+//! w_i = -r_i, when |p - c_i| + w_i = t for i = 0..3. Differences of those equations leave
+//! three in the centre alone:
+//!
+//!   g_i(p) = |p - c_a| - |p - c_b| + (w_a - w_b) = 0,  (a, b) = (i, b_i), i = 1..3,
+//!
+//! with b_i = 0, or an earlier ball of which ball i is a near duplicate: as in the solver
+//! (`tangent.rs`), two copies 10⁻¹² apart are compared with each other directly, so that their
+//! equation is small but not lost among the others' digits. The pairs join all four balls,
+//! so g = 0 makes the four equations agree, and t = |p - c_0| + w_0. Take the box
+//! B = {x : |x - p|∞ <= w} around the solver's centre p, a matrix C (here the inverse of
+//! g'(p), in doubles) and T(x) = x - C g(x). When
+//! |C g(p)|∞ <= η and |I - C g'(x)|∞ <= κ < 1 on all of B, with η + κ w <= w, T maps B into
+//! itself and contracts it, so g has exactly one zero in B (the fixed point; C is then
+//! nonsingular). This is Krawczyk's test in the form with norms (R. E. Moore, "A test for
+//! existence of solutions to nonlinear systems", SIAM J. Numer. Anal. 14 (1977) 611–615).
+//!
+//! η and κ are computed in doubles, and each rounding in them is bounded from above: η from the
+//! residual and its rounding error; κ from I - C g'(p) (its rounding, and that of g'(p) itself)
+//! plus how far g' can move across B, row by row ([`Local::kappa_across`]). Every bound is of a
+//! handful of operations on non-negative numbers, and a relative slack of 10⁻¹⁰ on η and κ
+//! covers their own rounding many times over.
+//!
+//! Far from its balls (a hull vertex 10⁴ Å out whose balls span 20 Å) g'(p) is nearly singular
+//! and C 10⁷ large, and the rounding of g(p) in doubles, 10⁻¹¹ there, grows past any box the
+//! emptiness test allows; so does that of a copies' equation, whose row is 10⁻¹² long. Such a
+//! sphere is tried again with |p - c_a| - |p - c_b| from the exact difference of the squares
+//! ([`exact_residuals`]).
+
+use crate::exact::Dyadic;
+use glam::{DMat3, DVec3, DVec4};
+
+/// The unit roundoff of doubles.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The relative slack on η and κ for their own rounding (a few dozen operations of at most
+/// 2⁻⁵³ each).
+const SLACK: f64 = 1.0 + 1e-10;
+
+/// If the tangency equations of `events` have exactly one solution whose centre lies in the
+/// box of half-width `w` around `y`'s, proven: a bound on how far that true sphere is from `y`,
+/// |p* - p|₂ + |t* - t|. `None` proves nothing.
+pub(crate) fn sphere_moves_at_most(events: &[DVec4; 4], y: DVec4, w: f64) -> Option<f64> {
+    if !(w > 0.0 && y.is_finite()) {
+        return None;
+    }
+    let local = Local::at(events, y.truncate(), pairs_of(events))?;
+    let (fast, fast_error) = local.residuals(events);
+    let proven = local.contracts(w, fast, fast_error)
+        || exact_residuals(events, y.truncate(), &local).is_some_and(|(g, error)| local.contracts(w, g, error));
+    if !proven {
+        return None;
+    }
+    // |t* - t| <= ||p* - c_0| - |p - c_0|| + |f_0(y)| <= |p* - p| + |f_0(y)|, with |p* - p|₂ <= √3 w.
+    let (t, w0) = (y.w, events[0].w);
+    let f0 = local.length[0] + w0 - t;
+    let f0_bound = (f0.abs() + 10.0 * U * (local.length[0] + w0.abs() + t.abs())) * SLACK;
+    Some(2.0 * 3f64.sqrt() * w * SLACK + f0_bound)
+}
+
+/// The balls (a, b) of each equation g_i: ball i and the nearest earlier ball it is a near
+/// duplicate of, or ball 0 (the solver's rule, `tangent::linear_system`).
+fn pairs_of(events: &[DVec4; 4]) -> [(usize, usize); 3] {
+    std::array::from_fn(|k| {
+        let i = k + 1;
+        let span = events[i] - events[0];
+        let partner = (1..i)
+            .filter(|&j| crate::minkowski::near_duplicates(events[i] - events[j], span))
+            .min_by(|&a, &b| (events[i] - events[a]).length_squared().total_cmp(&(events[i] - events[b]).length_squared()));
+        (i, partner.unwrap_or(0))
+    })
+}
+
+/// What the test needs at the solver's centre p: the equations' pairs of balls, the distances
+/// to the balls' centres, g'(p) in doubles and its inverse C.
+struct Local {
+    pairs: [(usize, usize); 3],
+    length: [f64; 4],
+    jacobian: DMat3,
+    inverse: DMat3,
+}
+
+impl Local {
+    fn at(events: &[DVec4; 4], p: DVec3, pairs: [(usize, usize); 3]) -> Option<Local> {
+        let d = events.map(|e| p - e.truncate());
+        let length = d.map(|v| v.length());
+        if !length.iter().all(|&l| l > 0.0 && l.is_finite()) {
+            return None;
+        }
+        // One division a ball: d · (1/|d|) rounds twice, within the 8u each component is allowed.
+        let unit: [DVec3; 4] = std::array::from_fn(|i| d[i] * length[i].recip());
+        // Rows u_a - u_b; glam builds matrices from columns.
+        let row = |(a, b): (usize, usize)| unit[a] - unit[b];
+        let jacobian = DMat3::from_cols(row(pairs[0]), row(pairs[1]), row(pairs[2])).transpose();
+        let det = jacobian.determinant();
+        if !(det.is_finite() && det != 0.0) {
+            return None;
+        }
+        let inverse = jacobian.inverse();
+        inverse.is_finite().then_some(Local { pairs, length, jacobian, inverse })
+    }
+
+    /// g(p) in doubles, and a bound on each component's rounding error: each length is within
+    /// 8u of itself relative (the differences p - c, three squares, two sums and a root), and
+    /// the three sums after it add at most u of their operands each.
+    fn residuals(&self, events: &[DVec4; 4]) -> ([f64; 3], [f64; 3]) {
+        let (l, w) = (self.length, events.map(|e| e.w));
+        let g = self.pairs.map(|(a, b)| (l[a] - l[b]) + (w[a] - w[b]));
+        let error = self.pairs.map(|(a, b)| 12.0 * U * (l[a] + l[b] + w[a].abs() + w[b].abs()));
+        (g, error)
+    }
+
+    /// Whether the contraction test holds on the box of half-width `w`, with residuals `g` whose
+    /// components are within `error` of the exact ones.
+    fn contracts(&self, w: f64, g: [f64; 3], error: [f64; 3]) -> bool {
+        let c_abs = abs(self.inverse);
+        let row_sums: [f64; 3] = std::array::from_fn(|k| c_abs.row(k).element_sum());
+        let (g, error) = (DVec3::from_array(g), DVec3::from_array(error));
+        // (C g)_k computed, its rounding (three products and two sums: 4u of Σ |C_kj g_j|), and
+        // C times the residuals' own error.
+        let eta = (0..3)
+            .map(|k| self.inverse.row(k).dot(g).abs() + c_abs.row(k).dot(4.0 * U * g.abs() + error))
+            .fold(0.0, f64::max)
+            * SLACK;
+        let kappa = self.kappa_at_centre(&row_sums) + self.kappa_across(w, &c_abs);
+        let kappa = kappa * SLACK;
+        kappa < 1.0 && eta + kappa * w < w
+    }
+
+    /// A bound on |I - C g'(p)|∞ for the exact g'(p): the computed I - C Ĵ, its rounding (at most
+    /// 8u of δ_kl + (|C| |Ĵ|)_kl an entry, a sum of three products; row k of |C| |Ĵ| sums to at
+    /// most 6 Σ_j |C_kj|, as |Ĵ_jl| <= 2), and C times the error of Ĵ itself (each unit vector's
+    /// component within 8u, so each entry of Ĵ within 24u).
+    fn kappa_at_centre(&self, row_sums: &[f64; 3]) -> f64 {
+        let residual = DMat3::IDENTITY - self.inverse * self.jacobian;
+        (0..3)
+            .map(|k| {
+                let computed = residual.row(k).abs().element_sum();
+                let rounding = 8.0 * U * (1.0 + 6.0 * row_sums[k]);
+                computed + rounding + 3.0 * 24.0 * U * row_sums[k]
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// A bound on |C (g'(p) - g'(x))|∞ over the box, as max_k Σ_j |C_kj| |row_j(x) - row_j(p)|₁.
+    /// Row j of g' is u_a - u_b, whose derivative is M_j = (I - u_a u_aᵀ)/ρ_a - (I - u_b u_bᵀ)/ρ_b
+    /// (ρ_a = |x - c_a|), of norm at most |1/ρ_a - 1/ρ_b| + 2 |u_a - u_b| / ρ_b. Far from the
+    /// balls both terms are small, as the balls' directions and distances nearly agree (where
+    /// a bound by each unit vector's own motion, 2/ρ, was 10³ times larger and failed). Across
+    /// the box, with |x - p|₂ <= s = √3 w, ρ_a moves by at most s and u_a by at most
+    /// 2 s / (ρ_a - s) (|a/|a| - b/|b|| <= 2 |a - b| / |a|), which gives L_j >= |M_j| on the
+    /// box; then |row_j(x) - row_j(p)|₁ <= √3 L_j s = 3 w L_j. Infinite when the box may reach
+    /// a ball's centre, where g has no derivative.
+    fn kappa_across(&self, w: f64, c_abs: &DMat3) -> f64 {
+        let s = 3f64.sqrt() * w;
+        // Lower bounds of the true distances over the box (each length within 8u).
+        let low = self.length.map(|l| l * (1.0 - 16.0 * U) - s);
+        if low.iter().any(|&l| !(l > 0.0)) {
+            return f64::INFINITY;
+        }
+        let turn = |i: usize| 2.0 * s / low[i];
+        let l = self.length;
+        let lipschitz = |k: usize| {
+            let (a, b) = self.pairs[k];
+            let apart = (l[a] - l[b]).abs() + 16.0 * U * (l[a] + l[b]) + 2.0 * s;
+            let row = self.jacobian.row(k).length() + 3f64.sqrt() * 24.0 * U;
+            apart / (low[a] * low[b]) + 2.0 * (row + turn(a) + turn(b)) / low[b]
+        };
+        // Row by row: a near duplicate's equation has a tiny row that C scales up 10¹², and
+        // that row varies as little across the box; |C| |ΔJ| keeps the two together.
+        let moved_rows = DVec3::from_array(std::array::from_fn(lipschitz)) * (3.0 * w);
+        (0..3).map(|k| c_abs.row(k).dot(moved_rows)).fold(0.0, f64::max)
+    }
+}
+
+fn abs(m: DMat3) -> DMat3 {
+    DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs())
+}
+
+/// g(p) with |p - c_a| - |p - c_b| = (|p - c_a|² - |p - c_b|²) / (|p - c_a| + |p - c_b|), whose
+/// numerator, where the cancellation is, is exact (`exact.rs`) and rounded once (within 8u
+/// relative of itself, or of the smallest normal double); the denominator's two lengths are
+/// within 8u each, and the quotient, w_a - w_b and their sum are rounded once each. `None` in
+/// a build without exact arithmetic.
+fn exact_residuals(events: &[DVec4; 4], p: DVec3, local: &Local) -> Option<([f64; 3], [f64; 3])> {
+    let dyadic = Dyadic::from_f64;
+    let p = [dyadic(p.x)?, dyadic(p.y)?, dyadic(p.z)?];
+    let squared = |e: &DVec4| -> Option<Dyadic> {
+        let c = e.to_array();
+        let mut sum = Dyadic::zero();
+        for k in 0..3 {
+            let d = p[k].sub(&dyadic(c[k])?);
+            sum = sum.add(&d.mul(&d));
+        }
+        Some(sum)
+    };
+    let squares: Vec<Dyadic> = events.iter().map(squared).collect::<Option<_>>()?;
+    let (mut g, mut error) = ([0.0; 3], [0.0; 3]);
+    for (k, &(a, b)) in local.pairs.iter().enumerate() {
+        let numerator = squares[a].sub(&squares[b]).approx();
+        let denominator = local.length[a] + local.length[b];
+        let q = numerator / denominator;
+        let weights = events[a].w - events[b].w;
+        g[k] = q + weights;
+        // 8u (numerator) + 9u (denominator) + u (quotient) of q; u of w_a - w_b; u of the sum.
+        error[k] = 24.0 * U * (q.abs() + weights.abs() + g[k].abs()) + 2.0 * f64::MIN_POSITIVE / denominator;
+    }
+    Some((g, error))
+}
+
+#[cfg(test)]
+#[path = "sphere_proof_tests.rs"]
+mod tests;

@@ -1,0 +1,185 @@
+use super::*;
+use crate::ball::Ball;
+use crate::splitmix::SplitMix;
+use crate::tangent::tangent_spheres;
+use std::cmp::Ordering;
+
+fn events_of(balls: &[Ball; 4]) -> [DVec4; 4] {
+    balls.map(|b| DVec4::new(b.center[0], b.center[1], b.center[2], -b.radius))
+}
+
+fn spheres_of(balls: &[Ball; 4]) -> Vec<DVec4> {
+    tangent_spheres([&balls[0], &balls[1], &balls[2], &balls[3]])
+        .iter()
+        .map(|s| DVec4::new(s.center[0], s.center[1], s.center[2], s.radius))
+        .collect()
+}
+
+fn four() -> [Ball; 4] {
+    [
+        Ball::new([0.0, 0.0, 0.0], 1.5),
+        Ball::new([3.1, 0.2, -0.4], 1.7),
+        Ball::new([0.9, 2.8, 0.3], 1.2),
+        Ball::new([1.2, 1.1, 2.9], 1.9),
+    ]
+}
+
+#[test]
+fn a_solved_sphere_is_proven_within_a_small_box() {
+    let balls = four();
+    let spheres = spheres_of(&balls);
+    assert!(!spheres.is_empty());
+    for y in spheres {
+        let moved = sphere_moves_at_most(&events_of(&balls), y, 1e-12).expect("proven");
+        assert!(moved < 1e-11, "{moved:e}");
+    }
+}
+
+#[test]
+fn a_point_off_the_sphere_is_proven_only_as_far_as_it_is() {
+    // 1e-6 off in x: a box of 1e-8 cannot hold the true centre, and a sound test says so; a box
+    // of 1e-5 holds it, and the bound on how far it is must cover the 1e-6.
+    let balls = four();
+    let y = spheres_of(&balls)[0];
+    let off = y + DVec4::new(1e-6, 0.0, 0.0, 0.0);
+    assert_eq!(sphere_moves_at_most(&events_of(&balls), off, 1e-8), None);
+    let moved = sphere_moves_at_most(&events_of(&balls), off, 1e-5).expect("proven");
+    assert!(moved >= 1e-6, "{moved:e}");
+}
+
+#[test]
+fn a_far_hull_sphere_is_proven_from_exact_residuals() {
+    // Four atoms of 1ubq and their vertex 10⁴ Å out: C is 10⁷ large, and the residuals in
+    // doubles alone prove nothing on the box the emptiness test allows.
+    let events = [
+        [17.884, 26.544, 1.075, -1.55],
+        [30.869, 28.621, -0.366, -1.52],
+        [21.954, 30.152, 1.535, -1.52],
+        [25.562, 32.733, 1.806, -1.55],
+    ]
+    .map(DVec4::from_array);
+    let y = DVec4::new(-1518.1793448863596, 3086.485865252757, -9705.068582779522, 10290.775202196157);
+    let w = 2e-5;
+    let local = Local::at(&events, y.truncate(), pairs_of(&events)).expect("a Jacobian");
+    let (g, error) = local.residuals(&events);
+    assert!(!local.contracts(w, g, error));
+    assert!(sphere_moves_at_most(&events, y, w).is_some());
+    assert_eq!(sphere_moves_at_most(&events, y + DVec4::new(1e-4, 0.0, 0.0, 0.0), w), None);
+}
+
+#[test]
+fn a_sphere_centred_on_a_ball_centre_proves_nothing() {
+    let events = events_of(&four());
+    assert_eq!(sphere_moves_at_most(&events, DVec4::new(0.0, 0.0, 0.0, -1.5), 1e-9), None);
+    assert_eq!(sphere_moves_at_most(&events, DVec4::new(f64::NAN, 0.0, 0.0, 1.0), 1e-9), None);
+    let y = spheres_of(&four())[0];
+    assert_eq!(sphere_moves_at_most(&events, y, 0.0), None);
+}
+
+/// The oracle: spheres moved off at random by up to 1e-7, their proven bound b, and a fifth ball
+/// placed with its computed gap to the moved sphere at ±1.01 b. The exact side of the true
+/// sphere must agree with the computed gap's sign: a bound that understated the distance would
+/// fail here.
+#[test]
+fn balls_beyond_the_bound_are_on_the_side_their_computed_gap_says() {
+    let mut rng = SplitMix(2026);
+    let (mut checked, mut proven) = (0, 0);
+    while checked < 300 {
+        let mut ball = |s: f64| Ball::new([rng.range(-s, s), rng.range(-s, s), rng.range(-s, s)], rng.range(1.2, 1.9));
+        let balls = [ball(3.0), ball(3.0), ball(3.0), ball(3.0)];
+        for (label, y) in spheres_of(&balls).into_iter().enumerate() {
+            if !(y.w > -1.0 && y.w < 50.0) {
+                continue;
+            }
+            checked += 1;
+            let offset = DVec4::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let moved_y = y + 1e-7 * offset;
+            let Some(bound) = sphere_moves_at_most(&events_of(&balls), moved_y, 1e-6) else { continue };
+            proven += 1;
+            assert!(bound >= 1e-7 * offset.truncate().length().max(offset.w.abs()) * 0.99);
+            let direction = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)).normalize();
+            for (gap, expected) in [(1.01 * bound, Ordering::Less), (-1.01 * bound, Ordering::Greater)] {
+                let radius = 1.5;
+                let centre = moved_y.truncate() + direction * (moved_y.w + radius + gap);
+                let fifth = Ball::new(centre.to_array(), radius);
+                let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+                let side = crate::predicates::side_of_tangent_sphere(own, label as u32, &fifth);
+                assert_eq!(side, Some(expected), "label {label} of {balls:?}, gap {gap:e}");
+            }
+        }
+    }
+    // Nearly every sphere of random balls is proven; the test is not empty.
+    assert!(proven > 280, "{proven} of {checked}");
+}
+
+#[test]
+fn the_exact_sphere_of_a_label_is_found_in_its_own_box_only() {
+    // Two tangent spheres of four balls: each label's exact centre is in the small box around
+    // its own floating-point centre, and not in the other's.
+    let mut rng = SplitMix(7);
+    let mut pairs = 0;
+    while pairs < 20 {
+        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.5, 1.9));
+        let balls = [ball(), ball(), ball(), ball()];
+        let spheres = spheres_of(&balls);
+        if spheres.len() != 2 || (spheres[0] - spheres[1]).truncate().length() < 1e-3 {
+            continue;
+        }
+        pairs += 1;
+        let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+        for (label, y) in spheres.iter().enumerate() {
+            let label = label as u32;
+            assert!(crate::predicates::sphere_label_is_proven(own, label, *y, 1e-9), "{balls:?}");
+            assert!(!crate::predicates::sphere_label_is_proven(own, 1 - label, *y, 1e-9), "{balls:?}");
+        }
+    }
+}
+
+#[test]
+fn a_vertex_of_two_copies_is_proven() {
+    // Two atoms of 1crn 10⁻¹² Å apart among a vertex's four balls: their equation is compared
+    // directly, its row of g' is 10⁻¹² long and C 10¹² large in its column, and the bound of
+    // g' across the box is kept row by row. (A bound by |C|∞ |Δg'|∞ was 10¹² too large.)
+    let events = [
+        [3.329, 4.795, -4.543000000001, -1.55],
+        [3.329, 4.795, -4.543, -1.55],
+        [2.792, 5.376, -5.7969999999979995, -1.7],
+        [2.421, 4.941, -3.408000000001, -1.7],
+    ]
+    .map(DVec4::from_array);
+    let y = DVec4::from_array([2.485255839769697, 5.588677203316951, -4.5430000000005, -0.3916271278263821]);
+    assert_eq!(pairs_of(&events), [(1, 0), (2, 0), (3, 0)]);
+    assert!(sphere_moves_at_most(&events, y, 1e-8).is_some());
+    assert_eq!(sphere_moves_at_most(&events, y + DVec4::new(0.0, 1e-6, 0.0, 0.0), 1e-8), None);
+}
+
+/// A copy of one of four balls 10⁻¹⁰ off in a random direction: where its offset is proven to
+/// keep it outside the true sphere, the exact side agrees; and it is proven about half the time
+/// (the other half it is inside).
+#[test]
+fn copies_proven_outside_by_their_offset_are_outside() {
+    let mut rng = SplitMix(11);
+    let (mut proven, mut checked) = (0, 0);
+    while checked < 200 {
+        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(1.2, 1.9));
+        let balls = [ball(), ball(), ball(), ball()];
+        for (label, y) in spheres_of(&balls).into_iter().enumerate() {
+            if !(y.w > -1.0 && y.w < 50.0) {
+                continue;
+            }
+            let moved_y = y + 1e-9 * DVec4::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let Some(moved) = sphere_moves_at_most(&events_of(&balls), moved_y, 1e-7) else { continue };
+            checked += 1;
+            let j = (rng.next() % 4) as usize;
+            let offset = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * 1e-10;
+            let copy = Ball::new((DVec3::from_array(balls[j].center) + offset).to_array(), balls[j].radius);
+            let event = |b: &Ball| DVec4::new(b.center[0], b.center[1], b.center[2], -b.radius);
+            if crate::predicates::twin_outside_is_proven(event(&copy), event(&balls[j]), moved_y, moved) {
+                proven += 1;
+                let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+                assert_eq!(crate::predicates::side_of_tangent_sphere(own, label as u32, &copy), Some(Ordering::Less), "{balls:?} {copy:?}");
+            }
+        }
+    }
+    assert!(proven > 60 && proven < 140, "{proven} of {checked}");
+}
