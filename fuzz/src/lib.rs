@@ -16,7 +16,8 @@ use evd::ffi::{
     evd_ball, evd_ball_info, evd_build, evd_counts, evd_diagram, evd_diagram_ball_faces,
     evd_diagram_balls, evd_diagram_counts, evd_diagram_edges, evd_diagram_face_edges,
     evd_diagram_face_edge_offsets, evd_diagram_ball_face_offsets,
-    evd_diagram_edge_kind, evd_diagram_faces, evd_diagram_free, evd_diagram_vertex_spheres,
+    evd_diagram_edge_kind, evd_diagram_faces, evd_diagram_free, evd_diagram_unproven_vertices,
+    evd_diagram_vertex_spheres,
     evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
     evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
 };
@@ -391,8 +392,10 @@ pub fn rust_literal(balls: &[evd_ball]) -> String {
 /// What one run gave.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Outcome {
-    /// Built, read back, identical to the Rust build, passed the checker.
-    Ok,
+    /// Built, read back, identical to the Rust build, passed the checker: with `vertices`
+    /// vertices, `unproven` of which the build did not prove empty
+    /// ([`Diagram::unproven_vertices`]).
+    Ok { vertices: usize, unproven: usize },
     /// `EVD_ERR_DEGENERATE`: allowed for valid input.
     Degenerate,
     /// Invalid input rejected with the right status.
@@ -413,7 +416,7 @@ pub fn count_checker_failures_from_env() -> bool {
 
 /// Counters per kind: runs, OK, degenerate, rejected, checker failures (counted).
 pub struct Stats {
-    counts: [[AtomicU64; 5]; KINDS.len()],
+    counts: [[AtomicU64; 8]; KINDS.len()],
 }
 
 impl Stats {
@@ -421,26 +424,34 @@ impl Stats {
         #[allow(clippy::declare_interior_mutable_const)]
         const Z: AtomicU64 = AtomicU64::new(0);
         #[allow(clippy::declare_interior_mutable_const)]
-        const ROW: [AtomicU64; 5] = [Z, Z, Z, Z, Z];
+        const ROW: [AtomicU64; 8] = [Z, Z, Z, Z, Z, Z, Z, Z];
         Stats { counts: [ROW; KINDS.len()] }
     }
 
     pub fn record(&self, kind: Kind, outcome: &Outcome) {
         let k = KINDS.iter().position(|&x| x == kind).unwrap();
         let col = match outcome {
-            Outcome::Ok => 1,
+            Outcome::Ok { .. } => 1,
             Outcome::Degenerate => 2,
             Outcome::Rejected => 3,
             Outcome::CheckerFailure(_) => 4,
         };
         self.counts[k][0].fetch_add(1, Ordering::Relaxed);
         self.counts[k][col].fetch_add(1, Ordering::Relaxed);
+        if let Outcome::Ok { vertices, unproven } = *outcome {
+            self.counts[k][5].fetch_add(u64::from(unproven > 0), Ordering::Relaxed);
+            self.counts[k][6].fetch_add(vertices as u64, Ordering::Relaxed);
+            self.counts[k][7].fetch_add(unproven as u64, Ordering::Relaxed);
+        }
     }
 
-    /// One line per kind: `kind runs ok degenerate (percent) rejected checker-failures`.
+    /// One line per kind: `kind runs ok degenerate (percent) rejected checker-failures
+    /// unproven vertices/unproven-vertices` (unproven: the runs built with vertices whose
+    /// emptiness is not proven; then the vertices of all runs built, and how many of them).
     pub fn report(&self) -> String {
-        let mut s =
-            String::from("evd-fuzz stats: kind runs ok degenerate rejected checker-failures\n");
+        let mut s = String::from(
+            "evd-fuzz stats: kind runs ok degenerate rejected checker-failures unproven vertices/unproven\n",
+        );
         for (k, row) in KINDS.iter().zip(&self.counts) {
             let v: Vec<u64> = row.iter().map(|c| c.load(Ordering::Relaxed)).collect();
             let pct = if v[0] == 0 {
@@ -450,13 +461,16 @@ impl Stats {
             };
             let _ = writeln!(
                 s,
-                "evd-fuzz stats: {:<15} {:>8} {:>8} {:>8} ({pct:5.1}%) {:>8} {:>8}",
+                "evd-fuzz stats: {:<15} {:>8} {:>8} {:>8} ({pct:5.1}%) {:>8} {:>8} {:>8} {}/{}",
                 format!("{k:?}"),
                 v[0],
                 v[1],
                 v[2],
                 v[3],
-                v[4]
+                v[4],
+                v[5],
+                v[6],
+                v[7]
             );
         }
         s
@@ -526,6 +540,10 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     let spheres: &[u8] = unsafe { array(c, evd_diagram_vertex_spheres) };
     if spheres != d.vertex_spheres() {
         return Err(format!("vertex spheres: C {spheres:?}, Rust {:?}", d.vertex_spheres()));
+    }
+    let unproven: &[u32] = unsafe { array(c, evd_diagram_unproven_vertices) };
+    if unproven != d.unproven_vertices() {
+        return Err(format!("unproven vertices: C {unproven:?}, Rust {:?}", d.unproven_vertices()));
     }
     for (i, (a, b)) in vs.iter().zip(d.vertices()).enumerate() {
         if a.balls != b.balls
@@ -662,13 +680,13 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
             }
             checker_failure = Some(m);
         }
-        Ok(())
+        Ok((d.vertices().len(), d.unproven_vertices().len()))
     })();
     // SAFETY: `out` is NULL or the diagram built above, freed once.
     unsafe { evd_diagram_free(out) };
     match (result, checker_failure) {
-        (Ok(()), None) => Ok(Outcome::Ok),
-        (Ok(()), Some(m)) => Ok(Outcome::CheckerFailure(format!(
+        (Ok((vertices, unproven)), None) => Ok(Outcome::Ok { vertices, unproven }),
+        (Ok(_), Some(m)) => Ok(Outcome::CheckerFailure(format!(
             "{m}\nkind {:?}, {} balls, grid_cell {:?}\nballs: {}",
             input.kind,
             input.balls.len(),
