@@ -101,6 +101,13 @@ def test_counts_and_repr():
         assert repr(d).startswith("<evd.Diagram balls=5 hidden=0 vertices=3")
 
 
+def test_unproven_vertices_are_an_empty_index_array_on_general_input():
+    with evd.build(BALLS) as d:
+        u = d.unproven_vertices
+        assert u.dtype == np.uint32 and u.shape == (0,)
+        assert not u.flags.writeable
+
+
 def test_edge_kinds_exposed():
     assert (evd.EDGE_SEGMENT, evd.EDGE_RAY, evd.EDGE_LINE, evd.EDGE_CLOSED) == (0, 1, 2, 3)
     assert evd.NONE == 2**32 - 1

@@ -257,6 +257,15 @@ class Diagram:
         return self._cached("vertices", make)
 
     @property
+    def unproven_vertices(self):
+        """Indices of the vertices whose emptiness the build did not prove (uint32, ascending;
+        usually empty): every other vertex's sphere is proven empty."""
+        return self._cached(
+            "unproven_vertices",
+            lambda: _frozen(self._copy("evd_diagram_unproven_vertices", ctypes.c_uint32, np.uint32)),
+        )
+
+    @property
     def edges(self):
         """`Edges` (arrays ``gates``, ``start``, ``end``, ``kind``)."""
 

@@ -151,6 +151,7 @@ def _declare(lib):
     for name, t in [
         ("evd_diagram_vertices", Vertex),
         ("evd_diagram_vertex_spheres", ctypes.c_uint8),
+        ("evd_diagram_unproven_vertices", c_u32),
         ("evd_diagram_edges", Edge),
         ("evd_diagram_faces", Face),
         ("evd_diagram_face_edges", c_u32),
