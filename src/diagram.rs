@@ -175,8 +175,8 @@ impl Diagram {
     /// placed by its offset is not proven outside by it, the vertex is listed here: its
     /// emptiness rests on the floating-point answer. That the diagram has every vertex is not
     /// what this proves.
-    /// Measured: 3.6 % of the vertices of the NearDuplicates fuzz inputs, 0.06 % of 1aon's
-    /// with half of its atoms copied 10⁻¹² Å off; none of the proteins' and random sets'.
+    /// Measured: 0.6 % of the vertices of the NearDuplicates fuzz inputs, 3 of 556,553 of
+    /// 1aon's with half of its atoms copied 10⁻¹² Å off; none of the proteins' and random sets'.
     pub fn unproven_vertices(&self) -> &[u32] {
         &self.unproven_vertices
     }

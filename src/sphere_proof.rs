@@ -74,14 +74,26 @@ fn pairs_of(events: &[DVec4; 4]) -> [(usize, usize); 3] {
     })
 }
 
-/// What the test needs at the solver's centre p: the equations' pairs of balls, the distances
-/// to the balls' centres, g'(p) in doubles and its inverse C.
+/// What the test needs at the solver's centre p: the equations' pairs of balls, the vectors
+/// from the balls' centres and their lengths, g'(p) in doubles with a bound on each row's
+/// entries' error, and its inverse C.
+#[derive(Clone, Copy)]
 struct Local {
     pairs: [(usize, usize); 3],
+    d: [DVec3; 4],
     length: [f64; 4],
+    /// Per equation: its two balls are close beside their distance from p (copies), and their
+    /// differences are taken in the form that keeps their digits ([`Local::close_row`]).
+    close: [bool; 3],
     jacobian: DMat3,
+    row_error: [f64; 3],
     inverse: DMat3,
 }
+
+/// Two balls are close, for the form of their equation's row and residual, when their centres
+/// are this fraction of their distance from p apart. The choice only picks a formulation: the
+/// error bounds hold for either.
+const CLOSE: f64 = 1e-3;
 
 impl Local {
     fn at(events: &[DVec4; 4], p: DVec3, pairs: [(usize, usize); 3]) -> Option<Local> {
@@ -92,24 +104,54 @@ impl Local {
         }
         // One division a ball: d · (1/|d|) rounds twice, within the 8u each component is allowed.
         let unit: [DVec3; 4] = std::array::from_fn(|i| d[i] * length[i].recip());
-        // Rows u_a - u_b; glam builds matrices from columns.
-        let row = |(a, b): (usize, usize)| unit[a] - unit[b];
-        let jacobian = DMat3::from_cols(row(pairs[0]), row(pairs[1]), row(pairs[2])).transpose();
+        let offset = |(a, b): (usize, usize)| events[b].truncate() - events[a].truncate();
+        let close = pairs.map(|pair| offset(pair).length_squared() < (CLOSE * length[pair.0]).powi(2));
+        // Rows u_a - u_b, each entry within 24u (two unit vectors' components within 8u each,
+        // and their difference), or in the close form.
+        let mut rows = [DVec3::ZERO; 3];
+        let mut row_error = [24.0 * U; 3];
+        for k in 0..3 {
+            let (a, b) = pairs[k];
+            rows[k] = unit[a] - unit[b];
+            if close[k] {
+                (rows[k], row_error[k]) = close_row(offset(pairs[k]), d[a], d[b], length[a], length[b]);
+            }
+        }
+        // glam builds matrices from columns.
+        let jacobian = DMat3::from_cols(rows[0], rows[1], rows[2]).transpose();
         let det = jacobian.determinant();
         if !(det.is_finite() && det != 0.0) {
             return None;
         }
         let inverse = jacobian.inverse();
-        inverse.is_finite().then_some(Local { pairs, length, jacobian, inverse })
+        inverse.is_finite().then_some(Local { pairs, d, length, close, jacobian, row_error, inverse })
     }
 
     /// g(p) in doubles, and a bound on each component's rounding error: each length is within
     /// 8u of itself relative (the differences p - c, three squares, two sums and a root), and
     /// the three sums after it add at most u of their operands each.
+    ///
+    /// For close balls, |p - c_a| - |p - c_b| is δ·(d_a + d_b) / (ℓ_a + ℓ_b) (δ = c_b - c_a,
+    /// d = p - c): within 16u of m = |δ| |d_a + d_b| / (ℓ_a + ℓ_b), as δ and the d are within u
+    /// each, the dot product within 3u of its terms, the lengths within 8u; then w_a - w_b and
+    /// the sum add u of their operands.
     fn residuals(&self, events: &[DVec4; 4]) -> ([f64; 3], [f64; 3]) {
         let (l, w) = (self.length, events.map(|e| e.w));
-        let g = self.pairs.map(|(a, b)| (l[a] - l[b]) + (w[a] - w[b]));
-        let error = self.pairs.map(|(a, b)| 12.0 * U * (l[a] + l[b] + w[a].abs() + w[b].abs()));
+        let (mut g, mut error) = ([0.0; 3], [0.0; 3]);
+        for (k, &(a, b)) in self.pairs.iter().enumerate() {
+            let weights = w[a] - w[b];
+            if self.close[k] {
+                let delta = events[b].truncate() - events[a].truncate();
+                let sum = self.d[a] + self.d[b];
+                let apart = delta.dot(sum) / (l[a] + l[b]);
+                g[k] = apart + weights;
+                let m = delta.length() * sum.length() / (l[a] + l[b]);
+                error[k] = 20.0 * U * (m + weights.abs() + g[k].abs()) + f64::MIN_POSITIVE;
+            } else {
+                g[k] = (l[a] - l[b]) + weights;
+                error[k] = 12.0 * U * (l[a] + l[b] + w[a].abs() + w[b].abs());
+            }
+        }
         (g, error)
     }
 
@@ -117,7 +159,6 @@ impl Local {
     /// components are within `error` of the exact ones.
     fn contracts(&self, w: f64, g: [f64; 3], error: [f64; 3]) -> bool {
         let c_abs = abs(self.inverse);
-        let row_sums: [f64; 3] = std::array::from_fn(|k| c_abs.row(k).element_sum());
         let (g, error) = (DVec3::from_array(g), DVec3::from_array(error));
         // (C g)_k computed, its rounding (three products and two sums: 4u of Σ |C_kj g_j|), and
         // C times the residuals' own error.
@@ -125,22 +166,25 @@ impl Local {
             .map(|k| self.inverse.row(k).dot(g).abs() + c_abs.row(k).dot(4.0 * U * g.abs() + error))
             .fold(0.0, f64::max)
             * SLACK;
-        let kappa = self.kappa_at_centre(&row_sums) + self.kappa_across(w, &c_abs);
+        let kappa = self.kappa_at_centre(&c_abs) + self.kappa_across(w, &c_abs);
         let kappa = kappa * SLACK;
         kappa < 1.0 && eta + kappa * w < w
     }
 
     /// A bound on |I - C g'(p)|∞ for the exact g'(p): the computed I - C Ĵ, its rounding (at most
-    /// 8u of δ_kl + (|C| |Ĵ|)_kl an entry, a sum of three products; row k of |C| |Ĵ| sums to at
-    /// most 6 Σ_j |C_kj|, as |Ĵ_jl| <= 2), and C times the error of Ĵ itself (each unit vector's
-    /// component within 8u, so each entry of Ĵ within 24u).
-    fn kappa_at_centre(&self, row_sums: &[f64; 3]) -> f64 {
+    /// 8u of δ_kl + (|C| |Ĵ|)_kl an entry, a sum of three products), and C times the error of Ĵ
+    /// itself (`row_error` an entry). Row k of |C| |Ĵ| sums to at most 6 Σ_j |C_kj|, as
+    /// |Ĵ_jl| <= 2, which saves the product but where a close row is tiny and C large in its
+    /// column.
+    fn kappa_at_centre(&self, c_abs: &DMat3) -> f64 {
         let residual = DMat3::IDENTITY - self.inverse * self.jacobian;
+        let products = self.close.contains(&true).then(|| *c_abs * abs(self.jacobian));
+        let row_error = DVec3::from_array(self.row_error);
         (0..3)
             .map(|k| {
                 let computed = residual.row(k).abs().element_sum();
-                let rounding = 8.0 * U * (1.0 + 6.0 * row_sums[k]);
-                computed + rounding + 3.0 * 24.0 * U * row_sums[k]
+                let magnitude = products.map_or(6.0 * c_abs.row(k).element_sum(), |m| m.row(k).element_sum());
+                computed + 8.0 * U * (1.0 + magnitude) + 3.0 * c_abs.row(k).dot(row_error)
             })
             .fold(0.0, f64::max)
     }
@@ -166,7 +210,7 @@ impl Local {
         let lipschitz = |k: usize| {
             let (a, b) = self.pairs[k];
             let apart = (l[a] - l[b]).abs() + 16.0 * U * (l[a] + l[b]) + 2.0 * s;
-            let row = self.jacobian.row(k).length() + 3f64.sqrt() * 24.0 * U;
+            let row = self.jacobian.row(k).length() + 3f64.sqrt() * self.row_error[k];
             apart / (low[a] * low[b]) + 2.0 * (row + turn(a) + turn(b)) / low[b]
         };
         // Row by row: a near duplicate's equation has a tiny row that C scales up 10¹², and
@@ -174,6 +218,23 @@ impl Local {
         let moved_rows = DVec3::from_array(std::array::from_fn(lipschitz)) * (3.0 * w);
         (0..3).map(|k| c_abs.row(k).dot(moved_rows)).fold(0.0, f64::max)
     }
+}
+
+/// Row u_a - u_b of g'(p) for close balls, and a bound on its entries' error: u_a - u_b =
+/// δ/ℓ_a - d_b (δ·(d_a + d_b)) / (ℓ_a ℓ_b (ℓ_a + ℓ_b)) (δ = c_b - c_a = d_a - d_b, and
+/// 1/ℓ_a - 1/ℓ_b = -(ℓ_a - ℓ_b)/(ℓ_a ℓ_b) with ℓ_a - ℓ_b as in [`Local::residuals`]), whose two
+/// terms keep their digits where the difference of two rounded unit vectors 10⁻¹² apart would
+/// keep none: the first within 10u of its size |δ|/ℓ_a (δ, the length, the quotient), the
+/// second within 40u of its size (the dot product's 6u, three lengths' 8u, and the products'
+/// and quotient's rounding), their difference u of both.
+fn close_row(delta: DVec3, da: DVec3, db: DVec3, la: f64, lb: f64) -> (DVec3, f64) {
+    let first = delta / la;
+    let sum = da + db;
+    let denominator = la * lb * (la + lb);
+    let second = db * (delta.dot(sum) / denominator);
+    let second_size = db.length() * delta.length() * sum.length() / denominator;
+    let error = 48.0 * U * (delta.length() / la + second_size) + f64::MIN_POSITIVE;
+    (first - second, error)
 }
 
 fn abs(m: DMat3) -> DMat3 {

@@ -48,9 +48,10 @@ fn a_point_off_the_sphere_is_proven_only_as_far_as_it_is() {
 }
 
 #[test]
-fn a_far_hull_sphere_is_proven_from_exact_residuals() {
-    // Four atoms of 1ubq and their vertex 10⁴ Å out: C is 10⁷ large, and the residuals in
-    // doubles alone prove nothing on the box the emptiness test allows.
+fn a_far_hull_sphere_is_proven_from_residuals_that_keep_their_digits() {
+    // Four atoms of 1ubq and their vertex 10⁴ Å out: C is 10⁷ large, and the residuals as
+    // differences of two lengths prove nothing on the box the emptiness test allows; from
+    // the exact differences of squares, or in the close balls' form, they do.
     let events = [
         [17.884, 26.544, 1.075, -1.55],
         [30.869, 28.621, -0.366, -1.52],
@@ -61,8 +62,11 @@ fn a_far_hull_sphere_is_proven_from_exact_residuals() {
     let y = DVec4::new(-1518.1793448863596, 3086.485865252757, -9705.068582779522, 10290.775202196157);
     let w = 2e-5;
     let local = Local::at(&events, y.truncate(), pairs_of(&events)).expect("a Jacobian");
-    let (g, error) = local.residuals(&events);
+    let plain = Local { close: [false; 3], ..local };
+    let (g, error) = plain.residuals(&events);
     assert!(!local.contracts(w, g, error));
+    let (g, error) = exact_residuals(&events, y.truncate(), &local).expect("exact arithmetic");
+    assert!(local.contracts(w, g, error));
     assert!(sphere_moves_at_most(&events, y, w).is_some());
     assert_eq!(sphere_moves_at_most(&events, y + DVec4::new(1e-4, 0.0, 0.0, 0.0), w), None);
 }
@@ -182,4 +186,25 @@ fn copies_proven_outside_by_their_offset_are_outside() {
         }
     }
     assert!(proven > 60 && proven < 140, "{proven} of {checked}");
+}
+
+#[test]
+fn copies_far_from_their_vertex_need_the_close_form_of_their_row() {
+    // Two copies 10⁻¹² Å apart and a vertex 87 Å out (a NearDuplicates fuzz input): the
+    // copies' row of g' is 10⁻¹⁴ long, and as a difference of two rounded unit vectors it
+    // keeps no digit (the bound of I - C g'(p) was 50); in the close form it keeps them all.
+    let events = [
+        [4.027067825940051, -1.46273259246412, -2.63568445078839, -1.9059959226014775],
+        [4.027067825940051, -1.46273259246412, -2.63568445078739, -1.9059959226014775],
+        [4.1276797076159095, 3.8037270568951413, -3.310177559423585, -0.37063048195667725],
+        [3.6145496502186454, 1.1577859408166224, 2.8651166990116277, -1.7200159108972637],
+    ]
+    .map(DVec4::from_array);
+    let y = DVec4::from_array([89.05737756346376, 25.35997132242737, -2.63568445078789, 87.25459525626609]);
+    let local = Local::at(&events, y.truncate(), pairs_of(&events)).expect("a Jacobian");
+    assert_eq!(local.close, [true, false, false]);
+    let c_abs = abs(local.inverse);
+    assert!(local.kappa_at_centre(&c_abs) < 1e-6);
+    assert!(sphere_moves_at_most(&events, y, 1e-9).is_some());
+    assert_eq!(sphere_moves_at_most(&events, y + DVec4::new(0.0, 0.0, 1e-6, 0.0), 1e-9), None);
 }
