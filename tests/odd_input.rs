@@ -250,6 +250,9 @@ fn builds_with_copies(seed: u64, mut copy: impl FnMut(&mut Rng, &Ball) -> Ball) 
     }
     let hidden: BTreeSet<usize> = (0..balls.len()).filter(|&i| d.ball_info()[at[i]].hidden()).collect();
     assert_eq!(hidden, smaller, "seed {seed}: the hidden balls are the smaller copies");
+    // The copies' own equations keep their digits in the proof of each vertex's emptiness,
+    // and copies beside a vertex are proven outside by their offset: every vertex is proven.
+    assert_eq!(d.unproven_vertices(), &[] as &[u32], "seed {seed}: vertices whose emptiness is not proven");
 }
 
 // ------------------------------------------------------------------------------------------
