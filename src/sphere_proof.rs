@@ -62,16 +62,9 @@ pub(crate) fn sphere_moves_at_most(events: &[DVec4; 4], y: DVec4, w: f64) -> Opt
 }
 
 /// The balls (a, b) of each equation g_i: ball i and the nearest earlier ball it is a near
-/// duplicate of, or ball 0 (the solver's rule, `tangent::linear_system`).
+/// duplicate of, or ball 0 (the solver's rule, [`crate::tangent::near_duplicate_partner`]).
 fn pairs_of(events: &[DVec4; 4]) -> [(usize, usize); 3] {
-    std::array::from_fn(|k| {
-        let i = k + 1;
-        let span = events[i] - events[0];
-        let partner = (1..i)
-            .filter(|&j| crate::minkowski::near_duplicates(events[i] - events[j], span))
-            .min_by(|&a, &b| (events[i] - events[a]).length_squared().total_cmp(&(events[i] - events[b]).length_squared()));
-        (i, partner.unwrap_or(0))
-    })
+    std::array::from_fn(|k| (k + 1, crate::tangent::near_duplicate_partner(events, k + 1).unwrap_or(0)))
 }
 
 /// What the test needs at the solver's centre p: the equations' pairs of balls, the vectors

@@ -214,16 +214,23 @@ fn linear_system(events: &[DVec4; 4], d: [DVec4; 3]) -> ([DVec4; 3], [f64; 3]) {
     let mut rows = d.map(lower);
     let mut rhs = d.map(|v| eta(v, v) / 2.0);
     for i in 1..3 {
-        let near = (0..i)
-            .map(|j| (j, events[i + 1] - events[j + 1]))
-            .filter(|&(_, diff)| near_duplicates(diff, d[i]))
-            .min_by(|p, q| p.1.length_squared().total_cmp(&q.1.length_squared()));
-        if let Some((j, diff)) = near {
+        if let Some(j) = near_duplicate_partner(events, i + 1) {
+            let diff = events[i + 1] - events[j];
             rows[i] = lower(diff);
-            rhs[i] = eta(diff, d[i] + d[j]) / 2.0;
+            rhs[i] = eta(diff, d[i] + d[j - 1]) / 2.0;
         }
     }
     (rows, rhs)
+}
+
+/// The earlier event (index 1 or more, below `i`) that event `i` is a near duplicate of, the
+/// nearest where several are: its tangency condition is then taken against that one's rather
+/// than event 0's ([`linear_system`]; the emptiness proof's equations follow the same rule,
+/// `sphere_proof.rs`).
+pub(crate) fn near_duplicate_partner(events: &[DVec4; 4], i: usize) -> Option<usize> {
+    let span = events[i] - events[0];
+    let gap = |j: usize| (events[i] - events[j]).length_squared();
+    (1..i).filter(|&j| near_duplicates(events[i] - events[j], span)).min_by(|&a, &b| gap(a).total_cmp(&gap(b)))
 }
 
 /// A solution of rows·z = rhs: drop the coordinate where the null vector is largest (the best
