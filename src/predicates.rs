@@ -98,11 +98,9 @@ pub(crate) fn proven_emptiness_box(events: &[DVec4; 4], y: DVec4, tolerance: f64
         return None;
     }
     let gap_rounding = 4.0 * f64::EPSILON * (3.0 * y.w.abs() + 3.0 * max_radius + 2.0 * tolerance);
-    [5.0, 80.0, 1280.0].iter().find_map(|&part| {
-        let w = tolerance / part;
-        let moved = crate::sphere_proof::sphere_moves_at_most(events, y, w)?;
-        (moved + gap_rounding <= tolerance).then_some(ProvenBox { w, moved })
-    })
+    let boxes = [5.0, 80.0, 1280.0].map(|part| tolerance / part);
+    let (w, moved) = crate::sphere_proof::first_proven_box(events, y, &boxes, |moved| moved + gap_rounding <= tolerance)?;
+    Some(ProvenBox { w, moved })
 }
 
 /// What [`proven_emptiness_box`] proves: exactly one tangent sphere has its centre within `w`

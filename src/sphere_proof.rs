@@ -42,23 +42,40 @@ const SLACK: f64 = 1.0 + 1e-10;
 
 /// If the tangency equations of `events` have exactly one solution whose centre lies in the
 /// box of half-width `w` around `y`'s, proven: a bound on how far that true sphere is from `y`,
-/// |p* - p|₂ + |t* - t|. `None` proves nothing.
+/// |p* - p|₂ + |t* - t|. `None` proves nothing. (The tests' entry: the build asks
+/// [`first_proven_box`] with three boxes.)
+#[cfg(test)]
 pub(crate) fn sphere_moves_at_most(events: &[DVec4; 4], y: DVec4, w: f64) -> Option<f64> {
-    if !(w > 0.0 && y.is_finite()) {
+    first_proven_box(events, y, &[w], |_| true).map(|(_, moved)| moved)
+}
+
+/// For each half-width w of `boxes` in turn, whether the tangency equations of `events` have
+/// exactly one solution whose centre lies in the box of half-width w around `y`'s, and a bound
+/// on how far that true sphere is from `y` (|p* - p|₂ + |t* - t|): the first w for which that
+/// is proven and `accept` takes the bound, with the bound. `None` proves nothing. The Jacobian, its inverse and the
+/// residuals are made once for all the boxes, the exact residuals only if a box needs them.
+pub(crate) fn first_proven_box(events: &[DVec4; 4], y: DVec4, boxes: &[f64], accept: impl Fn(f64) -> bool) -> Option<(f64, f64)> {
+    if !y.is_finite() {
         return None;
     }
     let local = Local::at(events, y.truncate(), pairs_of(events))?;
     let (fast, fast_error) = local.residuals(events);
-    let proven = local.contracts(w, fast, fast_error)
-        || exact_residuals(events, y.truncate(), &local).is_some_and(|(g, error)| local.contracts(w, g, error));
-    if !proven {
-        return None;
-    }
+    let mut exact = None;
     // |t* - t| <= ||p* - c_0| - |p - c_0|| + |f_0(y)| <= |p* - p| + |f_0(y)|, with |p* - p|₂ <= √3 w.
     let (t, w0) = (y.w, events[0].w);
     let f0 = local.length[0] + w0 - t;
     let f0_bound = (f0.abs() + 10.0 * U * (local.length[0] + w0.abs() + t.abs())) * SLACK;
-    Some(2.0 * 3f64.sqrt() * w * SLACK + f0_bound)
+    for &w in boxes.iter().filter(|&&w| w > 0.0) {
+        let proven = local.contracts(w, fast, fast_error)
+            || exact
+                .get_or_insert_with(|| exact_residuals(events, y.truncate(), &local))
+                .is_some_and(|(g, error)| local.contracts(w, g, error));
+        let moved = 2.0 * 3f64.sqrt() * w * SLACK + f0_bound;
+        if proven && accept(moved) {
+            return Some((w, moved));
+        }
+    }
+    None
 }
 
 /// The balls (a, b) of each equation g_i: ball i and the nearest earlier ball it is a near
