@@ -395,12 +395,6 @@ pub(crate) fn side_of_tangent_sphere(balls: [&Ball; 4], label: u32, other: &Ball
     ExactSphere::new(balls, label)?.side(other)
 }
 
-/// Whether the centre of tangent sphere `label` of `balls` lies in the box from `lo` to `hi`;
-/// `None` when there is no such sphere (or infinitely many) or a bound is not finite.
-pub(crate) fn tangent_sphere_centre_within(balls: [&Ball; 4], label: u32, lo: [f64; 3], hi: [f64; 3]) -> Option<bool> {
-    ExactSphere::new(balls, label)?.centre_within(lo, hi)
-}
-
 /// [`side_of_tangent_sphere`] for many balls against one sphere: the sphere's exact form, most
 /// of the cost, is made once.
 pub(crate) fn sides_of_tangent_sphere(balls: [&Ball; 4], label: u32) -> Option<impl Fn(&Ball) -> Option<Ordering>> {

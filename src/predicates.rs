@@ -97,14 +97,86 @@ pub(crate) fn proven_emptiness_box(events: &[DVec4; 4], y: DVec4, tolerance: f64
     if cfg!(feature = "no-exact") {
         return None;
     }
-    let gap_rounding = 4.0 * f64::EPSILON * (3.0 * y.w.abs() + 3.0 * max_radius + 2.0 * tolerance);
+    let gap_rounding = gap_rounding(y, tolerance, max_radius);
     let boxes = [5.0, 80.0, 1280.0].map(|part| tolerance / part);
     let (w, moved) = crate::sphere_proof::first_proven_box(events, y, &boxes, |moved| moved + gap_rounding <= tolerance)?;
     Some(ProvenBox { w, moved })
 }
 
-/// What [`proven_emptiness_box`] proves: exactly one tangent sphere has its centre within `w`
-/// of y's in each coordinate, and it is within `moved` of y (|p* - p| + |t* - t|).
+/// The half-widths [`exactly_located_sphere`] tries, in fifths of the tolerance: the solver's
+/// sphere of four nearly collinear balls 10⁵ Å out was off by up to 10³ tolerances (near-flat
+/// fuzz input), and each try is one exact test.
+const LOCATING_BOXES: [f64; 8] = [1.0, 8.0, 64.0, 512.0, 4096.0, 32768.0, 262144.0, 2097152.0];
+
+/// The bound on a ball's computed gap to a vertex's sphere of [`proven_emptiness_box`], by
+/// another route, for a sphere where the contraction test fails (four near copies of one ball,
+/// whose Jacobian is nearly singular; far spheres the solver is off on): the exact tangent
+/// sphere `sphere` of `balls` (their events `events`) has its centre within w of y's in each
+/// coordinate, decided exactly, for the first w of [`LOCATING_BOXES`] for which it does; then
+/// it is within `moved` = 2√3 w + |f_0(y)| of y, as in the contraction test. The floating-point
+/// answers of the emptiness test are proven for every ball whose computed gap is more than the
+/// returned `band` either way: `tolerance` itself when w = tolerance / 5 holds the centre, a
+/// wider band otherwise, within which the balls the test did not ask of the exact side must be
+/// (`LocatedSphere::side`). This proves where the sphere is, not that it is the only one there
+/// (the emptiness test needs the former only), and costs an exact sphere: the build asks it
+/// only where [`proven_emptiness_box`] proved nothing. `None` proves nothing (and is every
+/// answer with the `no-exact` feature).
+pub(crate) fn exactly_located_sphere(
+    balls: [&Ball; 4],
+    sphere: u32,
+    events: &[DVec4; 4],
+    y: DVec4,
+    tolerance: f64,
+    max_radius: f64,
+) -> Option<LocatedSphere> {
+    if cfg!(feature = "no-exact") || !y.is_finite() {
+        return None;
+    }
+    let exact = crate::exact_sphere::ExactSphere::new(balls, sphere)?;
+    let w = LOCATING_BOXES.iter().map(|part| tolerance / 5.0 * part).find(|&w| centre_in_box(&exact, y, w))?;
+    let length0 = (y.truncate() - events[0].truncate()).length();
+    let moved = crate::sphere_proof::motion_within(w, crate::sphere_proof::radius_residual_bound(events[0], y, length0));
+    let band = if moved + gap_rounding(y, tolerance, max_radius) <= tolerance {
+        tolerance
+    } else {
+        2.0 * (moved + gap_rounding(y, 0.0, max_radius))
+    };
+    (moved + gap_rounding(y, band, max_radius) <= band).then_some(LocatedSphere {
+        sphere: LabelledSphere(exact),
+        proven: ProvenBox { w, moved },
+        band,
+    })
+}
+
+/// What [`exactly_located_sphere`] found: the exact sphere, where it is, and the band of
+/// computed gaps within which balls must be decided exactly.
+pub(crate) struct LocatedSphere {
+    pub sphere: LabelledSphere,
+    pub proven: ProvenBox,
+    pub band: f64,
+}
+
+/// The exact tangent sphere of a vertex's own label, shown to be the one near its
+/// floating-point sphere ([`labelled_sphere_in_box`], [`exactly_located_sphere`]).
+pub(crate) struct LabelledSphere(crate::exact_sphere::ExactSphere);
+
+impl LabelledSphere {
+    /// Where `other` is relative to the sphere, as [`side_of_tangent_sphere`] says.
+    pub fn side(&self, other: &Ball) -> Option<Ordering> {
+        self.0.side(other)
+    }
+}
+
+/// A bound on the rounding of a ball's computed gap |p - c| - r - t to the sphere y, for every
+/// ball that can come near it ([`proven_emptiness_box`]).
+fn gap_rounding(y: DVec4, tolerance: f64, max_radius: f64) -> f64 {
+    4.0 * f64::EPSILON * (3.0 * y.w.abs() + 3.0 * max_radius + 2.0 * tolerance)
+}
+
+/// What [`proven_emptiness_box`] and [`exactly_located_sphere`] prove: a tangent sphere has its
+/// centre within `w` of y's in each coordinate (exactly one, from the former; from the latter,
+/// the exact sphere of the vertex's own label), and it is within `moved` of y
+/// (|p* - p| + |t* - t|).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ProvenBox {
     pub w: f64,
@@ -121,14 +193,36 @@ pub(crate) fn twin_outside_is_proven(k: DVec4, j: DVec4, y: DVec4, moved: f64) -
     crate::near_duplicates::twin_gap_error(k, j, y, moved).is_some_and(|error| gap > error)
 }
 
-/// Whether the exact sphere `sphere` of `balls`, the one the exact side judged the balls near a
-/// vertex's sphere by, is the one [`proven_emptiness_box`] found within `w` of the centre `y`:
-/// its centre is in the box of half-width w/2 (inside that box, whatever the rounding of its
-/// bounds), decided exactly. A label the floating-point solver got wrong fails here.
-pub(crate) fn sphere_label_is_proven(balls: [&Ball; 4], sphere: u32, y: DVec4, w: f64) -> bool {
+/// The exact sphere `sphere` of `balls`, the one the exact side judged the balls near a
+/// vertex's sphere by, if it is the one [`proven_emptiness_box`] found within `w` of the centre
+/// `y`: its centre is in the box of half-width w, decided exactly (the box's bounds rounded
+/// inwards, so that the box tested lies in the proven one). A label the floating-point solver
+/// got wrong fails here. The sphere it returns decides the near duplicates whose offset is
+/// too small to prove them outside.
+pub(crate) fn labelled_sphere_in_box(balls: [&Ball; 4], sphere: u32, y: DVec4, w: f64) -> Option<LabelledSphere> {
+    let exact = crate::exact_sphere::ExactSphere::new(balls, sphere)?;
+    centre_in_box(&exact, y, w).then_some(LabelledSphere(exact))
+}
+
+/// Whether the exact sphere's centre is within `w` of y's in each coordinate (the box's bounds
+/// rounded inwards, so that the box tested lies in that one).
+fn centre_in_box(exact: &crate::exact_sphere::ExactSphere, y: DVec4, w: f64) -> bool {
     let centre = y.truncate().to_array();
-    let (lo, hi) = (centre.map(|c| c - w / 2.0), centre.map(|c| c + w / 2.0));
-    crate::exact_sphere::tangent_sphere_centre_within(balls, sphere, lo, hi) == Some(true)
+    let (lo, hi) = (centre.map(|c| next_up(c - w)), centre.map(|c| -next_up(-(c + w))));
+    exact.centre_within(lo, hi) == Some(true)
+}
+
+/// The least double above `x` (`f64::next_up`, which the crate's minimum Rust, 1.80, lacks);
+/// `x` itself when it is NaN or +∞.
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if x > 0.0 { bits + 1 } else { bits - 1 })
 }
 
 /// [`side_of_tangent_sphere`] of one sphere for many balls, made once: `None` when the four
@@ -656,6 +750,19 @@ pub fn first_along_ray(s_a: f64, ball_a: u32, s_b: f64, ball_b: u32) -> Ordering
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn next_up_is_the_least_double_above() {
+        assert_eq!(next_up(1.0), 1.0 + f64::EPSILON);
+        assert_eq!(next_up(-1.0), -(1.0 - f64::EPSILON / 2.0));
+        assert_eq!(next_up(0.0), f64::from_bits(1));
+        assert_eq!(next_up(-0.0), f64::from_bits(1));
+        assert_eq!(next_up(-f64::from_bits(1)).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(next_up(f64::MAX), f64::INFINITY);
+        assert_eq!(next_up(f64::NEG_INFINITY), -f64::MAX);
+        assert_eq!(next_up(f64::INFINITY), f64::INFINITY);
+        assert!(next_up(f64::NAN).is_nan());
+    }
 
     /// The largest h_k − h_a over many directions of the sheet's asymptotic circle: an
     /// independent evaluation by sampling.

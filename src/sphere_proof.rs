@@ -61,21 +61,34 @@ pub(crate) fn first_proven_box(events: &[DVec4; 4], y: DVec4, boxes: &[f64], acc
     let local = Local::at(events, y.truncate(), pairs_of(events))?;
     let (fast, fast_error) = local.residuals(events);
     let mut exact = None;
-    // |t* - t| <= ||p* - c_0| - |p - c_0|| + |f_0(y)| <= |p* - p| + |f_0(y)|, with |p* - p|₂ <= √3 w.
-    let (t, w0) = (y.w, events[0].w);
-    let f0 = local.length[0] + w0 - t;
-    let f0_bound = (f0.abs() + 10.0 * U * (local.length[0] + w0.abs() + t.abs())) * SLACK;
+    let f0_bound = radius_residual_bound(events[0], y, local.length[0]);
     for &w in boxes.iter().filter(|&&w| w > 0.0) {
         let proven = local.contracts(w, fast, fast_error)
             || exact
                 .get_or_insert_with(|| exact_residuals(events, y.truncate(), &local))
                 .is_some_and(|(g, error)| local.contracts(w, g, error));
-        let moved = 2.0 * 3f64.sqrt() * w * SLACK + f0_bound;
+        let moved = motion_within(w, f0_bound);
         if proven && accept(moved) {
             return Some((w, moved));
         }
     }
     None
+}
+
+/// A bound on |f_0(y)| = ||p - c_0| + w_0 - t|, the computed sphere's own miss of ball 0, from
+/// `length0`, |p - c_0| as computed in doubles (the difference, squares, sum and root add at
+/// most a few units of roundoff of it, the sum with w_0 and t two more: 10 covers them).
+pub(crate) fn radius_residual_bound(e0: DVec4, y: DVec4, length0: f64) -> f64 {
+    let (t, w0) = (y.w, e0.w);
+    let f0 = length0 + w0 - t;
+    (f0.abs() + 10.0 * U * (length0 + w0.abs() + t.abs())) * SLACK
+}
+
+/// How far a true tangent sphere whose centre is within `w` of y's in each coordinate can be
+/// from y, |p* - p|₂ + |t* - t|, given `f0_bound` from [`radius_residual_bound`]:
+/// |t* - t| <= ||p* - c_0| - |p - c_0|| + |f_0(y)| <= |p* - p| + |f_0(y)|, and |p* - p|₂ <= √3 w.
+pub(crate) fn motion_within(w: f64, f0_bound: f64) -> f64 {
+    2.0 * 3f64.sqrt() * w * SLACK + f0_bound
 }
 
 /// The balls (a, b) of each equation g_i: ball i and the nearest earlier ball it is a near

@@ -133,8 +133,8 @@ fn the_exact_sphere_of_a_label_is_found_in_its_own_box_only() {
         let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
         for (label, y) in spheres.iter().enumerate() {
             let label = label as u32;
-            assert!(crate::predicates::sphere_label_is_proven(own, label, *y, 1e-9), "{balls:?}");
-            assert!(!crate::predicates::sphere_label_is_proven(own, 1 - label, *y, 1e-9), "{balls:?}");
+            assert!(crate::predicates::labelled_sphere_in_box(own, label, *y, 1e-9).is_some(), "{balls:?}");
+            assert!(crate::predicates::labelled_sphere_in_box(own, 1 - label, *y, 1e-9).is_none(), "{balls:?}");
         }
     }
 }
@@ -207,4 +207,71 @@ fn copies_far_from_their_vertex_need_the_close_form_of_their_row() {
     assert!(local.kappa_at_centre(&c_abs) < 1e-6);
     assert!(sphere_moves_at_most(&events, y, 1e-9).is_some());
     assert_eq!(sphere_moves_at_most(&events, y + DVec4::new(0.0, 0.0, 1e-6, 0.0), 1e-9), None);
+}
+
+/// The balls of a NearDuplicates fuzz input's vertex: four copies of one ball, 1.5 to 3·10⁻¹²
+/// apart along the axes, and its sphere as the solver gave it (centred among them, its radius
+/// minus theirs), with the emptiness tolerance the tracer used.
+fn four_copies() -> ([Ball; 4], DVec4, f64) {
+    let r = 1.6114917811075162;
+    let balls = [
+        [-1.6972746014685178, -0.4218110322521597, 4.129916503661583],
+        [-1.6972746014685178, -0.4218110322491597, 4.129916503661583],
+        [-1.6972746014655178, -0.4218110322491597, 4.129916503661583],
+        [-1.6972746014685178, -0.4218110322491597, 4.1299165036645835],
+    ]
+    .map(|c| Ball::new(c, r));
+    let y = DVec4::from_array([-1.6972746014670177, -0.42181103225065975, 4.129916503663083, -1.611491781104918]);
+    (balls, y, 1.373152157158113e-7)
+}
+
+#[test]
+fn a_vertex_of_four_copies_is_located_by_its_exact_sphere() {
+    // The contraction test proves nothing here (g' is made of three rows 10⁻¹² long); the
+    // exact sphere's centre is within a fifth of the tolerance, and no farther from the solver's
+    // than the bound says: fifth balls just beyond it either way are on the side their
+    // computed gap gives, decided exactly.
+    let (balls, y, tolerance) = four_copies();
+    let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+    let events = events_of(&balls);
+    let max_radius = 1.9;
+    assert!(crate::predicates::proven_emptiness_box(&events, y, tolerance, max_radius).is_none());
+    let located = crate::predicates::exactly_located_sphere(own, 0, &events, y, tolerance, max_radius).expect("located");
+    assert_eq!(located.band, tolerance);
+    let located = located.proven;
+    assert!(located.w == tolerance / 5.0 && located.moved < tolerance);
+    let mut rng = SplitMix(5);
+    for _ in 0..50 {
+        let direction = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)).normalize();
+        for (gap, expected) in [(1.01 * located.moved, Ordering::Less), (-1.01 * located.moved, Ordering::Greater)] {
+            let radius = 2.5;
+            let centre = y.truncate() + direction * (y.w + radius + gap);
+            let fifth = Ball::new(centre.to_array(), radius);
+            assert_eq!(crate::predicates::side_of_tangent_sphere(own, 0, &fifth), Some(expected), "gap {gap:e}");
+        }
+    }
+    // Not the other label.
+    assert!(crate::predicates::exactly_located_sphere(own, 1, &events, y, tolerance, max_radius).is_none());
+    // A centre half the tolerance off is located too, in a wider band.
+    let off = y + DVec4::new(0.5 * tolerance, 0.0, 0.0, 0.0);
+    let wider = crate::predicates::exactly_located_sphere(own, 0, &events, off, tolerance, max_radius).expect("located");
+    assert_eq!(wider.proven.w, 8.0 * tolerance / 5.0);
+    assert!(wider.band > 2.0 * wider.proven.moved && wider.proven.moved > 0.5 * tolerance);
+}
+
+#[test]
+fn a_label_is_proven_anywhere_in_the_proven_box() {
+    // A hull vertex 2·10⁵ Å out of four equal, nearly collinear balls (a NearFlat fuzz input):
+    // the contraction test proves one sphere within w = tolerance / 5, and the exact sphere of
+    // label 0 is there, but not within w/2 (the box the label test used to take, which failed).
+    let balls = [[-11.54, 7.066, 2.107], [-8.101, 9.884, 0.0], [-14.979, 4.247, 4.213], [-17.558, 2.134, 5.793]]
+        .map(|c| Ball::new(c, 1.7));
+    let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+    let y = DVec4::from_array([-130629.10068558312, 80859.78196188025, -105058.61500480337, 186105.43083069936]);
+    let tolerance = 1.8613951592685591e-3;
+    let proven = crate::predicates::proven_emptiness_box(&events_of(&balls), y, tolerance, 1.7).expect("a box");
+    assert_eq!(proven.w, tolerance / 5.0);
+    assert!(crate::predicates::labelled_sphere_in_box(own, 0, y, proven.w).is_some());
+    assert!(crate::predicates::labelled_sphere_in_box(own, 0, y, proven.w / 2.0).is_none());
+    assert!(crate::predicates::labelled_sphere_in_box(own, 1, y, proven.w).is_none());
 }

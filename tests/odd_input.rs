@@ -213,6 +213,20 @@ fn crambin_with_half_its_atoms_copied_in_random_directions() {
     }
 }
 
+/// A fragment of 1aon with about half of its atoms copied 10⁻¹² to 2·10⁻¹² Å off
+/// (`data/1aon_copies_fragment.xyzr`), in a box as large as the whole protein's: at one
+/// vertex, copies of its balls lie within the band of its emptiness test, and their offset is
+/// too small beside how far the proven sphere can be from the computed one to prove them
+/// outside; the exact side of the vertex's sphere places them. (Unproven before it did, as
+/// were 3 of the whole copied protein's 556,553.)
+#[test]
+fn copies_too_close_for_their_offset_are_proven_by_the_exact_sphere() {
+    let balls = parse_xyzr(include_str!("data/1aon_copies_fragment.xyzr")).unwrap();
+    let (d, _) = build_checked(&balls);
+    assert!(!d.vertices().is_empty());
+    assert_eq!(d.unproven_vertices(), &[] as &[u32], "vertices whose emptiness is not proven");
+}
+
 /// Builds crambin with a copy (`copy`) after about half its atoms, in input order for even
 /// seeds and shuffled for odd ones, and checks it: a copy with the same centre and another
 /// radius hides the smaller of the two, and only those are hidden; any other copy shares a face

@@ -7,9 +7,11 @@ use super::{degenerate, sorted4, Tracer, WrongTurn};
 use crate::diagram::Vertex;
 use crate::error::Error;
 use crate::far::vertex_emptiness;
+use crate::predicates::{LabelledSphere, LocatedSphere, ProvenBox};
 use crate::search::Hit;
 use crate::tangent;
 use glam::DVec4;
+use std::cmp::Ordering;
 
 /// How far apart, relative to the scene's extent plus the sphere's radius, two touches of an
 /// edge may be for the end-vertex search to have ordered them by rounding alone
@@ -154,8 +156,10 @@ impl Tracer<'_, '_> {
     /// Whether [`Tracer::sphere_check`] proved the new vertex empty: every ball within the
     /// tolerance of [`vertex_emptiness`] (the same for every check of its sphere) was placed by
     /// the exact side of the vertex's own sphere `label`, or is a near duplicate of one of its
-    /// balls proven outside by their offset, and the floating-point answers for the others are
-    /// proven ([`crate::predicates::proven_emptiness_box`]).
+    /// balls proven outside by their offset or, where that offset is too small for the proof,
+    /// by that exact side; and the floating-point answers for the others are proven
+    /// ([`crate::predicates::proven_emptiness_box`], or where that proves nothing
+    /// [`crate::predicates::exactly_located_sphere`]).
     fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies) -> bool {
         if ties.undecided {
             return false;
@@ -163,16 +167,61 @@ impl Tracer<'_, '_> {
         let y = event_of(vertex);
         let events = vertex.balls.map(|b| self.scene.events[b as usize]);
         let tolerance = crate::far::emptiness_tolerance(y, self.extent);
-        let Some(proven) = crate::predicates::proven_emptiness_box(&events, y, tolerance, self.scene.max_radius) else { return false };
+        let max_radius = self.scene.max_radius;
+        if let Some(proven) = crate::predicates::proven_emptiness_box(&events, y, tolerance, max_radius) {
+            return self.ties_are_proven(vertex, label, ties, proven, None);
+        }
+        let own = vertex.balls.map(|b| self.scene.ball(b));
+        let own = [&own[0], &own[1], &own[2], &own[3]];
+        match crate::predicates::exactly_located_sphere(own, label, &events, y, tolerance, max_radius) {
+            Some(located) if self.wider_band_is_clear(vertex, y, tolerance, &located) => {
+                self.ties_are_proven(vertex, label, ties, located.proven, Some(&located.sphere))
+            }
+            _ => false,
+        }
+    }
+
+    /// Whether the balls within the tolerance of a new vertex's sphere are proven placed, where
+    /// its true sphere is as `proven` says: near duplicates placed by their offset, by that
+    /// offset or else by the exact sphere of the vertex's `label`, and, when the exact side was
+    /// asked, the sphere it judged by shown to be that true one. `exact` is that sphere when
+    /// it is known already.
+    fn ties_are_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, proven: ProvenBox, exact: Option<&LabelledSphere>) -> bool {
+        let y = event_of(vertex);
         let twin_is_outside = |&x: &u32| {
             let Some(&j) = vertex.balls.iter().find(|&&j| self.scene.near.are_twins(j, x)) else { return false };
             crate::predicates::twin_outside_is_proven(self.scene.events[x as usize], self.scene.events[j as usize], y, proven.moved)
         };
-        if !ties.by_offset.iter().all(twin_is_outside) {
-            return false;
+        let twins_left: Vec<u32> = ties.by_offset.iter().copied().filter(|x| !twin_is_outside(x)).collect();
+        if !ties.exact_sides && twins_left.is_empty() {
+            return true;
         }
-        let own = vertex.balls.map(|b| self.scene.ball(b));
-        !ties.exact_sides || crate::predicates::sphere_label_is_proven([&own[0], &own[1], &own[2], &own[3]], label, y, proven.w)
+        let made;
+        let exact = match exact {
+            Some(exact) => exact,
+            None => {
+                let own = vertex.balls.map(|b| self.scene.ball(b));
+                let own = [&own[0], &own[1], &own[2], &own[3]];
+                let Some(sphere) = crate::predicates::labelled_sphere_in_box(own, label, y, proven.w) else { return false };
+                made = sphere;
+                &made
+            }
+        };
+        twins_left.iter().all(|&x| exact.side(&self.scene.ball(x)) == Some(Ordering::Less))
+    }
+
+    /// Whether the balls within `located.band` of a new vertex's sphere `y` but not within
+    /// `tolerance` (the band [`Tracer::sphere_check`] asked of the exact side) are outside the
+    /// exact sphere, and none reaches in farther: where the solver's sphere is off by more than
+    /// `tolerance` allows, their floating-point gaps are not proven.
+    fn wider_band_is_clear(&self, vertex: &Vertex, y: DVec4, tolerance: f64, located: &LocatedSphere) -> bool {
+        if located.band <= tolerance {
+            return true;
+        }
+        let (_, near) = crate::far::emptiness_and_near_touches(self.scene, &vertex.balls, y, tolerance);
+        let (empty, wider) = crate::far::emptiness_and_near_touches(self.scene, &vertex.balls, y, located.band);
+        let is_outside = |&k: &u32| located.sphere.side(&self.scene.ball(k)) == Some(Ordering::Less);
+        empty && wider.iter().filter(|k| !near.contains(k)).all(is_outside)
     }
 
     /// The vertex of these (sorted) balls if it is traced and they have one external tangent
