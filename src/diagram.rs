@@ -167,16 +167,19 @@ impl Diagram {
     /// random sets and lattices of the tests. For every other vertex, no ball reaches into its
     /// sphere, proven: each ball near it was placed by the exact side
     /// ([`crate::predicates::side_of_tangent_sphere`]) of a sphere shown to be the vertex's,
-    /// and every other by a floating-point gap whose error a contraction (Krawczyk) test on
-    /// the vertex's tangency equations bounds below the gap (`sphere_proof.rs`). Where the four
-    /// balls' tangency is too ill-conditioned for that test (some clusters of near duplicates, a
-    /// sphere 10⁶ times farther out than the balls are apart), where the exact test had no
-    /// sphere to judge a near ball by, or where a near duplicate of one of the vertex's balls
-    /// placed by its offset is not proven outside by it, the vertex is listed here: its
-    /// emptiness rests on the floating-point answer. That the diagram has every vertex is not
-    /// what this proves.
-    /// Measured: 0.6 % of the vertices of the NearDuplicates fuzz inputs, 3 of 556,553 of
-    /// 1aon's with half of its atoms copied 10⁻¹² Å off; none of the proteins' and random sets'.
+    /// and every other by a floating-point gap whose error is bounded below the gap, by a
+    /// contraction (Krawczyk) test on the vertex's tangency equations (`sphere_proof.rs`) or,
+    /// where that test fails (four near copies of one ball, spheres far out), by where the
+    /// exact sphere is, decided exactly, with the band of exactly placed balls widened where
+    /// the floating-point sphere is off by more than it. A vertex is listed where neither
+    /// bounds it (its four balls have no exact sphere of its label, or the floating-point one
+    /// is more than 4·10⁵ bands off), or where a ball the widened band adds, or a copy of one
+    /// of its own balls placed by its offset, is not shown strictly outside the exact sphere:
+    /// its emptiness then rests on the floating-point answer. That the diagram has every
+    /// vertex is not what this proves. Measured: no vertex of 12,000 fuzz inputs of every
+    /// kind, nor of 1aon with half of its atoms copied 10⁻¹² Å off (with the contraction test
+    /// alone: 0.6 % of the vertices of NearDuplicates fuzz inputs, 3 of 556,553 of that
+    /// copied 1aon's).
     pub fn unproven_vertices(&self) -> &[u32] {
         &self.unproven_vertices
     }

@@ -8,8 +8,9 @@
 //! doubles, with a floating-point filter and an exact fallback (`exact.rs`),
 //! [`events_are_dependent`] (Shewchuk's orient3d bound, then big integers), and, after the
 //! fact, the emptiness of each new vertex's sphere: the floating-point answers outside the
-//! tie band are proven by [`proven_emptiness_box`] (a contraction test, `sphere_proof.rs`),
-//! the balls inside it are placed exactly, and the vertices where that fails are listed
+//! tie band are proven by `proven_emptiness_box` (a contraction test, `sphere_proof.rs`) or,
+//! where that test fails, by `exactly_located_sphere` (where the exact sphere is, decided
+//! exactly), the balls inside it are placed exactly, and the vertices where that fails are listed
 //! ([`crate::Diagram::unproven_vertices`]). The exact
 //! emptiness test [`side_of_tangent_sphere`] decides near ties of the end-vertex search
 //! ([`first_along_edge_near_ties`], within a relative band that is a filter, not a proven
