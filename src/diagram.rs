@@ -163,9 +163,10 @@ impl Diagram {
     pub fn vertex_sphere(&self, v: usize) -> u32 {
         u32::from(self.vertex_spheres[v])
     }
-    /// The vertices whose emptiness the build did not prove, ascending; empty on the proteins,
-    /// random sets and lattices of the tests. For every other vertex, no ball reaches into its
-    /// sphere, proven: each ball near it was placed by the exact side
+    /// The vertices for which the build did not prove that their sphere is empty or, where
+    /// their four balls have two tangent spheres, which of the two it is (its label,
+    /// [`Diagram::vertex_sphere`]); ascending. Empty on the proteins, random sets and lattices
+    /// of the tests. For every other vertex, no ball reaches into its sphere, proven: each ball near it was placed by the exact side
     /// ([`crate::predicates::side_of_tangent_sphere`]) of a sphere shown to be the vertex's,
     /// and every other by a floating-point gap whose error is bounded below the gap, by a
     /// contraction (Krawczyk) test on the vertex's tangency equations (`sphere_proof.rs`) or,
@@ -175,8 +176,10 @@ impl Diagram {
     /// bounds it (its four balls have no exact sphere of its label, or the floating-point one
     /// is more than 4·10⁵ bands off), or where a ball the widened band adds, or a copy of one
     /// of its own balls placed by its offset, is not shown strictly outside the exact sphere:
-    /// its emptiness then rests on the floating-point answer. That the diagram has every
-    /// vertex is not what this proves. Measured: no vertex of 12,000 fuzz inputs of every
+    /// its emptiness then rests on the floating-point answer. A label is proven by a
+    /// contraction test on the other sphere too and the sign of the labels' direction beyond
+    /// its rounding, or else by the exact sphere. That the diagram has every vertex is not
+    /// what this proves. Measured: no vertex of 12,000 fuzz inputs of every
     /// kind, nor of 1aon with half of its atoms copied 10⁻¹² Å off (with the contraction test
     /// alone: 0.6 % of the vertices of NearDuplicates fuzz inputs, 3 of 556,553 of that
     /// copied 1aon's).

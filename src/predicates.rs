@@ -168,6 +168,47 @@ impl LabelledSphere {
     }
 }
 
+/// Whether `label` is proven to be the exact label of the tangent sphere of `events` within `w`
+/// of `y` ([`proven_emptiness_box`]), when the solver found a second one, `twin`: the
+/// contraction test proves a sphere within w' of the twin too, the two boxes lie apart along
+/// some centre coordinate k, so the exact line has two valid roots there and the sign of
+/// their difference along k is the computed one; and the exact generalised cross product n
+/// of the solver's rows, whose direction orders the labels (ascending along n, in
+/// `exact_sphere.rs` as in `tangent.rs`), has the computed sign in component k: its minor,
+/// from rows each rounded once, is off by at most 16 u times the minor's permanent (three
+/// roundings of each product's factors, six of its evaluation, and room). Then label 0 is
+/// the sphere from which the other lies along +n. Cheaper by far than the exact sphere; `false`
+/// proves nothing.
+pub(crate) fn twin_label_is_proven(events: &[DVec4; 4], y: DVec4, w: f64, twin: DVec4, tolerance: f64, label: u32) -> bool {
+    if cfg!(feature = "no-exact") {
+        return false;
+    }
+    let boxes = [5.0, 80.0, 1280.0].map(|part| tolerance / part);
+    let Some((w_twin, _)) = crate::sphere_proof::first_proven_box(events, twin, &boxes, |_| true) else { return false };
+    let apart = |k: usize| (twin[k] - y[k]).abs() * (1.0 - 4.0 * f64::EPSILON) - (w + w_twin) * (1.0 + 4.0 * f64::EPSILON);
+    let Some(k) = (0..3).max_by(|&i, &j| apart(i).total_cmp(&apart(j))) else { return false };
+    if !(apart(k) > 0.0) {
+        return false;
+    }
+    let rows = crate::tangent::solver_rows(events);
+    let n = crate::minkowski::cross4(rows[0], rows[1], rows[2]);
+    if !(n[k].abs() > 16.0 * f64::EPSILON * minor_permanent(&rows, k)) {
+        return false;
+    }
+    let twin_is_ahead = (twin[k] - y[k] > 0.0) == (n[k] > 0.0);
+    label == if twin_is_ahead { 0 } else { 1 }
+}
+
+/// The permanent of |rows| with column `k` left out: Σ over the six products of the minor's
+/// expansion of their absolute values (rounded up by a relative 8 u, within the slack of its
+/// use).
+fn minor_permanent(rows: &[DVec4; 3], k: usize) -> f64 {
+    let cols: Vec<usize> = (0..4).filter(|&j| j != k).collect();
+    let m = |i: usize, j: usize| rows[i][cols[j]].abs();
+    let two = |a: usize, b: usize| m(1, a) * m(2, b) + m(1, b) * m(2, a);
+    (m(0, 0) * two(1, 2) + m(0, 1) * two(0, 2) + m(0, 2) * two(0, 1)) * (1.0 + 8.0 * f64::EPSILON)
+}
+
 /// A bound on the rounding of a ball's computed gap |p - c| - r - t to the sphere y, for every
 /// ball that can come near it ([`proven_emptiness_box`]).
 fn gap_rounding(y: DVec4, tolerance: f64, max_radius: f64) -> f64 {

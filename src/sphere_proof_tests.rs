@@ -275,3 +275,34 @@ fn a_label_is_proven_anywhere_in_the_proven_box() {
     assert!(crate::predicates::labelled_sphere_in_box(own, 0, y, proven.w / 2.0).is_none());
     assert!(crate::predicates::labelled_sphere_in_box(own, 1, y, proven.w).is_none());
 }
+
+#[test]
+fn the_label_of_a_sphere_with_a_twin_is_proven_in_floating_point_as_exactly() {
+    // Four balls with two tangent spheres: where the floating-point proof (both spheres
+    // proven, apart along a coordinate, the sign of the direction's component beyond its
+    // rounding) holds, it proves the label the exact sphere has and never the other one.
+    let mut rng = SplitMix(19);
+    let (mut pairs, mut proven) = (0, 0);
+    while pairs < 200 {
+        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.5, 1.9));
+        let balls = [ball(), ball(), ball(), ball()];
+        let spheres = spheres_of(&balls);
+        if spheres.len() != 2 || spheres.iter().any(|y| y.w.abs() >= 50.0) {
+            continue;
+        }
+        pairs += 1;
+        let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
+        let events = events_of(&balls);
+        let tolerance = 1e-8 * 10.0;
+        for (label, y) in spheres.iter().enumerate() {
+            let (label, twin) = (label as u32, spheres[1 - label]);
+            let Some(w) = sphere_moves_at_most(&events, *y, tolerance / 5.0).map(|_| tolerance / 5.0) else { continue };
+            if crate::predicates::twin_label_is_proven(&events, *y, w, twin, tolerance, label) {
+                proven += 1;
+                assert!(crate::predicates::labelled_sphere_in_box(own, label, *y, w).is_some(), "{balls:?}");
+            }
+            assert!(!crate::predicates::twin_label_is_proven(&events, *y, w, twin, tolerance, 1 - label), "{balls:?}");
+        }
+    }
+    assert!(proven > 300, "{proven} of {} labels", 2 * pairs);
+}

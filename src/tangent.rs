@@ -203,6 +203,14 @@ pub(crate) fn solve_exactly(events: [DVec4; 4]) -> Option<Solution> {
     Some(Solution { roots, may_be_double: true, origin: line.origin, direction: line.direction, midpoint })
 }
 
+/// The rows of [`solve`]'s linear system, lowered: their generalised cross product is the
+/// direction its labels follow (the same, exactly, as the exact line's in `exact_sphere.rs`:
+/// a row taken between two near duplicates differs from E_i - E_0 by another row).
+pub(crate) fn solver_rows(events: &[DVec4; 4]) -> [DVec4; 3] {
+    let e0 = events[0];
+    linear_system(events, [events[1] - e0, events[2] - e0, events[3] - e0]).0
+}
+
 /// The three linear equations eta(z, D) = rhs in z = y - E_0, one per event but the first.
 /// Row i is normally the difference D_i = E_i - E_0, with rhs eta(D_i, D_i)/2. When E_i is far
 /// nearer an earlier event E_j (j >= 1) than E_0 (near-duplicate balls), the row is the

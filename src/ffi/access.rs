@@ -92,10 +92,11 @@ pub unsafe extern "C" fn evd_diagram_vertex_spheres(
     unsafe { borrow_array("evd_diagram_vertex_spheres", d, data, len, |d| d.core.vertex_spheres()) }
 }
 
-/// The vertices of `d` whose emptiness the build did not prove, ascending vertex indices
-/// (usually none, and then `*len` is 0). Every other vertex's sphere is proven empty: the balls
-/// near it placed by exact arithmetic, the rest by floating-point gaps with a proven error
-/// bound. Borrowed from `d` until it is freed.
+/// The vertices of `d` whose emptiness the build did not prove, or where their four balls have
+/// two tangent spheres which of the two they are (`evd_diagram_vertex_spheres`), ascending
+/// vertex indices (usually none, and then `*len` is 0). Every other vertex's sphere is proven
+/// empty: the balls near it placed by exact arithmetic, the rest by floating-point gaps with a
+/// proven error bound. Borrowed from `d` until it is freed.
 ///
 /// # Safety
 /// `d` must be NULL or a live diagram from `evd_build`; `data` and `len` NULL or writable.

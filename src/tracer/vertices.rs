@@ -61,7 +61,8 @@ impl Tracer<'_, '_> {
         };
         let vertex = vertex_of(balls, &solution, label);
         let ties = self.sphere_check(&vertex, label)?;
-        if !self.emptiness_is_proven(&vertex, label, &ties) {
+        let twin = (solution.roots.len() == 2).then(|| solution.roots[1 - label as usize]);
+        if !self.emptiness_is_proven(&vertex, label, &ties, twin) {
             self.traced.unproven.push(id);
         }
         self.index.fill(vacancy, id);
@@ -160,7 +161,7 @@ impl Tracer<'_, '_> {
     /// by that exact side; and the floating-point answers for the others are proven
     /// ([`crate::predicates::proven_emptiness_box`], or where that proves nothing
     /// [`crate::predicates::exactly_located_sphere`]).
-    fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies) -> bool {
+    fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, twin: Option<DVec4>) -> bool {
         if ties.undecided {
             return false;
         }
@@ -169,13 +170,15 @@ impl Tracer<'_, '_> {
         let tolerance = crate::far::emptiness_tolerance(y, self.extent);
         let max_radius = self.scene.max_radius;
         if let Some(proven) = crate::predicates::proven_emptiness_box(&events, y, tolerance, max_radius) {
-            return self.ties_are_proven(vertex, label, ties, proven, None);
+            // The label of a vertex with a twin, by the cheap proof where it holds.
+            let label_proven = twin.map_or(true, |twin| crate::predicates::twin_label_is_proven(&events, y, proven.w, twin, tolerance, label));
+            return self.ties_are_proven(vertex, label, ties, !label_proven, proven, None);
         }
         let own = vertex.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         match crate::predicates::exactly_located_sphere(own, label, &events, y, tolerance, max_radius) {
             Some(located) if self.wider_band_is_clear(vertex, y, tolerance, &located) => {
-                self.ties_are_proven(vertex, label, ties, located.proven, Some(&located.sphere))
+                self.ties_are_proven(vertex, label, ties, false, located.proven, Some(&located.sphere))
             }
             _ => false,
         }
@@ -186,14 +189,14 @@ impl Tracer<'_, '_> {
     /// offset or else by the exact sphere of the vertex's `label`, and, when the exact side was
     /// asked, the sphere it judged by shown to be that true one. `exact` is that sphere when
     /// it is known already.
-    fn ties_are_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, proven: ProvenBox, exact: Option<&LabelledSphere>) -> bool {
+    fn ties_are_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, label_open: bool, proven: ProvenBox, exact: Option<&LabelledSphere>) -> bool {
         let y = event_of(vertex);
         let twin_is_outside = |&x: &u32| {
             let Some(&j) = vertex.balls.iter().find(|&&j| self.scene.near.are_twins(j, x)) else { return false };
             crate::predicates::twin_outside_is_proven(self.scene.events[x as usize], self.scene.events[j as usize], y, proven.moved)
         };
         let twins_left: Vec<u32> = ties.by_offset.iter().copied().filter(|x| !twin_is_outside(x)).collect();
-        if !ties.exact_sides && twins_left.is_empty() {
+        if !ties.exact_sides && !label_open && twins_left.is_empty() {
             return true;
         }
         let made;

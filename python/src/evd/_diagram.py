@@ -258,8 +258,9 @@ class Diagram:
 
     @property
     def unproven_vertices(self):
-        """Indices of the vertices whose emptiness the build did not prove (uint32, ascending;
-        usually empty): every other vertex's sphere is proven empty."""
+        """Indices of the vertices whose emptiness, or label among two tangent spheres, the
+        build did not prove (uint32, ascending; usually empty): every other vertex's sphere is
+        proven empty, and its label proven where its four balls have two spheres."""
         return self._cached(
             "unproven_vertices",
             lambda: _frozen(self._copy("evd_diagram_unproven_vertices", ctypes.c_uint32, np.uint32)),
