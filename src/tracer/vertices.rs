@@ -187,8 +187,10 @@ impl Tracer<'_, '_> {
     /// Whether the balls within the tolerance of a new vertex's sphere are proven placed, where
     /// its true sphere is as `proven` says: near duplicates placed by their offset, by that
     /// offset or else by the exact sphere of the vertex's `label`, and, when the exact side was
-    /// asked, the sphere it judged by shown to be that true one. `exact` is that sphere when
-    /// it is known already.
+    /// asked, the sphere it judged by shown to be that true one. `label_open`: the label of a
+    /// vertex with two spheres is not proven yet ([`crate::predicates::twin_label_is_proven`]
+    /// failed), and that exact sphere must prove it too. `exact` is that sphere when it is
+    /// known already.
     fn ties_are_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, label_open: bool, proven: ProvenBox, exact: Option<&LabelledSphere>) -> bool {
         let y = event_of(vertex);
         let twin_is_outside = |&x: &u32| {
