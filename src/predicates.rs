@@ -118,10 +118,10 @@ const LOCATING_BOXES: [f64; 8] = [1.0, 8.0, 64.0, 512.0, 4096.0, 32768.0, 262144
 /// answers of the emptiness test are proven for every ball whose computed gap is more than the
 /// returned `band` either way: `tolerance` itself when w = tolerance / 5 holds the centre, a
 /// wider band otherwise, within which the balls the test did not ask of the exact side must be
-/// (`LocatedSphere::side`). This proves where the sphere is, not that it is the only one there
-/// (the emptiness test needs the former only), and costs an exact sphere: the build asks it
-/// only where [`proven_emptiness_box`] proved nothing. `None` proves nothing (and is every
-/// answer with the `no-exact` feature).
+/// placed by the exact sphere (`LocatedSphere::sphere`). This proves where the sphere is, not
+/// that it is the only one there (the emptiness test needs the former only), and costs an
+/// exact sphere: the build asks it only where [`proven_emptiness_box`] proved nothing. `None`
+/// proves nothing (and is every answer with the `no-exact` feature).
 pub(crate) fn exactly_located_sphere(
     balls: [&Ball; 4],
     sphere: u32,
