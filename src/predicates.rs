@@ -99,9 +99,15 @@ pub(crate) fn proven_emptiness_box(events: &[DVec4; 4], y: DVec4, tolerance: f64
         return None;
     }
     let gap_rounding = gap_rounding(y, tolerance, max_radius);
-    let boxes = [5.0, 80.0, 1280.0].map(|part| tolerance / part);
-    let (w, moved) = crate::sphere_proof::first_proven_box(events, y, &boxes, |moved| moved + gap_rounding <= tolerance)?;
+    let (w, moved) = crate::sphere_proof::first_proven_box(events, y, &proof_boxes(tolerance), |moved| moved + gap_rounding <= tolerance)?;
     Some(ProvenBox { w, moved })
+}
+
+/// The half-widths of the boxes the contraction test tries in turn around a vertex's sphere,
+/// for the emptiness band `tolerance`: a fifth of it, then 1/80 and 1/1280, which a sphere far
+/// out, whose Jacobian varies fast across the box, may need.
+fn proof_boxes(tolerance: f64) -> [f64; 3] {
+    [5.0, 80.0, 1280.0].map(|part| tolerance / part)
 }
 
 /// The half-widths [`exactly_located_sphere`] tries, in fifths of the tolerance: the solver's
@@ -183,8 +189,7 @@ pub(crate) fn twin_label_is_proven(events: &[DVec4; 4], y: DVec4, w: f64, twin: 
     if cfg!(feature = "no-exact") {
         return false;
     }
-    let boxes = [5.0, 80.0, 1280.0].map(|part| tolerance / part);
-    let Some((w_twin, _)) = crate::sphere_proof::first_proven_box(events, twin, &boxes, |_| true) else { return false };
+    let Some((w_twin, _)) = crate::sphere_proof::first_proven_box(events, twin, &proof_boxes(tolerance), |_| true) else { return false };
     let apart = |k: usize| (twin[k] - y[k]).abs() * (1.0 - 4.0 * f64::EPSILON) - (w + w_twin) * (1.0 + 4.0 * f64::EPSILON);
     let Some(k) = (0..3).max_by(|&i, &j| apart(i).total_cmp(&apart(j))) else { return false };
     if !(apart(k) > 0.0) {

@@ -15,6 +15,18 @@ fn spheres_of(balls: &[Ball; 4]) -> Vec<DVec4> {
         .collect()
 }
 
+/// Four random balls whose solver gives two tangent spheres that `keep` accepts, with them.
+fn four_with_two_spheres(rng: &mut SplitMix, keep: impl Fn(&[DVec4]) -> bool) -> ([Ball; 4], Vec<DVec4>) {
+    loop {
+        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.5, 1.9));
+        let balls = [ball(), ball(), ball(), ball()];
+        let spheres = spheres_of(&balls);
+        if spheres.len() == 2 && keep(&spheres) {
+            return (balls, spheres);
+        }
+    }
+}
+
 fn four() -> [Ball; 4] {
     [
         Ball::new([0.0, 0.0, 0.0], 1.5),
@@ -121,15 +133,8 @@ fn the_exact_sphere_of_a_label_is_found_in_its_own_box_only() {
     // Two tangent spheres of four balls: each label's exact centre is in the small box around
     // its own floating-point centre, and not in the other's.
     let mut rng = SplitMix(7);
-    let mut pairs = 0;
-    while pairs < 20 {
-        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.5, 1.9));
-        let balls = [ball(), ball(), ball(), ball()];
-        let spheres = spheres_of(&balls);
-        if spheres.len() != 2 || (spheres[0] - spheres[1]).truncate().length() < 1e-3 {
-            continue;
-        }
-        pairs += 1;
+    for _ in 0..20 {
+        let (balls, spheres) = four_with_two_spheres(&mut rng, |s| (s[0] - s[1]).truncate().length() >= 1e-3);
         let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
         for (label, y) in spheres.iter().enumerate() {
             let label = label as u32;
@@ -282,21 +287,18 @@ fn the_label_of_a_sphere_with_a_twin_is_proven_in_floating_point_as_exactly() {
     // proven, apart along a coordinate, the sign of the direction's component beyond its
     // rounding) holds, it proves the label the exact sphere has and never the other one.
     let mut rng = SplitMix(19);
-    let (mut pairs, mut proven) = (0, 0);
-    while pairs < 200 {
-        let mut ball = || Ball::new([rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)], rng.range(0.5, 1.9));
-        let balls = [ball(), ball(), ball(), ball()];
-        let spheres = spheres_of(&balls);
-        if spheres.len() != 2 || spheres.iter().any(|y| y.w.abs() >= 50.0) {
-            continue;
-        }
-        pairs += 1;
+    let (pairs, mut proven) = (200, 0);
+    for _ in 0..pairs {
+        let (balls, spheres) = four_with_two_spheres(&mut rng, |s| s.iter().all(|y| y.w.abs() < 50.0));
         let own = [&balls[0], &balls[1], &balls[2], &balls[3]];
         let events = events_of(&balls);
         let tolerance = 1e-8 * 10.0;
         for (label, y) in spheres.iter().enumerate() {
             let (label, twin) = (label as u32, spheres[1 - label]);
-            let Some(w) = sphere_moves_at_most(&events, *y, tolerance / 5.0).map(|_| tolerance / 5.0) else { continue };
+            let w = tolerance / 5.0;
+            if sphere_moves_at_most(&events, *y, w).is_none() {
+                continue;
+            }
             if crate::predicates::twin_label_is_proven(&events, *y, w, twin, tolerance, label) {
                 proven += 1;
                 assert!(crate::predicates::labelled_sphere_in_box(own, label, *y, w).is_some(), "{balls:?}");
