@@ -50,6 +50,41 @@ pub(crate) fn gap_curvature_at_double_root(gates: [&Ball; 3], other: &Ball) -> O
     }
 }
 
+/// The signs of λ_k in [u_x, 1] = Σ λ_k [u_k, 1] at the double tangent sphere y of the gates
+/// and `other` (x), u_k being the unit vector from y's centre towards ball k's: the affine
+/// coordinates of x's touching direction among the gates', which the perturbation of the radii
+/// weighs (`perturbation.rs`).
+///
+/// At a double root the four tangencies' gradients, η(y - E_k, ·), are dependent, so
+/// v_x = Σ μ_k v_k with v_k = y - E_k; and [u_k, 1] is v_k with its space part negated, over
+/// t_k = ρ + r_k (the fourth coordinate of v_k), so λ_k = μ_k t_x / t_k. `None` when the four
+/// balls have no double root, the gates' v_k are dependent (their trisector singular there), or
+/// a t_k is zero (a sphere touching a ball at a single point, where u_k is not defined).
+pub(crate) fn direction_signs_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<[Ordering; 3]> {
+    let (y, s) = scaled_double_root([gates[0], gates[1], gates[2], other])?;
+    // s v_k = y·s - s E_k: scaled alike, which changes no μ_k and no ratio t_x / t_k.
+    let scaled = |b: &Ball| -> Option<Event> {
+        let e = event(b)?;
+        Some(std::array::from_fn(|k| y[k].sub(&s.mul(&e[k]))))
+    };
+    let v = [scaled(gates[0])?, scaled(gates[1])?, scaled(gates[2])?];
+    let vx = scaled(other)?;
+    // Cramer's rule on a column set where the gates' minor is not zero: μ_k = D_k / D, D_k with
+    // v_k replaced by v_x.
+    let minors = cross4(&v.clone());
+    let column = (0..4).find(|&c| minors[c].sign() != Ordering::Equal)?;
+    let d = minors[column].sign();
+    let t_x = vx[3].sign();
+    let sign_of = |k: usize| -> Option<Ordering> {
+        let mut rows = v.clone();
+        rows[k] = vx.clone();
+        let mu = times(cross4(&rows)[column].sign(), d);
+        let t_k = v[k][3].sign();
+        (t_k != Ordering::Equal && t_x != Ordering::Equal).then(|| times(mu, times(t_x, t_k)))
+    };
+    Some([sign_of(0)?, sign_of(1)?, sign_of(2)?])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

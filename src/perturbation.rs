@@ -95,15 +95,34 @@ pub(crate) fn tied_ball_ahead(balls: [&Ball; 4], label: u32, start: usize, other
 /// the edge's spheres (the edge does not exist), `Less` when it is clear. `None` when the
 /// events are not so dependent, or the gates' own are.
 pub(crate) fn perturbed_side_along(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
-    let signs = crate::exact_sphere::affine_coordinate_signs(gates, other)?;
+    Some(side_by_first_growth(gates, other, crate::exact_sphere::affine_coordinate_signs(gates, other)?))
+}
+
+/// [`perturbed_side`] for a ball whose gap along the edge of `gates` has a double zero: it and
+/// the gates have a double tangent sphere, its touching direction there coplanar with theirs.
+/// Moving along the edge changes the gap only at second order there, and the gates'
+/// tangencies fix the rest of the sphere's first-order motion, so the perturbed gap near that
+/// point is, to first order, -w_x + Σ λ_k w_k over the gates alone. `Less`: the ball stays
+/// clear of the perturbed edge near the point, where its gap curves up; `Greater`: it reaches
+/// in, and the double sphere parts into two, close together. `None` when the four balls have
+/// no double root or a direction is not defined there
+/// ([`crate::exact_curvature::direction_signs_at_double_root`]).
+pub(crate) fn perturbed_side_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
+    Some(side_by_first_growth(gates, other, crate::exact_curvature::direction_signs_at_double_root(gates, other)?))
+}
+
+/// The sign of -w_x + Σ λ_k w_k over three gates, given the signs of the λ_k: that of the term
+/// of the first ball in the order of [`priority`] with a non-zero coefficient (`other`'s own
+/// is -1). `Greater`: `other` reaches in; `Less`: it is clear.
+fn side_by_first_growth(gates: [&Ball; 3], other: &Ball, signs: [Ordering; 3]) -> Ordering {
     let mut order: Vec<Option<usize>> = (0..3).map(Some).chain([None]).collect();
     let ball_of = |k: Option<usize>| k.map_or(other, |k| gates[k]);
     order.sort_by(|&a, &b| priority(ball_of(a), ball_of(b)));
     for slot in order {
-        let Some(k) = slot else { return Some(Ordering::Greater) };
+        let Some(k) = slot else { return Ordering::Greater };
         match signs[k] {
-            Ordering::Greater => return Some(Ordering::Less),
-            Ordering::Less => return Some(Ordering::Greater),
+            Ordering::Greater => return Ordering::Less,
+            Ordering::Less => return Ordering::Greater,
             Ordering::Equal => {}
         }
     }

@@ -182,3 +182,73 @@ fn cocircular_balls_pass_the_decision_down_the_order() {
     }
     assert!(checked > 100, "{checked}");
 }
+
+/// The affine coordinates λ of a ball's touching direction among three gates' at a double
+/// tangent sphere (p, ρ) of the four, solved in floating point: [u_x, 1] = Σ λ_k [u_k, 1], four
+/// equations in three unknowns that hold exactly at a double root (least squares; the residual
+/// is asserted small).
+fn float_direction_coordinates(gates: [&Ball; 3], other: &Ball, sphere: [f64; 4]) -> [f64; 3] {
+    let lifted = |b: &Ball| -> [f64; 4] {
+        let d: [f64; 3] = std::array::from_fn(|k| b.center[k] - sphere[k]);
+        let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        [d[0] / n, d[1] / n, d[2] / n, 1.0]
+    };
+    let (a, x) = (gates.map(lifted), lifted(other));
+    let dot = |u: &[f64; 4], v: &[f64; 4]| (0..4).map(|k| u[k] * v[k]).sum::<f64>();
+    let m = glam::DMat3::from_cols_array_2d(&std::array::from_fn(|i| std::array::from_fn(|j| dot(&a[i], &a[j]))));
+    let l = m.inverse() * glam::DVec3::from_array(std::array::from_fn(|i| dot(&a[i], &x)));
+    let residual = (0..4).map(|k| (x[k] - l.x * a[0][k] - l.y * a[1][k] - l.z * a[2][k]).abs()).fold(0.0, f64::max);
+    assert!(residual < 1e-9, "not a double root: residual {residual}");
+    l.to_array()
+}
+
+/// Four balls with one double tangent sphere, in every image under the 48 symmetries of the
+/// coordinate axes: balls 0, 3 and 4 of the first set of `tied_double_root_the_perturbation_
+/// keeps_clear_is_passed_over` (tests/double_root.rs), three balls on a line with a circle for
+/// trisector, and ball 5, whose gap along it has a double zero at (3.75, 4, 2), radius −0.75;
+/// and balls 0, 2, 3 and 5 of its `seven_balls`, at (1.75, 1.25, 0.875), radius 1.375. The
+/// signs of the exact λ are those solved in floating point, and the perturbed side is the sign
+/// of −w_x + Σ λ_k w_k in the priority order, with every choice of the ball that is not a gate.
+#[test]
+fn the_side_at_a_double_root_weighs_the_touching_directions() {
+    let sets: [([[f64; 4]; 4], [f64; 4]); 2] = [
+        ([[3., 3., 2., 2.], [3., 4., 2., 1.5], [3., 5., 2., 2.], [5., 4., 2., 2.]], [3.75, 4.0, 2.0, -0.75]),
+        ([[1.5, 2.5, -0.5, 0.5], [2.5, 1.5, 2.0, 0.0], [-0.5, 0.5, 1.0, 1.0], [3.5, 3.5, 0.5, 1.5]], [1.75, 1.25, 0.875, 1.375]),
+    ];
+    let (mut decided, mut reaches) = (0, 0);
+    for (rows, sphere) in sets {
+        for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]] {
+            for signs in 0..8 {
+                let image = |c: [f64; 4]| -> [f64; 4] {
+                    let s = |k: usize| if signs >> k & 1 == 1 { -1.0 } else { 1.0 };
+                    [s(0) * c[perm[0]], s(1) * c[perm[1]], s(2) * c[perm[2]], c[3]]
+                };
+                let balls = rows.map(|r| {
+                    let c = image(r);
+                    Ball::new([c[0], c[1], c[2]], r[3])
+                });
+                let at = image(sphere);
+                for other in 0..4 {
+                    let gates: Vec<&Ball> = (0..4).filter(|&k| k != other).map(|k| &balls[k]).collect();
+                    let gates = [gates[0], gates[1], gates[2]];
+                    let exact = crate::exact_curvature::direction_signs_at_double_root(gates, &balls[other]).expect("a double root");
+                    let float = float_direction_coordinates(gates, &balls[other], at);
+                    for k in 0..3 {
+                        let expected = if float[k].abs() < 1e-9 { Ordering::Equal } else { float[k].total_cmp(&0.0) };
+                        assert_eq!(exact[k], expected, "{balls:?}, ball {other} not a gate: λ {float:?}");
+                    }
+                    let side = perturbed_side_at_double_root(gates, &balls[other]).expect("a double root");
+                    let mut order: Vec<Option<usize>> = (0..3).map(Some).chain([None]).collect();
+                    let ball_of = |k: Option<usize>| k.map_or(&balls[other], |k| gates[k]);
+                    order.sort_by(|&a, &b| priority(ball_of(a), ball_of(b)));
+                    let first = order.iter().find(|k| k.map_or(true, |k| float[k].abs() >= 1e-9)).copied().flatten();
+                    let growth = first.map_or(-1.0, |k| float[k]);
+                    assert_eq!(side, if growth > 0.0 { Ordering::Less } else { Ordering::Greater }, "{balls:?}, ball {other}");
+                    decided += 1;
+                    reaches += usize::from(side == Ordering::Greater);
+                }
+            }
+        }
+    }
+    assert!(reaches > 20 && decided - reaches > 20, "{decided} decided, {reaches} reach in");
+}

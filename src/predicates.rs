@@ -305,6 +305,15 @@ pub fn gap_curvature_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<O
     crate::exact_curvature::gap_curvature_at_double_root(gates, other)
 }
 
+/// Under the perturbation, whether a ball whose gap along the edge of `gates` has a double zero
+/// (it and the gates have a double tangent sphere) reaches into the perturbed edge's spheres
+/// near that point (`Greater`: the double sphere parts into two) or stays clear (`Less`: where
+/// its gap curves up, [`gap_curvature_at_double_root`], it ends the edge nowhere near there).
+/// `None` when the four balls have no double root, or a touching direction is not defined.
+pub fn perturbed_side_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<Ordering> {
+    crate::perturbation::perturbed_side_at_double_root(gates, other)
+}
+
 /// Whether the edge of three gates that leaves a vertex of theirs and `start` away from `start`
 /// runs towards the vertex's twin (the other tangent sphere of the four balls, `true`: it ends
 /// there unless another ball comes first) or away from it (`false`), decided exactly on the

@@ -91,7 +91,7 @@ pub(crate) fn confirmed_end(
         match crate::tangent::solve(events, true) {
             // A double root is no vertex (`predicates::is_double_tangent_sphere`): the ball
             // only touches the edge there, at one or two rounded roots, each passed over.
-            Some(solution) if solution.may_be_double && is_untied_double_root(scene, quad, &solution, hit.touch.point) => {
+            Some(solution) if solution.may_be_double && is_passed_double_root(scene, (gates, hit.ball), quad, &solution, hit.touch.point) => {
                 refuted_touches.push((hit.ball, hit.touch.m));
                 refuted += 1;
             }
@@ -125,14 +125,17 @@ pub(crate) fn confirmed_end(
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
 }
 
-/// Whether the tangent sphere of `quad` that `solution` has near `at` is a double root that no
-/// fifth ball touches exactly. (At a tie the perturbation of the radii decides whether the
-/// double root parts into two spheres or none; that is not this rule's, and such a touch is
+/// Whether the tangent sphere of `quad` (the gates and `ball`) that `solution` has near `at` is
+/// a double root that `ball` only touches: one that no fifth ball touches exactly, or, at such
+/// a tie, one where the ball's gap curves up and the perturbation of the radii keeps it clear
+/// (`predicates::perturbed_side_at_double_root`): the double sphere then parts into none, and
+/// a tied ball that crosses the edge there ends it. (Where the perturbation parts it into two,
+/// the edge ends at one of them, and which label that is is not decided here: the touch is
 /// left to the tracer, which refuses what it cannot decide.) Out of line: most edges never
 /// ask.
 #[cold]
 #[inline(never)]
-fn is_untied_double_root(scene: &Scene, quad: [u32; 4], solution: &crate::tangent::Solution, at: DVec4) -> bool {
+fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u32; 4], solution: &crate::tangent::Solution, at: DVec4) -> bool {
     let balls = quad.map(|b| scene.ball(b));
     let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
     if solution.roots.is_empty() || !predicates::is_double_tangent_sphere(four) {
@@ -145,7 +148,13 @@ fn is_untied_double_root(scene: &Scene, quad: [u32; 4], solution: &crate::tangen
     }
     // A double root has one sphere: label 0.
     let Some(side) = predicates::sides_of_tangent_sphere(four, 0) else { return false };
-    !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal))
+    if !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal)) {
+        return true;
+    }
+    let (gates, ball) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
+    let gates = [&gates[0], &gates[1], &gates[2]];
+    predicates::gap_curvature_at_double_root(gates, &ball) == Some(Ordering::Greater)
+        && predicates::perturbed_side_at_double_root(gates, &ball) == Some(Ordering::Less)
 }
 
 /// The exact spheres of four events rounded ([`crate::tangent::solve_exactly`]), if one of them

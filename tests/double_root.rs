@@ -149,3 +149,51 @@ fn tied_ball_that_only_touches_an_edge_leaving_the_tie_is_passed_over() {
     let (r, _) = build_checked(&reversed);
     assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d));
 }
+
+/// In the first set, ball 5 touches the sphere centred at (3.75, 4, 2) with radius −0.75, as balls 0, 2,
+/// 3 and 4 do; balls 0, 3 and 4 have collinear centres, and their trisector is the circle of
+/// radius 0.75 about (3, 4, 2) in the plane y = 4, along which ball 5's gap has a double zero
+/// there and curves up, while ball 2 crosses it. An edge of 0, 3 and 4 arriving there must end
+/// at ball 2: under the perturbation of the radii ball 5 stays clear of the edge near that
+/// point (its gap −w₅ + 2.5 w₀ − 4 w₃ + 2.5 w₄ to first order, ball 0 grown most), so its
+/// double sphere with the gates parts into none (`predicates::perturbed_side_at_double_root`).
+/// The search took the rounded double root of ball 5, 6·10⁻⁹ ahead, for the end, and the
+/// build was refused ("a vertex a tied ball reaches into under the perturbation"). The other
+/// three sets are of the same kind (the last was refused for an edge direction at the vertex
+/// it made so). Each reduced by delta debugging from the grid 0..5 with radii drawn from
+/// {0.5, 1, 1.5, 2}; the expected vertices are those of `scripts/perturbed-brute-force.py`
+/// (every quadruple, the radii grown by ε·wᵢ with ε = 10⁻⁴⁰, wᵢ = 10⁻⁶ᵏ for the k-th ball in
+/// the order of (x, y, z, r), in 150-digit arithmetic).
+/// Balls as rows `x y z r`, and the vertex quadruples expected of them.
+type Case<'a> = (&'a [[f64; 4]], &'a [[u32; 4]]);
+
+#[test]
+fn tied_double_root_the_perturbation_keeps_clear_is_passed_over() {
+    let cases: [Case; 4] = [
+        (
+            &[[3., 3., 2., 2.], [3., 3., 3., 2.], [3., 4., 1., 2.], [3., 4., 2., 1.5], [3., 5., 2., 2.], [5., 4., 2., 2.]],
+            &[[0, 1, 3, 4], [0, 1, 3, 4], [0, 1, 4, 5], [0, 2, 3, 4], [0, 2, 3, 4], [0, 2, 4, 5]],
+        ),
+        (
+            &[[3., 5., 4., 2.], [4., 3., 3., 2.], [4., 4., 3., 1.5], [4., 4., 4., 1.], [4., 5., 3., 2.], [5., 4., 3., 2.]],
+            &[[0, 1, 2, 4], [0, 1, 2, 4], [0, 1, 3, 4], [0, 1, 3, 5], [0, 3, 4, 5], [1, 2, 4, 5], [1, 2, 4, 5], [1, 3, 4, 5]],
+        ),
+        (
+            &[[4., 3., 2., 2.], [4., 4., 1., 2.], [4., 4., 2., 1.5], [4., 4., 3., 2.], [5., 4., 1., 1.5], [5., 4., 2., 1.]],
+            &[[0, 1, 2, 3], [0, 1, 2, 3], [0, 1, 3, 5], [0, 1, 4, 5], [0, 3, 4, 5], [1, 3, 4, 5]],
+        ),
+        (
+            &[[4., 2., 3., 2.], [4., 2., 5., 2.], [4., 3., 4., 1.], [4., 3., 5., 1.5], [4., 4., 3., 2.], [5., 3., 2., 0.5], [5., 3., 4., 1.]],
+            &[[0, 1, 2, 4], [0, 1, 2, 4], [0, 1, 4, 6], [1, 2, 3, 4], [1, 2, 3, 4], [1, 3, 4, 6], [1, 3, 4, 6]],
+        ),
+    ];
+    for (k, (rows, expected)) in cases.iter().enumerate() {
+        let balls: Vec<Ball> = rows.iter().map(|r| ball(r[0], r[1], r[2], r[3])).collect();
+        let (d, _) = build_checked(&balls);
+        assert_no_ball_inside_a_vertex(&d, &balls);
+        assert_eq!(vertex_quads(&d), expected.to_vec(), "set {k}");
+        let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+        let (r, _) = build_checked(&reversed);
+        assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d), "set {k} reversed");
+    }
+}

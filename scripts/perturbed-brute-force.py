@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Brute-force Voronoi vertices of balls under the symbolic perturbation of the radii.
+
+The oracle for small tied inputs (tests/double_root.rs): every radius r_i is grown by
+eps * w_i, with w_i = STEP**k for the k-th ball in the lexicographic order of (x, y, z, r)
+(README, "Exact ties"), and the vertices of the grown balls are found by trying every
+quadruple and every other ball, in 150-digit arithmetic. With eps far below every other scale
+the tied vertices come apart and each is an ordinary vertex of the grown balls. Roots beyond
+1e20 are roots at infinity that the perturbation made finite, and are left out, as the library
+leaves them out. Quadratic in nothing: use it on a few dozen balls at most.
+
+Usage: python3 scripts/perturbed-brute-force.py BALLS.xyzr
+Prints one line per vertex, `i j k l x y z r`, sorted. Needs mpmath.
+"""
+import itertools
+import sys
+
+from mpmath import lu_solve, matrix, mp, mpf, sqrt
+
+mp.dps = 150
+EPS = mpf(10) ** -40
+STEP = mpf(10) ** -6
+TINY = mpf(10) ** -100
+FAR = 1e20
+
+
+def read_balls(path):
+    rows = [line.split() for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
+    raw = [tuple(float(v) for v in row[:4]) for row in rows]
+    order = sorted(range(len(raw)), key=lambda i: raw[i])
+    weight = {i: STEP ** rank for rank, i in enumerate(order)}
+    return [(mpf(x), mpf(y), mpf(z), mpf(r) + EPS * weight[i]) for i, (x, y, z, r) in enumerate(raw)]
+
+
+def det3(m):
+    return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+
+
+def tangent_spheres(balls, quad):
+    """The external tangent spheres (x, y, z, rho) of four balls: the line of (p, rho) that
+    makes the four tangencies' differences hold, then the quadratic of the first on it."""
+    b0 = balls[quad[0]]
+    rows, rhs = [], []
+    for i in quad[1:]:
+        b = balls[i]
+        rows.append([-2 * (b0[k] - b[k]) for k in range(3)] + [-2 * (b0[3] - b[3])])
+        rhs.append(b0[3] ** 2 - b[3] ** 2 - sum(b0[k] ** 2 - b[k] ** 2 for k in range(3)))
+    direction = [(-1) ** c * det3([[r[j] for j in range(4) if j != c] for r in rows]) for c in range(4)]
+    if max(abs(x) for x in direction) < TINY:
+        return []
+    pivot = max(range(4), key=lambda c: abs(direction[c]))
+    cols = [j for j in range(4) if j != pivot]
+    solved = lu_solve(matrix([[r[j] for j in cols] for r in rows]), matrix(rhs))
+    base = [mpf(0)] * 4
+    for t, j in enumerate(cols):
+        base[j] = solved[t]
+    d = [base[k] - b0[k] for k in range(3)] + [base[3] + b0[3]]
+    n = direction
+    a = sum(n[k] ** 2 for k in range(3)) - n[3] ** 2
+    b = 2 * (sum(d[k] * n[k] for k in range(3)) - d[3] * n[3])
+    c = sum(d[k] ** 2 for k in range(3)) - d[3] ** 2
+    if abs(a) < TINY:
+        params = [-c / b]
+    else:
+        disc = b * b - 4 * a * c
+        if disc < 0:
+            return []
+        params = [(-b + sqrt(disc)) / (2 * a), (-b - sqrt(disc)) / (2 * a)]
+    out = []
+    for s in params:
+        p = [base[k] + s * n[k] for k in range(4)]
+        external = all(p[3] + balls[i][3] >= 0 for i in quad)
+        if external and max(abs(x) for x in p) < FAR:
+            out.append(p)
+    return out
+
+
+def is_empty(balls, quad, p):
+    for j, b in enumerate(balls):
+        if j not in quad and sqrt(sum((p[k] - b[k]) ** 2 for k in range(3))) - b[3] - p[3] <= 0:
+            return False
+    return True
+
+
+def main():
+    balls = read_balls(sys.argv[1])
+    vertices = [(quad, p) for quad in itertools.combinations(range(len(balls)), 4)
+                for p in tangent_spheres(balls, quad) if is_empty(balls, quad, p)]
+    for quad, p in sorted(vertices, key=lambda v: (v[0], [float(x) for x in v[1]])):
+        print(*quad, *("%.9e" % float(x) for x in p))
+
+
+if __name__ == "__main__":
+    main()
