@@ -779,12 +779,14 @@ fn side_beyond(gap: f64, margin: f64) -> Option<Ordering> {
 /// the start vertex, whose offset from the start ball has length `offset`, is the shadow of
 /// the start vertex: the root of the twin's quadratic next to the start ball's own root there,
 /// about the offset away (behind the start when the start vertex is empty), which a frame
-/// without digits puts anywhere within rounding of the start. A thousand offsets is far above
-/// that and far below the distance to the start ball's other tangent sphere, unless the two
-/// nearly coincide (a tie, which the tie handling decides).
+/// without digits puts anywhere within rounding of the start. A thousand offsets, plus 10⁻⁹ of
+/// `scale` (the size of the start vertex's coordinates and radius, of which the rounding of a
+/// point far out is a part: 2·10⁻⁸ Å at a vertex 4·10⁴ Å out, 10⁴ offsets), is far above that
+/// and far below the distance to the start ball's other tangent sphere, unless the two nearly
+/// coincide (a tie, which the tie handling decides).
 #[inline]
-pub fn is_twin_shadow_of_start(distance: f64, offset: f64) -> bool {
-    distance <= 1e3 * offset
+pub fn is_twin_shadow_of_start(distance: f64, offset: f64, scale: f64) -> bool {
+    distance <= 1e3 * offset + 1e-9 * scale
 }
 
 /// Which of the two tangent spheres of four balls a point is, from its parameter `s` along the

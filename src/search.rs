@@ -176,6 +176,10 @@ struct FirstTouch<'a> {
     skip_dependent: bool,
     /// The start ball, or `NO_BALL`.
     start_ball: u32,
+    /// On a far frame, the ball the edge leaves at its start vertex when it has near
+    /// duplicates, else `NO_BALL`: their touches at the start are passed over as they come
+    /// ([`FirstTouch::is_shadow_of_start`]).
+    shadowed: u32,
     best: Option<Hit>,
     /// Touches below this come after the best one (`predicates::last_contender`).
     not_before: f64,
@@ -414,6 +418,9 @@ impl FirstTouch<'_> {
             if !self.refuted.is_empty() && self.refuted.contains(&(ball, t.m)) {
                 continue;
             }
+            if self.shadowed != NO_BALL && self.is_shadow_of_start(ball, t) {
+                continue;
+            }
             let better = match &self.best {
                 None => true,
                 Some(b) => {
@@ -460,6 +467,20 @@ impl FirstTouch<'_> {
             self.gate_balls().is_some_and(|gates| gates.iter().any(|&g| near.are_twins(g, ball) && near.are_twins(g, best.ball)))
         };
         self.buf.len() == 2 && self.buf.iter().all(|t| predicates::clearly_first_along_edge(t.m, best.touch.m)) && twins_of_a_gate()
+    }
+
+    /// Whether `touch` of `ball` is a near duplicate's of the ball the edge leaves, at the start
+    /// vertex, which that copy stays clearly outside of ([`confirm::is_twin_shadow_of_start`]):
+    /// no end, since the copy's touch there is behind the start. Passed over as it comes: kept
+    /// as the best and refuted only after the search, it put that search's order out (the
+    /// exact order of two copies' touches can put another copy's far touch before it, so that
+    /// a touch beaten by it was lost, and the search ended at a sphere a ball reaches into).
+    #[cold]
+    #[inline(never)]
+    fn is_shadow_of_start(&self, ball: u32, touch: &Touch) -> bool {
+        let Some(gates) = self.gate_balls() else { return false };
+        let hit = Hit { ball, touch: *touch };
+        confirm::is_twin_shadow_of_start(self.scene, &hit, self.frame.origin(), gates, self.shadowed)
     }
 
     /// Whether the ball's event is exactly dependent with the gate balls': it can end no edge of
@@ -582,6 +603,7 @@ fn search_first_touch(
         refuted: pass_over.touches,
         skip_dependent: pass_over.dependent,
         start_ball: start.map_or(NO_BALL, |(s, _)| s),
+        shadowed: if frame.is_far() && !scene.near.twins_of(pass_over.leaving).is_empty() { pass_over.leaving } else { NO_BALL },
         best: None,
         not_before: f64::NEG_INFINITY,
         clearly_after: frame.first_ahead(),

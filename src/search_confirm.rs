@@ -173,12 +173,13 @@ fn confirmed_exactly(events: [DVec4; 4], confirms: &dyn Fn(DVec4) -> bool) -> Op
 /// height, can put it just ahead. (A twin of a gate too touches the edge where it crosses the
 /// two's bisector, which may well be near the start.)
 #[inline(never)]
-fn is_twin_shadow_of_start(scene: &Scene, hit: &Hit, origin: DVec4, gates: [u32; 3], leaving: u32) -> bool {
+pub(super) fn is_twin_shadow_of_start(scene: &Scene, hit: &Hit, origin: DVec4, gates: [u32; 3], leaving: u32) -> bool {
     let ball = hit.ball;
     if !scene.near.are_twins(leaving, ball) || gates.iter().any(|&g| scene.near.are_twins(g, ball)) {
         return false;
     }
     let (e, start) = (scene.events[ball as usize], scene.events[leaving as usize]);
-    predicates::is_twin_shadow_of_start((hit.touch.point - origin).length(), (e - start).length())
+    let scale = origin.truncate().length() + origin.w.abs();
+    predicates::is_twin_shadow_of_start((hit.touch.point - origin).length(), (e - start).length(), scale)
         && crate::near_duplicates::twin_side(e, start, origin) == Some(Ordering::Less)
 }

@@ -1031,6 +1031,40 @@ fn far_vertex_on_two_copies_bisector_walked_the_wrong_way() {
     builds_valid(&balls);
 }
 
+/// Session 22: 13 balls around a far vertex (4·10⁴ Å out) of haemoglobin with half its atoms
+/// copied twice, each copy 1–2·10⁻¹² Å off along an axis or in radius (reduced by delta
+/// debugging from the 672 balls within 16 Å of the vertex a build refused). The edge of ball 4
+/// and two copies (9, 10) that leaves ball 0 at the far vertex of 0, 4, 9 and 10 is searched by
+/// height. Copy 2 of the ball it leaves touches it at the start, 2.4·10⁻⁸ Å off in floating
+/// point: the shadow of the start vertex, which copy 2 stays outside of, but passed over only
+/// within a thousand offsets (2·10⁻⁹ Å) of it. Taken for the best touch, it displaced ball 8's
+/// touch, which the search had met first; the exact order of copies then put the copies' far
+/// touches before it, and the search ended at the sphere of 4, 5, 9 and 10, which ball 8
+/// reaches into by 0.39 Å ("a traced vertex that is not empty"). The shadow's bound now has
+/// 10⁻⁹ of the vertex's scale added, and such touches are passed over as they come. The
+/// vertices are those of `scripts/perturbed-brute-force.py`. Before this, the whole set (13,096
+/// balls) and 1aon copied so (147,130 balls) were refused.
+#[test]
+fn far_start_shadow_of_a_copy_taken_for_the_best_touch() {
+    let balls = [
+        Ball::new([-29.658000000000001, -8.8230000000000004, -14.484], 1.55),
+        Ball::new([-29.658000000000001, -8.8230000000000004, -14.483999999998201], 1.55),
+        Ball::new([-29.658000000000001, -8.8230000000019686, -14.484], 1.55),
+        Ball::new([-25.460000000000001, -11.215, -12.835000000000001], 1.55),
+        Ball::new([-22.521999999999998, -0.92699999999803406, -25.620000000000001], 1.7),
+        Ball::new([-21.946999999999999, 0.97699999999999998, -25.417999999999999], 1.7),
+        Ball::new([-16.728000000000002, -0.84699999999999998, -29.837999999998118], 1.55),
+        Ball::new([-16.727999999998097, -0.84699999999999998, -29.838000000000001], 1.55),
+        Ball::new([-25.073, -0.20200000000000001, -19.530000000000001], 1.7),
+        Ball::new([-26.116, 0.021999999999999999, -20.149999999999999], 1.55),
+        Ball::new([-26.116, 0.021999999998438872, -20.149999999999999], 1.55),
+        Ball::new([-20.349, -4.9059999999999997, -21.599], 1.55),
+        Ball::new([-20.349, -4.9059999999999997, -21.598999999998167], 1.55),
+    ];
+    let d = builds_valid(&balls);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3], [0, 1, 3, 8], [0, 1, 8, 10], [0, 1, 9, 10], [0, 2, 3, 12], [0, 2, 4, 11], [0, 2, 11, 12], [0, 3, 8, 12], [0, 4, 9, 10], [0, 4, 10, 11], [0, 8, 10, 12], [0, 10, 11, 12], [1, 8, 9, 10], [2, 3, 7, 11], [2, 3, 11, 12], [2, 4, 7, 11], [3, 7, 11, 12], [4, 5, 6, 7], [4, 5, 6, 11], [4, 5, 8, 9], [4, 5, 8, 12], [4, 5, 11, 12], [4, 6, 7, 11], [4, 8, 9, 10], [4, 8, 10, 11], [4, 8, 11, 12], [5, 6, 7, 12], [5, 6, 11, 12], [5, 7, 8, 12], [6, 7, 11, 12], [8, 10, 11, 12]]);
+}
+
 /// Three balls of a 0.5 grid (radii 2, 1 and 1.5) whose events span a plane tangent to the light
 /// cone: the wrap takes them as a hull triangle, but their family of tangent spheres has no
 /// real member of radius above -3, so no point is equidistant from them and no far sphere exists
