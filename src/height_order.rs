@@ -43,16 +43,28 @@ fn gap_beside_gate_copy(gates: [DVec4; 3], start: DVec4, apex: DVec4) -> Option<
     Some(if farther { 1.0 } else { -1.0 })
 }
 
+/// The normal of the plane through three centres, unnormalised: (c₁ − c₀) × (c₂ − c₁), which
+/// equals (c₂ − c₁) × (c₀ − c₂) and (c₀ − c₂) × (c₁ − c₀), taken with the shortest side as a
+/// factor. Two of the centres can be copies 10⁻¹⁶ apart, whose difference subtracts exactly
+/// while the two long sides each carry a rounding as large as the short one: their cross
+/// product (c₁ − c₀) × (c₂ − c₀) was rounding, and ordered an edge by heights over a plane
+/// turned at random.
+fn plane_normal(c: [DVec3; 3]) -> DVec3 {
+    let sides = [c[1] - c[0], c[2] - c[1], c[0] - c[2]];
+    let shortest = (0..3).min_by(|&i, &j| sides[i].length_squared().total_cmp(&sides[j].length_squared())).unwrap_or(0);
+    sides[shortest].cross(sides[(shortest + 1) % 3])
+}
+
 impl HeightOrder {
     /// The order on the branch through `origin`, walked along `tangent`. `None` for collinear
     /// gate centres (no plane) or a tangent parallel to the plane (the branch's lowest point).
     pub fn new(gates: [DVec4; 3], origin: DVec4, tangent: DVec4) -> Option<HeightOrder> {
-        let c = gates.map(|g| g.truncate());
-        let normal = (c[1] - c[0]).cross(c[2] - c[0]);
+        let normal = plane_normal(gates.map(|g| g.truncate()));
         if !(normal.length() > 0.0) {
             return None;
         }
         let normal = normal.normalize();
+        let c = gates.map(|g| g.truncate());
         let base = (c[0] + c[1] + c[2]) / 3.0;
         let climb = tangent.truncate().dot(normal);
         if climb == 0.0 || !climb.is_finite() {

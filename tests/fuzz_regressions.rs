@@ -1065,6 +1065,29 @@ fn far_start_shadow_of_a_copy_taken_for_the_best_touch() {
     assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3], [0, 1, 3, 8], [0, 1, 8, 10], [0, 1, 9, 10], [0, 2, 3, 12], [0, 2, 4, 11], [0, 2, 11, 12], [0, 3, 8, 12], [0, 4, 9, 10], [0, 4, 10, 11], [0, 8, 10, 12], [0, 10, 11, 12], [1, 8, 9, 10], [2, 3, 7, 11], [2, 3, 11, 12], [2, 4, 7, 11], [3, 7, 11, 12], [4, 5, 6, 7], [4, 5, 6, 11], [4, 5, 8, 9], [4, 5, 8, 12], [4, 5, 11, 12], [4, 6, 7, 11], [4, 8, 9, 10], [4, 8, 10, 11], [4, 8, 11, 12], [5, 6, 7, 12], [5, 6, 11, 12], [5, 7, 8, 12], [6, 7, 11, 12], [8, 10, 11, 12]]);
 }
 
+/// Session 22: five atoms of crambin, two of them one unit in the last place apart in z (a
+/// copy as the symmetry expansion of a structure makes them; reduced by delta debugging from
+/// crambin with half its atoms so copied, 486 balls). The edge of ball 2 and the two copies
+/// that leaves ball 0 is ordered by height over the plane of its gates' centres, whose normal
+/// was (c₁ − c₀) × (c₂ − c₀): two long sides each rounded by as much as the short one between
+/// the copies, so that the plane was turned at random. The edge, a ray, was walked the wrong
+/// way, towards the ball it leaves, to a sphere that ball reaches into by 1.1 Å ("a traced
+/// vertex that is not empty"). The normal is now taken with the short side, which copies
+/// subtract exactly, as a factor. The two vertices are those of
+/// `scripts/perturbed-brute-force.py`.
+#[test]
+fn height_order_of_copies_one_ulp_apart_takes_their_plane_from_their_offset() {
+    let balls = [
+        Ball::new([2.26, 11.349, -1.551], 1.7),
+        Ball::new([4.971000000000001, 12.703, -3.176], 1.55),
+        Ball::new([6.4, 13.233, -1.225], 1.7),
+        Ball::new([5.485, 13.061, -0.382], 1.52),
+        Ball::new([5.485, 13.061, -0.3820000000000001], 1.52),
+    ];
+    let d = builds_valid(&balls);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 4], [0, 2, 3, 4]]);
+}
+
 /// Three balls of a 0.5 grid (radii 2, 1 and 1.5) whose events span a plane tangent to the light
 /// cone: the wrap takes them as a hull triangle, but their family of tangent spheres has no
 /// real member of radius above -3, so no point is equidistant from them and no far sphere exists
