@@ -82,7 +82,8 @@
 #define EVD_EDGE_CLOSED 3
 
 /**
- * `evd_ball_info.flags` bit: the ball lies inside another ball; its region is empty.
+ * `evd_ball_info.flags` bit: the ball lies inside another ball, or was merged into one
+ * (`EVD_BALL_MERGED`); its region is empty.
  */
 #define EVD_BALL_HIDDEN 1u
 
@@ -90,6 +91,12 @@
  * `evd_ball_info.flags` bit: the ball's region is bounded.
  */
 #define EVD_BALL_BOUNDED 2u
+
+/**
+ * `evd_ball_info.flags` bit, set with `EVD_BALL_HIDDEN`: the ball was merged into ball
+ * `hidden_by` (`evd_options.merge_within`), which need not contain it.
+ */
+#define EVD_BALL_MERGED 4u
 
 /**
  * `evd_progress.stage`: finding the hidden balls and building the spatial grid.
@@ -344,6 +351,15 @@ typedef struct evd_options {
    * keeps it valid during `evd_build`. NULL by default.
    */
   void *user_data;
+  /**
+   * Balls whose centres lie within this distance of each other and whose radii differ by
+   * no more than it are merged: the first in the lexicographic order of (x, y, z, r) is
+   * kept, each other gets `EVD_BALL_HIDDEN | EVD_BALL_MERGED` with `hidden_by` the ball
+   * kept. For copies a few units in the last place apart (symmetry expansion), whose exact
+   * diagram is below the resolution of doubles. 0 (the default) merges nothing. Must be
+   * finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
+   */
+  double merge_within;
 } evd_options;
 
 /**
@@ -581,7 +597,7 @@ enum evd_status evd_diagram_counts(const struct evd_diagram *d, struct evd_count
 
 /**
  * Writes the default options into `*out` (today: `grid_cell = 0`, automatic; `progress` and
- * `user_data` NULL).
+ * `user_data` NULL; `merge_within = 0`, nothing merged).
  *
  * Ownership: `out` points to caller-owned memory; evd writes it only on success and keeps no
  * pointer. Returns `EVD_ERR_NULL_POINTER` if `out` is NULL.

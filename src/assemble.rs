@@ -47,9 +47,10 @@ impl Traced {
 }
 
 /// The output model from the tracer's records (`hidden`: the hidden balls, ascending, with a
-/// ball that contains each). Each step frees what the next does not need, so that the peak
-/// stays near the size of the diagram itself.
-pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) -> Diagram {
+/// ball that contains each, or that each was merged into when the flag is set; `merge_within`:
+/// [`crate::Options::merge_within`]). Each step frees what the next does not need, so that the
+/// peak stays near the size of the diagram itself.
+pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32, bool)], merge_within: f64, traced: Traced) -> Diagram {
     let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven } = traced;
     drop(slots);
     edges.reserve_exact(vertexless.len());
@@ -82,6 +83,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32)], traced: Traced) ->
         ball_faces,
         components,
         unproven_vertices: unproven,
+        merge_within,
     }
 }
 
@@ -208,10 +210,10 @@ fn file_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
 }
 
 /// Per ball: what the diagram says of it, and its faces ascending in one flat list (`hidden`:
-/// the hidden balls, ascending, with a ball that contains each).
+/// the hidden balls, ascending, with a ball that contains each or that each was merged into).
 fn regions(
     balls: &[Ball],
-    hidden: &[(u32, u32)],
+    hidden: &[(u32, u32, bool)],
     faces: &[Face],
     face_edges: &Flat,
     edges: &[Edge],
@@ -224,9 +226,9 @@ fn regions(
     let mut hidden = hidden.iter().peekable();
     let ball_info = (0..n)
         .map(|b| {
-            let hidden_by = hidden.next_if(|&&(h, _)| h as usize == b).map(|&(_, by)| by);
+            let (hidden_by, merged) = hidden.next_if(|&&(h, _, _)| h as usize == b).map_or((NONE, false), |&(_, by, merged)| (by, merged));
             let bounded = region_is_bounded(b, ball_faces.of(b), ends[b], faces, balls);
-            BallInfo::new(hidden_by.unwrap_or(NONE), bounded)
+            BallInfo::new(hidden_by, bounded, merged)
         })
         .collect();
     (ball_info, ball_faces)

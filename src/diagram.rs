@@ -90,16 +90,27 @@ impl BallInfo {
     pub const HIDDEN: u32 = 1;
     /// The flag bit of a bounded region (see [`BallInfo::bounded`]).
     pub const BOUNDED: u32 = 2;
+    /// The flag bit of a merged ball (see [`BallInfo::merged`]).
+    pub const MERGED: u32 = 4;
 
-    /// A ball's record: hidden when `hidden_by` names a ball that contains it.
-    pub(crate) fn new(hidden_by: u32, bounded: bool) -> BallInfo {
-        let flags = u32::from(hidden_by != NONE) * Self::HIDDEN | u32::from(bounded) * Self::BOUNDED;
+    /// A ball's record: hidden when `hidden_by` names a ball that contains it, or (`merged`)
+    /// that it was merged into.
+    pub(crate) fn new(hidden_by: u32, bounded: bool, merged: bool) -> BallInfo {
+        let hidden = hidden_by != NONE;
+        let flags = (u32::from(hidden) * Self::HIDDEN) | (u32::from(bounded) * Self::BOUNDED) | (u32::from(hidden && merged) * Self::MERGED);
         BallInfo { flags, hidden_by }
     }
-    /// The ball lies inside another (internal tangency and duplicates included): its region is
-    /// empty and it takes part in no vertex, edge or face.
+    /// The ball lies inside another (internal tangency and duplicates included), or was merged
+    /// into another ([`BallInfo::merged`]): its region is empty and it takes part in no vertex,
+    /// edge or face.
     pub fn hidden(&self) -> bool {
         self.flags & Self::HIDDEN != 0
+    }
+    /// The ball is hidden because it was merged into ball `hidden_by`
+    /// ([`crate::Options::merge_within`]): their centres and radii each differ by no more than
+    /// the tolerance. It need not lie inside that ball.
+    pub fn merged(&self) -> bool {
+        self.flags & Self::MERGED != 0
     }
     /// The region of this ball is bounded.
     pub fn bounded(&self) -> bool {
@@ -124,6 +135,8 @@ pub struct Diagram {
     pub(crate) components: u32,
     /// The vertices whose emptiness is not proven, ascending ([`Diagram::unproven_vertices`]).
     pub(crate) unproven_vertices: Vec<u32>,
+    /// [`crate::Options::merge_within`] of the build.
+    pub(crate) merge_within: f64,
 }
 
 impl Diagram {
@@ -149,6 +162,10 @@ impl Diagram {
         Ok(d)
     }
 
+    /// [`crate::Options::merge_within`] of the build (0: nothing was merged).
+    pub fn merge_within(&self) -> f64 {
+        self.merge_within
+    }
     /// The input balls, in input order.
     pub fn balls(&self) -> &[Ball] {
         &self.balls

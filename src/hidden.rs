@@ -8,6 +8,7 @@ use glam::DVec3;
 
 struct Container<'a> {
     balls: &'a [Ball],
+    merged: &'a [Option<u32>],
     inner: usize,
     limit: f64,
     found: Option<u32>,
@@ -19,26 +20,32 @@ impl Visitor for Container<'_> {
     }
     fn visit(&mut self, j: u32) {
         let (j, i) = (j as usize, self.inner);
-        if j != i && predicates::hides(j, &self.balls[j], i, &self.balls[i]) {
+        let merged = self.merged.get(j).is_some_and(Option::is_some);
+        if j != i && !merged && predicates::hides(j, &self.balls[j], i, &self.balls[i]) {
             self.found = Some(self.found.map_or(j as u32, |f| f.min(j as u32)));
         }
     }
 }
 
-/// For every ball, the smallest index of a ball that hides it, if any. A ball `j` can contain
+/// For every ball, the smallest index of a ball that hides it, if any, among the balls not
+/// `merged` into another ([`crate::merge::merged_into`]; empty: none), which are not asked
+/// either (they are hidden by their merging). A ball `j` can contain
 /// ball `i` only if |c_i - c_j| <= r_j - r_i <= r_max - r_i, which bounds the grid search; the
 /// bound is widened a little so that the rounding of the grid's distances cannot drop an
 /// internally tangent container before the (exact) predicate sees it.
-pub(crate) fn find_hidden(balls: &[Ball], cell: f64) -> Vec<Option<u32>> {
+pub(crate) fn find_hidden(balls: &[Ball], cell: f64, merged: &[Option<u32>]) -> Vec<Option<u32>> {
     let points: Vec<(u32, DVec3)> =
         balls.iter().enumerate().map(|(i, b)| (i as u32, DVec3::from_array(b.center))).collect();
     let grid = Grid::new(&points, cell);
     let r_max = balls.iter().map(|b| b.radius).fold(0.0, f64::max);
     (0..balls.len())
         .map(|i| {
+            if let Some(&Some(into)) = merged.get(i) {
+                return Some(into);
+            }
             let reach = r_max - balls[i].radius;
             let limit = reach * (1.0 + 1e-9) + 1e-9 * DVec3::from_array(balls[i].center).abs().max_element();
-            let mut c = Container { balls, inner: i, limit, found: None };
+            let mut c = Container { balls, merged, inner: i, limit, found: None };
             grid.search(points[i].1, &mut c);
             c.found
         })
@@ -59,7 +66,7 @@ mod tests {
             Ball::new([10.0, 0.0, 0.0], 1.0), // duplicate of 3
             Ball::new([2.5, 0.0, 0.0], 1.0),  // pokes out of 0
         ];
-        let h = find_hidden(&balls, 0.0);
+        let h = find_hidden(&balls, 0.0, &[]);
         assert_eq!(h, vec![None, Some(0), Some(0), None, Some(3), None]);
     }
 }

@@ -49,6 +49,7 @@ mod height_order;
 mod hidden;
 mod infinity;
 mod minkowski;
+mod merge;
 mod missing_faces;
 mod near_duplicates;
 mod near_pairs;

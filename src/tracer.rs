@@ -57,15 +57,18 @@ mod vertices;
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
-    let hidden_by = find_hidden(input, options.grid_cell);
+    let merged = crate::merge::merged_into(input, options.merge_within, options.grid_cell);
+    let hidden_by = find_hidden(input, options.grid_cell, &merged);
     // From here on balls are numbered in space-filling-curve order, until `restore`.
     let order = SpatialOrder::of(input);
     let internal = order.balls(input);
     let balls = &internal[..];
     let visible: Vec<u32> = (0..balls.len() as u32).filter(|&i| hidden_by[order.input(i) as usize].is_none()).collect();
     // Only the few hidden balls are kept to the end, not an Option<u32> (8 bytes) for every ball.
-    let hidden: Vec<(u32, u32)> = (0..input.len() as u32).filter_map(|b| Some((b, hidden_by[b as usize]?))).collect();
+    let is_merged = |b: u32| merged.get(b as usize).is_some_and(Option::is_some);
+    let hidden: Vec<(u32, u32, bool)> = (0..input.len() as u32).filter_map(|b| Some((b, hidden_by[b as usize]?, is_merged(b)))).collect();
     drop(hidden_by);
+    drop(merged);
     let (grid, extent) = grid_and_extent(balls, &visible, options.grid_cell);
     let events: Vec<DVec4> = balls.iter().map(event).collect();
     let max_radius = visible.iter().map(|&i| balls[i as usize].radius).fold(0.0, f64::max);
@@ -92,7 +95,7 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // The scene and the tracer's index and lists are freed: what is resident from here on is
     // the records, and the output as it is made.
     crate::free_memory::release();
-    Ok(assemble(input, &hidden, traced))
+    Ok(assemble(input, &hidden, options.merge_within, traced))
 }
 
 /// The tracing and completing stages: every vertex, edge and face, in internal numbering.

@@ -30,7 +30,7 @@ fn scenes() -> Vec<(String, Vec<Ball>)> {
 }
 
 fn build(balls: &[Ball], grid_cell: f64) -> Diagram {
-    let d = Diagram::build(balls, &Options { grid_cell })
+    let d = Diagram::build(balls, &Options { grid_cell, ..Options::default() })
         .unwrap_or_else(|e| panic!("build failed (grid_cell {grid_cell}): {e}"));
     if let Err(m) = evd::check::check(&d) {
         panic!("checker (grid_cell {grid_cell}): {}", m.join("\n  "));

@@ -14,7 +14,7 @@ use evd::{Ball, Diagram, Error, Options};
 
 /// Builds with `grid_cell`; `Degenerate` passes, any other error or a checker violation fails.
 fn builds_valid_or_degenerate(balls: &[Ball], grid_cell: f64) {
-    match Diagram::build(balls, &Options { grid_cell }) {
+    match Diagram::build(balls, &Options { grid_cell, ..Options::default() }) {
         Ok(d) => {
             if let Err(m) = evd::check::check(&d) {
                 panic!(

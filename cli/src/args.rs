@@ -53,6 +53,9 @@ PDB 1CRN, 327 balls) is used.
 Options:
   --grid-cell F   edge length of a spatial-grid cell; 0 (the default) picks one from the
                   ball density
+  --merge-within T  merge balls whose centres are within T and radii within T of each
+                  other into one (the first by x, y, z, r; the others count as hidden);
+                  for copies a few units in the last place apart. Default 0: none
   --progress      show the build's progress on stderr (a bar on a terminal, one line a
                   second otherwise); the default when stderr is a terminal
   --no-progress   never show it
@@ -209,8 +212,9 @@ pub fn parse(argv: Vec<OsString>) -> Result<Command, Failure> {
 }
 
 /// Options that take a value.
-const VALUE_OPTIONS: [&str; 8] = [
+const VALUE_OPTIONS: [&str; 9] = [
     "--grid-cell",
+    "--merge-within",
     "--radii",
     "--model",
     "--ball",
@@ -311,7 +315,11 @@ fn apply_option(
     let m = &mut run.mesh;
     let name: &'static str = match key {
         "--grid-cell" => {
-            run.options.grid_cell = parse_grid_cell(&value)?;
+            run.options.grid_cell = parse_non_negative(&value, key)?;
+            return Ok(());
+        }
+        "--merge-within" => {
+            run.options.merge_within = parse_non_negative(&value, key)?;
             return Ok(());
         }
         "--progress" | "--no-progress" => {
@@ -407,12 +415,10 @@ fn parse_index(text: &str) -> Result<usize, Failure> {
         .map_err(|_| usage(format!("--ball `{text}`: expected a ball index (0-based)")))
 }
 
-fn parse_grid_cell(text: &str) -> Result<f64, Failure> {
+fn parse_non_negative(text: &str, key: &str) -> Result<f64, Failure> {
     match text.parse::<f64>() {
         Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(usage(format!(
-            "--grid-cell `{text}`: expected a finite number >= 0"
-        ))),
+        _ => Err(usage(format!("{key} `{text}`: expected a finite number >= 0"))),
     }
 }
 
@@ -510,6 +516,12 @@ mod tests {
             panic!()
         };
         assert_eq!((r.source, r.options.grid_cell), (Source::Stdin, 3.5));
+        let Command::Stats(r) = p(&["stats", "--merge-within", "1e-9", "-"]).unwrap() else {
+            panic!()
+        };
+        assert_eq!((r.options.merge_within, r.options.grid_cell), (1e-9, 0.0));
+        assert!(p(&["stats", "--merge-within", "-1"]).is_err());
+        assert!(p(&["stats", "--merge-within", "nan"]).is_err());
         assert_eq!(r.progress, ProgressChoice::Auto);
         for (args, want) in [
             (&["vertices", "--progress"][..], ProgressChoice::On),

@@ -74,6 +74,7 @@ pub fn stats_object(d: &Diagram, seconds: f64, molecule: Option<&Molecule>) -> j
     let object = json::Object::new()
         .int("balls", d.balls().len() as u64)
         .int("hidden", d.hidden_count() as u64)
+        .int("merged", d.ball_info().iter().filter(|b| b.merged()).count() as u64)
         .int("vertices", d.vertices().len() as u64)
         .int("edges", d.edges().len() as u64)
         .int("edges_segment", by_kind[0])

@@ -129,7 +129,9 @@ static void check_diagram(const char *what, const evd_diagram *d, size_t nballs)
     size_t hidden = 0;
     for (i = 0; i < nb; ++i) {
       int is_hidden = (bi[i].flags & EVD_BALL_HIDDEN) != 0;
-      int ok = bf_at[i] <= bf_at[i + 1] && (bi[i].flags & ~(EVD_BALL_HIDDEN | EVD_BALL_BOUNDED)) == 0;
+      int merged = (bi[i].flags & EVD_BALL_MERGED) != 0;
+      int ok = bf_at[i] <= bf_at[i + 1] && (bi[i].flags & ~(EVD_BALL_HIDDEN | EVD_BALL_BOUNDED | EVD_BALL_MERGED)) == 0;
+      ok = ok && (!merged || is_hidden);
       ok = ok && (is_hidden ? bi[i].hidden_by < nballs && bf_at[i] == bf_at[i + 1]
                             : bi[i].hidden_by == EVD_NONE);
       for (k = bf_at[i]; ok && k < bf_at[i + 1]; ++k) {
@@ -571,6 +573,7 @@ int main(void) {
   memset(&opts, 0xff, sizeof opts);
   CHECK(evd_options_default(&opts) == EVD_OK && opts.grid_cell == 0.0, "evd_options_default");
   CHECK(opts.progress == NULL && opts.user_data == NULL, "evd_options_default: no callback");
+  CHECK(opts.merge_within == 0.0, "evd_options_default: nothing merged");
   CHECK(evd_options_default(NULL) == EVD_ERR_NULL_POINTER, "evd_options_default(NULL)");
 
   printf("bad input:\n");
@@ -598,6 +601,37 @@ int main(void) {
   expect_build_failure("options.grid_cell = -1", five, 5, &opts, EVD_ERR_INVALID_OPTIONS);
   opts.grid_cell = NAN;
   expect_build_failure("options.grid_cell = NaN", five, 5, &opts, EVD_ERR_INVALID_OPTIONS);
+  evd_options_default(&opts);
+  opts.merge_within = -1e-9;
+  expect_build_failure("options.merge_within = -1e-9", five, 5, &opts, EVD_ERR_INVALID_OPTIONS);
+  opts.merge_within = INFINITY;
+  expect_build_failure("options.merge_within = inf", five, 5, &opts, EVD_ERR_INVALID_OPTIONS);
+  evd_options_default(&opts);
+
+  printf("merged copies:\n");
+  {
+    /* Ball 5 is ball 1 one unit in the last place lower in x: it comes first in the order of
+       (x, y, z, r), so ball 1 is merged into it. */
+    evd_ball copies[6];
+    const evd_ball_info *bi;
+    size_t len;
+    memcpy(copies, five, sizeof five);
+    copies[5] = five[1];
+    copies[5].x = nextafter(five[1].x, -INFINITY);
+    opts.merge_within = 1e-9;
+    d = NULL;
+    s = evd_build(copies, 6, &opts, &d);
+    CHECK(s == EVD_OK, "merge_within = 1e-9: got %s (%s)", status_name(s), evd_last_error());
+    if (s == EVD_OK) {
+      check_diagram("merged copies", d, 6);
+      CHECK(evd_diagram_balls(d, &bi, &len) == EVD_OK && len == 6, "merged copies: ball info");
+      CHECK(bi[1].flags == (EVD_BALL_HIDDEN | EVD_BALL_MERGED) && bi[1].hidden_by == 5,
+            "merged copies: ball 1 merged into 5 (flags %u, hidden_by %u)", bi[1].flags, bi[1].hidden_by);
+      CHECK((bi[5].flags & (EVD_BALL_HIDDEN | EVD_BALL_MERGED)) == 0, "merged copies: ball 5 kept");
+      evd_diagram_free(d);
+    }
+    evd_options_default(&opts);
+  }
 
   /* accessors on NULL */
   {

@@ -662,6 +662,7 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
             .collect();
         let options = Options {
             grid_cell: input.options.grid_cell,
+            ..Options::default()
         };
         let d = Diagram::build(&balls, &options).map_err(|e| {
             format!("evd_build succeeded, Diagram::build of the same balls failed: {e}")

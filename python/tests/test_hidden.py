@@ -73,3 +73,25 @@ def test_internally_tangent_ball_is_hidden():
         assert d.ball_info.hidden.tolist() == [False, True, False, False, False, False]
         assert d.ball_info.hidden_by[1] == 0
         check_diagram(d, balls)
+
+
+def test_copies_merge_on_request():
+    """Copies a few units in the last place apart merge into the first by (x, y, z, r)."""
+    base = np.array([[0.0, 0.0, 0.0, 1.0], [3.0, 0.0, 0.0, 1.2], [0.0, 3.0, 0.0, 0.8], [0.0, 0.0, 3.0, 1.0],
+                     [2.5, 2.5, 2.5, 1.1]])
+    copy = base[1].copy()
+    copy[0] = np.nextafter(copy[0], -np.inf)
+    balls = np.vstack([base, copy])
+    with evd.build(balls, merge_within=1e-9) as d:
+        info = d.ball_info
+        np.testing.assert_array_equal(info.merged, [False, True, False, False, False, False])
+        np.testing.assert_array_equal(info.hidden, info.merged)
+        assert info.hidden_by[1] == 5
+        with evd.build(np.vstack([base[[0, 2, 3, 4]], copy])) as alone:
+            assert d.counts.vertices == alone.counts.vertices
+    try:
+        evd.build(balls, merge_within=-1.0)
+    except evd.InvalidOptionsError:
+        pass
+    else:
+        raise AssertionError("a negative merge_within was accepted")

@@ -29,9 +29,17 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
             continue;
         }
         let j = info.hidden_by as usize;
-        let out = contains(j, i);
-        if !(out <= ctol) {
-            fail!(r, "ball {i}: hidden_by {j}, but ball {j} does not contain it (sticks out by {out:.3e})");
+        if j >= n {
+            fail!(r, "ball {i}: hidden_by {j} is no ball");
+            continue;
+        }
+        if info.merged() {
+            check_merged(ctx, i, j, r);
+        } else {
+            let out = contains(j, i);
+            if !(out <= ctol) {
+                fail!(r, "ball {i}: hidden_by {j}, but ball {j} does not contain it (sticks out by {out:.3e})");
+            }
         }
         let mut k = i;
         let mut steps = 0;
@@ -78,6 +86,28 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
                 &mut examine,
             );
         }
+    }
+}
+
+/// A ball merged into ball `j` ([`crate::Options::merge_within`]): `j` is kept (merged into
+/// none), their centres are within the tolerance and their radii too (as computed, in floating
+/// point, by the merging itself), and `j` comes first in the order of the merging.
+fn check_merged(ctx: &Context, i: usize, j: usize, r: &mut Report) {
+    let (d, balls) = (ctx.d, ctx.balls);
+    let within = d.merge_within();
+    let (a, b) = (&balls[i], &balls[j]);
+    let apart = norm(sub(a.center, b.center));
+    if within.is_nan() || within <= 0.0 {
+        fail!(r, "ball {i}: merged into {j}, but the build merged nothing (merge_within {within})");
+    }
+    if d.ball_info[j].merged() {
+        fail!(r, "ball {i}: merged into {j}, which is merged itself");
+    }
+    if !(apart <= within && (a.radius - b.radius).abs() <= within) {
+        fail!(r, "ball {i}: merged into {j}, but they are {apart:.3e} apart, radii {} and {} (merge_within {within})", a.radius, b.radius);
+    }
+    if crate::perturbation::priority(b, a).then(j.cmp(&i)) != std::cmp::Ordering::Less {
+        fail!(r, "ball {i}: merged into {j}, which does not come first in the merging's order");
     }
 }
 

@@ -101,7 +101,7 @@ mod tests {
     fn with_intruder(d: &Diagram, b: Ball) -> Diagram {
         let mut bad = d.clone();
         bad.balls.push(b);
-        bad.ball_info.push(BallInfo::new(NONE, false));
+        bad.ball_info.push(BallInfo::new(NONE, false, false));
         bad.ball_faces.start.push(bad.ball_faces.items.len() as u32);
         bad
     }

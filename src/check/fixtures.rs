@@ -25,7 +25,7 @@ pub(super) fn assemble(
     let ball_faces: Vec<Vec<u32>> = (0..balls.len() as u32)
         .map(|i| (0..faces.len() as u32).filter(|&f| faces[f as usize].0.contains(&i)).collect())
         .collect();
-    let ball_info = (0..balls.len()).map(|i| BallInfo::new(hidden_by[i], bounded[i])).collect();
+    let ball_info = (0..balls.len()).map(|i| BallInfo::new(hidden_by[i], bounded[i], false)).collect();
     Diagram {
         balls,
         vertex_spheres: vec![0; vertices.len()],
@@ -38,6 +38,7 @@ pub(super) fn assemble(
         ball_faces: Flat::from_rows(&ball_faces),
         components,
         unproven_vertices: Vec::new(),
+        merge_within: 0.0,
     }
 }
 

@@ -17,8 +17,11 @@
 //!   ([`crate::predicates::side_of_tangent_sphere`]) must not put ball `j` inside the true
 //!   sphere of the vertex's four balls;
 //! * containment ([`CONTAIN_TOL`]): a hidden ball `i` with `hidden_by = j` must satisfy
-//!   `|c_i − c_j| + r_i ≤ r_j + 1e-9·L`; a non-hidden ball `i` must have no ball `j` with
-//!   `|c_i − c_j| + r_i < r_j − 1e-9·L`, and no exact duplicate or concentric larger ball.
+//!   `|c_i − c_j| + r_i ≤ r_j + 1e-9·L`, unless it was merged into `j`
+//!   ([`crate::BallInfo::merged`]): then `j` is kept, first in the merging's order, with centre
+//!   and radius within [`crate::Diagram::merge_within`] of `i`'s; a non-hidden ball `i` must have
+//!   no non-hidden ball `j` with `|c_i − c_j| + r_i < r_j − 1e-9·L`, and no exact duplicate or
+//!   concentric larger ball.
 //!
 //! * vertex-less pieces: an edge-less face has no boundary, so it must be the whole bisector
 //!   sheet of its balls, and a Line or Closed edge the whole trisector of its gates; the sheet

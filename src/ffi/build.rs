@@ -53,7 +53,7 @@ impl evd_diagram {
 }
 
 /// Writes the default options into `*out` (today: `grid_cell = 0`, automatic; `progress` and
-/// `user_data` NULL).
+/// `user_data` NULL; `merge_within = 0`, nothing merged).
 ///
 /// Ownership: `out` points to caller-owned memory; evd writes it only on success and keeps no
 /// pointer. Returns `EVD_ERR_NULL_POINTER` if `out` is NULL.

@@ -10,7 +10,7 @@
 
 use std::mem::{align_of, offset_of, size_of};
 
-use super::types::{evd_ball, evd_ball_info, evd_edge, evd_face, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN};
+use super::types::{evd_ball, evd_ball_info, evd_edge, evd_face, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_BALL_MERGED};
 use crate::{Ball, BallInfo, Edge, Face, Vertex};
 
 /// Same size, alignment and field offsets.
@@ -28,7 +28,7 @@ assert_same_layout!(Vertex, evd_vertex, balls, center, radius);
 assert_same_layout!(Edge, evd_edge, gates, start, end);
 assert_same_layout!(Face, evd_face, balls);
 assert_same_layout!(BallInfo, evd_ball_info, flags, hidden_by);
-const _: () = assert!(BallInfo::HIDDEN == EVD_BALL_HIDDEN && BallInfo::BOUNDED == EVD_BALL_BOUNDED);
+const _: () = assert!(BallInfo::HIDDEN == EVD_BALL_HIDDEN && BallInfo::BOUNDED == EVD_BALL_BOUNDED && BallInfo::MERGED == EVD_BALL_MERGED);
 const _: () = {
     assert!(size_of::<Ball>() == size_of::<evd_ball>());
     assert!(align_of::<Ball>() == align_of::<evd_ball>());

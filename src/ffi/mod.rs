@@ -67,7 +67,7 @@ pub use mesh::{
 pub use status::{evd_status, evd_status_code, evd_status_message};
 pub use types::{
     evd_ball, evd_ball_info, evd_counts, evd_edge, evd_face, evd_options, evd_progress,
-    evd_progress_fn, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_EDGE_CLOSED,
+    evd_progress_fn, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_BALL_MERGED, EVD_EDGE_CLOSED,
     EVD_EDGE_LINE, EVD_EDGE_RAY, EVD_EDGE_SEGMENT, EVD_NONE, EVD_STAGE_ASSEMBLING,
     EVD_STAGE_COMPLETING, EVD_STAGE_DONE, EVD_STAGE_PREPARING, EVD_STAGE_TRACING,
 };

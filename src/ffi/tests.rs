@@ -50,7 +50,7 @@ unsafe extern "C" fn never_called(_: *const evd_progress, _: *mut std::os::raw::
 
 #[test]
 fn options_default() {
-    let mut o = evd_options { grid_cell: 9.0, progress: Some(never_called), user_data: sentinel().cast() };
+    let mut o = evd_options { grid_cell: 9.0, progress: Some(never_called), user_data: sentinel().cast(), merge_within: 0.0 };
     assert_eq!(unsafe { evd_options_default(&mut o) }, EVD_OK);
     assert_eq!(o.grid_cell, 0.0);
     assert!(o.progress.is_none() && o.user_data.is_null());
@@ -184,10 +184,11 @@ fn fixture() -> *mut evd_diagram {
         closed_edges: vec![2],
         faces: vec![Face { balls: [0, 1] }, Face { balls: [1, 2] }],
         face_edges: Flat { start: vec![0, 2, 3], items: vec![0, 1, 0] },
-        ball_info: [EVD_NONE, EVD_NONE, EVD_NONE, EVD_NONE, 0].map(|by| BallInfo::new(by, false)).to_vec(),
+        ball_info: [EVD_NONE, EVD_NONE, EVD_NONE, EVD_NONE, 0].map(|by| BallInfo::new(by, false, false)).to_vec(),
         ball_faces: Flat { start: vec![0, 1, 3, 4, 4, 4], items: vec![0, 0, 1, 1] },
         components: 1,
         unproven_vertices: Vec::new(),
+        merge_within: 0.0,
     };
     Box::into_raw(Box::new(evd_diagram::from_core(core).expect("a small diagram")))
 }

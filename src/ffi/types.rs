@@ -19,10 +19,14 @@ pub const EVD_EDGE_LINE: u32 = 2;
 /// Edge kind (`evd_diagram_edge_kind`): no vertex, a closed conic (circle or ellipse);
 /// `start == end == EVD_NONE`.
 pub const EVD_EDGE_CLOSED: u32 = 3;
-/// `evd_ball_info.flags` bit: the ball lies inside another ball; its region is empty.
+/// `evd_ball_info.flags` bit: the ball lies inside another ball, or was merged into one
+/// (`EVD_BALL_MERGED`); its region is empty.
 pub const EVD_BALL_HIDDEN: u32 = 1u32;
 /// `evd_ball_info.flags` bit: the ball's region is bounded.
 pub const EVD_BALL_BOUNDED: u32 = 2u32;
+/// `evd_ball_info.flags` bit, set with `EVD_BALL_HIDDEN`: the ball was merged into ball
+/// `hidden_by` (`evd_options.merge_within`), which need not contain it.
+pub const EVD_BALL_MERGED: u32 = 4u32;
 
 /// `evd_progress.stage`: finding the hidden balls and building the spatial grid.
 pub const EVD_STAGE_PREPARING: u32 = 0;
@@ -88,6 +92,13 @@ pub struct evd_options {
     /// Passed to `progress` unchanged; evd never reads or frees it. Owned by the caller, who
     /// keeps it valid during `evd_build`. NULL by default.
     pub user_data: *mut c_void,
+    /// Balls whose centres lie within this distance of each other and whose radii differ by
+    /// no more than it are merged: the first in the lexicographic order of (x, y, z, r) is
+    /// kept, each other gets `EVD_BALL_HIDDEN | EVD_BALL_MERGED` with `hidden_by` the ball
+    /// kept. For copies a few units in the last place apart (symmetry expansion), whose exact
+    /// diagram is below the resolution of doubles. 0 (the default) merges nothing. Must be
+    /// finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
+    pub merge_within: f64,
 }
 
 /// A Voronoi vertex: the centre of an empty sphere tangent to four balls.
@@ -175,6 +186,7 @@ impl evd_options {
             grid_cell: o.grid_cell,
             progress: None,
             user_data: std::ptr::null_mut(),
+            merge_within: o.merge_within,
         }
     }
 
@@ -186,9 +198,10 @@ impl evd_options {
                 self.grid_cell
             ));
         }
-        Ok(Options {
-            grid_cell: self.grid_cell,
-        })
+        if !self.merge_within.is_finite() || self.merge_within < 0.0 {
+            return Err(format!("evd_options.merge_within = {} (must be finite and >= 0; 0 = merge nothing)", self.merge_within));
+        }
+        Ok(Options { grid_cell: self.grid_cell, merge_within: self.merge_within })
     }
 }
 
@@ -233,9 +246,10 @@ mod tests {
     #[test]
     fn layouts_match_the_header() {
         assert_eq!(size_of::<evd_ball>(), 32);
-        assert_eq!(size_of::<evd_options>(), 8 + 2 * size_of::<usize>());
+        assert_eq!(size_of::<evd_options>(), 16 + 2 * size_of::<usize>());
         assert_eq!(offset_of!(evd_options, progress), 8);
         assert_eq!(offset_of!(evd_options, user_data), 8 + size_of::<usize>());
+        assert_eq!(offset_of!(evd_options, merge_within), 8 + 2 * size_of::<usize>());
         assert_eq!(size_of::<evd_progress>(), 8 + 3 * size_of::<usize>() + 8);
         assert_eq!(offset_of!(evd_progress, fraction), 8 + 3 * size_of::<usize>());
         assert_eq!(offset_of!(evd_vertex, center), 16);
@@ -275,7 +289,7 @@ mod tests {
     fn core_records_read_as_c() {
         use crate::ffi::layout::{c_ball_infos, core_balls};
         use crate::BallInfo;
-        let infos = [BallInfo::new(4, true), BallInfo::new(crate::NONE, false)];
+        let infos = [BallInfo::new(4, true, false), BallInfo::new(crate::NONE, false, false)];
         let c = c_ball_infos(&infos);
         assert_eq!(c[0].flags, EVD_BALL_HIDDEN | EVD_BALL_BOUNDED);
         assert_eq!(c[1], evd_ball_info { flags: 0, hidden_by: EVD_NONE });

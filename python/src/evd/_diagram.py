@@ -83,8 +83,10 @@ class Faces:
 class BallInfo:
     """What the diagram says about each input ball (n rows, input order).
 
-    - ``hidden``    (n,) bool: the ball lies inside another one; its region is empty
-    - ``hidden_by`` (n,) uint32: a ball containing it, or `NONE`
+    - ``hidden``    (n,) bool: the ball lies inside another one, or was merged into one;
+      its region is empty
+    - ``hidden_by`` (n,) uint32: a ball containing it (or that it was merged into), or `NONE`
+    - ``merged``    (n,) bool: hidden because merged (``build(..., merge_within=...)``)
     - ``bounded``   (n,) bool: its region is bounded
     - ``faces_offset``, ``faces_count`` (n,) uint32: ball b's faces are
       ``face_list[faces_offset[b] : faces_offset[b] + faces_count[b]]``
@@ -93,6 +95,7 @@ class BallInfo:
 
     hidden: np.ndarray
     hidden_by: np.ndarray
+    merged: np.ndarray
     bounded: np.ndarray
     faces_offset: np.ndarray
     faces_count: np.ndarray
@@ -116,12 +119,16 @@ def _as_balls(balls):
     return np.ascontiguousarray(a)
 
 
-def build(balls, *, grid_cell=0.0):
+def build(balls, *, grid_cell=0.0, merge_within=0.0):
     """Builds the Euclidean Voronoi diagram of ``balls``.
 
     ``balls`` is array-like of shape (n, 4): one ball ``x, y, z, r`` per row (converted to
     float64; n = 0 gives an empty diagram). ``grid_cell`` is the edge length of a spatial-grid
-    cell, 0 (the default) for automatic. The build runs without the GIL.
+    cell, 0 (the default) for automatic. Balls whose centres lie within ``merge_within`` of
+    each other and whose radii differ by no more than it are merged: the first in the order of
+    (x, y, z, r) is kept, the others are hidden, ``merged`` in `BallInfo`, with ``hidden_by``
+    the ball kept (for copies a few units in the last place apart; 0, the default, merges
+    nothing). The build runs without the GIL.
 
     Raises `ValueError` for a wrong shape, else an `EvdError` subclass for what the library
     rejects: `NonFiniteError`, `NegativeRadiusError`, `InvalidOptionsError`, `TooLargeError`,
@@ -132,6 +139,7 @@ def build(balls, *, grid_cell=0.0):
     opts = _ffi.Options()
     check(lib.evd_options_default(ctypes.byref(opts)))
     opts.grid_cell = float(grid_cell)
+    opts.merge_within = float(merge_within)
     ptr = a.ctypes.data_as(ctypes.POINTER(_ffi.Ball)) if len(a) else None
     handle = ctypes.c_void_p()
     check(lib.evd_build(ptr, len(a), ctypes.byref(opts), ctypes.byref(handle)))
@@ -300,7 +308,7 @@ class Diagram:
 
     @property
     def ball_info(self):
-        """`BallInfo` (arrays ``hidden``, ``hidden_by``, ``bounded``, ``faces_offset``,
+        """`BallInfo` (arrays ``hidden``, ``hidden_by``, ``merged``, ``bounded``, ``faces_offset``,
         ``faces_count``, ``face_list``)."""
 
         def make():
@@ -311,6 +319,7 @@ class Diagram:
             return BallInfo(
                 hidden=_frozen((flags & _ffi.BALL_HIDDEN) != 0),
                 hidden_by=_frozen(raw["hidden_by"]),
+                merged=_frozen((flags & _ffi.BALL_MERGED) != 0),
                 bounded=_frozen((flags & _ffi.BALL_BOUNDED) != 0),
                 faces_offset=_frozen(start[:-1]),
                 faces_count=_frozen(np.diff(start)),

@@ -17,6 +17,7 @@ EDGE_CLOSED = 3
 
 BALL_HIDDEN = 1
 BALL_BOUNDED = 2
+BALL_MERGED = 4
 
 # evd_status
 OK = 0
@@ -42,7 +43,12 @@ class Ball(ctypes.Structure):
 class Options(ctypes.Structure):
     # progress (a nullable evd_progress_fn) and user_data are left NULL, as
     # evd_options_default writes them: these bindings report no progress.
-    _fields_ = [("grid_cell", c_f64), ("progress", ctypes.c_void_p), ("user_data", ctypes.c_void_p)]
+    _fields_ = [
+        ("grid_cell", c_f64),
+        ("progress", ctypes.c_void_p),
+        ("user_data", ctypes.c_void_p),
+        ("merge_within", c_f64),
+    ]
 
 
 class Vertex(ctypes.Structure):
@@ -87,7 +93,7 @@ class Counts(ctypes.Structure):
 
 # The layouts evd.h promises (x86_64 / aarch64 alike); checked so that a header change that
 # this file missed fails at import instead of reading garbage.
-_SIZES = {Ball: 32, Options: 8 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 48, Edge: 20, Face: 8, BallInfo: 8}
+_SIZES = {Ball: 32, Options: 16 + 2 * ctypes.sizeof(ctypes.c_void_p), Vertex: 48, Edge: 20, Face: 8, BallInfo: 8}
 for _t, _size in _SIZES.items():
     if ctypes.sizeof(_t) != _size:  # pragma: no cover - only on an unexpected ABI
         raise ImportError(f"evd: ctypes layout of {_t.__name__} is {ctypes.sizeof(_t)} bytes, expected {_size}")

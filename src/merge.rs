@@ -1,0 +1,110 @@
+//! Near duplicates merged on request ([`crate::Options::merge_within`]): balls whose centres
+//! and radii differ by no more than a tolerance the caller names are taken as one ball.
+//!
+//! The expansion of a crystal structure by its symmetry puts an atom that sits on a symmetry
+//! element there two, three, four or six times, a few units in the last place apart. The exact
+//! diagram of such a cluster has its vertices and faces below the resolution of doubles, and the
+//! build can refuse it; most callers mean one atom. Merging is greedy in the order of the
+//! perturbation's priority (lexicographic in x, y, z, r; `perturbation::priority`), ties by input
+//! index: a ball is merged into the first kept ball in that order within the tolerance, if any,
+//! and is kept otherwise. The order is one of the values, so a permutation of the input merges
+//! the same balls.
+
+use crate::ball::Ball;
+use crate::grid::{Grid, Visitor};
+use glam::DVec3;
+
+/// For every ball, the kept ball it is merged into: one whose centre lies within `within` of
+/// its own and whose radius differs from its own by at most `within` (both in floating
+/// point), and which comes first in the priority order among those kept. `None` for kept
+/// balls; empty when `within` is 0 (nothing merged, and no 8 bytes a ball).
+pub(crate) fn merged_into(balls: &[Ball], within: f64, cell: f64) -> Vec<Option<u32>> {
+    if within.is_nan() || within <= 0.0 || balls.len() < 2 {
+        return Vec::new();
+    }
+    let mut into = vec![None; balls.len()];
+    let mut order: Vec<u32> = (0..balls.len() as u32).collect();
+    order.sort_by(|&a, &b| crate::perturbation::priority(&balls[a as usize], &balls[b as usize]).then(a.cmp(&b)));
+    let mut rank = vec![0u32; balls.len()];
+    for (r, &i) in order.iter().enumerate() {
+        rank[i as usize] = r as u32;
+    }
+    let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
+    let grid = Grid::new(&points, cell);
+    for &i in &order {
+        let mut keeper = Keeper { balls, rank: &rank, into: &into, ball: i as usize, within, found: None };
+        grid.search(points[i as usize].1, &mut keeper);
+        into[i as usize] = keeper.found;
+    }
+    into
+}
+
+/// The search for the kept ball that ball `ball` merges into.
+struct Keeper<'a> {
+    balls: &'a [Ball],
+    rank: &'a [u32],
+    into: &'a [Option<u32>],
+    ball: usize,
+    within: f64,
+    found: Option<u32>,
+}
+
+impl Visitor for Keeper<'_> {
+    fn limit(&self) -> f64 {
+        self.within
+    }
+
+    fn visit(&mut self, j: u32) {
+        let (i, k) = (self.ball, j as usize);
+        // Only balls before it in the order, and kept, can take it.
+        if self.rank[k] >= self.rank[i] || self.into[k].is_some() {
+            return;
+        }
+        let (a, b) = (&self.balls[i], &self.balls[k]);
+        let apart = (DVec3::from_array(a.center) - DVec3::from_array(b.center)).length();
+        if apart <= self.within && (a.radius - b.radius).abs() <= self.within && self.found.map_or(true, |f| self.rank[k] < self.rank[f as usize]) {
+            self.found = Some(j);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn copies_within_the_tolerance_merge_into_the_first_in_priority_order() {
+        let balls = [
+            Ball::new([1.0, 0.0, 0.0], 1.0),
+            Ball::new([1.0 + 1e-12, 0.0, 0.0], 1.0),
+            Ball::new([1.0 - 1e-12, 0.0, 0.0], 1.0 + 1e-12),
+            Ball::new([1.0, 1e-9, 0.0], 1.0),
+            Ball::new([5.0, 0.0, 0.0], 1.0),
+        ];
+        // Ball 2 comes first in the order (smallest x): the others within 1e-10 merge into it.
+        assert_eq!(merged_into(&balls, 1e-10, 0.0), vec![Some(2), Some(2), None, None, None]);
+        // With a wider tolerance ball 3 merges too; nothing with 0.
+        assert_eq!(merged_into(&balls, 1e-8, 0.0), vec![Some(2), Some(2), None, Some(2), None]);
+        assert!(merged_into(&balls, 0.0, 0.0).is_empty());
+    }
+
+    #[test]
+    fn a_radius_apart_by_more_than_the_tolerance_keeps_a_ball() {
+        let balls = [Ball::new([0.0; 3], 1.0), Ball::new([0.0; 3], 1.1), Ball::new([0.0; 3], 1.0 + 1e-12)];
+        assert_eq!(merged_into(&balls, 1e-6, 0.0), vec![None, None, Some(0)]);
+    }
+
+    #[test]
+    fn a_permutation_merges_the_same_balls() {
+        let balls: Vec<Ball> = (0..40).map(|k| Ball::new([(k / 4) as f64 + (k % 4) as f64 * 1e-13, 0.5, 0.0], 1.0)).collect();
+        let merged = merged_into(&balls, 1e-9, 0.0);
+        let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+        let back = merged_into(&reversed, 1e-9, 0.0);
+        let n = balls.len();
+        for i in 0..n {
+            let into = back[n - 1 - i].map(|j| n as u32 - 1 - j);
+            assert_eq!(into, merged[i], "ball {i}");
+        }
+        assert_eq!(merged.iter().filter(|m| m.is_none()).count(), 10);
+    }
+}
