@@ -17,9 +17,10 @@ use glam::DVec3;
 /// For every ball, the kept ball it is merged into: one whose centre lies within `within` of
 /// its own and whose radius differs from its own by at most `within` (both in floating
 /// point), and which comes first in the priority order among those kept. `None` for kept
-/// balls; empty when `within` is 0 (nothing merged, and no 8 bytes a ball).
+/// balls; empty when `within` is 0, negative or not finite (nothing merged, and no 8 bytes a
+/// ball; the C API refuses the last two).
 pub(crate) fn merged_into(balls: &[Ball], within: f64, cell: f64) -> Vec<Option<u32>> {
-    if within.is_nan() || within <= 0.0 || balls.len() < 2 {
+    if !within.is_finite() || within <= 0.0 || balls.len() < 2 {
         return Vec::new();
     }
     let mut into = vec![None; balls.len()];

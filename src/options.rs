@@ -12,8 +12,8 @@ pub struct Options {
     /// [`crate::BallInfo::merged`] and `hidden_by` the ball kept, and takes part in nothing.
     /// For clusters of copies a few units in the last place apart (the symmetry expansion of a
     /// crystal structure), whose exact diagram lies below the resolution of doubles; `0.0`
-    /// (the default) merges nothing (exact duplicates are hidden anyway). Must be finite and
-    /// `>= 0`.
+    /// (the default) merges nothing (exact duplicates are hidden anyway), and so do negative and
+    /// non-finite values, which the C API refuses.
     pub merge_within: f64,
 }
 

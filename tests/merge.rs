@@ -89,4 +89,9 @@ fn nothing_merges_by_default_or_beyond_the_tolerance() {
     let d = checked(&apart, &merging(1e-6));
     assert_eq!(d.ball_info().iter().map(|b| b.merged()).collect::<Vec<_>>(), vec![false, true, false]);
     assert_eq!(d.ball_info()[1].hidden_by, 0);
+    // Negative and non-finite tolerances merge nothing (the C API refuses them).
+    for within in [-1.0, f64::NAN, f64::INFINITY] {
+        let d = checked(&apart, &merging(within));
+        assert!(d.ball_info().iter().all(|b| !b.merged()), "merge_within {within}");
+    }
 }

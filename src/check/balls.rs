@@ -90,8 +90,9 @@ pub(super) fn check_hidden(ctx: &Context, r: &mut Report) {
 }
 
 /// A ball merged into ball `j` ([`crate::Options::merge_within`]): `j` is kept (merged into
-/// none), their centres are within the tolerance and their radii too (as computed, in floating
-/// point, by the merging itself), and `j` comes first in the order of the merging.
+/// none), their centres are within the tolerance and their radii too (the merging computes
+/// that in floating point; here a relative 10⁻¹² more is allowed for another rounding of the
+/// same distance), and `j` comes first in the order of the merging.
 fn check_merged(ctx: &Context, i: usize, j: usize, r: &mut Report) {
     let (d, balls) = (ctx.d, ctx.balls);
     let within = d.merge_within();
@@ -103,7 +104,8 @@ fn check_merged(ctx: &Context, i: usize, j: usize, r: &mut Report) {
     if d.ball_info[j].merged() {
         fail!(r, "ball {i}: merged into {j}, which is merged itself");
     }
-    if !(apart <= within && (a.radius - b.radius).abs() <= within) {
+    let slack = within * (1.0 + 1e-12);
+    if !(apart <= slack && (a.radius - b.radius).abs() <= slack) {
         fail!(r, "ball {i}: merged into {j}, but they are {apart:.3e} apart, radii {} and {} (merge_within {within})", a.radius, b.radius);
     }
     if crate::perturbation::priority(b, a).then(j.cmp(&i)) != std::cmp::Ordering::Less {

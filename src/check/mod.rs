@@ -264,7 +264,7 @@ pub fn scene_scale(balls: &[Ball]) -> f64 {
 mod tests {
     use super::fixtures::{assemble, big_brothers, expect_ok, tetra, tetra_with};
     use super::*;
-    use crate::diagram::NONE;
+    use crate::diagram::{BallInfo, NONE};
 
     #[test]
     fn valid_diagrams_pass() {
@@ -315,6 +315,28 @@ mod tests {
         );
         let s = expect_ok(&d);
         assert_eq!(s.hidden, 2);
+    }
+
+    #[test]
+    fn each_merge_is_checked() {
+        let mut balls: Vec<Ball> = (0..4).map(|k| Ball::new([k as f64 * 2.0, (k * k % 3) as f64, (k % 2) as f64 * 3.0], 1.0)).collect();
+        balls.push(Ball::new([1e-7, 0.0, 0.0], 1.0));
+        let d = crate::Diagram::build(&balls, &crate::Options { merge_within: 1e-6, ..Default::default() }).expect("a diagram");
+        expect_ok(&d);
+        assert!(d.ball_info[4].merged() && d.ball_info[4].hidden_by == 0);
+        // Beyond the tolerance, merged into a ball that is merged itself, or into one that does
+        // not come first in the order: each is reported.
+        let says = |d: &Diagram, what: &str| check(d).err().is_some_and(|m| m.iter().any(|l| l.contains(what)));
+        let mut narrow = d.clone();
+        narrow.merge_within = 1e-8;
+        assert!(says(&narrow, "apart, radii"));
+        let mut chained = d.clone();
+        chained.ball_info[0] = BallInfo::new(4, false, true);
+        assert!(says(&chained, "which is merged itself"));
+        let mut reversed = chained.clone();
+        reversed.ball_info[4] = BallInfo::new(NONE, false, false);
+        assert!(says(&reversed, "does not come first"));
+        assert!(!says(&d, "merged"));
     }
 
     #[test]
