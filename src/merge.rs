@@ -61,9 +61,8 @@ impl Visitor for Keeper<'_> {
         if self.rank[k] >= self.rank[i] || self.into[k].is_some() {
             return;
         }
-        let (a, b) = (&self.balls[i], &self.balls[k]);
-        let apart = (DVec3::from_array(a.center) - DVec3::from_array(b.center)).length();
-        if apart <= self.within && (a.radius - b.radius).abs() <= self.within && self.found.map_or(true, |f| self.rank[k] < self.rank[f as usize]) {
+        let first = self.found.map_or(true, |f| self.rank[k] < self.rank[f as usize]);
+        if first && crate::predicates::merges(&self.balls[i], &self.balls[k], self.within) {
             self.found = Some(j);
         }
     }

@@ -343,6 +343,14 @@ pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
     crate::exact_sphere::quadratic_is_linear(balls) == Some(true)
 }
 
+/// Whether ball `a` is taken for ball `b` by [`crate::Options::merge_within`] = `within`: their
+/// centres lie within `within` of each other and their radii differ by no more than it, in
+/// floating point (a tolerance the caller chose, not a tie to decide exactly).
+pub fn merges(a: &Ball, b: &Ball, within: f64) -> bool {
+    let apart = (0..3).map(|k| (a.center[k] - b.center[k]).powi(2)).sum::<f64>().sqrt();
+    apart <= within && (a.radius - b.radius).abs() <= within
+}
+
 /// Whether the one tangent sphere of four balls is a double root, decided exactly: their two
 /// spheres coincide. Such a sphere is no vertex (README, "Double roots"): the rule is that of the
 /// balls perturbed so that the two part into none. Along the trisector of any three of the
