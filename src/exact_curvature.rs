@@ -71,7 +71,7 @@ pub(crate) fn direction_signs_at_double_root(gates: [&Ball; 3], other: &Ball) ->
     let vx = scaled(other)?;
     // Cramer's rule on a column set where the gates' minor is not zero: μ_k = D_k / D, D_k with
     // v_k replaced by v_x.
-    let minors = cross4(&v.clone());
+    let minors = cross4(&v);
     let column = (0..4).find(|&c| minors[c].sign() != Ordering::Equal)?;
     let d = minors[column].sign();
     let t_x = vx[3].sign();

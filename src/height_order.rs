@@ -59,12 +59,12 @@ impl HeightOrder {
     /// The order on the branch through `origin`, walked along `tangent`. `None` for collinear
     /// gate centres (no plane) or a tangent parallel to the plane (the branch's lowest point).
     pub fn new(gates: [DVec4; 3], origin: DVec4, tangent: DVec4) -> Option<HeightOrder> {
-        let normal = plane_normal(gates.map(|g| g.truncate()));
+        let c = gates.map(|g| g.truncate());
+        let normal = plane_normal(c);
         if !(normal.length() > 0.0) {
             return None;
         }
         let normal = normal.normalize();
-        let c = gates.map(|g| g.truncate());
         let base = (c[0] + c[1] + c[2]) / 3.0;
         let climb = tangent.truncate().dot(normal);
         if climb == 0.0 || !climb.is_finite() {
