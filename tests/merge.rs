@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::vertex_quads;
+use common::{build_checked_with, vertex_quads};
 use evd::{Ball, Diagram, Options};
 
 fn merging(within: f64) -> Options {
@@ -12,11 +12,7 @@ fn merging(within: f64) -> Options {
 }
 
 fn checked(balls: &[Ball], options: &Options) -> Diagram {
-    let d = Diagram::build(balls, options).unwrap_or_else(|e| panic!("build failed: {e}"));
-    if let Err(m) = evd::check::check(&d) {
-        panic!("checker: {} violation(s):\n  {}", m.len(), m.join("\n  "));
-    }
-    d
+    build_checked_with(balls, options).0
 }
 
 /// Four atoms of ubiquitin, three of them copies of the first one to three units in the last

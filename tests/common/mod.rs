@@ -982,7 +982,12 @@ pub fn compare_with_brute_force(
 
 /// Builds and runs the invariant checker; panics (printing the balls) on any failure.
 pub fn build_checked(balls: &[Ball]) -> (Diagram, evd::check::CheckSummary) {
-    let d = match Diagram::build(balls, &Options::default()) {
+    build_checked_with(balls, &Options::default())
+}
+
+/// [`build_checked`] with `options`.
+pub fn build_checked_with(balls: &[Ball], options: &Options) -> (Diagram, evd::check::CheckSummary) {
+    let d = match Diagram::build(balls, options) {
         Ok(d) => d,
         Err(e) => panic!(
             "build failed: {e}\nballs: {}",
