@@ -27,16 +27,21 @@ impl Visitor for Container<'_> {
     }
 }
 
+/// A grid over the centres of all `balls`, by input index, with cell edge `cell` (0: automatic):
+/// the one that the merging ([`crate::merge::merged_into`]) and [`find_hidden`] search.
+pub(crate) fn grid_of_centres(balls: &[Ball], cell: f64) -> Grid {
+    let points: Vec<(u32, DVec3)> = balls.iter().enumerate().map(|(i, b)| (i as u32, DVec3::from_array(b.center))).collect();
+    Grid::new(&points, cell)
+}
+
 /// For every ball, the smallest index of a ball that hides it, if any, among the balls not
 /// `merged` into another ([`crate::merge::merged_into`]; empty: none), which are not asked
 /// either (they are hidden by their merging). A ball `j` can contain
 /// ball `i` only if |c_i - c_j| <= r_j - r_i <= r_max - r_i, which bounds the grid search; the
 /// bound is widened a little so that the rounding of the grid's distances cannot drop an
-/// internally tangent container before the (exact) predicate sees it.
-pub(crate) fn find_hidden(balls: &[Ball], cell: f64, merged: &[Option<u32>]) -> Vec<Option<u32>> {
-    let points: Vec<(u32, DVec3)> =
-        balls.iter().enumerate().map(|(i, b)| (i as u32, DVec3::from_array(b.center))).collect();
-    let grid = Grid::new(&points, cell);
+/// internally tangent container before the (exact) predicate sees it. `grid` holds every
+/// ball's centre ([`grid_of_centres`]).
+pub(crate) fn find_hidden(balls: &[Ball], grid: &Grid, merged: &[Option<u32>]) -> Vec<Option<u32>> {
     let r_max = balls.iter().map(|b| b.radius).fold(0.0, f64::max);
     (0..balls.len())
         .map(|i| {
@@ -46,7 +51,7 @@ pub(crate) fn find_hidden(balls: &[Ball], cell: f64, merged: &[Option<u32>]) -> 
             let reach = r_max - balls[i].radius;
             let limit = reach * (1.0 + 1e-9) + 1e-9 * DVec3::from_array(balls[i].center).abs().max_element();
             let mut c = Container { balls, merged, inner: i, limit, found: None };
-            grid.search(points[i].1, &mut c);
+            grid.search(DVec3::from_array(balls[i].center), &mut c);
             c.found
         })
         .collect()
@@ -66,7 +71,7 @@ mod tests {
             Ball::new([10.0, 0.0, 0.0], 1.0), // duplicate of 3
             Ball::new([2.5, 0.0, 0.0], 1.0),  // pokes out of 0
         ];
-        let h = find_hidden(&balls, 0.0, &[]);
+        let h = find_hidden(&balls, &grid_of_centres(&balls, 0.0), &[]);
         assert_eq!(h, vec![None, Some(0), Some(0), None, Some(3), None]);
     }
 }

@@ -18,8 +18,9 @@ use glam::DVec3;
 /// its own and whose radius differs from its own by at most `within` (both in floating
 /// point), and which comes first in the priority order among those kept. `None` for kept
 /// balls; empty when `within` is 0, negative or not finite (nothing merged, and no 8 bytes a
-/// ball; the C API refuses the last two).
-pub(crate) fn merged_into(balls: &[Ball], within: f64, cell: f64) -> Vec<Option<u32>> {
+/// ball; the C API refuses the last two). `grid` holds every ball's centre
+/// ([`crate::hidden::grid_of_centres`]).
+pub(crate) fn merged_into(balls: &[Ball], within: f64, grid: &Grid) -> Vec<Option<u32>> {
     if !within.is_finite() || within <= 0.0 || balls.len() < 2 {
         return Vec::new();
     }
@@ -30,11 +31,9 @@ pub(crate) fn merged_into(balls: &[Ball], within: f64, cell: f64) -> Vec<Option<
     for (r, &i) in order.iter().enumerate() {
         rank[i as usize] = r as u32;
     }
-    let points: Vec<(u32, DVec3)> = (0..balls.len()).map(|i| (i as u32, DVec3::from_array(balls[i].center))).collect();
-    let grid = Grid::new(&points, cell);
     for &i in &order {
         let mut keeper = Keeper { balls, rank: &rank, into: &into, ball: i as usize, within, found: None };
-        grid.search(points[i as usize].1, &mut keeper);
+        grid.search(DVec3::from_array(balls[i as usize].center), &mut keeper);
         into[i as usize] = keeper.found;
     }
     into
@@ -71,6 +70,7 @@ impl Visitor for Keeper<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hidden::grid_of_centres;
 
     #[test]
     fn copies_within_the_tolerance_merge_into_the_first_in_priority_order() {
@@ -82,24 +82,24 @@ mod tests {
             Ball::new([5.0, 0.0, 0.0], 1.0),
         ];
         // Ball 2 comes first in the order (smallest x): the others within 1e-10 merge into it.
-        assert_eq!(merged_into(&balls, 1e-10, 0.0), vec![Some(2), Some(2), None, None, None]);
+        assert_eq!(merged_into(&balls, 1e-10, &grid_of_centres(&balls, 0.0)), vec![Some(2), Some(2), None, None, None]);
         // With a wider tolerance ball 3 merges too; nothing with 0.
-        assert_eq!(merged_into(&balls, 1e-8, 0.0), vec![Some(2), Some(2), None, Some(2), None]);
-        assert!(merged_into(&balls, 0.0, 0.0).is_empty());
+        assert_eq!(merged_into(&balls, 1e-8, &grid_of_centres(&balls, 0.0)), vec![Some(2), Some(2), None, Some(2), None]);
+        assert!(merged_into(&balls, 0.0, &grid_of_centres(&balls, 0.0)).is_empty());
     }
 
     #[test]
     fn a_radius_apart_by_more_than_the_tolerance_keeps_a_ball() {
         let balls = [Ball::new([0.0; 3], 1.0), Ball::new([0.0; 3], 1.1), Ball::new([0.0; 3], 1.0 + 1e-12)];
-        assert_eq!(merged_into(&balls, 1e-6, 0.0), vec![None, None, Some(0)]);
+        assert_eq!(merged_into(&balls, 1e-6, &grid_of_centres(&balls, 0.0)), vec![None, None, Some(0)]);
     }
 
     #[test]
     fn a_permutation_merges_the_same_balls() {
         let balls: Vec<Ball> = (0..40).map(|k| Ball::new([(k / 4) as f64 + (k % 4) as f64 * 1e-13, 0.5, 0.0], 1.0)).collect();
-        let merged = merged_into(&balls, 1e-9, 0.0);
+        let merged = merged_into(&balls, 1e-9, &grid_of_centres(&balls, 0.0));
         let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
-        let back = merged_into(&reversed, 1e-9, 0.0);
+        let back = merged_into(&reversed, 1e-9, &grid_of_centres(&reversed, 0.0));
         let n = balls.len();
         for i in 0..n {
             let into = back[n - 1 - i].map(|j| n as u32 - 1 - j);

@@ -57,8 +57,10 @@ mod vertices;
 /// The diagram of the `input` balls, with the stages and the work done reported to `progress`.
 pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) -> Result<Diagram, Error> {
     progress.stage(Stage::Preparing, 0, 0)?;
-    let merged = crate::merge::merged_into(input, options.merge_within, options.grid_cell);
-    let hidden_by = find_hidden(input, options.grid_cell, &merged);
+    let centres = crate::hidden::grid_of_centres(input, options.grid_cell);
+    let merged = crate::merge::merged_into(input, options.merge_within, &centres);
+    let hidden_by = find_hidden(input, &centres, &merged);
+    drop(centres);
     // From here on balls are numbered in space-filling-curve order, until `restore`.
     let order = SpatialOrder::of(input);
     let internal = order.balls(input);
