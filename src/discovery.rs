@@ -58,17 +58,32 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4, vertices_
     if !vertices_possible {
         return Ok(Found::VertexlessEdge(gates, closed));
     }
-    for _ in 0..2 {
-        let mut exclude = gates.to_vec();
-        if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y2, gates, &mut exclude, None)? {
-            return Ok(Found::Vertex(quad, hit.touch.point));
+    let seen_as_cluster = frame.seen_as_cluster(scene.extent, FarWalk::Inward);
+    if let Some(vertex) = vertex_either_way(scene, frame, y2, gates, closed)? {
+        return Ok(vertex);
+    }
+    // Three copies of one ball seen from within their cluster: the frame's parameters keep no
+    // digit there, and the four-ball solver of the height order finds the touches it missed
+    // (three copies a few units in the last place apart, whose line a ball 25 Å out cuts).
+    if let Some(frame) = seen_as_cluster {
+        if let Some(vertex) = vertex_either_way(scene, frame, y2, gates, closed)? {
+            return Ok(vertex);
         }
-        if closed {
-            return Ok(Found::VertexlessEdge(gates, true));
+    }
+    Ok(Found::VertexlessEdge(gates, closed))
+}
+
+/// The vertex that the search on `frame` from `y` finds first, ahead or else behind (ahead only
+/// on a `closed` edge, which comes round).
+fn vertex_either_way(scene: &Scene, mut frame: EdgeFrame, y: DVec4, gates: [u32; 3], closed: bool) -> Result<Option<Found>, Error> {
+    for _ in 0..if closed { 1 } else { 2 } {
+        let mut exclude = gates.to_vec();
+        if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y, gates, &mut exclude, None)? {
+            return Ok(Some(Found::Vertex(quad, hit.touch.point)));
         }
         frame.reverse();
     }
-    Ok(Found::VertexlessEdge(gates, false))
+    Ok(None)
 }
 
 /// Whether the trisector of three gate events is a closed conic, judged where it crosses the

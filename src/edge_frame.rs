@@ -183,6 +183,18 @@ impl EdgeFrame {
         self.order_by_height(true, walk);
     }
 
+    /// A copy of this frame ordered by height as for copies of one ball seen from within their
+    /// cluster ([`EdgeFrame::order_by_height_as_cluster`]), when its gates are such copies
+    /// ([`EdgeFrame::gates_are_one_cluster`]) and it is not ordered by height already.
+    pub fn seen_as_cluster(&self, extent: f64, walk: FarWalk) -> Option<EdgeFrame> {
+        if self.is_far() || !self.gates_are_one_cluster(extent) {
+            return None;
+        }
+        let mut seen_far = self.clone();
+        seen_far.order_by_height_as_cluster(walk);
+        seen_far.is_far().then_some(seen_far)
+    }
+
     /// Whether the three gates lie within a millionth of the scene's size `extent` of each
     /// other: copies of one ball.
     pub fn gates_are_one_cluster(&self, extent: f64) -> bool {

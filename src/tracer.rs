@@ -446,14 +446,7 @@ fn end_seen_as_cluster<S>(frame: &EdgeFrame, extent: f64, walk: FarWalk, exclude
 where
     S: Fn(&EdgeFrame, &mut Vec<u32>) -> Result<Option<End>, Error>,
 {
-    if frame.is_far() || !frame.gates_are_one_cluster(extent) {
-        return Ok(None);
-    }
-    let mut seen_far = frame.clone();
-    seen_far.order_by_height_as_cluster(walk);
-    if !seen_far.is_far() {
-        return Ok(None);
-    }
+    let Some(seen_far) = frame.seen_as_cluster(extent, walk) else { return Ok(None) };
     Ok(search(&seen_far, exclude)?.map(|found| (seen_far, found)))
 }
 

@@ -1682,3 +1682,38 @@ fn near_flat_far_vertex_off_by_more_than_the_band_is_proven() {
     ];
     builds_proven(&balls);
 }
+
+/// Session 23, found by the fuzz kind `UlpCopies` (copies a few units in the last place apart,
+/// as a crystal's symmetry expansion makes them): the walk that enters a component reached the
+/// trisector of three copies at their own centre, where the edge frame's parameters keep no
+/// digit, searched it both ways, met nothing, and recorded it as a vertex-less line; but a ball
+/// 25 Å out cuts that line, and the vertex there was traced too (a diagram returned as valid
+/// that the checker refuses: "vertex-less, so the whole trisector, but ball 0 is closer"). The
+/// walk now searches such an edge again in the height order that the tracer uses for copies
+/// seen from within their cluster. The vertices are those of
+/// `scripts/perturbed-brute-force.py`; 4 of the 4,000 inputs of the kind failed so.
+#[test]
+fn walk_along_three_copies_a_few_ulps_apart_meets_the_ball_that_cuts_their_line() {
+    let one_and_three_copies = [
+        Ball::new([3.68691992258462, 2.9678697346048724, -1.093367000701929], 1.0707195947089676),
+        Ball::new([0.6777556541416576, -3.3280351816511113, -1.977016599861893], 1.778050239327198),
+        Ball::new([0.6777556541416576, -3.3280351816511136, -1.9770165998618938], 1.778050239327198),
+        Ball::new([0.677755654141658, -3.328035181651114, -1.9770165998618938], 1.778050239327198),
+    ];
+    let d = builds_valid(&one_and_three_copies);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3]]);
+    let five_and_four_copies = [
+        Ball::new([0.982799954486949, 0.9675606097756839, 3.832508803155445], 0.22474975046884893),
+        Ball::new([0.982799954486949, 0.967560609775684, 3.832508803155445], 0.22474975046884885),
+        Ball::new([0.982799954486949, 0.9675606097756836, 3.832508803155445], 0.22474975046884904),
+        Ball::new([-0.43964236683203417, 0.5525711896707275, -1.1767889415473274], 0.12435046841279562),
+        Ball::new([0.9827999544869489, 0.9675606097756839, 3.832508803155445], 0.22474975046884893),
+        Ball::new([-0.43964236683203417, 0.5525711896707278, -1.176788941547327], 0.12435046841279561),
+        Ball::new([-0.43964236683203417, 0.5525711896707275, -1.1767889415473258], 0.12435046841279557),
+        Ball::new([-0.43964236683203417, 0.5525711896707275, -1.1767889415473265], 0.12435046841279562),
+        Ball::new([0.9827999544869487, 0.9675606097756839, 3.832508803155445], 0.22474975046884885),
+    ];
+    let d = builds_valid(&five_and_four_copies);
+    let expected = [[0, 1, 4, 6], [0, 1, 5, 6], [0, 2, 3, 5], [0, 2, 4, 6], [0, 2, 5, 6], [1, 4, 5, 6], [2, 3, 5, 7], [2, 4, 6, 8], [2, 5, 6, 7], [4, 5, 6, 8]];
+    assert_eq!(vertex_quads(&d), expected.to_vec());
+}
