@@ -7,7 +7,8 @@
 #
 # Environment:
 #   EVD_FUZZ_KINDS    input kinds, comma-separated (Random, Grid05, Grid001, Duplicates,
-#                     NearDuplicates, Scaled, ZeroRadii, Invalid, Flat, NearFlat), or "all".
+#                     NearDuplicates, Scaled, ZeroRadii, Invalid, Flat, NearFlat, UlpCopies),
+#                     or "all".
 #                     Crash files decode the same way only under the same EVD_FUZZ_KINDS.
 #   EVD_FUZZ_CHECKER  crash (default): an invariant-checker violation is a crash, like a panic;
 #                     count: checker violations are counted per kind and the first three

@@ -19,7 +19,7 @@ use evd::ffi::{
     evd_diagram_edge_kind, evd_diagram_faces, evd_diagram_free, evd_diagram_unproven_vertices,
     evd_diagram_vertex_spheres,
     evd_diagram_vertices, evd_edge, evd_face, evd_last_error,
-    evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN,
+    evd_options, evd_status, evd_vertex, EVD_BALL_BOUNDED, EVD_BALL_HIDDEN, EVD_BALL_MERGED,
 };
 use evd::{Ball, Diagram, Options};
 use std::ffi::CStr;
@@ -54,9 +54,14 @@ pub enum Kind {
     /// it: flat only to within rounding (random points or a hexagonal lattice; equal radii, or
     /// radii uniform in [1.5, 1.9]).
     NearFlat,
+    /// Random balls, a part of them repeated in clusters of copies a few units in the last
+    /// place apart (one to three of x, y, z, r moved by one to four ulps), as the symmetry
+    /// expansion of a crystal structure makes them at special positions. Half the inputs are
+    /// built with `merge_within` = 1e-9 (`param` bit 7), which must merge each cluster.
+    UlpCopies,
 }
 
-pub const KINDS: [Kind; 10] = [
+pub const KINDS: [Kind; 11] = [
     Kind::Random,
     Kind::Grid05,
     Kind::Grid001,
@@ -67,6 +72,7 @@ pub const KINDS: [Kind; 10] = [
     Kind::Invalid,
     Kind::Flat,
     Kind::NearFlat,
+    Kind::UlpCopies,
 ];
 
 /// One decoded input.
@@ -139,6 +145,30 @@ impl<'a> Reader<'a> {
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
     }
+}
+
+/// `v` moved by `steps` units in the last place (towards +∞ for positive steps).
+fn ulps_from(v: f64, steps: i32) -> f64 {
+    let mut out = v;
+    for _ in 0..steps.unsigned_abs() {
+        out = if steps > 0 { out.next_up() } else { out.next_down() };
+    }
+    out
+}
+
+/// A copy of `b` with one to three of its values moved by one to four ulps, the radius never
+/// below zero.
+fn ulp_copy(r: &mut Reader, b: evd_ball) -> evd_ball {
+    let mut values = [b.x, b.y, b.z, b.r];
+    let moved = 1 + r.u8() % 3;
+    for _ in 0..moved {
+        let field = (r.u8() % 4) as usize;
+        let steps = 1 + i32::from(r.u8() % 4);
+        let steps = if r.u8() & 1 == 0 { steps } else { -steps };
+        values[field] = ulps_from(values[field], steps);
+    }
+    values[3] = values[3].max(0.0);
+    evd_ball { x: values[0], y: values[1], z: values[2], r: values[3] }
 }
 
 fn random_ball(r: &mut Reader) -> evd_ball {
@@ -224,6 +254,7 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
     let param = rd.u8();
     let mut balls: Vec<evd_ball> = Vec::with_capacity(n);
     let mut scale = 1.0;
+    let mut merge_within = 0.0;
     match kind {
         Kind::Random => {
             for _ in 0..n {
@@ -279,6 +310,28 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
             for i in (1..balls.len()).rev() {
                 let j = rd.u8() as usize % (i + 1);
                 balls.swap(i, j);
+            }
+        }
+        Kind::UlpCopies => {
+            // Originals, then clusters of copies of a few of them, shuffled.
+            let distinct = if n == 0 { 0 } else { 1 + param as usize % n };
+            for _ in 0..distinct {
+                balls.push(random_ball(&mut rd));
+            }
+            while balls.len() < n {
+                let original = balls[rd.u8() as usize % distinct];
+                let copies = 1 + rd.u8() as usize % 4;
+                for _ in 0..copies.min(n - balls.len()) {
+                    let copy = ulp_copy(&mut rd, original);
+                    balls.push(copy);
+                }
+            }
+            for i in (1..balls.len()).rev() {
+                let j = rd.u8() as usize % (i + 1);
+                balls.swap(i, j);
+            }
+            if param & 0x80 != 0 {
+                merge_within = 1e-9;
             }
         }
         Kind::Scaled => {
@@ -353,7 +406,7 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
     Input {
         kind,
         balls,
-        options: evd_options { grid_cell, ..evd_options::defaults() },
+        options: evd_options { grid_cell, merge_within, ..evd_options::defaults() },
     }
 }
 
@@ -582,7 +635,8 @@ unsafe fn compare_with_rust(c: *const evd_diagram, d: &Diagram) -> Result<(), St
     }
     for (i, (a, b)) in bs.iter().zip(d.ball_info()).enumerate() {
         let flags = if b.hidden() { EVD_BALL_HIDDEN } else { 0 }
-            | if b.bounded() { EVD_BALL_BOUNDED } else { 0 };
+            | if b.bounded() { EVD_BALL_BOUNDED } else { 0 }
+            | if b.merged() { EVD_BALL_MERGED } else { 0 };
         if a.flags != flags || a.hidden_by != b.hidden_by {
             return Err(format!("ball {i}: C {a:?}, Rust {b:?}"));
         }
@@ -607,10 +661,11 @@ pub fn run(input: &Input) -> Result<Outcome, String> {
 pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, String> {
     let fail = |what: String| {
         Err(format!(
-            "{what}\nkind {:?}, {} balls, grid_cell {:?}\nballs: {}",
+            "{what}\nkind {:?}, {} balls, grid_cell {:?}, merge_within {:?}\nballs: {}",
             input.kind,
             input.balls.len(),
             input.options.grid_cell,
+            input.options.merge_within,
             rust_literal(&input.balls)
         ))
     };
@@ -662,6 +717,7 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
             .collect();
         let options = Options {
             grid_cell: input.options.grid_cell,
+            merge_within: input.options.merge_within,
             ..Options::default()
         };
         let d = Diagram::build(&balls, &options).map_err(|e| {
@@ -688,10 +744,11 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
     match (result, checker_failure) {
         (Ok((vertices, unproven)), None) => Ok(Outcome::Ok { vertices, unproven }),
         (Ok(_), Some(m)) => Ok(Outcome::CheckerFailure(format!(
-            "{m}\nkind {:?}, {} balls, grid_cell {:?}\nballs: {}",
+            "{m}\nkind {:?}, {} balls, grid_cell {:?}, merge_within {:?}\nballs: {}",
             input.kind,
             input.balls.len(),
             input.options.grid_cell,
+            input.options.merge_within,
             rust_literal(&input.balls)
         ))),
         (Err(e), _) => fail(e),
