@@ -13,7 +13,7 @@ use crate::far::in_plane_tangent_spheres;
 use crate::height_order::FarWalk;
 use crate::predicates;
 use crate::ray_hits::{first_along, nearest_visible};
-use crate::search::{confirmed_touch, first_touch, PassOver, Scene};
+use crate::search::{confirmed_touch_either_way, first_touch, PassOver, Scene};
 use glam::{DVec3, DVec4};
 
 /// What a walk from one ball found.
@@ -58,32 +58,10 @@ pub(crate) fn walk_from_face(scene: &Scene, b: u32, b1: u32, y: DVec4, vertices_
     if !vertices_possible {
         return Ok(Found::VertexlessEdge(gates, closed));
     }
-    let seen_as_cluster = frame.seen_as_cluster(scene.extent, FarWalk::Inward);
-    if let Some(vertex) = vertex_either_way(scene, frame, y2, gates, closed)? {
-        return Ok(vertex);
+    match confirmed_touch_either_way(scene, &frame, y2, gates, closed)? {
+        Some((hit, quad, _)) => Ok(Found::Vertex(quad, hit.touch.point)),
+        None => Ok(Found::VertexlessEdge(gates, closed)),
     }
-    // Three copies of one ball seen from within their cluster: the frame's parameters keep no
-    // digit there, and the four-ball solver of the height order finds the touches it missed
-    // (three copies a few units in the last place apart, whose line a ball 25 Å out cuts).
-    if let Some(frame) = seen_as_cluster {
-        if let Some(vertex) = vertex_either_way(scene, frame, y2, gates, closed)? {
-            return Ok(vertex);
-        }
-    }
-    Ok(Found::VertexlessEdge(gates, closed))
-}
-
-/// The vertex that the search on `frame` from `y` finds first, ahead or else behind (ahead only
-/// on a `closed` edge, which comes round).
-fn vertex_either_way(scene: &Scene, mut frame: EdgeFrame, y: DVec4, gates: [u32; 3], closed: bool) -> Result<Option<Found>, Error> {
-    for _ in 0..if closed { 1 } else { 2 } {
-        let mut exclude = gates.to_vec();
-        if let Some((hit, quad, _)) = confirmed_touch(scene, &frame, y, gates, &mut exclude, None)? {
-            return Ok(Some(Found::Vertex(quad, hit.touch.point)));
-        }
-        frame.reverse();
-    }
-    Ok(None)
 }
 
 /// Whether the trisector of three gate events is a closed conic, judged where it crosses the

@@ -750,7 +750,7 @@ fn grown(bounds: Option<(DVec3, DVec3)>, max_radius: f64) -> Option<(DVec3, DVec
 
 #[path = "search_confirm.rs"]
 mod confirm;
-pub(crate) use confirm::{confirmed_end, confirmed_touch, EndVertex};
+pub(crate) use confirm::{confirmed_end, confirmed_touch, confirmed_touch_either_way, EndVertex};
 
 #[cfg(test)]
 #[path = "search_near_ties.rs"]

@@ -27,6 +27,33 @@ pub(crate) fn confirmed_touch(
     }))
 }
 
+/// The first ball whose touch [`confirmed_touch`] confirms on the edge of `gates` through
+/// `origin`, searched ahead and then, unless the edge is `closed` (it comes round), behind: for
+/// a walk or a probe that meets an edge at one of its points. Where neither way finds one and
+/// the gates are copies of one ball seen from within their cluster, both ways are searched
+/// again in the height order ([`EdgeFrame::seen_as_cluster`]): there the frame's parameters
+/// keep no digit, and three copies a few units in the last place apart were taken for a
+/// vertex-less line that a ball 25 Å out cuts.
+pub(crate) fn confirmed_touch_either_way(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec4,
+    gates: [u32; 3],
+    closed: bool,
+) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
+    let seen_as_cluster = frame.seen_as_cluster(scene.extent, crate::height_order::FarWalk::Inward);
+    for mut frame in std::iter::once(frame.clone()).chain(seen_as_cluster) {
+        for _ in 0..if closed { 1 } else { 2 } {
+            let mut exclude = gates.to_vec();
+            if let Some(found) = confirmed_touch(scene, &frame, origin, gates, &mut exclude, None)? {
+                return Ok(Some(found));
+            }
+            frame.reverse();
+        }
+    }
+    Ok(None)
+}
+
 /// How the end of an edge was confirmed: by the solver, or as a known vertex whose quadruple
 /// the solver has confirmed before, with one sphere only (so the label is 0 and the solve,
 /// a pure function of the same four events, would answer as it did then).

@@ -1689,9 +1689,11 @@ fn near_flat_far_vertex_off_by_more_than_the_band_is_proven() {
 /// digit, searched it both ways, met nothing, and recorded it as a vertex-less line; but a ball
 /// 25 Å out cuts that line, and the vertex there was traced too (a diagram returned as valid
 /// that the checker refuses: "vertex-less, so the whole trisector, but ball 0 is closer"). The
-/// walk now searches such an edge again in the height order that the tracer uses for copies
-/// seen from within their cluster. The vertices are those of
-/// `scripts/perturbed-brute-force.py`; 4 of the 4,000 inputs of the kind failed so.
+/// walk, and the probe of a trisector of three copies (`Tracer::probe_trisector`, the last
+/// case), now search such an edge again in the height order that the tracer uses for copies
+/// seen from within their cluster (`search::confirmed_touch_either_way`). The vertices are
+/// those of `scripts/perturbed-brute-force.py`; 4 of 4,000 and 3 of 8,000 inputs of the kind
+/// failed so.
 #[test]
 fn walk_along_three_copies_a_few_ulps_apart_meets_the_ball_that_cuts_their_line() {
     let one_and_three_copies = [
@@ -1716,4 +1718,12 @@ fn walk_along_three_copies_a_few_ulps_apart_meets_the_ball_that_cuts_their_line(
     let d = builds_valid(&five_and_four_copies);
     let expected = [[0, 1, 4, 6], [0, 1, 5, 6], [0, 2, 3, 5], [0, 2, 4, 6], [0, 2, 5, 6], [1, 4, 5, 6], [2, 3, 5, 7], [2, 4, 6, 8], [2, 5, 6, 7], [4, 5, 6, 8]];
     assert_eq!(vertex_quads(&d), expected.to_vec());
+    let probed_copies_and_one = [
+        Ball::new([-0.5580271024993877, -1.413204423423986, -0.9106384199397057], 1.3338348610538588),
+        Ball::new([-0.5580271024993877, -1.4132044234239856, -0.9106384199397061], 1.3338348610538588),
+        Ball::new([-0.5580271024993877, -1.413204423423986, -0.9106384199397058], 1.3338348610538588),
+        Ball::new([2.439372850503023, 2.229428310919329, 0.20030226652902972], 0.6083779797722599),
+    ];
+    let d = builds_valid(&probed_copies_and_one);
+    assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3]]);
 }

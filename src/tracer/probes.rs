@@ -9,7 +9,7 @@ use crate::error::Error;
 use crate::face_pairs::FacePairs;
 use crate::far::{emptiness_and_near_touches, emptiness_tolerance, in_plane_tangent_spheres, is_empty};
 use crate::predicates;
-use crate::search::confirmed_touch;
+use crate::search::confirmed_touch_either_way;
 use glam::{DVec3, DVec4};
 
 impl Tracer<'_, '_> {
@@ -123,7 +123,7 @@ impl Tracer<'_, '_> {
             if self.traced.vertexless.contains_key(&gates) || !is_empty(self.scene, &gates, y) {
                 continue;
             }
-            let Some(mut frame) = EdgeFrame::new(ev, y) else {
+            let Some(frame) = EdgeFrame::new(ev, y) else {
                 self.record_circle_below_rounding(gates, ev, y);
                 continue;
             };
@@ -131,20 +131,13 @@ impl Tracer<'_, '_> {
                 self.record_vertexless(gates, frame.is_closed());
                 continue;
             }
-            for _ in 0..2 {
-                let mut exclude = gates.to_vec();
-                if let Some((hit, quad, solution)) = confirmed_touch(self.scene, &frame, y, gates, &mut exclude, None)? {
-                    let at = solution.root_near(hit.touch.point);
-                    let emptiness = super::vertex_emptiness(self.scene, &quad, at, self.extent);
-                    if !emptiness.0 && (self.entered_beside_probe(gates, y)? || wrong_turn == WrongTurn::GiveUp) {
-                        return Ok(());
-                    }
-                    return self.trace_component_with(quad, hit.touch.point, solution, emptiness);
+            if let Some((hit, quad, solution)) = confirmed_touch_either_way(self.scene, &frame, y, gates, frame.is_closed())? {
+                let at = solution.root_near(hit.touch.point);
+                let emptiness = super::vertex_emptiness(self.scene, &quad, at, self.extent);
+                if !emptiness.0 && (self.entered_beside_probe(gates, y)? || wrong_turn == WrongTurn::GiveUp) {
+                    return Ok(());
                 }
-                if frame.is_closed() {
-                    break;
-                }
-                frame.reverse();
+                return self.trace_component_with(quad, hit.touch.point, solution, emptiness);
             }
             self.record_vertexless(gates, frame.is_closed());
         }
