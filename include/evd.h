@@ -357,7 +357,8 @@ typedef struct evd_options {
    * kept, each other gets `EVD_BALL_HIDDEN | EVD_BALL_MERGED` with `hidden_by` the ball
    * kept. For copies a few units in the last place apart (symmetry expansion), whose exact
    * diagram is below the resolution of doubles. 0 (the default) merges nothing. Must be
-   * finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`.
+   * finite and >= 0, else `EVD_ERR_INVALID_OPTIONS`. When a build fails with
+   * `EVD_ERR_DEGENERATE` at copies, `evd_last_error` names the value that merges them all.
    */
   double merge_within;
 } evd_options;

@@ -11,7 +11,9 @@
 //! the same balls.
 
 use crate::ball::Ball;
+use crate::error::Error;
 use crate::grid::{Grid, Visitor};
+use crate::minkowski::NEAR_DUPLICATE;
 use glam::DVec3;
 
 /// For every ball, the kept ball it is merged into: one whose centre lies within `within` of
@@ -67,6 +69,77 @@ impl Visitor for Keeper<'_> {
     }
 }
 
+/// `error` with a hint added where it is a refusal naming two balls that are copies of each
+/// other (within [`NEAR_DUPLICATE`] of the scene's size): how far apart they are, and the
+/// [`crate::Options::merge_within`] that takes every cluster of copies in the input as one
+/// ball (the widest separation of two copies). Clusters of copies a few units in the last
+/// place apart are most of what is refused, and merging builds them.
+pub(crate) fn with_merge_hint(error: Error, balls: &[Ball]) -> Error {
+    let Error::Degenerate { detail, balls: named } = error else { return error };
+    let limit = NEAR_DUPLICATE * scene_size(balls);
+    let detail = match closest_copies(balls, &named, limit) {
+        Some((i, j, apart)) => {
+            let widest = widest_copies(balls, limit).max(apart);
+            format!(
+                "{detail}; balls {i} and {j} are copies {apart:e} apart, and no two copies in the input are more than \
+                 {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball"
+            )
+        }
+        None => detail,
+    };
+    Error::Degenerate { detail, balls: named }
+}
+
+/// The largest [`crate::predicates::merge_separation`] of two balls that is `limit` or less,
+/// over the whole input (0 if none), by a grid search around each ball.
+fn widest_copies(balls: &[Ball], limit: f64) -> f64 {
+    struct Widest<'a> {
+        balls: &'a [Ball],
+        ball: usize,
+        limit: f64,
+        widest: f64,
+    }
+    impl Visitor for Widest<'_> {
+        fn limit(&self) -> f64 {
+            self.limit
+        }
+        fn visit(&mut self, j: u32) {
+            let d = crate::predicates::merge_separation(&self.balls[self.ball], &self.balls[j as usize]);
+            if d <= self.limit {
+                self.widest = self.widest.max(d);
+            }
+        }
+    }
+    let grid = crate::hidden::grid_of_centres(balls, 0.0);
+    let mut search = Widest { balls, ball: 0, limit, widest: 0.0 };
+    for (i, b) in balls.iter().enumerate() {
+        search.ball = i;
+        grid.search(DVec3::from_array(b.center), &mut search);
+    }
+    search.widest
+}
+
+/// The two balls among `named` (input indices) closest by their
+/// [`crate::predicates::merge_separation`], with it, if it is `limit` or less (and not 0:
+/// exact duplicates are hidden, never named).
+fn closest_copies(balls: &[Ball], named: &[u32], limit: f64) -> Option<(u32, u32, f64)> {
+    let ball = |i: u32| balls.get(i as usize);
+    let pairs = named.iter().enumerate().flat_map(|(k, &i)| named[k + 1..].iter().map(move |&j| (i, j)));
+    let (i, j, d) = pairs
+        .filter_map(|(i, j)| Some((i, j, crate::predicates::merge_separation(ball(i)?, ball(j)?))))
+        .min_by(|p, q| p.2.total_cmp(&q.2))?;
+    (d > 0.0 && d <= limit).then_some((i, j, d))
+}
+
+/// The diagonal of the balls' bounding box, grown by the largest radius on every side.
+fn scene_size(balls: &[Ball]) -> f64 {
+    let (lo, hi, r) = balls.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY, 0.0f64), |(lo, hi, r), b| {
+        let c = DVec3::from_array(b.center);
+        (lo.min(c), hi.max(c), r.max(b.radius))
+    });
+    (hi - lo).length() + 2.0 * r
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -92,6 +165,29 @@ mod tests {
     fn a_radius_apart_by_more_than_the_tolerance_keeps_a_ball() {
         let balls = [Ball::new([0.0; 3], 1.0), Ball::new([0.0; 3], 1.1), Ball::new([0.0; 3], 1.0 + 1e-12)];
         assert_eq!(merged_into(&balls, 1e-6, &grid_of_centres(&balls, 0.0)), vec![None, None, Some(0)]);
+    }
+
+    #[test]
+    fn a_refusal_naming_copies_gets_the_merge_within_of_the_widest_copies() {
+        let balls = [
+            Ball::new([1.0, 2.0, 3.0], 1.5),
+            Ball::new([1.0 + 4e-15, 2.0, 3.0], 1.5),
+            Ball::new([7.0, 2.0, 3.0], 1.5),
+            Ball::new([7.0, 2.0, 3.0 + 1e-14], 1.5),
+            Ball::new([4.0, 9.0, 3.0], 1.5),
+        ];
+        let refusal = |named: Vec<u32>| Error::Degenerate { detail: "a test".into(), balls: named };
+        let Error::Degenerate { detail, .. } = with_merge_hint(refusal(vec![0, 1, 4]), &balls) else { panic!() };
+        let near = crate::predicates::merge_separation(&balls[0], &balls[1]);
+        let widest = crate::predicates::merge_separation(&balls[2], &balls[3]);
+        assert!(near > 0.0 && widest > near);
+        assert_eq!(
+            detail,
+            format!("a test; balls 0 and 1 are copies {near:e} apart, and no two copies in the input are more than {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball")
+        );
+        // Balls farther apart than a millionth of the scene are no copies; other errors pass.
+        assert_eq!(with_merge_hint(refusal(vec![0, 2, 4]), &balls), refusal(vec![0, 2, 4]));
+        assert_eq!(with_merge_hint(Error::Cancelled, &balls), Error::Cancelled);
     }
 
     #[test]

@@ -13,7 +13,9 @@ pub struct Options {
     /// For clusters of copies a few units in the last place apart (the symmetry expansion of a
     /// crystal structure), whose exact diagram lies below the resolution of doubles; `0.0`
     /// (the default) merges nothing (exact duplicates are hidden anyway), and so do negative and
-    /// non-finite values, which the C API refuses.
+    /// non-finite values, which the C API refuses. A build refused for a tie among copies
+    /// names, in [`crate::Error::Degenerate`]'s detail, the value that merges every cluster of
+    /// copies in the input.
     pub merge_within: f64,
 }
 

@@ -347,8 +347,15 @@ pub fn far_sphere_is_at_infinity(balls: [&Ball; 4]) -> bool {
 /// centres lie within `within` of each other and their radii differ by no more than it, in
 /// floating point (a tolerance the caller chose, not a tie to decide exactly).
 pub fn merges(a: &Ball, b: &Ball, within: f64) -> bool {
+    merge_separation(a, b) <= within
+}
+
+/// How far apart [`merges`] takes two balls to be: the larger of their centres' distance and
+/// their radii's difference, in floating point. They merge exactly when this is `within` or
+/// less.
+pub fn merge_separation(a: &Ball, b: &Ball) -> f64 {
     let apart = (0..3).map(|k| (a.center[k] - b.center[k]).powi(2)).sum::<f64>().sqrt();
-    apart <= within && (a.radius - b.radius).abs() <= within
+    apart.max((a.radius - b.radius).abs())
 }
 
 /// Whether the one tangent sphere of four balls is a double root, decided exactly: their two

@@ -5,7 +5,7 @@
 mod common;
 
 use common::{build_checked_with, vertex_quads};
-use evd::{Ball, Diagram, Options};
+use evd::{Ball, Diagram, Error, Options};
 
 fn merging(within: f64) -> Options {
     Options { merge_within: within, ..Options::default() }
@@ -90,4 +90,25 @@ fn nothing_merges_by_default_or_beyond_the_tolerance() {
         let d = checked(&apart, &merging(within));
         assert!(d.ball_info().iter().all(|b| !b.merged()), "merge_within {within}");
     }
+}
+
+/// A refusal that names copies says how far apart they are and which `merge_within` takes
+/// every cluster of copies in the input as one ball; built with it, the set of
+/// `copies_and_neighbours` has the diagram of the kept balls. (Unmerged, this version refuses
+/// it: the test asserts that too, so a version that builds it needs another refused set here.)
+#[test]
+fn a_refusal_naming_copies_names_the_merge_within_that_builds_them() {
+    let balls = copies_and_neighbours();
+    let Err(Error::Degenerate { detail, balls: named }) = Diagram::build(&balls, &Options::default()) else {
+        panic!("the unmerged copies build, or fail otherwise");
+    };
+    assert!(named.iter().filter(|&&b| b < 4).count() >= 2, "the refusal names two of the copies: {named:?}");
+    let hinted = detail.split("a merge_within of ").nth(1).and_then(|rest| rest.split(' ').next()).expect("a hint in the detail");
+    let within: f64 = hinted.parse().expect("a number");
+    // The widest pair of the four copies, as the merging measures it.
+    let widest = (0..4).flat_map(|i| (i + 1..4).map(move |j| (i, j))).map(|(i, j)| evd::predicates::merge_separation(&balls[i], &balls[j])).fold(0.0, f64::max);
+    assert_eq!(within, widest);
+    let d = checked(&balls, &merging(within));
+    assert_eq!(d.ball_info().iter().filter(|b| b.merged()).count(), 3);
+    assert_eq!(vertex_quads(&d), vertex_quads(&checked(&balls, &merging(1e-9))));
 }

@@ -107,13 +107,15 @@ fn degenerate_reasons(dirs: &[String], kinds: &[Kind]) {
             let input = decode_among(&data, kinds);
             let balls: Vec<evd::Ball> = input.balls.iter().map(|b| evd::Ball::new([b.x, b.y, b.z], b.r)).collect();
             runs += 1;
-            let options = evd::Options { grid_cell: input.options.grid_cell, ..Default::default() };
+            let options = evd::Options { grid_cell: input.options.grid_cell, merge_within: input.options.merge_within, ..Default::default() };
             if let Err(evd::Error::Degenerate { detail, .. }) = evd::Diagram::build(&balls, &options) {
                 if let Ok(out) = std::env::var("EVD_DUMP_DIR") {
                     let text: String = balls.iter().map(|b| format!("{:e} {:e} {:e} {:e}\n", b.center[0], b.center[1], b.center[2], b.radius)).collect();
                     std::fs::write(format!("{out}/{runs}.xyzr"), text).expect("writable dump");
                 }
-                let reason = detail.split(" (balls").next().unwrap_or(&detail).to_string();
+                // The reason without the balls and the merge hint, which name balls.
+                let reason = detail.split(" (balls").next().unwrap_or(&detail);
+                let reason = reason.split("; balls").next().unwrap_or(reason).to_string();
                 *tally.entry(reason).or_default() += 1;
             }
         }
