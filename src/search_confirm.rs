@@ -41,8 +41,8 @@ pub(crate) fn confirmed_touch_either_way(
     gates: [u32; 3],
     closed: bool,
 ) -> Result<Option<(Hit, [u32; 4], crate::tangent::Solution)>, crate::error::Error> {
-    let seen_as_cluster = frame.seen_as_cluster(scene.extent, crate::height_order::FarWalk::Inward);
-    for mut frame in std::iter::once(frame.clone()).chain(seen_as_cluster) {
+    let seen_as_cluster = || frame.seen_as_cluster(scene.extent, crate::height_order::FarWalk::Inward);
+    for mut frame in std::iter::once(frame.clone()).chain(std::iter::once_with(seen_as_cluster).flatten()) {
         for _ in 0..if closed { 1 } else { 2 } {
             let mut exclude = gates.to_vec();
             if let Some(found) = confirmed_touch(scene, &frame, origin, gates, &mut exclude, None)? {
