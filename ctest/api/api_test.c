@@ -633,6 +633,43 @@ int main(void) {
     evd_options_default(&opts);
   }
 
+  printf("refused copies name the merge_within that builds them:\n");
+  {
+    /* Six copies of one ball, each one to four units in the last place off (a fuzz input):
+       their exact diagram lies below the resolution of doubles, and unmerged the build is
+       refused, with a message that names the merge_within that takes them as one ball. */
+    static const evd_ball six[6] = {
+        {3.3785860081362733, -1.2911561434821883, -2.9278675832674312, 0.647198222403027},
+        {3.3785860081362706, -1.2911561434821888, -2.9278675832674295, 0.6471982224030268},
+        {3.3785860081362693, -1.2911561434821879, -2.9278675832674304, 0.647198222403027},
+        {3.3785860081362715, -1.2911561434821883, -2.9278675832674277, 0.647198222403027},
+        {3.3785860081362706, -1.2911561434821883, -2.9278675832674304, 0.6471982224030273},
+        {3.3785860081362706, -1.2911561434821883, -2.9278675832674295, 0.647198222403027},
+    };
+    const char *hint;
+    const evd_ball_info *bi;
+    size_t len, i, merged = 0;
+    d = NULL;
+    s = evd_build(six, 6, NULL, &d);
+    CHECK(s == EVD_ERR_DEGENERATE && d == NULL, "six copies unmerged: got %s", status_name(s));
+    hint = strstr(evd_last_error(), "a merge_within of ");
+    CHECK(hint != NULL, "six copies: the message names a merge_within (\"%s\")", evd_last_error());
+    if (hint != NULL) {
+      opts.merge_within = strtod(hint + strlen("a merge_within of "), NULL);
+      printf("  merge_within named: %.17g\n", opts.merge_within);
+      s = evd_build(six, 6, &opts, &d);
+      CHECK(s == EVD_OK, "six copies with the named merge_within: got %s (%s)", status_name(s), evd_last_error());
+      if (s == EVD_OK) {
+        check_diagram("six copies merged", d, 6);
+        CHECK(evd_diagram_balls(d, &bi, &len) == EVD_OK && len == 6, "six copies: ball info");
+        for (i = 0; i < len; i++) merged += (bi[i].flags & EVD_BALL_MERGED) != 0;
+        CHECK(merged == 5, "six copies: %zu merged, want 5", merged);
+        evd_diagram_free(d);
+      }
+    }
+    evd_options_default(&opts);
+  }
+
   /* accessors on NULL */
   {
     const evd_vertex *v;
