@@ -44,7 +44,8 @@ pub enum Kind {
     /// Points (all radii 0), or a mix of points and balls.
     ZeroRadii,
     /// A random set with NaN or infinite values (any field) or negative radii put in: must be
-    /// rejected (except for a radius of -0.0, which is valid).
+    /// rejected (except for a radius of -0.0, which is valid). With `param` bit 6 also a
+    /// `merge_within` of NaN, -1e-9 or +∞ (`EVD_ERR_INVALID_OPTIONS`) or -0.0 (valid).
     Invalid,
     /// Flat scenes, exactly: equal balls in a coordinate plane (at full precision or on a grid
     /// of 0.5, cocircular), in the tilted plane x + y = 4, collinear balls with equal or random
@@ -396,6 +397,10 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
                     _ => balls[i].r = bad,
                 }
             }
+            // An option out of its domain too (checked before the balls), or -0.0, valid.
+            if param & 0x40 != 0 {
+                merge_within = [f64::NAN, -1e-9, f64::INFINITY, -0.0][usize::from(rd.u8() % 4)];
+            }
         }
     }
     let grid_cell = if opt < 224 {
@@ -416,6 +421,15 @@ pub fn decode_among(data: &[u8], kinds: &[Kind]) -> Input {
 /// radius `EVD_ERR_NEGATIVE_RADIUS`; else the build may succeed or report a degenerate input.
 /// `None` when the input is valid.
 pub fn expected_rejection(balls: &[evd_ball]) -> Option<evd_status> {
+    expected_rejection_with(balls, &evd_options::defaults())
+}
+
+/// [`expected_rejection`] with `options`, which `evd_build` checks first: a `merge_within`
+/// that is not finite or is below zero gives `EVD_ERR_INVALID_OPTIONS`.
+pub fn expected_rejection_with(balls: &[evd_ball], options: &evd_options) -> Option<evd_status> {
+    if !(options.merge_within.is_finite() && options.merge_within >= 0.0) {
+        return Some(evd_status::EVD_ERR_INVALID_OPTIONS);
+    }
     for b in balls {
         if ![b.x, b.y, b.z, b.r].iter().all(|v| v.is_finite() && v.abs() <= evd::MAX_MAGNITUDE) {
             return Some(evd_status::EVD_ERR_NON_FINITE);
@@ -679,7 +693,7 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
             &mut out,
         )
     };
-    let expected = expected_rejection(&input.balls);
+    let expected = expected_rejection_with(&input.balls, &input.options);
     if status != evd_status::EVD_OK {
         let msg = last_error();
         if !out.is_null() {
