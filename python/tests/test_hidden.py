@@ -95,3 +95,24 @@ def test_copies_merge_on_request():
         pass
     else:
         raise AssertionError("a negative merge_within was accepted")
+
+
+def test_a_refusal_of_copies_names_the_merge_within_that_builds_them():
+    """Six copies of one ball a few ulps apart: refused unmerged, with the value that merges them."""
+    six = np.array([
+        [3.3785860081362733, -1.2911561434821883, -2.9278675832674312, 0.647198222403027],
+        [3.3785860081362706, -1.2911561434821888, -2.9278675832674295, 0.6471982224030268],
+        [3.3785860081362693, -1.2911561434821879, -2.9278675832674304, 0.647198222403027],
+        [3.3785860081362715, -1.2911561434821883, -2.9278675832674277, 0.647198222403027],
+        [3.3785860081362706, -1.2911561434821883, -2.9278675832674304, 0.6471982224030273],
+        [3.3785860081362706, -1.2911561434821883, -2.9278675832674295, 0.647198222403027],
+    ])
+    try:
+        evd.build(six)
+    except evd.DegenerateError as refusal:
+        message = str(refusal)
+    else:
+        raise AssertionError("six copies a few ulps apart built unmerged")
+    within = float(message.split("a merge_within of ")[1].split(" ")[0])
+    with evd.build(six, merge_within=within) as d:
+        assert int(d.ball_info.merged.sum()) == 5
