@@ -4,13 +4,14 @@
 //!     cargo run --release --manifest-path fuzz/Cargo.toml --example decode -- fuzz/artifacts/build_check/crash-*
 //!
 //! With `--stats DIR...` it runs every file of the directories instead and prints the
-//! per-kind counts only. With `--minimize FILE...` it removes balls one at a time as long as the
+//! per-kind counts only, naming on stderr each input with a finding or with vertices the build
+//! did not prove. With `--minimize FILE...` it removes balls one at a time as long as the
 //! input still gives a finding, and prints the smallest such set (any finding, not necessarily
 //! the same message). With `--degenerate DIR...` it counts the inputs that the core build
 //! refuses as degenerate, by the reason it gives (the balls left out): where robustness work
 //! pays most. Set `EVD_FUZZ_KINDS` as for the run that made the files: it changes how the
 //! bytes decode.
-use evd_fuzz::{decode_among, kinds_from_env, run, rust_literal, Kind, Stats};
+use evd_fuzz::{decode_among, kinds_from_env, run, rust_literal, Kind, Outcome, Stats};
 
 fn main() {
     let kinds = kinds_from_env();
@@ -29,7 +30,15 @@ fn main() {
                 let data = std::fs::read(&path).expect("readable file");
                 let input = decode_among(&data, &kinds);
                 match run(&input) {
-                    Ok(o) => stats.record(input.kind, &o),
+                    Ok(o) => {
+                        // Inputs with vertices the build did not prove are named, to look at.
+                        if let Outcome::Ok { unproven, .. } = o {
+                            if unproven > 0 {
+                                eprintln!("{}: {:?}: {unproven} unproven vertices", path.display(), input.kind);
+                            }
+                        }
+                        stats.record(input.kind, &o)
+                    }
                     Err(e) => {
                         findings += 1;
                         *by_kind.entry(format!("{:?}", input.kind)).or_insert(0usize) += 1;
