@@ -93,9 +93,13 @@ fi
 bash scripts/check-header.sh
 
 # --- 4, 5. Rust tests --------------------------------------------------------------------------
-# Release for speed (the oracle tests are heavy), with the checks of a debug build kept on.
+# Release for speed (the oracle tests are heavy), with the checks of a debug build kept on, and
+# without the release profile's whole-program optimisation, which would make each of the
+# dozens of test binaries slow to link.
 export CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS=true
 export CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS=true
+export CARGO_PROFILE_RELEASE_LTO=false
+export CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
 
 stage "cargo test --release --all-targets"
 cargo test --release --all-targets
@@ -107,6 +111,7 @@ stage "Python bindings (scripts/python-tests.sh)"
 bash scripts/python-tests.sh
 
 unset CARGO_PROFILE_RELEASE_DEBUG_ASSERTIONS CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS
+unset CARGO_PROFILE_RELEASE_LTO CARGO_PROFILE_RELEASE_CODEGEN_UNITS
 
 # Checker violations are counted, not fatal: the core still fails the checker on some fuzz
 # inputs (tests/fuzz_regressions.rs, the ignored cases); panics and wrong statuses fail.
