@@ -58,7 +58,8 @@ pub enum Kind {
     /// Random balls, a part of them repeated in clusters of copies a few units in the last
     /// place apart (one to three of x, y, z, r moved by one to four ulps), as the symmetry
     /// expansion of a crystal structure makes them at special positions. Half the inputs are
-    /// built with `merge_within` = 1e-9 (`param` bit 7), which must merge each cluster.
+    /// built with `merge_within` = 1e-9 (`param` bit 7), which must leave no two balls within
+    /// it both unmerged (checked by the run, beside the checker's check of each merge).
     UlpCopies,
 }
 
@@ -669,6 +670,22 @@ pub fn run(input: &Input) -> Result<Outcome, String> {
     run_with(input, false)
 }
 
+/// Whether the merging left two balls within `merge_within` of each other both unmerged (the
+/// checker verifies each merge, not that every copy was merged): an error naming them.
+fn unmerged_copies(d: &Diagram, balls: &[Ball]) -> Result<(), String> {
+    let within = d.merge_within();
+    if !(within > 0.0) {
+        return Ok(());
+    }
+    let kept: Vec<usize> = (0..balls.len()).filter(|&i| !d.ball_info()[i].merged()).collect();
+    for (k, &i) in kept.iter().enumerate() {
+        if let Some(&j) = kept[k + 1..].iter().find(|&&j| evd::predicates::merges(&balls[i], &balls[j], within)) {
+            return Err(format!("balls {i} and {j} are within merge_within {within:e} of each other, and neither was merged"));
+        }
+    }
+    Ok(())
+}
+
 /// [`run`], with checker violations reported as [`Outcome::CheckerFailure`] instead of `Err`
 /// when `count_checker_failures` is set. Panics, wrong statuses and a C view that differs from
 /// the Rust build stay findings.
@@ -740,6 +757,7 @@ pub fn run_with(input: &Input, count_checker_failures: bool) -> Result<Outcome, 
         // SAFETY: `out` is the live diagram just built.
         unsafe { compare_with_rust(out, &d) }
             .map_err(|e| format!("C view differs from the Rust build: {e}"))?;
+        unmerged_copies(&d, &balls)?;
         if let Err(msgs) = evd::check::check(&d) {
             let m = format!(
                 "checker: {} violation(s):\n  {}",
