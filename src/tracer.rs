@@ -267,8 +267,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
                 let checked = !self.scene.near.any_twinned(&gates) && !on_line;
                 if checked && !in_plane_tangent_spheres(ev).iter().all(|&y| is_empty(self.scene, &gates, y)) {
                     // In a flat scene that decides it: the trisector is all edge or none, and
-                    // the walk of the cross-section finds the edges from the others.
-                    if self.flat.is_some() {
+                    // the walk of the cross-section finds the edges from the others. A first
+                    // walk gives that way in up, as it gives up a sphere a ball reaches into,
+                    // and leaves the component to the later passes (a face walk 5e15 out met
+                    // a trisector of grid balls by rounding).
+                    if self.flat.is_some() || wrong_turn == WrongTurn::GiveUp {
                         return Ok(());
                     }
                     return Err(degenerate("a walk's vertex-less edge that a ball reaches into", &gates));

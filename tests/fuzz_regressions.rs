@@ -1727,3 +1727,39 @@ fn walk_along_three_copies_a_few_ulps_apart_meets_the_ball_that_cuts_their_line(
     let d = builds_valid(&probed_copies_and_one);
     assert_eq!(vertex_quads(&d), vec![[0, 1, 2, 3]]);
 }
+
+/// Session 23, Grid05 fuzz inputs (balls on a 0.5 grid, radii in steps of 0.5): the first walk
+/// from a ball ran along a face to a point 5·10¹⁵ Å out, where it met the trisector of balls 0,
+/// 1 and 2 by rounding, searched that edge from there, found nothing, and took it for a
+/// vertex-less edge; the check that its point in the plane of their centres is empty refused
+/// the build (ball 3 reaches into it). Such a walk's way in is now given up, as one that ends
+/// at a sphere a ball reaches into is, and the later passes find the diagram: four balls with
+/// no vertex, and the ten-ball input it was reduced from, whose vertices (a five-ball tie
+/// among them) are those of `scripts/perturbed-brute-force.py`. 3 of 4,000 + 8,000 Grid05
+/// inputs and 2 of 24,000 more decoded as Grid05 were refused so.
+#[test]
+fn first_walk_gives_up_a_vertex_less_edge_met_far_out_that_a_ball_reaches_into() {
+    let four = [
+        Ball::new([-3.0, -3.5, -3.5], 1.0),
+        Ball::new([-2.0, -3.0, -3.5], 2.0),
+        Ball::new([-2.5, 0.5, -0.5], 1.5),
+        Ball::new([-2.5, -0.5, 1.5], 1.5),
+    ];
+    let d = builds_valid(&four);
+    assert!(d.vertices().is_empty());
+    let ten = [
+        Ball::new([-0.5, -4.0, -1.5], 0.5),
+        Ball::new([2.0, -3.0, 3.5], 0.5),
+        Ball::new([1.0, -3.0, 2.0], 1.0),
+        Ball::new([-3.0, -3.5, -3.5], 1.0),
+        Ball::new([2.0, -3.5, 1.5], 1.5),
+        Ball::new([-2.0, -3.0, -3.5], 2.0),
+        Ball::new([-2.5, 0.5, -0.5], 1.5),
+        Ball::new([1.0, 1.0, -3.5], 1.0),
+        Ball::new([-2.5, -0.5, 1.5], 1.5),
+        Ball::new([1.5, 3.0, 0.0], 1.5),
+    ];
+    let d = builds_valid(&ten);
+    let expected = [[0, 2, 4, 5], [0, 2, 4, 8], [0, 2, 5, 8], [0, 4, 5, 8], [1, 2, 4, 8], [1, 2, 4, 9], [1, 2, 8, 9], [2, 4, 5, 8], [2, 4, 8, 9], [4, 5, 6, 7], [4, 5, 6, 8], [4, 6, 7, 9], [4, 6, 8, 9]];
+    assert_eq!(vertex_quads(&d), expected.to_vec());
+}
