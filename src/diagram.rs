@@ -157,7 +157,7 @@ impl Diagram {
     ) -> Result<Diagram, Error> {
         crate::ball::validate(balls)?;
         let mut reporter = Reporter::new(observer, balls.len());
-        let d = crate::tracer::build(balls, options, &mut reporter).map_err(|e| crate::merge::with_merge_hint(e, balls))?;
+        let d = crate::tracer::build(balls, options, &mut reporter)?;
         reporter.done(d.vertices.len(), d.edges.len());
         Ok(d)
     }

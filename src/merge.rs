@@ -13,7 +13,8 @@
 use crate::ball::Ball;
 use crate::error::Error;
 use crate::grid::{Grid, Visitor};
-use crate::minkowski::NEAR_DUPLICATE;
+use crate::predicates;
+use crate::search::Scene;
 use glam::DVec3;
 
 /// For every ball, the kept ball it is merged into: one whose centre lies within `within` of
@@ -63,81 +64,37 @@ impl Visitor for Keeper<'_> {
             return;
         }
         let first = self.found.map_or(true, |f| self.rank[k] < self.rank[f as usize]);
-        if first && crate::predicates::merges(&self.balls[i], &self.balls[k], self.within) {
+        if first && predicates::merges(&self.balls[i], &self.balls[k], self.within) {
             self.found = Some(j);
         }
     }
 }
 
-/// `error` with a hint added where it is a refusal naming two balls that are copies of each
-/// other (within [`NEAR_DUPLICATE`] of the scene's size): how far apart they are, and the
-/// [`crate::Options::merge_within`] that takes every cluster of copies in the input as one
-/// ball (the widest separation of two copies). Clusters of copies a few units in the last
-/// place apart are most of what is refused, and merging builds them.
-pub(crate) fn with_merge_hint(error: Error, balls: &[Ball]) -> Error {
+/// `error`, whose balls are in the tracer's numbering, with a hint added where it is a refusal
+/// naming two balls that are near duplicates of each other (twins of the scene,
+/// `near_duplicates.rs`): how far apart they are, and the [`crate::Options::merge_within`] that
+/// takes every cluster of twins in the scene as one ball, the widest
+/// [`predicates::merge_separation`] of two twins. The hint names the balls by `to_input`.
+/// Clusters of copies a few units in the last place apart are most of what is refused, and
+/// merging builds them.
+pub(crate) fn with_merge_hint(error: Error, scene: &Scene, to_input: impl Fn(u32) -> u32) -> Error {
     let Error::Degenerate { detail, balls: named } = error else { return error };
-    let limit = NEAR_DUPLICATE * scene_size(balls);
-    let detail = match closest_copies(balls, &named, limit) {
-        Some((i, j, apart)) => {
-            let widest = widest_copies(balls, limit).max(apart);
-            format!(
-                "{detail}; balls {i} and {j} are copies {apart:e} apart, and no two copies in the input are more than \
-                 {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball"
-            )
-        }
-        None => detail,
-    };
+    let separation = |a: u32, b: u32| predicates::merge_separation(&scene.ball(a), &scene.ball(b));
+    let closest = named
+        .iter()
+        .enumerate()
+        .flat_map(|(k, &a)| named[k + 1..].iter().map(move |&b| (a, b)))
+        .filter(|&(a, b)| scene.near.are_twins(a, b))
+        .map(|(a, b)| (a, b, separation(a, b)))
+        .min_by(|p, q| p.2.total_cmp(&q.2));
+    let Some((a, b, apart)) = closest else { return Error::Degenerate { detail, balls: named } };
+    let widest = scene.visible.iter().flat_map(|&a| scene.near.twins_of(a).iter().map(move |&b| separation(a, b))).fold(apart, f64::max);
+    let (i, j) = (to_input(a).min(to_input(b)), to_input(a).max(to_input(b)));
+    let detail = format!(
+        "{detail}; balls {i} and {j} are copies {apart:e} apart, and no two copies in the input are more than \
+         {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball"
+    );
     Error::Degenerate { detail, balls: named }
-}
-
-/// The largest [`crate::predicates::merge_separation`] of two balls that is `limit` or less,
-/// over the whole input (0 if none), by a grid search around each ball.
-fn widest_copies(balls: &[Ball], limit: f64) -> f64 {
-    struct Widest<'a> {
-        balls: &'a [Ball],
-        ball: usize,
-        limit: f64,
-        widest: f64,
-    }
-    impl Visitor for Widest<'_> {
-        fn limit(&self) -> f64 {
-            self.limit
-        }
-        fn visit(&mut self, j: u32) {
-            let d = crate::predicates::merge_separation(&self.balls[self.ball], &self.balls[j as usize]);
-            if d <= self.limit {
-                self.widest = self.widest.max(d);
-            }
-        }
-    }
-    let grid = crate::hidden::grid_of_centres(balls, 0.0);
-    let mut search = Widest { balls, ball: 0, limit, widest: 0.0 };
-    for (i, b) in balls.iter().enumerate() {
-        search.ball = i;
-        grid.search(DVec3::from_array(b.center), &mut search);
-    }
-    search.widest
-}
-
-/// The two balls among `named` (input indices) closest by their
-/// [`crate::predicates::merge_separation`], with it, if it is `limit` or less (and not 0:
-/// exact duplicates are hidden, never named).
-fn closest_copies(balls: &[Ball], named: &[u32], limit: f64) -> Option<(u32, u32, f64)> {
-    let ball = |i: u32| balls.get(i as usize);
-    let pairs = named.iter().enumerate().flat_map(|(k, &i)| named[k + 1..].iter().map(move |&j| (i, j)));
-    let (i, j, d) = pairs
-        .filter_map(|(i, j)| Some((i, j, crate::predicates::merge_separation(ball(i)?, ball(j)?))))
-        .min_by(|p, q| p.2.total_cmp(&q.2))?;
-    (d > 0.0 && d <= limit).then_some((i, j, d))
-}
-
-/// The diagonal of the balls' bounding box, grown by the largest radius on every side.
-fn scene_size(balls: &[Ball]) -> f64 {
-    let (lo, hi, r) = balls.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY, 0.0f64), |(lo, hi, r), b| {
-        let c = DVec3::from_array(b.center);
-        (lo.min(c), hi.max(c), r.max(b.radius))
-    });
-    (hi - lo).length() + 2.0 * r
 }
 
 #[cfg(test)]
@@ -176,18 +133,22 @@ mod tests {
             Ball::new([7.0, 2.0, 3.0 + 1e-14], 1.5),
             Ball::new([4.0, 9.0, 3.0], 1.5),
         ];
+        let mut scene = Scene::of_balls(&balls, 0.0, 10.0);
+        scene.near = crate::near_duplicates::NearDuplicates::find(&scene.events, &scene.visible, 10.0);
         let refusal = |named: Vec<u32>| Error::Degenerate { detail: "a test".into(), balls: named };
-        let Error::Degenerate { detail, .. } = with_merge_hint(refusal(vec![0, 1, 4]), &balls) else { panic!() };
-        let near = crate::predicates::merge_separation(&balls[0], &balls[1]);
-        let widest = crate::predicates::merge_separation(&balls[2], &balls[3]);
+        // Named in reverse, as another numbering would name them.
+        let reversed = |b: u32| 4 - b;
+        let Error::Degenerate { detail, .. } = with_merge_hint(refusal(vec![0, 1, 4]), &scene, reversed) else { panic!() };
+        let near = predicates::merge_separation(&balls[0], &balls[1]);
+        let widest = predicates::merge_separation(&balls[2], &balls[3]);
         assert!(near > 0.0 && widest > near);
         assert_eq!(
             detail,
-            format!("a test; balls 0 and 1 are copies {near:e} apart, and no two copies in the input are more than {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball")
+            format!("a test; balls 3 and 4 are copies {near:e} apart, and no two copies in the input are more than {widest:e} apart: a merge_within of {widest:e} takes each cluster of them as one ball")
         );
-        // Balls farther apart than a millionth of the scene are no copies; other errors pass.
-        assert_eq!(with_merge_hint(refusal(vec![0, 2, 4]), &balls), refusal(vec![0, 2, 4]));
-        assert_eq!(with_merge_hint(Error::Cancelled, &balls), Error::Cancelled);
+        // Balls that are no twins get no hint; other errors pass.
+        assert_eq!(with_merge_hint(refusal(vec![0, 2, 4]), &scene, reversed), refusal(vec![0, 2, 4]));
+        assert_eq!(with_merge_hint(Error::Cancelled, &scene, reversed), Error::Cancelled);
     }
 
     #[test]

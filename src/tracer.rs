@@ -89,8 +89,10 @@ pub(crate) fn build(input: &[Ball], options: &Options, progress: &mut Reporter) 
     // The preparation's temporaries are freed; their pages would stay resident to the end.
     crate::free_memory::release();
     progress.set_visible(scene.visible.len());
-    // The tracer numbers balls in the internal order; an error names them as the caller does.
-    let traced = trace(&scene, flat, hull, input.len(), extent, progress).map_err(|e| order.error_in_input_order(e))?;
+    // The tracer numbers balls in the internal order; an error names them as the caller does,
+    // and a refusal at copies names the merge that would build them.
+    let traced = trace(&scene, flat, hull, input.len(), extent, progress)
+        .map_err(|e| order.error_in_input_order(crate::merge::with_merge_hint(e, &scene, |b| order.input(b))))?;
     drop(scene);
     let traced = order.restore(traced, input);
     drop(order);
