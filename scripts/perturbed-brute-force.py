@@ -4,8 +4,10 @@
 The oracle for small tied inputs (tests/double_root.rs): every radius r_i is grown by
 eps * w_i, with w_i = STEP**k for the k-th ball in the lexicographic order of (x, y, z, r)
 (README, "Exact ties"), and the vertices of the grown balls are found by trying every
-quadruple and every other ball, in 150-digit arithmetic. With eps far below every other scale
-the tied vertices come apart and each is an ordinary vertex of the grown balls. Roots beyond
+quadruple and every other ball, in high-precision arithmetic. With eps far below every other scale
+the tied vertices come apart and each is an ordinary vertex of the grown balls (eps and the
+precision are set from the number of balls, so that even the last ball's growth decides
+before second-order terms do). Roots beyond
 1e20 are roots at infinity that the perturbation made finite, and are left out, as the library
 leaves them out. Quadratic in nothing: use it on a few dozen balls at most.
 
@@ -17,18 +19,23 @@ import sys
 
 from mpmath import lu_solve, matrix, mp, mpf, sqrt
 
-mp.dps = 150
-EPS = mpf(10) ** -40
-STEP = mpf(10) ** -6
-TINY = mpf(10) ** -100
+STEP_DIGITS = 6
 FAR = 1e20
 
 
 def read_balls(path):
+    """The balls with their radii grown. The last ball's growth, eps * STEP**(n - 1), must stay
+    far above eps**2, the order the library's first-order decisions leave out, so eps shrinks
+    and the precision grows with the number of balls."""
+    global EPS
     rows = [line.split() for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
     raw = [tuple(float(v) for v in row[:4]) for row in rows]
+    eps_digits = STEP_DIGITS * len(raw) + 30
+    mp.dps = 2 * eps_digits + 60
+    EPS = mpf(10) ** -eps_digits
+    step = mpf(10) ** -STEP_DIGITS
     order = sorted(range(len(raw)), key=lambda i: raw[i])
-    weight = {i: STEP ** rank for rank, i in enumerate(order)}
+    weight = {i: step ** rank for rank, i in enumerate(order)}
     return [(mpf(x), mpf(y), mpf(z), mpf(r) + EPS * weight[i]) for i, (x, y, z, r) in enumerate(raw)]
 
 
@@ -48,26 +55,29 @@ def tangent_spheres(balls, quad):
         rows.append([-2 * (b0[k] - b[k]) for k in range(3)] + [-2 * (b0[3] - b[3])])
         rhs.append(b0[3] ** 2 - b[3] ** 2 - sum(b0[k] ** 2 - b[k] ** 2 for k in range(3)))
     direction = [(-1) ** c * det3([[r[j] for j in range(4) if j != c] for r in rows]) for c in range(4)]
-    if max(abs(x) for x in direction) < TINY:
+    size = max(abs(x) for x in direction)
+    if size == 0:
         return []
-    pivot = max(range(4), key=lambda c: abs(direction[c]))
+    # Normalised: the growths make some of these minors as small as eps times a weight, and
+    # only their ratios matter.
+    n = [x / size for x in direction]
+    pivot = max(range(4), key=lambda c: abs(n[c]))
     cols = [j for j in range(4) if j != pivot]
     solved = lu_solve(matrix([[r[j] for j in cols] for r in rows]), matrix(rhs))
     base = [mpf(0)] * 4
     for t, j in enumerate(cols):
         base[j] = solved[t]
     d = [base[k] - b0[k] for k in range(3)] + [base[3] + b0[3]]
-    n = direction
     a = sum(n[k] ** 2 for k in range(3)) - n[3] ** 2
     b = 2 * (sum(d[k] * n[k] for k in range(3)) - d[3] * n[3])
     c = sum(d[k] ** 2 for k in range(3)) - d[3] ** 2
-    if abs(a) < TINY:
-        params = [-c / b]
-    else:
-        disc = b * b - 4 * a * c
-        if disc < 0:
-            return []
-        params = [(-b + sqrt(disc)) / (2 * a), (-b - sqrt(disc)) / (2 * a)]
+    # The stable roots q / a and c / q: a is as small as the growths where the radii are equal,
+    # and then one root is finite and the other far out (beyond FAR).
+    disc = b * b - 4 * a * c
+    if disc < 0 or (a == 0 and b == 0):
+        return []
+    q = -(b + (1 if b >= 0 else -1) * sqrt(disc)) / 2
+    params = ([c / q] if q != 0 else []) + ([q / a] if a != 0 else [])
     out = []
     for s in params:
         p = [base[k] + s * n[k] for k in range(4)]
