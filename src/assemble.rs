@@ -25,6 +25,9 @@ pub(crate) struct Traced {
     pub edgeless_faces: BTreeSet<[u32; 2]>,
     /// The vertices whose emptiness is not proven ([`Diagram::unproven_vertices`]), ascending.
     pub unproven: Vec<u32>,
+    /// The vertices that are one of the two spheres a double sphere parts into
+    /// (`tracer/parting.rs`), ascending.
+    pub parted: Vec<u32>,
 }
 
 /// Vertices and edges per visible ball reserved up front: molecular inputs have 6.4–6.8
@@ -51,7 +54,8 @@ impl Traced {
 /// [`crate::Options::merge_within`]). Each step frees what the next does not need, so that the
 /// peak stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32, bool)], merge_within: f64, traced: Traced) -> Diagram {
-    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven } = traced;
+    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven, parted } = traced;
+    drop(parted);
     drop(slots);
     edges.reserve_exact(vertexless.len());
     let mut closed_edges = Vec::new();

@@ -176,7 +176,9 @@ impl Diagram {
     /// Which tangent sphere of its four balls vertex `v` is: 0 or 1. When four balls have two
     /// empty tangent spheres, both are vertices and this tells them apart (0 = the root with
     /// the smaller parameter along the solver's canonical null direction, see
-    /// [`crate::tangent_spheres`]).
+    /// [`crate::tangent_spheres`]). A double tangent sphere that the perturbation of an exact
+    /// tie parts in two (README, "Double roots") gives two vertices at the same point, 0 and
+    /// 1 being the parted spheres in that same order along the (perturbed) direction.
     pub fn vertex_sphere(&self, v: usize) -> u32 {
         u32::from(self.vertex_spheres[v])
     }

@@ -53,6 +53,11 @@ const SUPPORT_MARGIN: f64 = 1e-9;
 /// or a sum of a few, each step rounding once.
 const ROOT_ROUNDING: f64 = 16.0 * f64::EPSILON / 2.0;
 
+/// How far below zero, relative to its terms, the discriminant of a ball's touch quadratic may
+/// be for its double root to count as a grazing touch ([`EdgeFrame::grazing_root`]): the
+/// solver's own allowance for a touching root (`tangent::quadratic_roots`).
+const GRAZE: f64 = 1e-9;
+
 /// Rates of a ball's cone along the frame smaller than this, relative to their terms, may be
 /// those of an event dependent with the gates' ([`EdgeFrame::rates_vanish`]).
 const DEPENDENT_RATES: f64 = 1e-9;
@@ -144,6 +149,26 @@ impl EdgeFrame {
         let tangent = cross4(lower(w0), lower(g10), lower(g20));
         let size_squared = w0.length_squared() * g10.length_squared() * g20.length_squared() * d.length_squared();
         predicates::certified_leaves_start(eta(tangent, d), size_squared, exact)
+    }
+
+    /// Turns the frame so that walking forward moves along `direction` (an event-space vector
+    /// along the edge's tangent at the origin); `None` when the two are not clearly parallel.
+    pub fn face_along(&mut self, direction: DVec4) -> Option<()> {
+        let cos = self.tangent.dot(direction) / (self.tangent.length() * direction.length());
+        if cos.is_nan() || cos.abs() <= 0.5 {
+            return None;
+        }
+        if cos < 0.0 {
+            self.reverse();
+        }
+        Some(())
+    }
+
+    /// The direction the edge moves in, forward, at parameter m (up to a positive factor): m
+    /// falls as the edge goes on, and the point's derivative in m is
+    /// (2 (κ − m²) T − 4 m N) / (m² + κ)². Not for a far frame, whose m is a height.
+    pub fn motion_at(&self, m: f64) -> DVec4 {
+        (m * m - self.kappa) * self.tangent + 2.0 * m * self.normal
     }
 
     /// Faces the other way along the edge.
@@ -386,6 +411,22 @@ impl EdgeFrame {
         for &m in &roots[..count] {
             self.push_if_valid(m, e, not_before, out);
         }
+    }
+
+    /// Where a touch quadratic with no real root misses one only by rounding (its discriminant
+    /// is negative by less than [`GRAZE`] of its terms), the parameter of its double root, if
+    /// that is ahead and not below `not_before`: a ball whose gap along the edge touches zero
+    /// there without crossing, at a double tangent sphere with the gates that the perturbation
+    /// may part (`tracer/parting.rs`). Asked only of a ball [`EdgeFrame::push_roots`] found no
+    /// touch of, and cheap until the discriminant is that small.
+    #[inline]
+    pub fn grazing_root(&self, qa: f64, qb: f64, qc: f64, not_before: f64) -> Option<f64> {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if !(disc < 0.0 && disc > -GRAZE * (qb * qb + (4.0 * qa * qc).abs())) {
+            return None;
+        }
+        let m = -qb / (2.0 * qa);
+        (m >= not_before && predicates::is_ahead(m, self.kappa)).then_some(m)
     }
 
     /// The touch of ball event `e` at a point `y` known to be on the edge (the twin sphere of

@@ -325,6 +325,13 @@ pub(crate) fn scaled_double_root(balls: [&Ball; 4]) -> Option<(Event, Dyadic)> {
     Some((y, s))
 }
 
+/// The direction n of the line of tangent-sphere events of four balls (in this order), along
+/// which their labels ascend: label 1 is the root farther along +n. `None` when their events
+/// are dependent or not finite.
+pub(crate) fn line_direction(balls: [&Ball; 4]) -> Option<Event> {
+    Some(Line::new(balls)?.n)
+}
+
 /// Whether four balls' events are dependent (the line of their tangent-sphere events is not
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
@@ -383,7 +390,7 @@ pub(crate) fn affine_coordinate_signs(balls: [&Ball; 3], other: &Ball) -> Option
 }
 
 /// The Euclidean product of two events' coordinates.
-fn dot(a: &Event, b: &Event) -> Dyadic {
+pub(crate) fn dot(a: &Event, b: &Event) -> Dyadic {
     (1..4).fold(a[0].mul(&b[0]), |s, k| s.add(&a[k].mul(&b[k])))
 }
 

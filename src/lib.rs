@@ -34,6 +34,7 @@ mod error;
 mod exact;
 mod exact_axis_circle;
 mod exact_curvature;
+mod exact_parting;
 mod exact_sphere;
 mod exact_trisector;
 mod exact_twin;

@@ -314,6 +314,14 @@ pub fn perturbed_side_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<
     crate::perturbation::perturbed_side_at_double_root(gates, other)
 }
 
+/// The decisions at a double sphere that other balls touch too, which the perturbation may part
+/// in two (`exact_parting.rs`, README "Parted double spheres"): along the trisector of three
+/// gates through it, which balls are on the gates' circle and how each one's perturbed gap
+/// B + A s² goes ([`CircleBall`]: its curvature, where it touches, which of two touches comes
+/// first, its side of another's touch), which way an off-circle ball's gap changes, and the
+/// label of a parted sphere on either side. Exact on the input doubles.
+pub(crate) use crate::exact_parting::{CircleBall, TrisectorTie};
+
 /// Whether the edge of three gates that leaves a vertex of theirs and `start` away from `start`
 /// runs towards the vertex's twin (the other tangent sphere of the four balls, `true`: it ends
 /// there unless another ball comes first) or away from it (`false`), decided exactly on the
@@ -360,7 +368,8 @@ pub fn merge_separation(a: &Ball, b: &Ball) -> f64 {
 
 /// Whether the one tangent sphere of four balls is a double root, decided exactly: their two
 /// spheres coincide. Such a sphere is no vertex (README, "Double roots"): the rule is that of the
-/// balls perturbed so that the two part into none. Along the trisector of any three of the
+/// balls perturbed so that the two part into none; where other balls touch it too, the
+/// perturbation of the radii may part it into two instead (`tracer/parting.rs`). Along the trisector of any three of the
 /// balls the fourth's gap has its one zero there, a double one, so it keeps one sign on the
 /// whole branch: where that is an edge it passes through the point, the fourth ball only
 /// touching it, and otherwise there is no edge of the three near it.

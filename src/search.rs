@@ -193,6 +193,8 @@ struct FirstTouch<'a> {
     /// part until there is one, then the triangle of the arc. `None`: every box is opened.
     far_bound: Option<ArcHull>,
     buf: Vec<Touch>,
+    /// Grazing touches met ([`FirstTouch::note_graze`]), by ball.
+    grazes: Vec<(u32, Touch)>,
     /// Where the centre of a ball that can still matter lies: everywhere until a first touch,
     /// then within the bounds of the arc up to the best one, narrowed as it shrinks (and by
     /// the second phase's bounds). Balls centred outside are passed over.
@@ -408,6 +410,19 @@ impl FirstTouch<'_> {
         self.frame.push_roots(qa, qb, qc, e, self.not_before, &mut self.buf);
         if !self.buf.is_empty() {
             self.consider_touches(ball);
+        } else if let Some(m) = self.frame.grazing_root(qa, qb, qc, self.not_before) {
+            self.note_graze(ball, e, m);
+        }
+    }
+
+    /// Keeps a grazing touch ([`EdgeFrame::grazing_root`]) for [`confirmed_end`] to
+    /// judge exactly; the search itself goes on as if it were not there.
+    #[cold]
+    #[inline(never)]
+    fn note_graze(&mut self, ball: u32, e: DVec4, m: f64) {
+        let point = self.frame.point(m);
+        if point.is_finite() && predicates::is_future(point.w - e.w) && !self.refuted.contains(&(ball, m)) {
+            self.grazes.push((ball, Touch { m, point }));
         }
     }
 
@@ -542,15 +557,29 @@ pub(crate) fn first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
 ) -> Option<Hit> {
+    first_touch_and_grazes(scene, frame, origin, exclude, start, pass_over, &mut Vec::new())
+}
+
+/// [`first_touch`], with the grazing touches it met ([`EdgeFrame::grazing_root`]) in
+/// `grazes`, some of which may come before the hit.
+pub(crate) fn first_touch_and_grazes(
+    scene: &Scene,
+    frame: &EdgeFrame,
+    origin: DVec3,
+    exclude: &[u32],
+    start: Option<(u32, DVec4)>,
+    pass_over: PassOver,
+    grazes: &mut Vec<(u32, Touch)>,
+) -> Option<Hit> {
     // Nearly every scene has no near duplicates: then nothing else is looked up.
     let twinned = || {
         let gates = &exclude[..exclude.len().min(3)];
         scene.near.any_twinned(gates) || !scene.near.twins_of(pass_over.leaving).is_empty()
     };
     if frame.is_far() || scene.near.is_empty() || !twinned() {
-        return search_first_touch(scene, frame, origin, exclude, start, pass_over, &[]);
+        return search_first_touch(scene, frame, origin, exclude, start, pass_over, &[], grazes);
     }
-    first_touch_beside_twins(scene, frame, origin, exclude, start, pass_over)
+    first_touch_beside_twins(scene, frame, origin, exclude, start, pass_over, grazes)
 }
 
 /// [`first_touch`] on a frame (not far) whose gates or start ball have near duplicates: those
@@ -564,10 +593,11 @@ fn first_touch_beside_twins(
     exclude: &[u32],
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
+    grazes: &mut Vec<(u32, Touch)>,
 ) -> Option<Hit> {
     let twins = twins_to_visit(scene, frame, exclude, start, pass_over.leaving);
     let with_twins: Vec<u32> = exclude.iter().copied().chain(twins.iter().map(|&(x, _)| x)).collect();
-    search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &twins)
+    search_first_touch(scene, frame, origin, &with_twins, start, pass_over, &twins, grazes)
 }
 
 /// The search of [`first_touch`], with `twins` (ball, whose twin it is; also in `exclude`)
@@ -580,6 +610,7 @@ fn search_first_touch(
     start: Option<(u32, DVec4)>,
     pass_over: PassOver,
     twins: &[(u32, TwinOf)],
+    grazes: &mut Vec<(u32, Touch)>,
 ) -> Option<Hit> {
     // The end of an edge from a far origin is near the balls, most likely near the gates; the
     // end of another tends to lie ahead, about an origin radius along the edge's heading, and
@@ -610,6 +641,7 @@ fn search_first_touch(
         first_ahead: frame.first_ahead(),
         far_bound: None,
         buf: SPARE_TOUCHES.take(),
+        grazes: Vec::new(),
         centres_within: EVERYWHERE,
         near_hull: None,
         hull_until: f64::NAN,
@@ -634,6 +666,7 @@ fn search_first_touch(
         search_in_two_phases(scene, origin, &mut v);
     }
     SPARE_TOUCHES.set(v.buf);
+    *grazes = v.grazes;
     v.best
 }
 

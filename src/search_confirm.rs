@@ -2,7 +2,8 @@
 //! touching ball at its point. A touch the solver does not confirm (dependent events, a root at
 //! infinity, a double root) is refuted and the search asked again, a bounded number of times.
 
-use super::{first_touch, Hit, PassOver, Scene, NO_BALL};
+use super::{first_touch_and_grazes, Hit, PassOver, Scene, NO_BALL};
+use crate::edge_frame::Touch;
 use crate::edge_frame::EdgeFrame;
 use crate::predicates;
 use glam::DVec4;
@@ -89,7 +90,14 @@ pub(crate) fn confirmed_end(
     let (mut refuted, mut refuted_touches, mut skip_dependent) = (0, refuted_before.to_vec(), false);
     while refuted < 8 {
         let pass_over = PassOver { passed, exact, touches: &refuted_touches, dependent: skip_dependent, leaving };
-        let Some(hit) = first_touch(scene, frame, origin.truncate(), exclude, start, pass_over) else { return Ok(None) };
+        let mut grazes = Vec::new();
+        let hit = first_touch_and_grazes(scene, frame, origin.truncate(), exclude, start, pass_over, &mut grazes);
+        if !grazes.is_empty() {
+            if let Some(found) = grazing_arrival(scene, gates, &grazes, hit.as_ref()) {
+                return Ok(Some(found));
+            }
+        }
+        let Some(hit) = hit else { return Ok(None) };
         if !scene.near.is_empty() && is_twin_shadow_of_start(scene, &hit, origin, gates, leaving) {
             refuted_touches.push((hit.ball, hit.touch.m));
             refuted += 1;
@@ -182,6 +190,39 @@ fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u
     let gates = [&gates[0], &gates[1], &gates[2]];
     predicates::gap_curvature_at_double_root(gates, &ball) == Some(Ordering::Greater)
         && predicates::perturbed_side_at_double_root(gates, &ball) == Some(Ordering::Less)
+}
+
+/// The first of the grazing touches `grazes` before `hit` (or anywhere, without one) that ends
+/// the edge: at a double sphere of the gates and its ball that other balls touch, where the
+/// ball's gap curves up and the perturbation has it reach in there, so that the perturbed edge
+/// meets it where that sphere parts (`tracer/parting.rs`, which finds which of the parted
+/// spheres, and of whose). The float search cannot see such a touch: the ball's quadratic has
+/// a double root there, which rounding lost. Out of line: most searches meet no graze.
+#[cold]
+#[inline(never)]
+fn grazing_arrival(scene: &Scene, gates: [u32; 3], grazes: &[(u32, Touch)], hit: Option<&Hit>) -> Option<(Hit, [u32; 4], EndVertex)> {
+    let mut ahead: Vec<&(u32, Touch)> = grazes.iter().filter(|(_, t)| hit.map_or(true, |h| t.m > h.touch.m)).collect();
+    ahead.sort_by(|a, b| b.1.m.total_cmp(&a.1.m));
+    ahead.into_iter().find_map(|&(ball, touch)| {
+        let mut quad = [gates[0], gates[1], gates[2], ball];
+        quad.sort_unstable();
+        let balls = quad.map(|b| scene.ball(b));
+        let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
+        if !predicates::is_double_tangent_sphere(four) {
+            return None;
+        }
+        let solution = crate::tangent::solve(quad.map(|b| scene.events[b as usize]), true).filter(|s| !s.roots.is_empty())?;
+        let (_, near) = crate::far::vertex_emptiness(scene, &quad, solution.root_near(touch.point), scene.extent);
+        let side = predicates::sides_of_tangent_sphere(four, 0)?;
+        if !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal)) {
+            return None;
+        }
+        let (g, x) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
+        let g = [&g[0], &g[1], &g[2]];
+        let meets = predicates::gap_curvature_at_double_root(g, &x) == Some(Ordering::Greater)
+            && predicates::perturbed_side_at_double_root(g, &x) == Some(Ordering::Greater);
+        meets.then_some((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
+    })
 }
 
 /// The exact spheres of four events rounded ([`crate::tangent::solve_exactly`]), if one of them

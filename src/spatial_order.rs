@@ -89,12 +89,19 @@ impl SpatialOrder {
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
-        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven } = traced;
+        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven, parted } = traced;
         drop(slots);
         let mut vertices = vertices;
-        for (v, sphere) in vertices.iter_mut().zip(&mut spheres) {
+        let mut parted_ids = parted.iter().peekable();
+        for (id, (v, sphere)) in vertices.iter_mut().zip(&mut spheres).enumerate() {
             let mapped = v.balls.map(|b| self.input(b));
             v.balls = sorted(mapped);
+            if parted_ids.next_if_eq(&&(id as u32)).is_some() {
+                // Its sphere is exact and the same in any order; its label follows the
+                // direction of its balls' line, which an odd reordering of them turns round.
+                *sphere ^= u8::from(is_odd_permutation(mapped));
+                continue;
+            }
             // Balls in the same relative order both ways: the solver saw these very events.
             if v.balls != mapped {
                 resolve_in_input_order(v, sphere, balls);
@@ -112,6 +119,7 @@ impl SpatialOrder {
             vertexless: vertexless.into_iter().map(|(g, closed)| (sorted(g.map(|b| self.input(b))), closed)).collect(),
             edgeless_faces: edgeless_faces.into_iter().map(|p| sorted(p.map(|b| self.input(b)))).collect(),
             unproven,
+            parted,
         }
     }
 }
@@ -140,6 +148,12 @@ fn resolve_in_input_order(v: &mut crate::diagram::Vertex, sphere: &mut u8, balls
     }
     v.center = [root.x, root.y, root.z];
     v.radius = root.w;
+}
+
+/// Whether sorting `a` (distinct values) takes an odd number of swaps.
+fn is_odd_permutation(a: [u32; 4]) -> bool {
+    let inversions = (0..4).flat_map(|i| (i + 1..4).map(move |j| (i, j))).filter(|&(i, j)| a[i] > a[j]).count();
+    inversions % 2 == 1
 }
 
 fn sorted<const N: usize>(mut a: [u32; N]) -> [u32; N] {

@@ -46,6 +46,7 @@ mod flat_seeds;
 mod from_infinity;
 mod hull_ends;
 mod index;
+mod parting;
 mod probes;
 mod refuted_ends;
 mod ties;
@@ -183,6 +184,9 @@ struct Tracer<'a, 'p> {
     /// neither hashes nothing (random balls have a few close vertices, and two lookups for every
     /// edge cost 0.7 % of the instructions on 20,000 of them).
     has_near: Vec<u64>,
+    /// One bit per vertex: whether it is one of the two spheres a double tangent sphere parts
+    /// into under the perturbation (`parting.rs`), whose edges leave it as that tie says.
+    has_parted: Vec<u64>,
     /// Told of each unit of work (a traced edge, a walk, a probe); it may cancel the build.
     progress: &'a mut Reporter<'p>,
     /// The balls the last end-vertex search from a vertex excluded: the vector is reused.
@@ -196,8 +200,8 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let (stack, has_face) = (Vec::new(), vec![false; n]);
         let (ties, close, has_near) = (HashMap::new(), HashMap::new(), Vec::new());
         let spare_exclude = Vec::with_capacity(8);
-        let has_twin = Vec::new();
-        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin, ties, close, has_near, progress, spare_exclude }
+        let (has_twin, has_parted) = (Vec::new(), Vec::new());
+        Tracer { scene, flat, extent, traced, index, stack, has_face, has_twin, ties, close, has_near, has_parted, progress, spare_exclude }
     }
 
     /// Reports the start of `stage` with the counts so far.
@@ -318,20 +322,35 @@ impl<'a, 'p> Tracer<'a, 'p> {
 
     fn trace(&mut self, v: u32, slot: u8) -> Result<(), Error> {
         let rec = self.traced.vertices[v as usize];
-        let (start, event, twin) = (rec.balls[slot as usize], event_of(&rec), self.twin_of(v, &rec));
+        // A parted sphere's twin is the other one, which its ties decide on (`parting.rs`).
+        let parted = self.is_parted(v);
+        let twin = if parted { None } else { self.twin_of(v, &rec) };
+        let (start, event) = (rec.balls[slot as usize], event_of(&rec));
         let gates = omit(rec.balls, slot);
         let ev = |i: u32| self.scene.events[i as usize];
         let mut frame =
             EdgeFrame::new(gates.map(ev), event).ok_or_else(|| degenerate("an edge frame at a vertex", &rec.balls))?;
-        let exact_rate = || self.exact_start_rate(v, &rec, slot);
-        frame.face_away_from(ev(start), exact_rate).ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
+        let facing = match parted {
+            // The ball it leaves has a double zero there: its rate says nothing.
+            true => self.parted_heading(v, slot).and_then(|heading| frame.face_along(heading)),
+            false => frame.face_away_from(ev(start), || self.exact_start_rate(v, &rec, slot)),
+        };
+        facing.ok_or_else(|| degenerate("an edge direction at a vertex", &rec.balls))?;
         let walk = FarWalk::Leaving { start: ev(start), twin };
         frame.order_by_height_if_far(self.extent, walk);
         // The excluded balls' vector is kept between edges: one allocation fewer per edge.
         let mut exclude = std::mem::take(&mut self.spare_exclude);
         let start_ball = search_start(gates, start, twin, &mut exclude);
-        let tie = if self.has_near(v) { self.leave_tie(v, slot)? } else { None };
+        let tie = match parted {
+            true => Some(self.leave_parted(v, slot)?),
+            false if self.has_near(v) => self.leave_tie(v, slot)?,
+            false => None,
+        };
         let found = match tie {
+            Some(TieExit::EndsAtParted { ball, label }) => {
+                self.spare_exclude = exclude;
+                return self.join_parted(v, slot, gates, ball, label);
+            }
             Some(TieExit::EndsAt(ball)) => Some(self.end_within_tie(gates, ball, event)?),
             tie => {
                 let (passed, exact) = match tie {
@@ -368,13 +387,44 @@ impl<'a, 'p> Tracer<'a, 'p> {
             self.traced.edges.push(Edge { gates, start: v, end: NONE });
             return Ok(());
         };
-        let (hit_ball, quad, (w, created)) = match end {
+        let end = match end {
             EndVertex::Known(w) => (hit.ball, quad, (w, false)),
             EndVertex::Solved(solution) => match self.checked_vertex(quad, hit.touch.point, solution) {
                 Ok(made) => (hit.ball, quad, made),
-                Err(unmade) => self.end_beside(gates, &hit, quad, unmade)?,
+                Err(unmade) => self.end_instead(gates, &hit, &frame, quad, unmade)?,
             },
         };
+        self.join(v, slot, gates, end)
+    }
+
+    /// The end of an edge whose search found the vertex of `quad`, of the gates and the hit
+    /// ball, when that vertex fails its check: a parted sphere the edge arrives at
+    /// ([`Tracer::parted_arrival`]), or else the vertex beside it ([`Tracer::end_beside`]).
+    /// Out of line: nearly every found vertex passes.
+    #[cold]
+    #[inline(never)]
+    fn end_instead(&mut self, gates: [u32; 3], hit: &Hit, frame: &EdgeFrame, quad: [u32; 4], unmade: vertices::Unmade) -> Result<Joined, Error> {
+        match self.parted_arrival(gates, hit, frame, &unmade)? {
+            Some(end) => Ok(end),
+            None => self.end_beside(gates, hit, quad, unmade),
+        }
+    }
+
+    /// Records the edge in `slot` of vertex `v`, of `gates`, that ends at the parted sphere
+    /// `label` of the gates and `ball` (`parting.rs`), made if it is new. Out of line: only
+    /// ties with double spheres ask.
+    #[cold]
+    #[inline(never)]
+    fn join_parted(&mut self, v: u32, slot: u8, gates: [u32; 3], ball: u32, label: u32) -> Result<(), Error> {
+        let quad = sorted4([gates[0], gates[1], gates[2], ball]);
+        let made = self.parted_vertex(quad, label).map_err(|unmade| degenerate(unmade.why, &quad))?;
+        self.join(v, slot, gates, (ball, quad, made))
+    }
+
+    /// Records the edge in `slot` of vertex `v`, of `gates`, ending at vertex w of `quad` where
+    /// it arrives through `hit_ball` (`created`: w is new, and its edges are to be traced).
+    #[inline(always)]
+    fn join(&mut self, v: u32, slot: u8, gates: [u32; 3], (hit_ball, quad, (w, created)): Joined) -> Result<(), Error> {
         let w_slot = quad.iter().position(|&b| b == hit_ball).unwrap() as u8;
         let arrival_traced = self.traced.slots[w as usize] >> w_slot & 1 != 0;
         if (w == v && w_slot == slot) || arrival_traced {
@@ -441,6 +491,10 @@ fn search_start(gates: [u32; 3], start: u32, twin: Option<DVec4>, exclude: &mut 
 
 /// An edge's end as [`confirmed_end`] finds it: the first touch, its quadruple and vertex.
 type End = (Hit, [u32; 4], EndVertex);
+
+/// An edge's end vertex as the tracer joins it: the ball the edge arrives through, the
+/// vertex's quadruple, and the vertex with whether it is new.
+type Joined = (u32, [u32; 4], (u32, bool));
 
 /// Where the search on `frame` found no end and its gates are copies of one ball seen from
 /// within their cluster, the end that `search` finds on the frame in the height order

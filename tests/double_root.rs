@@ -162,8 +162,9 @@ fn tied_ball_that_only_touches_an_edge_leaving_the_tie_is_passed_over() {
 /// three sets are of the same kind (the last was refused for an edge direction at the vertex
 /// it made so). Each reduced by delta debugging from the grid 0..5 with radii drawn from
 /// {0.5, 1, 1.5, 2}; the expected vertices are those of `scripts/perturbed-brute-force.py`
-/// (every quadruple, the radii grown by ε·wᵢ with ε = 10⁻⁴⁰, wᵢ = 10⁻⁶ᵏ for the k-th ball in
-/// the order of (x, y, z, r), in 150-digit arithmetic).
+/// (every quadruple, the radii grown by ε·wᵢ with wᵢ = 10⁻⁶ᵏ for the k-th ball in the order of
+/// (x, y, z, r) and ε = 10⁻⁽⁶ⁿ⁺³⁰⁾ for n balls, in arithmetic of twice as many digits and more;
+/// computed with ε = 10⁻⁴⁰ in 150 digits at first, which gave the same).
 /// Balls as rows `x y z r`, and the vertex quadruples expected of them.
 type Case<'a> = (&'a [[f64; 4]], &'a [[u32; 4]]);
 
@@ -195,5 +196,136 @@ fn tied_double_root_the_perturbation_keeps_clear_is_passed_over() {
         let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
         let (r, _) = build_checked(&reversed);
         assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d), "set {k} reversed");
+    }
+}
+
+/// Ties at a double sphere that the perturbation parts in two (README, "Double roots"): five
+/// or more balls on one sphere, four of them with their touching directions on one circle, as
+/// a grid of several radii has them everywhere. Each set was reduced by delta debugging from
+/// a grid 0..5 with radii drawn from {0.5, 1, 1.5, 2} that was refused before (for a tied ball
+/// in the plane of an edge's gates, for a vertex a tied ball reaches into under the
+/// perturbation, or for an edge direction at a vertex); the expected vertices are those of
+/// `scripts/perturbed-brute-force.py`. A quadruple listed twice is the two spheres its double
+/// sphere parts into, both vertices (labels 0 and 1); in the sixth set (8 balls) all five
+/// tied balls are on the circle, so the tie is nothing but parted spheres.
+#[test]
+fn double_sphere_the_perturbation_parts_gives_its_vertices() {
+    let cases: [Case; 8] = [
+        (
+            &[[2., 2., 4., 2.], [3., 1., 4., 1.], [3., 2., 3., 2.], [3., 2., 4., 1.5], [3., 2., 5., 2.], [3., 3., 0., 2.], [3., 3., 3., 2.]],
+            &[[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 6], [0, 2, 5, 6], [0, 3, 4, 6], [1, 2, 3, 4], [2, 3, 4, 6]],
+        ),
+        (
+            &[[2., 2., 2., 2.], [2., 2., 3., 2.], [2., 5., 5., 1.5], [3., 0., 5., 1.5], [3., 1., 3., 1.], [4., 0., 2., 2.], [4., 0., 3., 2.]],
+            &[[0, 1, 2, 6], [0, 1, 3, 6], [0, 1, 4, 6], [0, 1, 4, 6], [0, 2, 5, 6], [0, 3, 5, 6], [1, 2, 3, 6]],
+        ),
+        (
+            &[[1., 0., 1., 2.], [1., 1., 0., 2.], [2., 1., 1., 1.], [2., 2., 0., 2.], [3., 0., 2., 2.], [3., 1., 1., 1.], [3., 2., 2., 2.]],
+            &[
+                [0, 1, 2, 3],
+                [0, 1, 2, 3],
+                [0, 1, 3, 4],
+                [0, 1, 3, 6],
+                [0, 2, 3, 4],
+                [0, 2, 3, 6],
+                [0, 2, 4, 6],
+                [2, 3, 4, 5],
+                [2, 3, 5, 6],
+                [2, 4, 5, 6],
+                [3, 4, 5, 6],
+            ],
+        ),
+        (
+            &[[1., 2., 3., 1.], [1., 3., 4., 2.], [2., 1., 2., 1.5], [2., 1., 4., 2.], [2., 2., 3., 1.], [2., 3., 2., 2.]],
+            &[[0, 1, 2, 3], [0, 1, 2, 5], [0, 1, 3, 4], [0, 1, 4, 5], [0, 2, 3, 5], [0, 3, 4, 5], [1, 3, 4, 5], [2, 3, 4, 5], [2, 3, 4, 5]],
+        ),
+        (
+            &[[3., 4., 1., 1.], [4., 4., 0., 2.], [4., 4., 1., 1.5], [4., 4., 2., 2.], [4., 5., 1., 2.]],
+            &[[0, 1, 2, 3], [0, 1, 2, 4], [0, 2, 3, 4], [1, 2, 3, 4]],
+        ),
+        (
+            &[[0., 4., 3., 1.], [0., 5., 1., 2.], [0., 5., 3., 1.5], [0., 5., 4., 2.], [1., 3., 2., 2.], [1., 4., 3., 1.], [1., 5., 4., 2.], [2., 0., 0., 1.5]],
+            &[
+                [0, 1, 2, 3],
+                [0, 1, 2, 4],
+                [0, 1, 3, 4],
+                [0, 2, 3, 4],
+                [0, 3, 4, 6],
+                [0, 3, 4, 6],
+                [0, 4, 5, 6],
+                [0, 4, 5, 6],
+                [1, 2, 3, 6],
+                [1, 2, 4, 6],
+                [1, 4, 6, 7],
+                [2, 3, 4, 6],
+                [3, 4, 6, 7],
+            ],
+        ),
+        (
+            &[[3., 4., 3., 2.], [4., 3., 3., 1.], [4., 4., 2., 2.], [4., 4., 3., 1.5], [4., 4., 4., 2.]],
+            &[[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 4], [1, 2, 3, 4]],
+        ),
+        (
+            &[[2., 3., 2., 1.], [2., 5., 4., 2.], [3., 2., 2., 2.], [3., 3., 1., 2.], [3., 3., 2., 1.5], [3., 3., 5., 2.], [3., 4., 2., 2.]],
+            &[[0, 1, 2, 3], [0, 1, 2, 6], [0, 1, 3, 6], [0, 2, 3, 4], [0, 2, 4, 6], [0, 3, 4, 6], [1, 2, 5, 6], [2, 3, 4, 6]],
+        ),
+    ];
+    for (k, (rows, expected)) in cases.iter().enumerate() {
+        let balls: Vec<Ball> = rows.iter().map(|r| ball(r[0], r[1], r[2], r[3])).collect();
+        let (d, _) = build_checked(&balls);
+        assert_no_ball_inside_a_vertex(&d, &balls);
+        assert_eq!(vertex_quads(&d), expected.to_vec(), "set {k}");
+        // The two spheres of a quadruple listed twice are labels 0 and 1: two tangent spheres,
+        // or, at one point, the two a double sphere parts into (both of the sixth set's pairs).
+        let mut parted = 0;
+        for (i, v) in d.vertices().iter().enumerate() {
+            for (j, w) in d.vertices().iter().enumerate().skip(i + 1) {
+                if v.balls == w.balls {
+                    assert_ne!(d.vertex_sphere(i), d.vertex_sphere(j), "set {k}: {:?}", v.balls);
+                    parted += usize::from(dist(v.center, w.center) < 1e-12 && (v.radius - w.radius).abs() < 1e-12);
+                }
+            }
+        }
+        assert!(k != 5 || parted == 2, "set {k}: {parted} parted pairs");
+        let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+        let (r, _) = build_checked(&reversed);
+        assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d), "set {k} reversed");
+    }
+}
+
+/// The label of a parted sphere means what a label means (`Diagram::vertex_sphere`): with the
+/// radii grown by small concrete weights, the four balls' two spheres are solved apart, and
+/// the vertex is the one of them that the fifth tied ball stays clear of. Checked for the
+/// fifth set of `double_sphere_the_perturbation_parts_gives_its_vertices` in several orders,
+/// which turn the balls' line round or not.
+#[test]
+fn a_parted_sphere_s_label_is_the_perturbed_solver_s() {
+    let rows = [[3., 4., 1., 1.], [4., 4., 0., 2.], [4., 4., 1., 1.5], [4., 4., 2., 2.], [4., 5., 1., 2.]];
+    let orders = [[0, 1, 2, 3, 4], [4, 3, 2, 1, 0], [1, 0, 2, 3, 4], [0, 2, 1, 3, 4], [2, 0, 4, 1, 3], [3, 4, 0, 2, 1]];
+    for order in orders {
+        let balls: Vec<Ball> = order.iter().map(|&k| ball(rows[k][0], rows[k][1], rows[k][2], rows[k][3])).collect();
+        let (d, _) = build_checked(&balls);
+        let position = |k: usize| order.iter().position(|&o| o == k).unwrap() as u32;
+        let mut quad = [position(0), position(1), position(2), position(3)];
+        quad.sort_unstable();
+        let fifth = position(4) as usize;
+        let v = d.vertices().iter().position(|v| v.balls == quad).expect("the parted vertex");
+        // Grown by ε·10⁻²ᵏ for the k-th ball in the order of (x, y, z, r).
+        let mut grown = balls.clone();
+        let mut by_priority: Vec<usize> = (0..5).collect();
+        by_priority.sort_by(|&a, &b| {
+            let key = |b: &Ball| [b.center[0], b.center[1], b.center[2], b.radius];
+            key(&balls[a]).partial_cmp(&key(&balls[b])).unwrap()
+        });
+        for (rank, &k) in by_priority.iter().enumerate() {
+            grown[k].radius += 1e-8 * 1e-2f64.powi(rank as i32);
+        }
+        let four = quad.map(|k| &grown[k as usize]);
+        let spheres = evd::tangent_spheres(four);
+        assert_eq!(spheres.len(), 2, "order {order:?}");
+        let clear: Vec<bool> = spheres.iter().map(|s| dist(s.center, grown[fifth].center) - grown[fifth].radius - s.radius > 0.0).collect();
+        assert_eq!(clear.iter().filter(|&&c| c).count(), 1, "order {order:?}");
+        let expected = clear.iter().position(|&c| c).unwrap() as u32;
+        assert_eq!(d.vertex_sphere(v), expected, "order {order:?}");
     }
 }

@@ -43,6 +43,9 @@ pub(super) enum TieExit {
     /// The edge ends within the tie, at the vertex of the gates and this ball (or, for a close
     /// ball, at that vertex just after the start).
     EndsAt(u32),
+    /// The edge ends within the tie, at sphere `label` of the two that the double sphere of the
+    /// gates and `ball` parts into (`parting.rs`).
+    EndsAtParted { ball: u32, label: u32 },
     /// It leaves the tie. The tied or close balls in `passed` lie just behind it, so only their
     /// other touch can end it; those in `along` end it nowhere: tied along the whole edge
     /// (their events and the gates' are dependent: equal balls on a circle around it), so that
@@ -53,6 +56,17 @@ pub(super) enum TieExit {
     Leaves { passed: Vec<u32>, along: Vec<u32>, searched: Vec<u32> },
 }
 
+/// A tied vertex's tied balls as [`Tracer::sort_tied`] sorts them for one edge: met just
+/// ahead, passed just behind, tied along it, and those whose double sphere with the gates the
+/// perturbation parts, one sphere each way along it.
+#[derive(Default)]
+struct Sorted {
+    ahead: Vec<u32>,
+    passed: Vec<u32>,
+    along: Vec<u32>,
+    parted: Vec<u32>,
+}
+
 /// Where a close ball's sphere with an edge's gates lies, near the edge's start
 /// ([`Tracer::close_ball_ahead`]).
 enum CloseSide {
@@ -60,6 +74,14 @@ enum CloseSide {
     Behind,
     /// Behind, and the gates and the ball have no other sphere.
     OnlyBehind,
+}
+
+impl NearTies {
+    /// The ties of a vertex whose exact sphere placed every ball of `tied` on it, and left no
+    /// other ball within rounding of it.
+    pub(super) fn exactly_tied(tied: Vec<u32>) -> NearTies {
+        NearTies { tied, exact_sides: true, ..NearTies::default() }
+    }
 }
 
 impl Tracer<'_, '_> {
@@ -77,6 +99,11 @@ impl Tracer<'_, '_> {
         let own = v.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let Some(side) = predicates::sides_of_tangent_sphere(own, sphere) else {
+            // A double sphere that other balls touch is no vertex of its own: the perturbation
+            // parts it in two or into none (`parting.rs`).
+            if predicates::is_double_tangent_sphere(own) {
+                return Err("a double sphere other balls touch, taken for one vertex");
+            }
             return Ok(NearTies { by_offset, undecided: true, ..NearTies::default() });
         };
         let mut ties = NearTies { by_offset, exact_sides: true, ..NearTies::default() };
@@ -164,13 +191,15 @@ impl Tracer<'_, '_> {
         }
         let own = balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        let side = predicates::sides_of_tangent_sphere(own, solution.label_of(y));
+        // A double sphere (a walk can end at one a ball grazes) has one exact sphere, label 0.
+        let label = if predicates::is_double_tangent_sphere(own) { 0 } else { solution.label_of(y) };
+        let side = predicates::sides_of_tangent_sphere(own, label);
         let tied = |x: &u32| side.as_ref().is_some_and(|side| side(&self.scene.ball(*x)) == Some(Ordering::Equal));
         let mut tie: Vec<u32> = near.iter().copied().filter(tied).chain(balls).collect();
         tie.sort_unstable();
         match self.vertex_of_tie(&tie, at) {
             Some((quad, solution)) => self.vertex_from(quad, at, solution),
-            None => Err(degenerate("a tie with no vertex under the perturbation", &balls)),
+            None => self.parted_vertex_of_tie(&tie).ok_or_else(|| degenerate("a tie with no vertex under the perturbation", &balls)),
         }
     }
 
@@ -266,13 +295,18 @@ impl Tracer<'_, '_> {
     /// to its sphere ([`Tracer::has_near`], which the caller asks first); `None` when neither.
     pub(super) fn leave_tie(&self, v: u32, slot: u8) -> Result<Option<TieExit>, Error> {
         let (tied, close) = (self.ties.get(&v), self.close.get(&v));
-        let (mut ahead, mut passed, mut along) = match tied {
+        let Sorted { mut ahead, mut passed, mut along, parted } = match tied {
             Some(tied) => self.sort_tied(v, slot, tied)?,
-            None => Default::default(),
+            None => Sorted::default(),
         };
         let rec = self.traced.vertices[v as usize];
         let (gates, at) = (omit(rec.balls, slot), super::event_of(&rec));
         let leaving = rec.balls[slot as usize];
+        // A tied ball met just ahead comes at order ε of the perturbation, a parted sphere at
+        // order √ε, and a close ball at a distance that does not vanish with it.
+        if ahead.is_empty() && !parted.is_empty() {
+            return self.first_parting(gates, leaving, &parted, &rec.balls).map(Some);
+        }
         let mut searched = Vec::new();
         let close = close.map_or(&[][..], |c| &c[..]);
         // Where the vertex's twin sphere is that close too, the leaving ball's gap changes sign
@@ -359,15 +393,15 @@ impl Tracer<'_, '_> {
         predicates::close_sphere_at_start((sphere - at).length(), super::emptiness_tolerance(at, self.extent))
     }
 
-    /// The balls tied with vertex `v`, sorted for the edge in `slot`: met just ahead, passed
-    /// just behind, and tied along the whole edge.
-    fn sort_tied(&self, v: u32, slot: u8, tied: &[u32]) -> Result<(Vec<u32>, Vec<u32>, Vec<u32>), Error> {
+    /// The balls tied with vertex `v`, sorted for the edge in `slot` ([`Sorted`]).
+    fn sort_tied(&self, v: u32, slot: u8, tied: &[u32]) -> Result<Sorted, Error> {
         let rec = self.traced.vertices[v as usize];
         let sphere = u32::from(self.traced.spheres[v as usize]);
         let own = rec.balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
         let gates = omit(rec.balls, slot).map(|b| self.scene.ball(b));
-        let (mut ahead, mut passed, mut along) = (Vec::new(), Vec::new(), Vec::new());
+        let mut sorted = Sorted::default();
+        let Sorted { ahead, passed, along, parted } = &mut sorted;
         for &x in tied.iter() {
             let ball = self.scene.ball(x);
             if predicates::events_are_dependent([&gates[0], &gates[1], &gates[2], &ball]) == Some(true) {
@@ -379,25 +413,27 @@ impl Tracer<'_, '_> {
                 Some(Ordering::Less) => passed.push(x),
                 // Its direction in the plane of the gates': it only touches the edge here. When
                 // it stays clear on both sides it ends the edge nowhere, and the search leaves
-                // it out, as a ball tied along the whole edge. When it reaches in on both sides,
-                // the edge ends just ahead where the perturbation parts its double sphere with
-                // the gates in two, which is not decided yet.
-                Some(Ordering::Equal)
-                    if predicates::gap_curvature_at_double_root([&gates[0], &gates[1], &gates[2]], &ball)
-                        == Some(Ordering::Greater) =>
-                {
-                    along.push(x)
+                // it out, as a ball tied along the whole edge. When it reaches in on both sides
+                // but the perturbation keeps it clear here, the perturbation parts its double
+                // sphere with the gates in two, one each way, where the edge may end.
+                Some(Ordering::Equal) => {
+                    let three = [&gates[0], &gates[1], &gates[2]];
+                    match predicates::gap_curvature_at_double_root(three, &ball) {
+                        Some(Ordering::Greater) => along.push(x),
+                        Some(Ordering::Less) if predicates::perturbed_side_at_double_root(three, &ball) == Some(Ordering::Less) => parted.push(x),
+                        _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),
+                    }
                 }
                 _ => return Err(degenerate("a tied ball in the plane of an edge's gates", &rec.balls)),
             }
         }
-        Ok((ahead, passed, along))
+        Ok(sorted)
     }
 
     /// Whether tied ball `x` is met before tied ball `best` along the edge of `gates`: whether it
     /// reaches into the sphere of the gates and `best` at the tied point `at` under the
     /// perturbation.
-    fn enters_first(&self, gates: [u32; 3], best: u32, x: u32, at: DVec4) -> Result<bool, Error> {
+    pub(super) fn enters_first(&self, gates: [u32; 3], best: u32, x: u32, at: DVec4) -> Result<bool, Error> {
         let mut quad = [gates[0], gates[1], gates[2], best];
         quad.sort_unstable();
         let events = quad.map(|b| self.scene.events[b as usize]);

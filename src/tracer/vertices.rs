@@ -127,13 +127,22 @@ impl Tracer<'_, '_> {
 
     /// Records a new vertex (its key is in the index already).
     pub(super) fn push_vertex(&mut self, vertex: Vertex, label: u32, solution: &tangent::Solution) {
+        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(vertex.balls, solution, label);
+        self.record_vertex(vertex, label, twin, false);
+    }
+
+    /// Records a new vertex, with whether its balls have a second sphere (`twin`) and whether it
+    /// is one of the two a double sphere parts into (`parted`, `tracer/parting.rs`).
+    #[inline(always)]
+    pub(super) fn record_vertex(&mut self, vertex: Vertex, label: u32, twin: bool, parted: bool) {
         let id = self.traced.vertices.len() as u32;
         if id % 64 == 0 {
             self.has_twin.push(0);
             self.has_near.push(0);
+            self.has_parted.push(0);
         }
-        let twin = solution.roots.len() == 2 && !self.twin_at_infinity(vertex.balls, solution, label);
         self.has_twin[id as usize / 64] |= u64::from(twin) << (id % 64);
+        self.has_parted[id as usize / 64] |= u64::from(parted) << (id % 64);
         vertex.balls.iter().for_each(|&b| self.has_face[b as usize] = true);
         self.traced.vertices.push(vertex);
         self.traced.spheres.push(label as u8);
@@ -161,7 +170,9 @@ impl Tracer<'_, '_> {
     /// by that exact side; and the floating-point answers for the others are proven
     /// ([`crate::predicates::proven_emptiness_box`], or where that proves nothing
     /// [`crate::predicates::exactly_located_sphere`]).
-    fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, twin: Option<DVec4>) -> bool {
+    // Always inlined: it was, into its one caller, before parted spheres called it too.
+    #[inline(always)]
+    pub(super) fn emptiness_is_proven(&self, vertex: &Vertex, label: u32, ties: &NearTies, twin: Option<DVec4>) -> bool {
         if ties.undecided {
             return false;
         }
