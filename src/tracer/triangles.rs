@@ -16,11 +16,12 @@ use crate::flat::Flat;
 /// ascending, which the missing-faces pass takes over (`face_pairs.rs`).
 pub(super) fn untraced_triangles(n: usize, traced: &Traced) -> (Vec<[u32; 3]>, Flat) {
     let by_low = edges_by_lower_gates(n, &traced.edges);
-    let up = larger_neighbours(n, traced, &by_low);
+    let mut mark = vec![u32::MAX; n];
+    let up = larger_neighbours(n, traced, &by_low, &mut mark);
+    mark.fill(u32::MAX);
     let mut candidates = Vec::new();
     let mut own = Vec::new();
     // mark[c] == a while the triples of a are sought and c is a larger neighbour of a.
-    let mut mark = vec![u32::MAX; n];
     for a in 0..n {
         // The (b, c) of the edges whose smallest gate is a.
         own.clear();
@@ -52,27 +53,35 @@ fn edges_by_lower_gates(n: usize, edges: &[Edge]) -> Flat {
 }
 
 /// Each ball's neighbours larger than itself, ascending, without repeats (the vertex-less
-/// edges are not counted: the triangles of their gates are not candidates anyway).
-fn larger_neighbours(n: usize, traced: &Traced, by_low: &Flat) -> Flat {
+/// edges are not counted: the triangles of their gates are not candidates anyway). `seen`
+/// (n entries, none equal to a ball's index) is left marked.
+fn larger_neighbours(n: usize, traced: &Traced, by_low: &Flat, seen: &mut [u32]) -> Flat {
     let mut start = Vec::with_capacity(n + 1);
     let mut items = Vec::new();
     let mut faces = traced.edgeless_faces.iter().peekable();
     start.push(0);
     let mut scratch = Vec::new();
     for a in 0..n {
+        // seen[g] == a once g is in a's list: a neighbour comes from each edge of the face
+        // they share that is filed under a, and sorting those repeats before dropping them was
+        // a third of this pass.
+        let mut push = |g: u32, scratch: &mut Vec<u32>| {
+            if std::mem::replace(&mut seen[g as usize], a as u32) != a as u32 {
+                scratch.push(g);
+            }
+        };
         scratch.clear();
         for &e in by_low.of(a) {
-            scratch.extend(traced.edges[e as usize].gates.iter().filter(|&&g| g as usize > a));
+            traced.edges[e as usize].gates.iter().filter(|&&g| g as usize > a).for_each(|&g| push(g, &mut scratch));
         }
         while let Some(&&[x, y]) = faces.peek() {
             if x as usize != a {
                 break;
             }
-            scratch.push(y);
+            push(y, &mut scratch);
             faces.next();
         }
         scratch.sort_unstable();
-        scratch.dedup();
         items.extend_from_slice(&scratch);
         start.push(items.len() as u32);
     }
