@@ -7,7 +7,8 @@ eps * w_i, with w_i = STEP**k for the k-th ball in the lexicographic order of (x
 quadruple and every other ball, in high-precision arithmetic. With eps far below every other scale
 the tied vertices come apart and each is an ordinary vertex of the grown balls (eps and the
 precision are set from the number of balls, so that even the last ball's growth decides
-before second-order terms do). Roots beyond
+before second-order terms do). Hidden balls (inside another, internal tangency included) are
+left out first, as the library leaves them out unperturbed. Roots beyond
 1e20 are roots at infinity that the perturbation made finite, and are left out, as the library
 leaves them out. Quadratic in nothing: use it on a few dozen balls at most.
 
@@ -16,6 +17,7 @@ Prints one line per vertex, `i j k l x y z r`, sorted. Needs mpmath.
 """
 import itertools
 import sys
+from fractions import Fraction
 
 from mpmath import lu_solve, matrix, mp, mpf, sqrt
 
@@ -36,7 +38,21 @@ def read_balls(path):
     step = mpf(10) ** -STEP_DIGITS
     order = sorted(range(len(raw)), key=lambda i: raw[i])
     weight = {i: step ** rank for rank, i in enumerate(order)}
-    return [(mpf(x), mpf(y), mpf(z), mpf(r) + EPS * weight[i]) for i, (x, y, z, r) in enumerate(raw)]
+    return {i: (mpf(x), mpf(y), mpf(z), mpf(r) + EPS * weight[i]) for i, (x, y, z, r) in enumerate(raw) if i not in hidden(raw)}
+
+
+def hidden(raw):
+    """The balls the library hides before it perturbs anything (README, "Hidden balls"): those
+    inside another, internal tangency included, decided exactly on the doubles; of identical
+    balls all but the first."""
+    exact = [tuple(Fraction(v) for v in b) for b in raw]
+
+    def contains(j, i):
+        reach = exact[j][3] - exact[i][3]
+        return reach >= 0 and sum((exact[i][k] - exact[j][k]) ** 2 for k in range(3)) <= reach * reach
+
+    return {i for i in range(len(raw)) for j in range(len(raw))
+            if j != i and contains(j, i) and not (exact[i] == exact[j] and i < j)}
 
 
 def det3(m):
@@ -88,7 +104,7 @@ def tangent_spheres(balls, quad):
 
 
 def is_empty(balls, quad, p):
-    for j, b in enumerate(balls):
+    for j, b in balls.items():
         if j not in quad and sqrt(sum((p[k] - b[k]) ** 2 for k in range(3))) - b[3] - p[3] <= 0:
             return False
     return True
@@ -96,7 +112,7 @@ def is_empty(balls, quad, p):
 
 def main():
     balls = read_balls(sys.argv[1])
-    vertices = [(quad, p) for quad in itertools.combinations(range(len(balls)), 4)
+    vertices = [(quad, p) for quad in itertools.combinations(sorted(balls), 4)
                 for p in tangent_spheres(balls, quad) if is_empty(balls, quad, p)]
     for quad, p in sorted(vertices, key=lambda v: (v[0], [float(x) for x in v[1]])):
         print(*quad, *("%.9e" % float(x) for x in p))
