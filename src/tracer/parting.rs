@@ -270,11 +270,14 @@ impl Tracer<'_, '_> {
         let quad = sorted4([gates[0], gates[1], gates[2], hit.ball]);
         let refused = || degenerate("an edge arriving at a parted sphere", &quad);
         let outermost = self.extreme_touch(&tie, &meeting, Ordering::Greater).ok_or_else(refused)?;
-        let motion = frame.motion_at(hit.touch.m).dot(tie.tangent_f64());
-        let side = 0.0f64.total_cmp(&motion);
-        if side == Ordering::Equal || !motion.is_finite() {
+        // The edge moves along ±T there (every trisector through the double sphere is tangent
+        // to its balls' line); it comes from the side it moves away from.
+        let motion = frame.motion_at(hit.touch.m);
+        let cos = motion.dot(tie.tangent_f64()) / motion.length();
+        if cos.is_nan() || cos.abs() <= 0.5 {
             return Err(refused());
         }
+        let side = 0.0f64.total_cmp(&cos);
         let label = self.label_on_side(&tie, side, gates, outermost).ok_or_else(refused)?;
         let four = sorted4([gates[0], gates[1], gates[2], outermost]);
         let made = self.parted_vertex(four, label).map_err(|u| degenerate(u.why, &four))?;
