@@ -165,9 +165,8 @@ pub(crate) fn confirmed_end(
 /// a tie, one where the ball's gap curves up and the perturbation of the radii keeps it clear
 /// (`predicates::perturbed_side_at_double_root`): the double sphere then parts into none, and
 /// a tied ball that crosses the edge there ends it. (Where the perturbation parts it into two,
-/// the edge ends at one of them, and which label that is is not decided here: the touch is
-/// left to the tracer, which refuses what it cannot decide.) Out of line: most edges never
-/// ask.
+/// the edge ends at one of them: the touch is left to the tracer, which finds which
+/// (`tracer/parting.rs`).) Out of line: most edges never ask.
 #[cold]
 #[inline(never)]
 fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u32; 4], solution: &crate::tangent::Solution, at: DVec4) -> bool {
