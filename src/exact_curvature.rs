@@ -18,7 +18,7 @@
 
 use crate::ball::Ball;
 use crate::exact::Dyadic;
-use crate::exact_sphere::{cross4, eta, event, lower, scaled_double_root, sub, times, Event};
+use crate::exact_sphere::{cross4, eta, event, lower, scaled_double_root, scaled_gap, sub, times, Event};
 use std::cmp::Ordering;
 
 /// The sign of the second derivative of `other`'s gap along the trisector of `gates`, at the
@@ -31,7 +31,7 @@ pub(crate) fn gap_curvature_at_double_root(gates: [&Ball; 3], other: &Ball) -> O
     let [ea, eb, ec] = [event(gates[0])?, event(gates[1])?, event(gates[2])?];
     let ex = event(other)?;
     // y - E_a = w / s.
-    let w: Event = std::array::from_fn(|k| y[k].sub(&s.mul(&ea[k])));
+    let w = scaled_gap(&y, &s, gates[0])?;
     let (db, dc) = (sub(&eb, &ea), sub(&ec, &ea));
     let tangent = cross4(&[lower(&db), lower(&dc), lower(&w)]);
     let tangent_norm = eta(&tangent, &tangent).sign();
@@ -63,12 +63,8 @@ pub(crate) fn gap_curvature_at_double_root(gates: [&Ball; 3], other: &Ball) -> O
 pub(crate) fn direction_signs_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<[Ordering; 3]> {
     let (y, s) = scaled_double_root([gates[0], gates[1], gates[2], other])?;
     // s v_k = y·s - s E_k: scaled alike, which changes no μ_k and no ratio t_x / t_k.
-    let scaled = |b: &Ball| -> Option<Event> {
-        let e = event(b)?;
-        Some(std::array::from_fn(|k| y[k].sub(&s.mul(&e[k]))))
-    };
-    let v = [scaled(gates[0])?, scaled(gates[1])?, scaled(gates[2])?];
-    let vx = scaled(other)?;
+    let v = [scaled_gap(&y, &s, gates[0])?, scaled_gap(&y, &s, gates[1])?, scaled_gap(&y, &s, gates[2])?];
+    let vx = scaled_gap(&y, &s, other)?;
     // Cramer's rule on a column set where the gates' minor is not zero: μ_k = D_k / D, D_k with
     // v_k replaced by v_x.
     let minors = cross4(&v);

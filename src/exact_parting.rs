@@ -25,7 +25,7 @@
 
 use crate::ball::Ball;
 use crate::exact::Dyadic;
-use crate::exact_sphere::{cross4, dot, eta, event, line_direction, lower, scaled_double_root, times, Event};
+use crate::exact_sphere::{cross4, dot, eta, line_direction, lower, scaled_double_root, scaled_gap, times, Event};
 use crate::perturbation::priority;
 use glam::DVec4;
 use std::cmp::Ordering;
@@ -203,12 +203,6 @@ impl CircleBall {
         let numerator = self.b.scaled(&other.a).minus(&other.b.scaled(&self.a));
         times(numerator.sign(), other.a.sign())
     }
-}
-
-/// s (y₀ − E_b) for y₀ = y / s.
-fn scaled_gap(y: &Event, s: &Dyadic, b: &Ball) -> Option<Event> {
-    let e = event(b)?;
-    Some(std::array::from_fn(|k| y[k].sub(&s.mul(&e[k]))))
 }
 
 /// x times the sign `sign` (zero for `Equal`).

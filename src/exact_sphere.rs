@@ -332,6 +332,14 @@ pub(crate) fn line_direction(balls: [&Ball; 4]) -> Option<Event> {
     Some(Line::new(balls)?.n)
 }
 
+/// s (y₀ − E_b) for the event y₀ = y / s of a sphere held as [`scaled_double_root`] holds it:
+/// ball b's vector to it, scaled by s (which changes no ratio or sign a caller takes of it
+/// once s > 0, and only flips them otherwise).
+pub(crate) fn scaled_gap(y: &Event, s: &Dyadic, b: &Ball) -> Option<Event> {
+    let e = event(b)?;
+    Some(std::array::from_fn(|k| y[k].sub(&s.mul(&e[k]))))
+}
+
 /// Whether four balls' events are dependent (the line of their tangent-sphere events is not
 /// defined: infinitely many spheres or none), decided exactly; `None` for non-finite input.
 pub(crate) fn events_are_dependent(balls: [&Ball; 4]) -> Option<bool> {
