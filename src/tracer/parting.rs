@@ -13,7 +13,7 @@
 //! s = 0 or away, as the gap of the ball it leaves grows, and ends at the first event on its
 //! way, or leaves the tie.
 
-use super::ties::{NearTies, TieExit};
+use super::ties::{quadruples, NearTies, TieExit};
 use super::vertices::Unmade;
 use super::{degenerate, omit, sorted4, Joined, Tracer};
 use crate::diagram::Vertex;
@@ -129,21 +129,8 @@ impl Tracer<'_, '_> {
     /// vertex ([`Tracer::entry_vertex_with`]), every tied ball's direction on one circle. A
     /// scan of all quadruples, made only there.
     pub(super) fn parted_vertex_of_tie(&mut self, tie: &[u32]) -> Option<(u32, bool)> {
-        let n = tie.len();
-        for i in 0..n {
-            for j in i + 1..n {
-                for k in j + 1..n {
-                    for l in k + 1..n {
-                        for label in 0..2 {
-                            if let Ok(made) = self.parted_vertex([tie[i], tie[j], tie[k], tie[l]], label) {
-                                return Some(made);
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        None
+        let mut labelled = quadruples(tie.len()).flat_map(|pick| (0..2).map(move |label| (pick, label)));
+        labelled.find_map(|(pick, label)| self.parted_vertex(pick.map(|i| tie[i]), label).ok())
     }
 
     /// The balls of `near` (within rounding of the double sphere of `quad`) that touch it

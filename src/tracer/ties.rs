@@ -67,6 +67,12 @@ struct Sorted {
     parted: Vec<u32>,
 }
 
+/// Every quadruple i < j < k < l of 0..n, in lexicographic order: the scans of a tie's balls
+/// where tracing starts at it.
+pub(super) fn quadruples(n: usize) -> impl Iterator<Item = [usize; 4]> {
+    (0..n).flat_map(move |i| (i + 1..n).flat_map(move |j| (j + 1..n).flat_map(move |k| (k + 1..n).map(move |l| [i, j, k, l]))))
+}
+
 /// Where a close ball's sphere with an edge's gates lies, near the edge's start
 /// ([`Tracer::close_ball_ahead`]).
 enum CloseSide {
@@ -208,20 +214,7 @@ impl Tracer<'_, '_> {
     /// quadruples, made only where tracing starts.
     fn vertex_of_tie(&self, tie: &[u32], at: DVec4) -> Option<([u32; 4], Solution)> {
         let balls: Vec<Ball> = tie.iter().map(|&b| self.scene.ball(b)).collect();
-        let n = tie.len();
-        for i in 0..n {
-            for j in i + 1..n {
-                for k in j + 1..n {
-                    for l in k + 1..n {
-                        let pick = [i, j, k, l];
-                        if let Some(found) = self.tie_vertex(tie, &balls, pick, at) {
-                            return Some(found);
-                        }
-                    }
-                }
-            }
-        }
-        None
+        quadruples(tie.len()).find_map(|pick| self.tie_vertex(tie, &balls, pick, at))
     }
 
     /// Whether the quadruple `pick` of the tie is a vertex there under the perturbation.
