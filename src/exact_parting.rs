@@ -188,6 +188,13 @@ impl CircleBall {
         times(self.b.sign(), self.a.sign()) == Ordering::Less
     }
 
+    /// Whether an edge of the gates arriving from outside meets this ball near y₀: its gap
+    /// curves up (so it is clear of the trisector farther out) and the perturbation has it
+    /// reach in at the tie, so that it touches the trisector at ±s, where the edge ends.
+    pub(crate) fn meets_arriving_edge(&self) -> bool {
+        self.curve() == Ordering::Greater && self.parts()
+    }
+
     /// How this ball's s² compares with `other`'s (both [`CircleBall::parts`]): `Less` when it
     /// touches the trisector nearer y₀.
     pub(crate) fn cmp_touch(&self, other: &CircleBall) -> Ordering {

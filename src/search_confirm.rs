@@ -217,9 +217,8 @@ fn grazing_arrival(scene: &Scene, gates: [u32; 3], grazes: &[(u32, Touch)], hit:
             return None;
         }
         let (g, x) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
-        let g = [&g[0], &g[1], &g[2]];
-        let meets = predicates::gap_curvature_at_double_root(g, &x) == Some(Ordering::Greater)
-            && predicates::perturbed_side_at_double_root(g, &x) == Some(Ordering::Greater);
+        let tie = predicates::TrisectorTie::new([&g[0], &g[1], &g[2]], &x)?;
+        let meets = tie.circle_ball(&x)?.meets_arriving_edge();
         meets.then_some((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
     })
 }

@@ -249,7 +249,7 @@ impl Tracer<'_, '_> {
         let meeting: Vec<u32> = candidates
             .iter()
             .copied()
-            .filter(|&z| self.circle_ball(&tie, z).is_some_and(|b| b.curve() == Ordering::Greater && b.parts()))
+            .filter(|&z| self.circle_ball(&tie, z).is_some_and(|b| b.meets_arriving_edge()))
             .collect();
         if meeting.is_empty() {
             return Ok(None);
