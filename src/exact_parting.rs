@@ -1,7 +1,7 @@
-//! Double tangent spheres at a tie, which the perturbation of the radii parts in two.
+//! Double tangent spheres, alone or at a tie, which the perturbation of the radii parts in two.
 //!
 //! Let gates a, b, c and a ball x have a double tangent sphere y₀ (event space, `minkowski.rs`)
-//! that other balls touch too. With v_k = y₀ − E_k, the gates' trisector passes y₀ along T,
+//! that other balls may touch too. With v_k = y₀ − E_k, the gates' trisector passes y₀ along T,
 //! η-orthogonal to every v_g. A ball z is *on the circle* of the gates when v_z lies in their
 //! span (η(T, v_z) = 0: its touching direction is on the circle of theirs, as x's is); then
 //! v_z = Σ μ_k v_k. Under the perturbation r_k → r_k + ε w_k, move along the trisector by

@@ -314,8 +314,8 @@ pub fn perturbed_side_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<
     crate::perturbation::perturbed_side_at_double_root(gates, other)
 }
 
-/// The decisions at a double sphere that other balls touch too, which the perturbation may part
-/// in two (`exact_parting.rs`, README "Parted double spheres"): along the trisector of three
+/// The decisions at a double sphere, which the perturbation may part in two, other balls
+/// touching it too or not (`exact_parting.rs`, README "Parted double spheres"): along the trisector of three
 /// gates through it, which balls are on the gates' circle and how each one's perturbed gap
 /// B + A s² goes ([`CircleBall`]: its curvature, where it touches, which of two touches comes
 /// first, its side of another's touch), which way an off-circle ball's gap changes, and the
@@ -367,12 +367,11 @@ pub fn merge_separation(a: &Ball, b: &Ball) -> f64 {
 }
 
 /// Whether the one tangent sphere of four balls is a double root, decided exactly: their two
-/// spheres coincide. Such a sphere is no vertex (README, "Double roots"): the rule is that of the
-/// balls perturbed so that the two part into none; where other balls touch it too, the
-/// perturbation of the radii may part it into two instead (`tracer/parting.rs`). Along the trisector of any three of the
-/// balls the fourth's gap has its one zero there, a double one, so it keeps one sign on the
-/// whole branch: where that is an edge it passes through the point, the fourth ball only
-/// touching it, and otherwise there is no edge of the three near it.
+/// spheres coincide. Such a sphere is no vertex as it stands (README, "Double roots"): the
+/// perturbation of the radii parts it into two (`tracer/parting.rs`) or into none. Along the
+/// trisector of any three of the balls the fourth's gap has a double zero there: where it parts
+/// into none and the gap curves up, an edge of the three passes through the point, the fourth
+/// ball only touching it.
 pub fn is_double_tangent_sphere(balls: [&Ball; 4]) -> bool {
     crate::exact_sphere::has_double_root(balls) == Some(true)
 }

@@ -124,9 +124,9 @@ pub(crate) fn confirmed_end(
         }
         let events = quad.map(|b| scene.events[b as usize]);
         match crate::tangent::solve(events, true) {
-            // A double root is no vertex (`predicates::is_double_tangent_sphere`): the ball
-            // only touches the edge there, at one or two rounded roots, each passed over.
-            Some(solution) if solution.may_be_double && is_passed_double_root(scene, (gates, hit.ball), quad, &solution, hit.touch.point) => {
+            // A double root that parts into none is no vertex (`predicates::is_double_tangent_sphere`):
+            // the ball only touches the edge there, at one or two rounded roots, each passed over.
+            Some(solution) if solution.may_be_double && is_passed_double_root(scene, (gates, hit.ball), quad, &solution) => {
                 refuted_touches.push((hit.ball, hit.touch.m));
                 refuted += 1;
             }
@@ -160,30 +160,20 @@ pub(crate) fn confirmed_end(
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
 }
 
-/// Whether the tangent sphere of `quad` (the gates and `ball`) that `solution` has near `at` is
-/// a double root that `ball` only touches: one that no fifth ball touches exactly, or, at such
-/// a tie, one where the ball's gap curves up and the perturbation of the radii keeps it clear
-/// (`predicates::perturbed_side_at_double_root`): the double sphere then parts into none, and
-/// a tied ball that crosses the edge there ends it. (Where the perturbation parts it into two,
-/// the edge ends at one of them: the touch is left to the tracer, which finds which
-/// (`tracer/parting.rs`).) Out of line: most edges never ask.
+/// Whether the tangent sphere of `quad` (the gates and `ball`) that `solution` found is a
+/// double root that `ball` only touches under the perturbation of the radii: its gap curves
+/// up there and the perturbation keeps it clear (`predicates::perturbed_side_at_double_root`),
+/// so that the double sphere parts into none, and the edge passes through the point (where
+/// other balls touch the sphere too, a tied ball that crosses the edge there ends it). Where
+/// the perturbation parts it into two instead, the edge ends at one of them, whether or not a
+/// fifth ball touches: the touch is left to the tracer, which finds which
+/// (`tracer/parting.rs`). Out of line: most edges never ask.
 #[cold]
 #[inline(never)]
-fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u32; 4], solution: &crate::tangent::Solution, at: DVec4) -> bool {
+fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u32; 4], solution: &crate::tangent::Solution) -> bool {
     let balls = quad.map(|b| scene.ball(b));
-    let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
-    if solution.roots.is_empty() || !predicates::is_double_tangent_sphere(four) {
+    if solution.roots.is_empty() || !predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]]) {
         return false;
-    }
-    let y = solution.root_near(at);
-    let (_, near) = crate::far::vertex_emptiness(scene, &quad, y, scene.extent);
-    if near.is_empty() {
-        return true;
-    }
-    // A double root has one sphere: label 0.
-    let Some(side) = predicates::sides_of_tangent_sphere(four, 0) else { return false };
-    if !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal)) {
-        return true;
     }
     let (gates, ball) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
     let gates = [&gates[0], &gates[1], &gates[2]];
@@ -192,11 +182,12 @@ fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u
 }
 
 /// The first of the grazing touches `grazes` before `hit` (or anywhere, without one) that ends
-/// the edge: at a double sphere of the gates and its ball that other balls touch, where the
-/// ball's gap curves up and the perturbation has it reach in there, so that the perturbed edge
-/// meets it where that sphere parts (`tracer/parting.rs`, which finds which of the parted
-/// spheres, and of whose). The float search cannot see such a touch: the ball's quadratic has
-/// a double root there, which rounding lost. Out of line: most searches meet no graze.
+/// the edge: at a double sphere of the gates and its ball, where the ball's gap curves up and
+/// the perturbation has it reach in there, so that the perturbed edge meets it where that
+/// sphere parts (`tracer/parting.rs`, which finds which of the parted spheres, and, where
+/// other balls touch it too, of whose). The float search cannot see such a touch: the ball's
+/// quadratic has a double root there, which rounding lost. Out of line: most searches meet no
+/// graze.
 #[cold]
 #[inline(never)]
 fn grazing_arrival(scene: &Scene, gates: [u32; 3], grazes: &[(u32, Touch)], hit: Option<&Hit>) -> Option<(Hit, [u32; 4], EndVertex)> {
@@ -206,16 +197,10 @@ fn grazing_arrival(scene: &Scene, gates: [u32; 3], grazes: &[(u32, Touch)], hit:
         let mut quad = [gates[0], gates[1], gates[2], ball];
         quad.sort_unstable();
         let balls = quad.map(|b| scene.ball(b));
-        let four = [&balls[0], &balls[1], &balls[2], &balls[3]];
-        if !predicates::is_double_tangent_sphere(four) {
+        if !predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]]) {
             return None;
         }
         let solution = crate::tangent::solve(quad.map(|b| scene.events[b as usize]), true).filter(|s| !s.roots.is_empty())?;
-        let (_, near) = crate::far::vertex_emptiness(scene, &quad, solution.root_near(touch.point), scene.extent);
-        let side = predicates::sides_of_tangent_sphere(four, 0)?;
-        if !near.iter().any(|&x| side(&scene.ball(x)) == Some(Ordering::Equal)) {
-            return None;
-        }
         let (g, x) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
         let tie = predicates::TrisectorTie::new([&g[0], &g[1], &g[2]], &x)?;
         let meets = tie.circle_ball(&x)?.meets_arriving_edge();

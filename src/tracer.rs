@@ -383,6 +383,11 @@ impl<'a, 'p> Tracer<'a, 'p> {
             None => found,
         };
         let Some((hit, quad, end)) = found else {
+            if parted {
+                if let Some((ball, label)) = self.parted_round_trip(v, slot)? {
+                    return self.join_parted(v, slot, gates, ball, label);
+                }
+            }
             self.traced.slots[v as usize] |= 1 << slot;
             self.traced.edges.push(Edge { gates, start: v, end: NONE });
             return Ok(());

@@ -1,8 +1,9 @@
 //! Exact double roots. Four balls whose two tangent spheres coincide exactly have one sphere
 //! of multiplicity two; when it is empty, the trisector of any three of them passes through
 //! its centre with the fourth ball only touching it there (its gap keeps one sign along the
-//! whole branch). The rule (README, "Exact ties"): such a sphere is no vertex, as if the balls
-//! were perturbed so that the two spheres part into none; the edges through it pass through.
+//! whole branch). The rule (README, "Double roots"): such a sphere is no vertex as it stands;
+//! the perturbation of the radii parts it into two vertices or into none, and where none, the
+//! edges through it pass through.
 //! Before, the search ended an edge there, and tracing from that vertex failed, its edges'
 //! directions being undecided. Reduced by delta debugging from a fuzz input on a grid of 0.5
 //! (radii 0 to 2), where 9 of the 17 refused inputs of 4,000 were of this kind.
@@ -327,5 +328,49 @@ fn a_parted_sphere_s_label_is_the_perturbed_solver_s() {
         assert_eq!(clear.iter().filter(|&&c| c).count(), 1, "order {order:?}");
         let expected = clear.iter().position(|&c| c).unwrap() as u32;
         assert_eq!(d.vertex_sphere(v), expected, "order {order:?}");
+    }
+}
+
+/// A double sphere that no fifth ball touches, which the perturbation of the radii parts in two
+/// (README, "Double roots"): both spheres are vertices, at one point, labels 0 and 1. Before,
+/// such a sphere was no vertex, whichever way the perturbation went. The first four sets were
+/// reduced by delta debugging from sets of 18 grid balls (3×3×2 points, radii from
+/// {0.5, 1, 1.5, 2}, {1, 2} or {0.5, 1.5}) where the library differed from
+/// `scripts/perturbed-brute-force.py` by that pair alone. In the fifth, three centres lie on
+/// a line: the edge of those three runs round their circle from one parted sphere to the other
+/// (it was cut into two rays). The sixth adds two balls to it, one of which cuts that circle,
+/// beside a tie of five balls elsewhere: an edge came round the circle to the double sphere and
+/// took the parted sphere that its rounded root's label named for its end, the wrong one, and
+/// the build was refused. The expected vertices are the brute force's.
+#[test]
+fn untouched_double_sphere_the_perturbation_parts_gives_two_vertices() {
+    let cases: [Case; 6] = [
+        (&[[0., 4., 3., 0.5], [0., 4., 5., 1.5], [1., 3., 3., 1.5], [1., 3., 4., 1.5]], &[[0, 1, 2, 3], [0, 1, 2, 3]]),
+        (&[[4., 3., 2., 1.], [4., 4., 1., 2.], [4., 4., 2., 1.5], [4., 4., 3., 2.]], &[[0, 1, 2, 3], [0, 1, 2, 3]]),
+        (&[[3., 3., 1., 1.], [3., 3., 3., 2.], [4., 4., 1., 2.], [4., 4., 2., 2.]], &[[0, 1, 2, 3], [0, 1, 2, 3]]),
+        (&[[3., 2., 1., 1.5], [3., 3., 1., 1.5], [4., 1., 2., 1.5], [4., 3., 2., 0.5]], &[[0, 1, 2, 3], [0, 1, 2, 3]]),
+        (&[[0., 3., 4., 1.], [1., 3., 3., 2.], [1., 3., 4., 1.5], [1., 3., 5., 2.]], &[[0, 1, 2, 3], [0, 1, 2, 3]]),
+        (
+            &[[0., 1., 4., 2.], [0., 3., 4., 1.], [1., 2., 3., 2.], [1., 3., 3., 2.], [1., 3., 4., 1.5], [1., 3., 5., 2.]],
+            &[[0, 1, 3, 5], [0, 1, 3, 5], [0, 2, 3, 5], [1, 3, 4, 5], [1, 3, 4, 5], [2, 3, 4, 5], [2, 3, 4, 5]],
+        ),
+    ];
+    for (k, (rows, expected)) in cases.iter().enumerate() {
+        let balls: Vec<Ball> = rows.iter().map(|r| ball(r[0], r[1], r[2], r[3])).collect();
+        let (d, _) = build_checked(&balls);
+        assert_no_ball_inside_a_vertex(&d, &balls);
+        assert_eq!(vertex_quads(&d), expected.to_vec(), "set {k}");
+        let double = if k == 5 { [1, 3, 4, 5] } else { [0, 1, 2, 3] };
+        let parted: Vec<usize> = (0..d.vertices().len()).filter(|&i| d.vertices()[i].balls == double).collect();
+        let [a, b] = parted[..] else { panic!("set {k}: {} vertices of {double:?}", parted.len()) };
+        let (va, vb) = (&d.vertices()[a], &d.vertices()[b]);
+        assert!(dist(va.center, vb.center) < 1e-12 && (va.radius - vb.radius).abs() < 1e-12, "set {k}: not at one point");
+        assert_ne!(d.vertex_sphere(a), d.vertex_sphere(b), "set {k}");
+        // The two are joined by the edges of the three balls whose own gaps curve down there.
+        let joining = d.edges().iter().filter(|e| (e.start, e.end) == (a as u32, b as u32) || (e.start, e.end) == (b as u32, a as u32)).count();
+        assert!(joining >= 1, "set {k}: no edge joins the parted spheres");
+        let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
+        let (r, _) = build_checked(&reversed);
+        assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d), "set {k} reversed");
     }
 }

@@ -1,12 +1,14 @@
 //! Stage 9 of the check: segments and rays on hyperbola-branch trisectors. Such a trisector is a
 //! graph over the height above the gates' centre plane, so the inside of a segment is the
 //! heights between its ends' (sampled at 1/4, 1/2, 3/4), and a ray must be free of
-//! [`Intruders`] in one of the two height directions out to `1e3·L`. A ray on an ellipse is an
-//! error; segments on ellipses are not sampled (two arcs join the same two points).
+//! [`Intruders`] in one of the two height directions out to `1e3·L`. A ray on an ellipse, or on
+//! the circle of gates with exactly collinear centres, is an error; segments on ellipses are not
+//! sampled (two arcs join the same two points).
 
 use super::intruder::Intruders;
 use super::report::{fail, Report};
 use super::trisector::TriFrame;
+use super::vec3::exactly_collinear;
 use super::{Context, CONIC_TOL};
 use crate::diagram::EdgeKind;
 
@@ -26,7 +28,13 @@ pub(super) fn check_branches(ctx: &Context, intruders: &Intruders, r: &mut Repor
             continue;
         }
         let g = e.gates.map(|i| &balls[i as usize]);
-        let Some(f) = TriFrame::new(g) else { continue };
+        let Some(f) = TriFrame::new(g) else {
+            // Collinear centres: the trisector is a circle about their axis (or nothing).
+            if kind == EdgeKind::Ray && exactly_collinear(g[0].center, g[1].center, g[2].center) {
+                fail!(r, "edge {k} {:?} Ray: its gates' centres are collinear, so the trisector is a circle", e.gates);
+            }
+            continue;
+        };
         let form = f.form();
         if kind == EdgeKind::Ray && form > CONIC_TOL {
             fail!(
@@ -104,6 +112,26 @@ mod tests {
         bad.ball_info.push(BallInfo::new(NONE, false, false));
         bad.ball_faces.start.push(bad.ball_faces.items.len() as u32);
         bad
+    }
+
+    /// Four balls with collinear centres but one, whose double sphere the perturbation parts in
+    /// two: the circle about the three collinear centres runs from one parted sphere round to
+    /// the other. Cut open into a ray (as the tracer once made it, two rays), it is an error.
+    #[test]
+    fn a_ray_on_a_circle_is_an_error() {
+        let balls = [
+            Ball::new([0.0, 3.0, 4.0], 1.0),
+            Ball::new([1.0, 3.0, 3.0], 2.0),
+            Ball::new([1.0, 3.0, 4.0], 1.5),
+            Ball::new([1.0, 3.0, 5.0], 2.0),
+        ];
+        let d = Diagram::build(&balls, &crate::Options::default()).expect("build");
+        expect_ok(&d);
+        let round = d.edges.iter().position(|e| e.gates == [1, 2, 3]).expect("the circle's edge");
+        assert_eq!(d.edge_kind(round), EdgeKind::Segment);
+        let mut cut = d.clone();
+        cut.edges[round].end = NONE;
+        expect_violation(&cut, "the trisector is a circle");
     }
 
     #[test]

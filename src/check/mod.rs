@@ -31,7 +31,8 @@
 //!   the gates' centre plane): a segment's inside is sampled at 1/4, 1/2, 3/4 of its height
 //!   range, and one of a ray's two height directions must be free out to `1e3·L`; a ray or
 //!   a Line on an ellipse, or a Closed edge on a hyperbola, is an error (conic type from the
-//!   sign of `|w|² − 1`, judged outside ±[`CONIC_TOL`]).
+//!   sign of `|w|² − 1`, judged outside ±[`CONIC_TOL`]), as is a ray whose gates' centres are
+//!   collinear (shown exactly; the trisector is then a circle).
 //!
 //! * faces that must exist: when the point between two balls at equal distance from both has
 //!   every other ball farther by more than the tolerance, the two must share a face (all pairs

@@ -39,3 +39,21 @@ pub(super) fn frame(u: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     let e1 = [e1[0] / n1, e1[1] / n1, e1[2] / n1];
     (e1, cross(u, e1))
 }
+
+/// Whether three points are collinear, shown exactly: each difference from `a` is exact in
+/// floating point (it undoes exactly) and each component of the cross product of the two is
+/// zero with both products' rounding errors equal. Sufficient, not necessary: `false` says only
+/// that this test cannot show it.
+pub(super) fn exactly_collinear(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
+    let (d1, d2) = (sub(b, a), sub(c, a));
+    let exact = |d: [f64; 3], p: [f64; 3]| (0..3).all(|k| p[k] - d[k] == a[k] && a[k] + d[k] == p[k]);
+    let cancels = |x: f64, y: f64, u: f64, v: f64| {
+        let (p, q) = (x * y, u * v);
+        p == q && x.mul_add(y, -p) == u.mul_add(v, -q)
+    };
+    exact(d1, b)
+        && exact(d2, c)
+        && cancels(d1[1], d2[2], d1[2], d2[1])
+        && cancels(d1[2], d2[0], d1[0], d2[2])
+        && cancels(d1[0], d2[1], d1[1], d2[0])
+}

@@ -1,11 +1,13 @@
-//! The two vertices a double tangent sphere parts into at a tie, and the edges that join them
-//! to the tie's other vertices.
+//! The two vertices a double tangent sphere parts into, and the edges that join them to each
+//! other and to the other vertices of a tie there.
 //!
-//! Where gates and a ball x have a double tangent sphere that other balls touch too, the
-//! perturbation of the radii (`perturbation.rs`) can part it into two spheres, at order √ε on
-//! either side along the gates' trisector (`exact_parting.rs`), the tie's other vertices being
-//! at order ε. Each is a vertex when every tied ball is clear of it: a ball off the circle of
-//! the four's touching directions is clear on one side only, one on it by its own s².
+//! Where gates and a ball x have a double tangent sphere, the perturbation of the radii
+//! (`perturbation.rs`) can part it into two spheres, at order √ε on either side along the
+//! gates' trisector (`exact_parting.rs`); where other balls touch the sphere too, the tie's
+//! other vertices are at order ε. A double sphere that no other ball touches is a tie of its
+//! four balls alone, its two parted spheres joined by the edges that run inwards. Each parted
+//! sphere is a vertex when every tied ball is clear of it: a ball off the circle of the four's
+//! touching directions is clear on one side only, one on it by its own s².
 //!
 //! Along any trisector through the tie, then, the events come in the order of s: the parted
 //! spheres of the balls on the gates' circle at ±s (each where its gap changes sign), the
@@ -30,6 +32,13 @@ impl Tracer<'_, '_> {
     #[inline]
     pub(super) fn is_parted(&self, v: u32) -> bool {
         self.has_parted.get(v as usize / 64).is_some_and(|bits| bits >> (v % 64) & 1 != 0)
+    }
+
+    /// Whether the one tangent sphere of the balls of `quad` is a double root, decided exactly:
+    /// no vertex as it stands, but two or none (`predicates::is_double_tangent_sphere`).
+    pub(super) fn is_double_sphere(&self, quad: [u32; 4]) -> bool {
+        let b = quad.map(|b| self.scene.ball(b));
+        predicates::is_double_tangent_sphere([&b[0], &b[1], &b[2], &b[3]])
     }
 
     /// The tie along the trisector of `gates` at their double sphere with ball `x`.
@@ -233,6 +242,38 @@ impl Tracer<'_, '_> {
             }
         }
         Ok(TieExit::EndsAt(best))
+    }
+
+    /// The end of the edge in `slot` of parted vertex `v` that runs away from the double sphere
+    /// and meets no ball on its way: where the gates' trisector is closed (an ellipse, or a
+    /// circle about collinear centres, decided exactly), it comes round to the double sphere
+    /// from the other side, and ends at the outermost parted sphere there of the balls on the
+    /// circle that an arriving edge meets (the ball it left among them: with no other ball
+    /// touching, the twin). Where the trisector is open it runs to infinity (`None`). Refused
+    /// where a tied ball off the circle would meet it there: such a ball's gap changes sign at
+    /// the tie, so it has another touch on a closed curve, which the search should have found.
+    pub(super) fn parted_round_trip(&self, v: u32, slot: u8) -> Result<Option<(u32, u32)>, Error> {
+        let rec = self.traced.vertices[v as usize];
+        let (gates, leaving) = (omit(rec.balls, slot), rec.balls[slot as usize]);
+        let g = gates.map(|b| self.scene.ball(b));
+        let refused = || degenerate("an edge from a parted sphere round a closed trisector", &rec.balls);
+        match predicates::vertexless_trisector([&g[0], &g[1], &g[2]]) {
+            Some((_, false)) => return Ok(None),
+            Some((_, true)) => {}
+            None => return Err(refused()),
+        }
+        let (tie, side) = self.parted_side(v, slot).ok_or_else(refused)?;
+        let tied = self.ties.get(&v).map_or(&[][..], |t| &t[..]);
+        let mut meeting = Vec::new();
+        for &z in tied.iter().chain([&leaving]) {
+            let ball = self.circle_ball(&tie, z).ok_or_else(refused)?;
+            if ball.meets_arriving_edge() {
+                meeting.push(z);
+            }
+        }
+        let outermost = self.extreme_touch(&tie, &meeting, Ordering::Greater).ok_or_else(refused)?;
+        let label = self.label_on_side(&tie, side.reverse(), gates, outermost).ok_or_else(refused)?;
+        Ok(Some((outermost, label)))
     }
 
     /// Where an edge arriving at a tie from outside (its search's end `quad`, of the gates and

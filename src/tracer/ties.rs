@@ -192,13 +192,15 @@ impl Tracer<'_, '_> {
         (empty, near): (bool, Vec<u32>),
     ) -> Result<(u32, bool), Error> {
         let at = solution.root_near(y);
-        if !empty || near.is_empty() {
+        // A walk can end at a double sphere, which parts into two or none (`parting.rs`).
+        let double = solution.may_be_double && self.is_double_sphere(balls);
+        if !empty || (near.is_empty() && !double) {
             return self.vertex_from(balls, y, solution);
         }
         let own = balls.map(|b| self.scene.ball(b));
         let own = [&own[0], &own[1], &own[2], &own[3]];
-        // A double sphere (a walk can end at one a ball grazes) has one exact sphere, label 0.
-        let label = if predicates::is_double_tangent_sphere(own) { 0 } else { solution.label_of(y) };
+        // A double sphere has one exact sphere, label 0.
+        let label = if double { 0 } else { solution.label_of(y) };
         let side = predicates::sides_of_tangent_sphere(own, label);
         let tied = |x: &u32| side.as_ref().is_some_and(|side| side(&self.scene.ball(*x)) == Some(Ordering::Equal));
         let mut tie: Vec<u32> = near.iter().copied().filter(tied).chain(balls).collect();
@@ -225,7 +227,7 @@ impl Tracer<'_, '_> {
         }
         let quad = pick.map(|i| tie[i]);
         let solution = crate::tangent::solve_or_exactly(quad.map(|b| self.scene.events[b as usize]), true)?;
-        if solution.roots.is_empty() {
+        if solution.roots.is_empty() || (solution.may_be_double && self.is_double_sphere(quad)) {
             return None;
         }
         let label = solution.label_of(at);

@@ -53,6 +53,11 @@ impl Tracer<'_, '_> {
     /// yet: nothing is recorded, and why comes back with the balls within rounding of its
     /// sphere (`Err`), for [`Tracer::end_beside`].
     pub(super) fn checked_vertex(&mut self, balls: [u32; 4], y: DVec4, solution: tangent::Solution) -> Result<(u32, bool), Unmade> {
+        // Before the lookup: the solver's label says nothing of which parted sphere it is.
+        if solution.may_be_double && self.is_double_sphere(balls) {
+            let (_, near) = vertex_emptiness(self.scene, &balls, solution.root_near(y), self.extent);
+            return Err(Unmade { near, why: DOUBLE_SPHERE });
+        }
         let label = solution.label_of(y);
         let id = self.traced.vertices.len() as u32;
         let vacancy = match self.index.lookup(balls, label, &self.traced.vertices, &self.traced.spheres, id) {
@@ -280,5 +285,9 @@ pub(super) struct Unmade {
     pub(super) why: &'static str,
 }
 
+/// Why a double tangent sphere is not made a vertex as it stands: the perturbation parts it
+/// into two spheres or none (`parting.rs`), and an edge that the search ended there ends at
+/// one of the two ([`Tracer::parted_arrival`]) or nowhere near.
+pub(super) const DOUBLE_SPHERE: &str = "a double tangent sphere taken for one vertex";
 pub(super) const NOT_EMPTY: &str = "a traced vertex that is not empty (lost precision far out)";
 
