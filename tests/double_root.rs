@@ -208,10 +208,14 @@ fn tied_double_root_the_perturbation_keeps_clear_is_passed_over() {
 /// perturbation, or for an edge direction at a vertex); the expected vertices are those of
 /// `scripts/perturbed-brute-force.py`. A quadruple listed twice is the two spheres its double
 /// sphere parts into, both vertices (labels 0 and 1); in the sixth set (8 balls) all five
-/// tied balls are on the circle, so the tie is nothing but parted spheres.
+/// tied balls are on the circle, so the tie is nothing but parted spheres. The ninth set, two
+/// double spheres at one tie of five, was reduced from a grid 0..5 with radii drawn from
+/// {0, 0.5, 1} (the diagram of {1, 1.5, 2}, 2 of 100 draws refused): an edge arriving at the
+/// tie took the parted sphere that its rounded root's label named, the wrong one, and the
+/// build was refused for an edge that ends at an already traced edge.
 #[test]
 fn double_sphere_the_perturbation_parts_gives_its_vertices() {
-    let cases: [Case; 8] = [
+    let cases: [Case; 9] = [
         (
             &[[2., 2., 4., 2.], [3., 1., 4., 1.], [3., 2., 3., 2.], [3., 2., 4., 1.5], [3., 2., 5., 2.], [3., 3., 0., 2.], [3., 3., 3., 2.]],
             &[[0, 1, 2, 3], [0, 1, 3, 4], [0, 2, 3, 6], [0, 2, 5, 6], [0, 3, 4, 6], [1, 2, 3, 4], [2, 3, 4, 6]],
@@ -270,6 +274,10 @@ fn double_sphere_the_perturbation_parts_gives_its_vertices() {
             &[[2., 3., 2., 1.], [2., 5., 4., 2.], [3., 2., 2., 2.], [3., 3., 1., 2.], [3., 3., 2., 1.5], [3., 3., 5., 2.], [3., 4., 2., 2.]],
             &[[0, 1, 2, 3], [0, 1, 2, 6], [0, 1, 3, 6], [0, 2, 3, 4], [0, 2, 4, 6], [0, 3, 4, 6], [1, 2, 5, 6], [2, 3, 4, 6]],
         ),
+        (
+            &[[3., 2., 2., 0.], [3., 3., 3., 1.], [4., 1., 1., 1.], [4., 2., 2., 0.], [4., 2., 3., 0.5], [4., 3., 3., 1.]],
+            &[[0, 1, 2, 4], [0, 1, 2, 4], [0, 1, 2, 5], [0, 1, 2, 5], [0, 2, 3, 5], [0, 2, 3, 5], [1, 2, 4, 5], [2, 3, 4, 5], [2, 3, 4, 5]],
+        ),
     ];
     for (k, (rows, expected)) in cases.iter().enumerate() {
         let balls: Vec<Ball> = rows.iter().map(|r| ball(r[0], r[1], r[2], r[3])).collect();
@@ -287,7 +295,7 @@ fn double_sphere_the_perturbation_parts_gives_its_vertices() {
                 }
             }
         }
-        assert!(k != 5 || parted == 2, "set {k}: {parted} parted pairs");
+        assert!(![5, 8].contains(&k) || parted == 2, "set {k}: {parted} parted pairs");
         let reversed: Vec<Ball> = balls.iter().rev().copied().collect();
         let (r, _) = build_checked(&reversed);
         assert_eq!(quads_of_reversed_input(&r, balls.len()), vertex_quads(&d), "set {k} reversed");
