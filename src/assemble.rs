@@ -28,6 +28,9 @@ pub(crate) struct Traced {
     /// The vertices that are one of the two spheres a double sphere parts into
     /// (`tracer/parting.rs`), ascending.
     pub parted: Vec<u32>,
+    /// The edges from a parted sphere that run all the way round their closed trisector, back
+    /// to the double sphere ([`crate::Diagram::runs_round`]), ascending.
+    pub round_trips: Vec<u32>,
 }
 
 /// Vertices and edges per visible ball reserved up front: molecular inputs have 6.4–6.8
@@ -54,7 +57,7 @@ impl Traced {
 /// [`crate::Options::merge_within`]). Each step frees what the next does not need, so that the
 /// peak stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32, bool)], merge_within: f64, traced: Traced) -> Diagram {
-    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven, parted } = traced;
+    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven, parted, round_trips } = traced;
     drop(parted);
     drop(slots);
     edges.reserve_exact(vertexless.len());
@@ -81,6 +84,7 @@ pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32, bool)], merge_within
         vertex_spheres: spheres,
         edges,
         closed_edges,
+        round_trips,
         faces,
         face_edges,
         ball_info,

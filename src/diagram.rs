@@ -128,6 +128,9 @@ pub struct Diagram {
     pub(crate) edges: Vec<Edge>,
     /// The edges without vertices whose conic is closed, ascending.
     pub(crate) closed_edges: Vec<u32>,
+    /// The segments that run all the way round their closed conic ([`Diagram::runs_round`]),
+    /// ascending.
+    pub(crate) round_trips: Vec<u32>,
     pub(crate) faces: Vec<Face>,
     pub(crate) face_edges: Flat,
     pub(crate) ball_info: Vec<BallInfo>,
@@ -215,6 +218,13 @@ impl Diagram {
     /// The kind of edge `e`.
     pub fn edge_kind(&self, e: usize) -> EdgeKind {
         kind_of(&self.edges, &self.closed_edges, e)
+    }
+    /// Whether segment `e` runs all the way round its closed conic: its two vertices are the
+    /// two spheres a double sphere parts into (README, "Parted double spheres"), at one point,
+    /// and the edge leaves one of them away from the other and comes round to it. The other
+    /// segments between two vertices at one point are the arcs of length zero between them.
+    pub fn runs_round(&self, e: usize) -> bool {
+        self.round_trips.binary_search(&(e as u32)).is_ok()
     }
     /// The edges without vertices whose conic is closed, ascending (the others are lines).
     pub fn closed_edges(&self) -> &[u32] {

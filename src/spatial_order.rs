@@ -89,7 +89,7 @@ impl SpatialOrder {
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
-        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven, parted } = traced;
+        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven, parted, round_trips } = traced;
         drop(slots);
         let mut vertices = vertices;
         let mut parted_ids = parted.iter().peekable();
@@ -120,6 +120,7 @@ impl SpatialOrder {
             edgeless_faces: edgeless_faces.into_iter().map(|p| sorted(p.map(|b| self.input(b)))).collect(),
             unproven,
             parted,
+            round_trips,
         }
     }
 }

@@ -385,6 +385,7 @@ impl<'a, 'p> Tracer<'a, 'p> {
         let Some((hit, quad, end)) = found else {
             if parted {
                 if let Some((ball, label)) = self.parted_round_trip(v, slot)? {
+                    self.traced.round_trips.push(self.traced.edges.len() as u32);
                     return self.join_parted(v, slot, gates, ball, label);
                 }
             }

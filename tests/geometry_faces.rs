@@ -310,6 +310,44 @@ fn all_region_volumes_fill_the_bound() {
     assert!(relative(total, exact) < 1e-9, "{total} vs {exact}");
 }
 
+/// Regions around the two spheres a double sphere parts into (README, "Parted double
+/// spheres"), both at one point: there the ball an edge leaves has rate zero, so the way the
+/// edge leaves comes from the parting, exactly; the edge between them is the arc of length
+/// zero, or all the way round a closed trisector; and the point lies at the trisector's vertex
+/// in the gates' plane, where rounding had put it at θ = π, off the curve. The first set is
+/// four balls with three centres on a line (an edge runs round their circle); the second, 18
+/// balls of a grid with radii from {0, 0.5, 1} (balls 4, 5, 9 and 11 part), whose volumes
+/// added up to three times the bound's. Inside the bound the regions partition it, and every
+/// region has volume.
+#[test]
+fn regions_around_parted_double_spheres_fill_the_bound() {
+    let sets: [&[[f64; 4]]; 2] = [
+        &[[0., 3., 4., 1.], [1., 3., 3., 2.], [1., 3., 4., 1.5], [1., 3., 5., 2.]],
+        &[
+            [1., 1., 2., 0.], [1., 1., 3., 0.], [1., 1., 4., 0.], [1., 2., 2., 0.], [1., 2., 3., 1.], [1., 2., 4., 1.],
+            [1., 3., 2., 0.5], [1., 3., 3., 0.5], [1., 3., 4., 0.], [2., 1., 2., 1.], [2., 1., 3., 0.], [2., 1., 4., 0.],
+            [2., 2., 2., 1.], [2., 2., 3., 0.5], [2., 2., 4., 0.5], [2., 3., 2., 0.5], [2., 3., 3., 0.5], [2., 3., 4., 0.5],
+        ],
+    ];
+    for (k, rows) in sets.iter().enumerate() {
+        let balls: Vec<Ball> = rows.iter().map(|r| Ball::new([r[0], r[1], r[2]], r[3])).collect();
+        let d = Diagram::build(&balls, &Options::default()).unwrap();
+        let parted = (0..d.vertices().len())
+            .filter(|&i| (0..i).any(|j| d.vertices()[j].balls == d.vertices()[i].balls && d.vertices()[j].center == d.vertices()[i].center))
+            .count();
+        assert_eq!(parted, 1, "set {k}: one pair of parted spheres");
+        let bound = bound_for(&d);
+        let res = Resolution { max_edge_length: bound.radius / 30.0, bound };
+        let measures = d.region_measures(&res);
+        let total: f64 = measures.iter().map(|m| m.volume).sum();
+        let exact = 4.0 / 3.0 * std::f64::consts::PI * bound.radius.powi(3);
+        assert!(relative(total, exact) < 1e-9, "set {k}: {total} vs {exact}");
+        for (b, m) in measures.iter().enumerate() {
+            assert!(d.ball_info()[b].hidden() || m.volume > 0.0, "set {k}: ball {b} has volume {}", m.volume);
+        }
+    }
+}
+
 /// Area and volume errors against a fine reference, for the convergence table.
 #[test]
 fn convergence_of_areas_and_volumes() {

@@ -32,6 +32,7 @@ pub(super) fn assemble(
         vertices,
         edges,
         closed_edges: Vec::new(),
+        round_trips: Vec::new(),
         faces: fs,
         face_edges: Flat::from_rows(&face_edges),
         ball_info,

@@ -182,6 +182,7 @@ fn fixture() -> *mut evd_diagram {
             Edge { gates: [0, 2, 3], start: EVD_NONE, end: EVD_NONE },
         ],
         closed_edges: vec![2],
+        round_trips: Vec::new(),
         faces: vec![Face { balls: [0, 1] }, Face { balls: [1, 2] }],
         face_edges: Flat { start: vec![0, 2, 3], items: vec![0, 1, 0] },
         ball_info: [EVD_NONE, EVD_NONE, EVD_NONE, EVD_NONE, 0].map(|by| BallInfo::new(by, false, false)).to_vec(),

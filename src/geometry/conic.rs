@@ -169,14 +169,17 @@ impl Conic {
     }
 
     /// The parameter of a point on (or projected onto) the conic: tan(θ/2) = b/a. On a closed
-    /// conic the result is in (−π, π].
+    /// conic the result is in (−π, π]. A point with a = 0 is V, or on a closed conic the point
+    /// opposite V where b > 0; on an open conic only V has a = 0, whatever rounding left in b
+    /// (a double sphere's vertices lie at V, in the gates' centre plane, and came out at θ = π,
+    /// off the curve).
     pub(crate) fn param_of(&self, p: DVec3) -> f64 {
         let q = self.space_to_plane(p);
         if self.is_straight() {
             return q.x;
         }
         if q.x == 0.0 {
-            return if q.y > 0.0 { std::f64::consts::PI } else { 0.0 };
+            return if q.y > 0.0 && self.is_closed() { std::f64::consts::PI } else { 0.0 };
         }
         2.0 * (q.y / q.x).atan()
     }

@@ -5,8 +5,12 @@
 //! - Segment: from the start vertex to the end vertex. On a closed conic the start vertex's fourth
 //!   ball (the one not among the gates) decides the way round: the edge leaves the start in the
 //!   direction in which that ball gets farther than the gates (the tracer's rule). On an open
-//!   conic the arc between the two vertices is unique.
-//! - Ray: from the start vertex to infinity, leaving by the same rule.
+//!   conic the arc between the two vertices is unique. Between two vertices at one point (the
+//!   spheres a double sphere parts into, or a tie's vertices) it is the arc of length zero,
+//!   unless the edge runs all the way round ([`Diagram::runs_round`]).
+//! - Ray: from the start vertex to infinity, leaving by the same rule. At one of the spheres a
+//!   double sphere parts into, that ball's rate is zero, and the side of the parted sphere
+//!   decides instead (`exact_parting.rs`, exact).
 //! - Line: the whole open conic, in the direction of increasing θ: it crosses the gate-centre
 //!   plane at the conic's vertex in the direction of N = (c1 − c0) × (c2 − c0), gates in
 //!   ascending index order (for three equal radii the line runs along N).
@@ -27,6 +31,9 @@ use std::f64::consts::TAU;
 const PIECES_PER_TURN: f64 = 32.0;
 /// Deepest bisection of one piece while refining chords.
 const MAX_DEPTH: u32 = 40;
+/// The fourth ball's rate along the conic at a vertex, relative to the tangent's length, below
+/// which its sign may be rounding's: the rate of a double sphere's ball is exactly zero.
+const ZERO_RATE: f64 = 1e-9;
 
 /// An edge's exact point set: a part of the conic of points equidistant from its gates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,31 +103,35 @@ impl EdgeCurve {
             end_point: end.map(|v| DVec3::from_array(v.center)),
         };
         match curve.edge_kind {
-            EdgeKind::Segment => curve.set_segment(d, &start?, &end?)?,
-            EdgeKind::Ray => curve.set_ray(d, &start?)?,
+            EdgeKind::Segment => curve.set_segment(d, (edge.start, &start?), &end?, d.runs_round(e))?,
+            EdgeKind::Ray => curve.set_ray(d, edge.start)?,
             EdgeKind::Line => curve.set_whole_open()?,
             EdgeKind::Closed => curve.set_whole_closed()?,
         }
         Some(curve)
     }
 
-    fn set_segment(&mut self, d: &Diagram, start: &Vertex, end: &Vertex) -> Option<()> {
+    fn set_segment(&mut self, d: &Diagram, (id, start): (u32, &Vertex), end: &Vertex, runs_round: bool) -> Option<()> {
         self.from = self.conic.param_of(self.start_point?);
         let end_param = self.conic.param_of(self.end_point?);
         if !self.conic.is_closed() {
             self.to = end_param;
             return Some(());
         }
-        let way = self.leaving_way(d, start)?;
+        if start.center == end.center {
+            self.to = self.from + if runs_round { TAU } else { 0.0 };
+            return Some(());
+        }
+        let way = self.leaving_way(d, id)?;
         let mut sweep = (way * (end_param - self.from)).rem_euclid(TAU);
-        if sweep == 0.0 && start.center != end.center {
+        if sweep == 0.0 {
             sweep = TAU;
         }
         self.to = self.from + way * sweep;
         Some(())
     }
 
-    fn set_ray(&mut self, d: &Diagram, start: &Vertex) -> Option<()> {
+    fn set_ray(&mut self, d: &Diagram, start: u32) -> Option<()> {
         if self.conic.is_closed() {
             return None;
         }
@@ -147,17 +158,49 @@ impl EdgeCurve {
         Some(())
     }
 
-    /// +1 or −1: the way of θ in which the edge leaves vertex `v`, where the vertex's fourth ball
-    /// gets farther than the gates. Moving along τ changes |p − c| − r at the rate τ·n with n the
-    /// unit vector from c to p; that rate is the same for the three gates.
-    fn leaving_way(&self, d: &Diagram, v: &Vertex) -> Option<f64> {
+    /// +1 or −1: the way of θ in which the edge leaves vertex `id`, where the vertex's fourth
+    /// ball gets farther than the gates. Moving along τ changes |p − c| − r at the rate τ·n with
+    /// n the unit vector from c to p; that rate is the same for the three gates. Where it is
+    /// within rounding of zero, the vertex may be one of the two spheres a double sphere parts
+    /// into, and then [`EdgeCurve::parted_way`] answers.
+    fn leaving_way(&self, d: &Diagram, id: u32) -> Option<f64> {
+        let v = d.vertices().get(id as usize)?;
         let fourth = self.fourth_ball(d, v)?;
         let p = DVec3::from_array(v.center);
         let unit_from = |b: &Ball| (p - DVec3::from_array(b.center)).normalize_or_zero();
         let gate_mean = self.gates.iter().map(unit_from).sum::<DVec3>() / 3.0;
         let tau = self.conic.tangent(self.conic.param_of(p));
         let rate = tau.dot(unit_from(&fourth) - gate_mean);
+        if rate.abs() <= ZERO_RATE * tau.length() {
+            if let Some(way) = self.parted_way(d, id, &fourth, tau) {
+                return Some(way);
+            }
+        }
         (rate != 0.0 && rate.is_finite()).then(|| rate.signum())
+    }
+
+    /// The way of θ (along `tau`) in which the edge leaves vertex `id` when its four balls have
+    /// a double tangent sphere, which the perturbation parts in two (`tracer/parting.rs`): along
+    /// the parting's tangent T, away from the other parted sphere when the gap of the fourth
+    /// ball curves up there, towards it (to it, or to a tie's vertex at the point) otherwise.
+    /// The side of T the vertex is on follows from its label, exactly. `None` when the balls
+    /// have no double sphere.
+    fn parted_way(&self, d: &Diagram, id: u32, fourth: &Ball, tau: DVec3) -> Option<f64> {
+        let v = d.vertices()[id as usize];
+        let quad = v.balls.map(|b| d.balls()[b as usize]);
+        let quad = [&quad[0], &quad[1], &quad[2], &quad[3]];
+        if !crate::predicates::is_double_tangent_sphere(quad) {
+            return None;
+        }
+        let tie = crate::predicates::TrisectorTie::new([&self.gates[0], &self.gates[1], &self.gates[2]], fourth)?;
+        let side = tie.side_of_label(d.vertex_sphere(id as usize), quad)?;
+        let away = match tie.circle_ball(fourth)?.curve() {
+            std::cmp::Ordering::Less => side.reverse(),
+            _ => side,
+        };
+        let along = tie.tangent_f64().truncate().dot(tau);
+        let way = if away == std::cmp::Ordering::Greater { along } else { -along };
+        (way != 0.0 && way.is_finite()).then(|| way.signum())
     }
 
     fn fourth_ball(&self, d: &Diagram, v: &Vertex) -> Option<Ball> {
@@ -289,3 +332,4 @@ impl EdgeCurve {
         self.edge_kind == EdgeKind::Closed
     }
 }
+
