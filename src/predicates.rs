@@ -315,9 +315,9 @@ pub fn perturbed_side_at_double_root(gates: [&Ball; 3], other: &Ball) -> Option<
 }
 
 /// The decisions at a double sphere, which the perturbation may part in two, other balls
-/// touching it too or not (`exact_parting.rs`, README "Parted double spheres"): along the trisector of three
-/// gates through it, which balls are on the gates' circle and how each one's perturbed gap
-/// B + A s² goes ([`CircleBall`]: its curvature, where it touches, which of two touches comes
+/// touching it too or not (`exact_parting.rs`, README "Parted double spheres"): along the
+/// trisector of three gates through it, which balls are on the gates' circle and how each
+/// one's perturbed gap B + A s² goes ([`CircleBall`]: its curvature, where it touches, which of two touches comes
 /// first, its side of another's touch), which way an off-circle ball's gap changes, and the
 /// label of a parted sphere on either side. Exact on the input doubles.
 pub(crate) use crate::exact_parting::{CircleBall, TrisectorTie};
