@@ -126,7 +126,7 @@ pub(crate) fn confirmed_end(
         match crate::tangent::solve(events, true) {
             // A double root that parts into none is no vertex (`predicates::is_double_tangent_sphere`):
             // the ball only touches the edge there, at one or two rounded roots, each passed over.
-            Some(solution) if solution.may_be_double && is_passed_double_root(scene, (gates, hit.ball), quad, &solution) => {
+            Some(solution) if solution.may_be_double && is_passed_double_root(scene, (gates, hit.ball), &solution) => {
                 refuted_touches.push((hit.ball, hit.touch.m));
                 refuted += 1;
             }
@@ -160,9 +160,9 @@ pub(crate) fn confirmed_end(
     Err(crate::error::Error::Degenerate { detail: "the solver refutes every ball touching an edge".into(), balls: gates.to_vec() })
 }
 
-/// Whether the tangent sphere of `quad` (the gates and `ball`) that `solution` found is a
-/// double root that `ball` only touches under the perturbation of the radii: its gap curves
-/// up there and the perturbation keeps it clear (`predicates::perturbed_side_at_double_root`),
+/// Whether the tangent sphere of the gates and `ball` that `solution` found is a double root
+/// that `ball` only touches under the perturbation of the radii: its gap curves up there and
+/// the perturbation keeps it clear (`predicates::perturbed_side_at_double_root`),
 /// so that the double sphere parts into none, and the edge passes through the point (where
 /// other balls touch the sphere too, a tied ball that crosses the edge there ends it). Where
 /// the perturbation parts it into two instead, the edge ends at one of them, whether or not a
@@ -170,11 +170,11 @@ pub(crate) fn confirmed_end(
 /// (`tracer/parting.rs`). Out of line: most edges never ask.
 #[cold]
 #[inline(never)]
-fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), quad: [u32; 4], solution: &crate::tangent::Solution) -> bool {
-    let balls = quad.map(|b| scene.ball(b));
-    if solution.roots.is_empty() || !predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]]) {
+fn is_passed_double_root(scene: &Scene, (gates, ball): ([u32; 3], u32), solution: &crate::tangent::Solution) -> bool {
+    if solution.roots.is_empty() {
         return false;
     }
+    // Both predicates answer `None` unless the four balls have a double root.
     let (gates, ball) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
     let gates = [&gates[0], &gates[1], &gates[2]];
     predicates::gap_curvature_at_double_root(gates, &ball) == Some(Ordering::Greater)
@@ -196,13 +196,10 @@ fn grazing_arrival(scene: &Scene, gates: [u32; 3], grazes: &[(u32, Touch)], hit:
     ahead.into_iter().find_map(|&(ball, touch)| {
         let mut quad = [gates[0], gates[1], gates[2], ball];
         quad.sort_unstable();
-        let balls = quad.map(|b| scene.ball(b));
-        if !predicates::is_double_tangent_sphere([&balls[0], &balls[1], &balls[2], &balls[3]]) {
-            return None;
-        }
-        let solution = crate::tangent::solve(quad.map(|b| scene.events[b as usize]), true).filter(|s| !s.roots.is_empty())?;
+        // `None` unless the gates and the ball have a double tangent sphere.
         let (g, x) = (gates.map(|g| scene.ball(g)), scene.ball(ball));
         let tie = predicates::TrisectorTie::new([&g[0], &g[1], &g[2]], &x)?;
+        let solution = crate::tangent::solve(quad.map(|b| scene.events[b as usize]), true).filter(|s| !s.roots.is_empty())?;
         let meets = tie.circle_ball(&x)?.meets_arriving_edge();
         meets.then_some((Hit { ball, touch }, quad, EndVertex::Solved(solution)))
     })

@@ -189,9 +189,7 @@ impl EdgeCurve {
         let v = d.vertices()[id as usize];
         let quad = v.balls.map(|b| d.balls()[b as usize]);
         let quad = [&quad[0], &quad[1], &quad[2], &quad[3]];
-        if !crate::predicates::is_double_tangent_sphere(quad) {
-            return None;
-        }
+        // `None` unless the four balls have a double tangent sphere.
         let tie = crate::predicates::TrisectorTie::new([&self.gates[0], &self.gates[1], &self.gates[2]], fourth)?;
         let side = tie.side_of_label(d.vertex_sphere(id as usize), quad)?;
         let away = match tie.circle_ball(fourth)?.curve() {
