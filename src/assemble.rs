@@ -31,6 +31,9 @@ pub(crate) struct Traced {
     /// The edges from a parted sphere that run all the way round their closed trisector, back
     /// to the double sphere ([`crate::Diagram::runs_round`]), ascending.
     pub round_trips: Vec<u32>,
+    /// Edges whose two ends are one exact sphere, as (start, end), to be given one centre once
+    /// the vertices have their final numbers (`tracer/tie_points.rs`).
+    pub tie_points: Vec<[u32; 2]>,
 }
 
 /// Vertices and edges per visible ball reserved up front: molecular inputs have 6.4–6.8
@@ -57,7 +60,9 @@ impl Traced {
 /// [`crate::Options::merge_within`]). Each step frees what the next does not need, so that the
 /// peak stays near the size of the diagram itself.
 pub(crate) fn assemble(balls: &[Ball], hidden: &[(u32, u32, bool)], merge_within: f64, traced: Traced) -> Diagram {
-    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven, parted, round_trips } = traced;
+    let Traced { mut vertices, mut spheres, slots, mut edges, vertexless, edgeless_faces, unproven, parted, round_trips, tie_points } = traced;
+    crate::tracer::share_tie_points(&mut vertices, &tie_points);
+    drop(tie_points);
     drop(parted);
     drop(slots);
     edges.reserve_exact(vertexless.len());

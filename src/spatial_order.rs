@@ -89,7 +89,7 @@ impl SpatialOrder {
     /// are dropped: they follow the internal order of a vertex's balls, and the output does not
     /// use them.
     pub fn restore(&self, traced: Traced, balls: &[Ball]) -> Traced {
-        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven, parted, round_trips } = traced;
+        let Traced { vertices, mut spheres, slots, edges, vertexless, edgeless_faces, unproven, parted, round_trips, tie_points } = traced;
         drop(slots);
         let mut vertices = vertices;
         let mut parted_ids = parted.iter().peekable();
@@ -121,6 +121,7 @@ impl SpatialOrder {
             unproven,
             parted,
             round_trips,
+            tie_points,
         }
     }
 }

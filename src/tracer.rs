@@ -49,6 +49,8 @@ mod index;
 mod parting;
 mod probes;
 mod refuted_ends;
+mod tie_points;
+pub(crate) use tie_points::share_tie_points;
 mod ties;
 mod triangles;
 mod twin_probes;
@@ -142,6 +144,7 @@ fn trace(
         tracer.complete_from_lines()?;
     }
     tracer.confirm_edgeless_faces()?;
+    tracer.note_tie_points();
     tracer.enter(Stage::Assembling)?;
     // Only what the output needs stays alive while it is assembled: the index and the stack go
     // here, the scene after.
