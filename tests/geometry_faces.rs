@@ -314,7 +314,7 @@ fn all_region_volumes_fill_the_bound() {
 /// spheres"), both at one point: there the ball an edge leaves has rate zero, so the way the
 /// edge leaves comes from the parting, exactly; the edge between them is the arc of length
 /// zero, or all the way round a closed trisector; and the point lies at the trisector's vertex
-/// in the gates' plane, where rounding had put it at θ = π, off the curve. The first set is
+/// V in the gates' plane, which rounding had put at θ = π, off the curve. The first set is
 /// four balls with three centres on a line (an edge runs round their circle); the second, 18
 /// balls of a grid with radii from {0, 0.5, 1} (balls 4, 5, 9 and 11 part), whose volumes
 /// added up to three times the bound's. Inside the bound the regions partition it, and every
@@ -330,21 +330,64 @@ fn regions_around_parted_double_spheres_fill_the_bound() {
         ],
     ];
     for (k, rows) in sets.iter().enumerate() {
-        let balls: Vec<Ball> = rows.iter().map(|r| Ball::new([r[0], r[1], r[2]], r[3])).collect();
-        let d = Diagram::build(&balls, &Options::default()).unwrap();
+        let d = build_rows(rows);
         let parted = (0..d.vertices().len())
             .filter(|&i| (0..i).any(|j| d.vertices()[j].balls == d.vertices()[i].balls && d.vertices()[j].center == d.vertices()[i].center))
             .count();
         assert_eq!(parted, 1, "set {k}: one pair of parted spheres");
-        let bound = bound_for(&d);
-        let res = Resolution { max_edge_length: bound.radius / 30.0, bound };
-        let measures = d.region_measures(&res);
-        let total: f64 = measures.iter().map(|m| m.volume).sum();
-        let exact = 4.0 / 3.0 * std::f64::consts::PI * bound.radius.powi(3);
-        assert!(relative(total, exact) < 1e-9, "set {k}: {total} vs {exact}");
-        for (b, m) in measures.iter().enumerate() {
-            assert!(d.ball_info()[b].hidden() || m.volume > 0.0, "set {k}: ball {b} has volume {}", m.volume);
-        }
+        assert_regions_fill_the_bound(&d, k);
+    }
+}
+
+/// Regions where rounding used to put an edge's vertex or whole conic off its curve. The
+/// first set: a double sphere the perturbation parts, at the point where balls 0 and 1 touch
+/// externally, which is the vertex V of the trisector of balls 0, 1, 2; the point's plane
+/// coordinates from V were both rounding's, their ratio gave θ = −1.37, so both rays of that
+/// trisector left the same way and ball 0 had no volume. The second: 18 grid balls with radii
+/// from {1, 2} where the trisector of balls 7, 15 and 17 is exactly a parabola that rounding
+/// made an ellipse 10¹⁶ times its size, closed, so the tracer's ray on it had no curve and the
+/// regions added up to twice the bound. The third: 18 grid balls with radii from
+/// {0.5, 1, 1.5, 2} where two vertices of one tie (balls 1, 7, 9, 17 and 1, 3, 9, 17) came out
+/// an ulp apart, and the zero-length edge between them, on a closed trisector, was drawn as the
+/// whole turn (volumes 8·10⁻⁵ off); the vertices of a tie share one centre now.
+#[test]
+fn regions_fill_the_bound_where_rounding_met_a_conics_vertex_a_parabola_or_a_tie() {
+    let sets: [&[[f64; 4]]; 3] = [
+        &[[0., 4., 3., 0.5], [0., 4., 5., 1.5], [1., 3., 3., 1.5], [1., 3., 4., 1.5]],
+        &[
+            [0., 3., 0., 1.], [0., 3., 1., 2.], [0., 4., 0., 1.], [0., 4., 1., 1.], [0., 5., 0., 1.], [0., 5., 1., 2.],
+            [1., 3., 0., 2.], [1., 3., 1., 2.], [1., 4., 0., 2.], [1., 4., 1., 1.], [1., 5., 0., 2.], [1., 5., 1., 1.],
+            [2., 3., 0., 1.], [2., 3., 1., 1.], [2., 4., 0., 1.], [2., 4., 1., 1.], [2., 5., 0., 1.], [2., 5., 1., 1.],
+        ],
+        &[
+            [3., 0., 2., 1.5], [3., 0., 3., 2.], [3., 1., 2., 1.5], [3., 1., 3., 2.], [3., 2., 2., 1.5], [3., 2., 3., 1.5],
+            [4., 0., 2., 1.], [4., 0., 3., 1.5], [4., 1., 2., 2.], [4., 1., 3., 1.5], [4., 2., 2., 1.], [4., 2., 3., 1.],
+            [5., 0., 2., 0.5], [5., 0., 3., 0.5], [5., 1., 2., 2.], [5., 1., 3., 0.5], [5., 2., 2., 2.], [5., 2., 3., 1.5],
+        ],
+    ];
+    for (k, rows) in sets.iter().enumerate() {
+        let d = build_rows(rows);
+        assert!((0..d.edges().len()).all(|e| d.edge_curve(e).is_some()), "set {k}: an edge without a curve");
+        assert_regions_fill_the_bound(&d, k);
+    }
+}
+
+fn build_rows(rows: &[[f64; 4]]) -> Diagram {
+    let balls: Vec<Ball> = rows.iter().map(|r| Ball::new([r[0], r[1], r[2]], r[3])).collect();
+    Diagram::build(&balls, &Options::default()).unwrap()
+}
+
+/// Inside a bound sphere the regions partition it (volumes add up to 10⁻⁹), and every visible
+/// ball's region has volume.
+fn assert_regions_fill_the_bound(d: &Diagram, k: usize) {
+    let bound = bound_for(d);
+    let res = Resolution { max_edge_length: bound.radius / 30.0, bound };
+    let measures = d.region_measures(&res);
+    let total: f64 = measures.iter().map(|m| m.volume).sum();
+    let exact = 4.0 / 3.0 * std::f64::consts::PI * bound.radius.powi(3);
+    assert!(relative(total, exact) < 1e-9, "set {k}: {total} vs {exact}");
+    for (b, m) in measures.iter().enumerate() {
+        assert!(d.ball_info()[b].hidden() || m.volume > 0.0, "set {k}: ball {b} has volume {}", m.volume);
     }
 }
 
@@ -378,3 +421,20 @@ fn convergence_of_areas_and_volumes() {
     }
 }
 
+
+/// A ball of radius 0.5 between two of radius 2 (from a grid 0..5 with radii from
+/// {0.5, 1, 2}): its region is bounded by one closed edge alone, and its two faces are narrower
+/// than a coarse step. With no lattice point inside them they were both meshed flat across the
+/// edge and the region had volume 0; the mesh now lays a finer lattice there.
+#[test]
+fn a_small_region_bounded_by_one_closed_edge_has_volume_at_a_coarse_step() {
+    let d = build_rows(&[[4., 1., 2., 2.], [5., 0., 3., 0.5], [5., 0., 5., 2.]]);
+    assert_eq!(d.ball_faces(1).len(), 2);
+    let volume = |h: f64| {
+        let res = Resolution { max_edge_length: h, bound: Bound { center: [5.0, 0.0, 3.0], radius: 50.0 } };
+        d.region_volume(1, &res).value
+    };
+    let (coarse, fine) = (volume(2.8), volume(0.02));
+    assert!((0.16..0.17).contains(&fine), "fine: {fine}");
+    assert!(coarse > 0.5 * fine && coarse < 1.05 * fine, "coarse {coarse} against fine {fine}");
+}

@@ -168,18 +168,26 @@ impl Conic {
         t.x * self.along + t.y * self.inward
     }
 
-    /// The parameter of a point on (or projected onto) the conic: tan(θ/2) = b/a. On a closed
-    /// conic the result is in (−π, π]. A point with a = 0 is V, or on a closed conic the point
-    /// opposite V where b > 0; on an open conic only V has a = 0, whatever rounding left in b
-    /// (a double sphere's vertices lie at V, in the gates' centre plane, and came out at θ = π,
-    /// off the curve).
+    /// The parameter of a point on (or projected onto) the conic. Near V, b ≈ a²/2 is second
+    /// order and a point there has a and b of rounding's size, so tan(θ/2) = b/a would be
+    /// noise (a double sphere's vertex at V came out at θ = −1.37 where it lies at 0). There θ
+    /// comes from a alone: a² + κb² = 2b with b = a·tan(θ/2) gives
+    /// tan(θ/2) = a / (1 + √(1 − κa²)), the root through V. That holds on the whole of an open
+    /// conic and on the half of a closed one nearer V; elsewhere on a closed conic, where the
+    /// root is ill conditioned (it meets the other at the widest point), b/a is used, in
+    /// (−π, π].
     pub(crate) fn param_of(&self, p: DVec3) -> f64 {
         let q = self.space_to_plane(p);
         if self.is_straight() {
             return q.x;
         }
+        let (a, b) = (q.x / self.lambda, q.y / self.lambda);
+        let near_vertex = !self.is_closed() || (2.0 * self.kappa * a * a <= 1.0 && self.kappa * b < 1.0);
+        if near_vertex {
+            return 2.0 * tan_half_from_a(a, self.kappa).atan();
+        }
         if q.x == 0.0 {
-            return if q.y > 0.0 && self.is_closed() { std::f64::consts::PI } else { 0.0 };
+            return std::f64::consts::PI;
         }
         2.0 * (q.y / q.x).atan()
     }
@@ -202,6 +210,17 @@ impl Conic {
         }
         let (s, c) = (theta / 2.0).sin_cos();
         2.0 * self.lambda * s / (c * c + self.kappa * s * s)
+    }
+}
+
+/// tan(θ/2) = a / (1 + √(1 − κa²)) for the point with plane coordinate a (relative to λ) on the
+/// branch through V; for |a| > 1 divided through by |a|, so that a point 10¹⁶⁰ out on a
+/// hyperbola does not overflow κa² into θ = 0.
+fn tan_half_from_a(a: f64, kappa: f64) -> f64 {
+    if a.abs() <= 1.0 {
+        a / (1.0 + (1.0 - kappa * a * a).max(0.0).sqrt())
+    } else {
+        (1.0 / (1.0 / a.abs() + (1.0 / (a * a) - kappa).max(0.0).sqrt())).copysign(a)
     }
 }
 
@@ -237,6 +256,41 @@ mod tests {
                     assert!((c.param_at_distance(nu) - theta).abs() < 1e-9);
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_point_at_the_vertex_with_rounding_in_both_plane_coordinates_is_at_theta_zero() {
+        for kappa in [1.5, 0.3, 0.0, -0.5] {
+            let c = conic(kappa);
+            // Plane coordinates of a few ulps either way, as rounding leaves them at V.
+            for (x, y) in [(3e-17, 2e-17), (-1e-16, 4e-17), (2e-17, -3e-17)] {
+                let p = c.vertex + x * c.along + y * c.inward;
+                assert!(c.param_of(p).abs() < 1e-15, "κ {kappa} ({x}, {y}): {}", c.param_of(p));
+            }
+        }
+    }
+
+    #[test]
+    fn a_point_far_out_on_a_hyperbola_keeps_its_parameter() {
+        let c = conic(-0.5);
+        let tm = c.theta_max();
+        for theta in [0.999 * tm, -(1.0 - 1e-9) * tm] {
+            let back = c.param_of(c.point(theta));
+            assert!((back - theta).abs() < 1e-9, "{theta} -> {back}");
+        }
+        // 10¹⁶⁰ out along the asymptote: κa² overflows, θ must still be near θ_max.
+        let far = c.vertex + 1e160 * (c.along + c.inward * (1.0 / 0.5f64.sqrt()));
+        assert!((c.param_of(far) - tm).abs() < 1e-6, "{}", c.param_of(far));
+    }
+
+    #[test]
+    fn the_far_half_of_a_closed_conic_inverts() {
+        let c = conic(0.3);
+        for theta in [1.6, 2.5, 3.1, std::f64::consts::PI, -1.7, -3.0] {
+            let back = c.param_of(c.point(theta));
+            let turn = (back - theta).rem_euclid(std::f64::consts::TAU);
+            assert!(turn.min(std::f64::consts::TAU - turn) < 1e-12, "{theta} -> {back}");
         }
     }
 

@@ -132,14 +132,44 @@ fn undirected(a: usize, b: usize) -> (usize, usize) {
 /// Points of a triangular lattice of side `spacing` inside the boundary's bounding box, not
 /// closer than half a spacing to any boundary segment (to keep slivers out). A triangular
 /// lattice, unlike a square one, has no four cocircular neighbours, so its Delaunay
-/// triangulation is unique and needs no flips between equivalent diagonals.
+/// triangulation is unique and needs no flips between equivalent diagonals. Where that leaves
+/// no point inside the boundary (a face narrower than about two steps), a finer lattice of at
+/// most about
+/// [`FEW_POINTS`] is laid: without an inner point a face is meshed flat across its boundary, and
+/// the two faces of a small region bounded by one closed edge alone (a small ball between two
+/// big ones) enclosed nothing.
 fn interior_grid(boundary: &[Polyline], spacing: f64) -> Vec<Point2> {
     let segments = boundary_segments(boundary);
     let Some((lo, hi)) = bounding_box(&segments) else {
         return Vec::new();
     };
-    let spacing = spacing.max(capped_spacing(lo, hi));
-    let near = SegmentHash::new(&segments, spacing);
+    let points = lattice(&segments, (lo, hi), spacing.max(capped_spacing(lo, hi)));
+    let (w, h) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let finer = (w.min(h) / 3.0).max((w * h / FEW_POINTS).sqrt());
+    // Only a few points can all lie outside without the face being large against the step.
+    let empty = points.len() as f64 <= 2.0 * FEW_POINTS && !points.iter().any(|&p| inside_even_odd(p, &segments));
+    if empty && finer > 0.0 && finer < spacing {
+        return lattice(&segments, (lo, hi), finer);
+    }
+    points
+}
+
+/// About this many points at most in the finer lattice of a face the step leaves empty.
+const FEW_POINTS: f64 = 32.0;
+
+/// Whether `p` is inside the boundary by the even-odd rule: a ray in +x crosses it an odd
+/// number of times.
+fn inside_even_odd(p: Point2, segments: &[[Point2; 2]]) -> bool {
+    let crosses = |[a, b]: &[Point2; 2]| {
+        (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+    };
+    segments.iter().filter(|s| crosses(s)).count() % 2 == 1
+}
+
+/// The points of a triangular lattice of side `spacing` centred in the box `lo..hi`, not closer
+/// than half a spacing to any of `segments`.
+fn lattice(segments: &[[Point2; 2]], (lo, hi): (Point2, Point2), spacing: f64) -> Vec<Point2> {
+    let near = SegmentHash::new(segments, spacing);
     let row = spacing * 0.75f64.sqrt();
     let nx = ((hi[0] - lo[0]) / spacing).floor() as usize;
     let ny = ((hi[1] - lo[1]) / row).floor() as usize;
@@ -325,6 +355,25 @@ mod tests {
             closed: true,
             rim: false,
         }
+    }
+
+    #[test]
+    fn a_loop_narrower_than_the_spacing_gets_inner_points() {
+        let n = 32;
+        let circle: Vec<Point2> = (0..n)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / n as f64;
+                [0.3 * t.cos(), 0.3 * t.sin()]
+            })
+            .collect();
+        let mesh = triangulate(&[closed(&circle)], 2.0);
+        assert!(mesh.points.len() > n, "{} points", mesh.points.len());
+        assert!(mesh.points.len() <= n + 2 * FEW_POINTS as usize);
+        assert!((area(&mesh) - polygon_area(&circle)).abs() < 1e-12);
+    }
+
+    fn polygon_area(p: &[Point2]) -> f64 {
+        (0..p.len()).map(|k| p[k][0] * p[(k + 1) % p.len()][1] - p[(k + 1) % p.len()][0] * p[k][1]).sum::<f64>() / 2.0
     }
 
     #[test]

@@ -114,7 +114,12 @@ pub fn trisector(gates: &[Ball; 3]) -> Option<Conic> {
     }
     let (alpha, into) = vertex_root(&r)?;
     let disc_root = (r.b * r.b - r.a * r.c).max(0.0).sqrt();
-    let kappa = r.a / (spatial * spatial);
+    let kind = classify(r.a / (spatial * spatial), f.collinear);
+    // A parabola (on grid input often exactly one, A = 0) comes out of rounding with κ of
+    // either sign; a κ of 10⁻¹⁶ would make it a closed ellipse reaching 10¹⁶ λ away, where the
+    // tracer's exact predicates see an open edge. Only where V is the near root on the side
+    // of growing spheres (B < 0, `vertex_root`): the far root of a near-parabola lies 10¹⁶ out.
+    let kappa = if kind == ConicKind::Parabola && r.b < 0.0 { 0.0 } else { r.a / (spatial * spatial) };
     let vertex = in_plane(&f, r.y0.x + alpha * r.m.x, r.y0.y + alpha * r.m.y);
     let inward = (into * (r.m.x * f.e1 + r.m.y * f.e2) / spatial).normalize();
     let lambda = disc_root / spatial;
@@ -124,7 +129,6 @@ pub fn trisector(gates: &[Ball; 3]) -> Option<Conic> {
     if kappa > 0.0 && !closed_is_valid(gates, &r, alpha, into * 2.0 * lambda / (kappa * spatial)) {
         return None;
     }
-    let kind = classify(kappa, f.collinear);
     Some(Conic { kind, vertex, along: f.normal, inward, lambda, kappa })
 }
 
@@ -242,6 +246,18 @@ mod tests {
         check_on_trisector([b(-2.0, 0.0, 0.0, 1.0), b(0.0, 0.0, 0.0, 0.5), b(2.0, 0.0, 0.0, 1.0)], ConicKind::Circle);
         assert!(trisector(&[b(0.0, 0.0, 0.0, 1.0), b(2.0, 0.0, 0.0, 2.0), b(5.0, 0.0, 0.0, 1.5)]).is_none());
         check_on_trisector([b(0.0, 0.0, 0.0, 0.1), b(1.0, 0.0, 0.0, 0.9), b(0.0, 1.0, 0.0, 0.9)], ConicKind::Ellipse);
+    }
+
+    #[test]
+    fn an_exact_parabola_stays_open_whatever_the_rounding_of_its_shape() {
+        // A = 0 exactly for these grid balls; in doubles it comes out as 1.6e-16.
+        let b = |x: f64, y: f64, z: f64, r: f64| Ball::new([x, y, z], r);
+        let gates = [b(1.0, 3.0, 1.0, 2.0), b(2.0, 4.0, 1.0, 1.0), b(2.0, 5.0, 1.0, 1.0)];
+        let c = trisector(&gates).unwrap();
+        assert_eq!(c.kind(), ConicKind::Parabola);
+        assert!(!c.is_closed());
+        assert_eq!(c.theta_max(), std::f64::consts::PI);
+        check_on_trisector(gates, ConicKind::Parabola);
     }
 
     #[test]
