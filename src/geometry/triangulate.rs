@@ -134,10 +134,9 @@ fn undirected(a: usize, b: usize) -> (usize, usize) {
 /// lattice, unlike a square one, has no four cocircular neighbours, so its Delaunay
 /// triangulation is unique and needs no flips between equivalent diagonals. Where that leaves
 /// no point inside the boundary (a face narrower than about two steps), a finer lattice of at
-/// most about
-/// [`FEW_POINTS`] is laid: without an inner point a face is meshed flat across its boundary, and
-/// the two faces of a small region bounded by one closed edge alone (a small ball between two
-/// big ones) enclosed nothing.
+/// most about [`FEW_POINTS`] is laid: without an inner point a face is meshed flat across its
+/// boundary, and the two faces of a small region bounded by one closed edge alone (a small
+/// ball between two big ones) enclosed nothing.
 fn interior_grid(boundary: &[Polyline], spacing: f64) -> Vec<Point2> {
     let segments = boundary_segments(boundary);
     let Some((lo, hi)) = bounding_box(&segments) else {

@@ -114,12 +114,13 @@ pub fn trisector(gates: &[Ball; 3]) -> Option<Conic> {
     }
     let (alpha, into) = vertex_root(&r)?;
     let disc_root = (r.b * r.b - r.a * r.c).max(0.0).sqrt();
-    let kind = classify(r.a / (spatial * spatial), f.collinear);
+    let shape = r.a / (spatial * spatial);
+    let kind = classify(shape, f.collinear);
     // A parabola (on grid input often exactly one, A = 0) comes out of rounding with κ of
     // either sign; a κ of 10⁻¹⁶ would make it a closed ellipse reaching 10¹⁶ λ away, where the
     // tracer's exact predicates see an open edge. Only where V is the near root on the side
     // of growing spheres (B < 0, `vertex_root`): the far root of a near-parabola lies 10¹⁶ out.
-    let kappa = if kind == ConicKind::Parabola && r.b < 0.0 { 0.0 } else { r.a / (spatial * spatial) };
+    let kappa = if kind == ConicKind::Parabola && r.b < 0.0 { 0.0 } else { shape };
     let vertex = in_plane(&f, r.y0.x + alpha * r.m.x, r.y0.y + alpha * r.m.y);
     let inward = (into * (r.m.x * f.e1 + r.m.y * f.e2) / spatial).normalize();
     let lambda = disc_root / spatial;
